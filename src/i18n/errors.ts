@@ -1,0 +1,39 @@
+/**
+ * QuaternionError → a sentence in the page's language. The module's own messages are
+ * English for developers; readers see these, built from the error's code and detail.
+ */
+import { QuaternionError } from "../math/errors";
+import type { Lang } from "./lang";
+
+export function describeError(error: unknown, lang: Lang): string {
+  if (!(error instanceof QuaternionError)) {
+    return lang === "pl" ? "Nie udało się obliczyć wyniku." : "The result could not be computed.";
+  }
+  const d = error.detail;
+  if (lang === "pl") {
+    switch (error.code) {
+      case "parse":
+        return d === ""
+          ? "Nie można odczytać kwaternionu: tekst jest pusty lub urywa się. Oczekiwano np. [2, -2i + 3j - 4k]."
+          : `Nie można odczytać kwaternionu przy „${d}”. Oczekiwano np. [2, -2i + 3j - 4k] lub 2 - 2i + 3j - 4k.`;
+      case "zero-quaternion":
+        return "Kwaternion zerowy nie ma odwrotności ani kierunku: podaj kwaternion niezerowy.";
+      case "zero-axis":
+        return "Oś obrotu nie może być wektorem zerowym.";
+      case "non-finite":
+        return "Liczby muszą być skończone (bez NaN i nieskończoności) i nie za duże.";
+    }
+  }
+  switch (error.code) {
+    case "parse":
+      return d === ""
+        ? "Cannot read a quaternion: the text is empty or ends too early. Expected e.g. [2, -2i + 3j - 4k]."
+        : `Cannot read a quaternion at “${d}”. Expected e.g. [2, -2i + 3j - 4k] or 2 - 2i + 3j - 4k.`;
+    case "zero-quaternion":
+      return "The zero quaternion has no inverse and no direction: enter a non-zero quaternion.";
+    case "zero-axis":
+      return "The rotation axis cannot be the zero vector.";
+    case "non-finite":
+      return "Numbers must be finite (no NaN or infinity) and not too large.";
+  }
+}

@@ -1,0 +1,35 @@
+/**
+ * The one module that talks to KaTeX. Every formula on the site goes through here, with
+ * throwOnError so that a formula that does not parse fails the tests instead of showing
+ * red text to a student.
+ */
+import katex from "katex";
+
+const OPTIONS = { throwOnError: true, strict: "error", output: "htmlAndMathml" } as const;
+
+/** HTML for a formula; `display` for a centred block formula. Throws on invalid TeX. */
+export function texToHtml(tex: string, display = false): string {
+  return katex.renderToString(tex, { ...OPTIONS, displayMode: display });
+}
+
+/** Renders into `element`, replacing its content. Throws on invalid TeX. */
+export function renderTex(element: HTMLElement, tex: string, display = false): void {
+  katex.render(tex, element, { ...OPTIONS, displayMode: display });
+}
+
+/** A number as TeX: rounded for reading, with a true minus sign. */
+export function texNumber(n: number, digits = 3): string {
+  const rounded = Number(n.toFixed(digits));
+  const text = (Object.is(rounded, -0) ? 0 : rounded).toString();
+  return text.startsWith("-") ? `-${text.slice(1)}` : text;
+}
+
+/** [s, xi + yj + zk] as TeX, e.g. [2, -2i + 3j - 4k] → `[2,\ -2i + 3j - 4k]`. */
+export function texQuaternion(q: { s: number; x: number; y: number; z: number }, digits = 3): string {
+  const term = (n: number, unit: string, first: boolean): string => {
+    const t = texNumber(n, digits);
+    if (first) return `${t}${unit}`;
+    return t.startsWith("-") ? ` - ${t.slice(1)}${unit}` : ` + ${t}${unit}`;
+  };
+  return `[${texNumber(q.s, digits)},\\ ${term(q.x, "i", true)}${term(q.y, "j", false)}${term(q.z, "k", false)}]`;
+}

@@ -1,0 +1,222 @@
+/**
+ * The lecture's written notation for quaternions, read and written.
+ *
+ * Written form (what `format` produces): `[2, -2i + 3j - 4k]`, the scalar–vector form of the
+ * slides with every one of the three vector terms present, so the pattern `[s, xi + yj + zk]`
+ * is always visible. Numbers are JavaScript's shortest round-trip form, so reading the text
+ * back gives exactly the same doubles (negative zero included: it is written `-0`).
+ *
+ * Read forms (what `parse` accepts):
+ * - `[s, xi + yj + zk]`, the slides' form; terms in any order, any of them left out,
+ *   `[s, 0]` for a zero vector part;
+ * - `s + xi + yj + zk`, Hamilton's form; any order, any term left out;
+ * - a bare coefficient means 1: `i`, `-j`; a `*` between number and unit is allowed: `2*i`;
+ * - the Unicode minus `−` and the en dash `–` read as `-`; spaces are free everywhere
+ *   except inside a number;
+ * - numbers: `3`, `-2.5`, `.5`, `1e-7`, `1.5E+21`.
+ *
+ * Each part may appear once. Anything else is refused with a QuaternionError whose `detail`
+ * is the part of the text that could not be read.
+ */
+import { QuaternionError } from "./errors";
+
+export type Components = [s: number, x: number, y: number, z: number];
+
+const UNIT_INDEX = { i: 1, j: 2, k: 3 } as const;
+const PART_NAMES = ["scalar", "i", "j", "k"] as const;
+const NUMBER = /^(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?/;
+
+/** `[s, xi + yj + zk]` with the shortest exact decimal for each number. */
+export function formatComponents(s: number, x: number, y: number, z: number): string {
+  return `[${formatNumber(s)}, ${formatNumber(x)}i ${signed(y)}j ${signed(z)}k]`;
+}
+
+/**
+ * For reading on screen, not for round trips: at most `digits` decimals, trailing zeros
+ * dropped, and no "-0" (a rounded −0.0001 is just 0). `[0.707, 0i + 0j + 0.707k]`.
+ */
+export function formatRounded(s: number, x: number, y: number, z: number, digits = 3): string {
+  return `[${roundedNumber(s, digits)}, ${roundedNumber(x, digits)}i ${roundedSigned(y, digits)}j ${roundedSigned(z, digits)}k]`;
+}
+
+/** A number for the screen: at most `digits` decimals, no trailing zeros, never "-0". */
+export function roundedNumber(n: number, digits = 3): string {
+  const text = Number(n.toFixed(digits)).toString();
+  return text === "-0" || Object.is(Number(text), -0) ? "0" : text;
+}
+
+function roundedSigned(n: number, digits: number): string {
+  const text = roundedNumber(n, digits);
+  return text.startsWith("-") ? `- ${text.slice(1)}` : `+ ${text}`;
+}
+
+function formatNumber(n: number): string {
+  return Object.is(n, -0) ? "-0" : String(n);
+}
+
+function signed(n: number): string {
+  const negative = n < 0 || Object.is(n, -0);
+  return `${negative ? "-" : "+"} ${formatNumber(Math.abs(n))}`;
+}
+
+/** Reads either form; throws QuaternionError("parse") naming the unreadable part. */
+export function parseComponents(text: string): Components {
+  if (typeof text !== "string") {
+    throw parseError(String(text), 0, "expected text");
+  }
+  const source = text.replace(/[\u2212\u2013]/g, "-");
+  if (source.trim() === "") {
+    throw new QuaternionError("parse", "", "Cannot read an empty text as a quaternion", 0);
+  }
+  const reader = new Reader(source, text);
+  reader.skipSpace();
+  let result: Components;
+  if (reader.peek() === "[") {
+    reader.pos++;
+    result = readBracketed(reader);
+  } else {
+    result = readSum(reader, false, ["", "", "", ""]);
+  }
+  reader.skipSpace();
+  if (!reader.atEnd()) {
+    throw reader.fail("unexpected text after the quaternion");
+  }
+  return result;
+}
+
+function readBracketed(reader: Reader): Components {
+  reader.skipSpace();
+  const s = reader.readSignedNumber();
+  if (s === undefined) throw reader.fail("expected the scalar part, a number");
+  reader.skipSpace();
+  if (reader.peek() !== ",") {
+    throw reader.fail("expected a comma between the scalar and the vector part");
+  }
+  reader.pos++;
+  const result = readSum(reader, true, ["scalar", "", "", ""]);
+  result[0] = s;
+  reader.skipSpace();
+  if (reader.peek() !== "]") {
+    throw reader.fail(reader.atEnd() ? "missing the closing ]" : "expected ] after the vector part");
+  }
+  reader.pos++;
+  return result;
+}
+
+/**
+ * A signed sum of terms, each a number, a unit (i, j, k) or a number times a unit.
+ * Inside brackets only unit terms are allowed: the scalar has its own place before the comma.
+ */
+function readSum(reader: Reader, vectorOnly: boolean, seen: string[]): Components {
+  const result: Components = [0, 0, 0, 0];
+  let first = true;
+  for (;;) {
+    reader.skipSpace();
+    let sign = 1;
+    const c = reader.peek();
+    if (c === "+" || c === "-") {
+      sign = c === "-" ? -1 : 1;
+      reader.pos++;
+      reader.skipSpace();
+    } else if (!first) {
+      break;
+    }
+    const partStart = reader.pos;
+    const magnitude = reader.readNumber();
+    reader.skipSpace();
+    if (magnitude !== undefined && reader.peek() === "*") {
+      reader.pos++;
+      reader.skipSpace();
+    }
+    const unit = reader.peek().toLowerCase();
+    let index: number;
+    if (unit === "i" || unit === "j" || unit === "k") {
+      reader.pos++;
+      index = UNIT_INDEX[unit];
+    } else if (/\p{L}/u.test(unit)) {
+      throw reader.fail(`unknown unit "${reader.peek()}": the units are i, j and k`);
+    } else if (magnitude === undefined) {
+      throw reader.fail(vectorOnly ? "expected a term such as 3j" : "expected a number or i, j, k");
+    } else if (vectorOnly && first && magnitude === 0 && reader.peek() === "]") {
+      // `[s, 0]`: the slides' [s, v] with v the zero vector, written as a bare zero.
+      break;
+    } else if (vectorOnly) {
+      reader.pos = partStart;
+      throw reader.fail("the vector part takes terms with i, j or k only");
+    } else {
+      index = 0;
+    }
+    if (seen[index] !== "") {
+      reader.pos = partStart;
+      throw reader.fail(`the ${PART_NAMES[index]} part is given twice`);
+    }
+    seen[index] = PART_NAMES[index];
+    result[index] = sign * (magnitude ?? 1);
+    first = false;
+  }
+  return result;
+}
+
+class Reader {
+  pos = 0;
+  constructor(
+    private readonly source: string,
+    private readonly original: string,
+  ) {}
+
+  atEnd(): boolean {
+    return this.pos >= this.source.length;
+  }
+  peek(): string {
+    return this.source.charAt(this.pos);
+  }
+  rest(): string {
+    return this.source.slice(this.pos);
+  }
+  skipSpace(): void {
+    while (!this.atEnd() && /\s/.test(this.peek())) this.pos++;
+  }
+  readNumber(): number | undefined {
+    const match = NUMBER.exec(this.rest());
+    if (!match) return undefined;
+    this.pos += match[0].length;
+    const value = Number(match[0]);
+    if (!Number.isFinite(value)) {
+      this.pos -= match[0].length;
+      throw this.fail("the number is too large");
+    }
+    return value;
+  }
+  readSignedNumber(): number | undefined {
+    const start = this.pos;
+    let sign = 1;
+    if (this.peek() === "+" || this.peek() === "-") {
+      sign = this.peek() === "-" ? -1 : 1;
+      this.pos++;
+      this.skipSpace();
+    }
+    const n = this.readNumber();
+    if (n === undefined) {
+      this.pos = start;
+      return undefined;
+    }
+    return sign * n;
+  }
+  fail(reason: string): QuaternionError {
+    return parseError(this.original, this.pos, reason);
+  }
+}
+
+/** The fragment named in the message: the next word-ish run from where reading stopped. */
+function parseError(text: string, position: number, reason: string): QuaternionError {
+  const tail = text.slice(position);
+  const fragment = tail === "" ? "" : (/^\S{1,12}/.exec(tail.trimStart())?.[0] ?? tail.slice(0, 12));
+  const where = fragment === "" ? "at the end" : `at "${fragment}" (position ${position + 1})`;
+  const shown = text.length > 40 ? `${text.slice(0, 40)}…` : text;
+  return new QuaternionError(
+    "parse",
+    fragment,
+    `Cannot read "${shown}" as a quaternion ${where}: ${reason}`,
+    position,
+  );
+}

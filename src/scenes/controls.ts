@@ -1,0 +1,225 @@
+/**
+ * The HTML controls every scene uses: real inputs with labels, so the keyboard and screen
+ * readers work. Text from the reader is only ever read from `.value` and written back with
+ * `textContent` or `.value`, never as HTML.
+ *
+ * Invalid input shows a message in the page's language next to the field (role=alert, and
+ * aria-invalid on the field) and the scene keeps its last valid state.
+ */
+import { describeError } from "../i18n/errors";
+import type { Lang } from "../i18n/lang";
+import { Quaternion, QuaternionError, type Vec3 } from "../math/quaternion";
+
+let nextId = 0;
+/** A page-unique id, for label/for and aria-describedby pairs. */
+export function uniqueId(prefix: string): string {
+  nextId += 1;
+  return `${prefix}-${nextId}`;
+}
+
+/** `el("p", { class: "note" }, "text")`: attributes as strings, children as nodes or plain text. */
+export function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  attributes: Record<string, string> = {},
+  ...children: (Node | string)[]
+): HTMLElementTagNameMap[K] {
+  const element = document.createElement(tag);
+  for (const [name, value] of Object.entries(attributes)) element.setAttribute(name, value);
+  element.append(...children);
+  return element;
+}
+
+export interface Field<T> {
+  readonly element: HTMLElement;
+  /** Sets the shown value without calling back, and clears any error. */
+  set(value: T): void;
+}
+
+interface FieldOptions<T> {
+  label: string;
+  value: T;
+  lang: Lang;
+  onValid: (value: T) => void;
+}
+
+/** Wires a text input to a reader that throws on bad text; shows the error beside the field. */
+function validatedInput<T>(
+  input: HTMLInputElement,
+  message: HTMLElement,
+  read: () => T,
+  options: FieldOptions<T>,
+): () => void {
+  const clear = (): void => {
+    input.removeAttribute("aria-invalid");
+    message.textContent = "";
+    message.hidden = true;
+  };
+  const check = (): void => {
+    let value: T;
+    try {
+      value = read();
+    } catch (error) {
+      input.setAttribute("aria-invalid", "true");
+      message.textContent = describeError(error, options.lang);
+      message.hidden = false;
+      return;
+    }
+    clear();
+    options.onValid(value);
+  };
+  input.addEventListener("input", check);
+  input.addEventListener("keydown", (event) => {
+    if (event.key === "Enter") check();
+  });
+  return clear;
+}
+
+/** A text field for a quaternion in the lecture's notation. */
+export function quaternionField(options: FieldOptions<Quaternion>): Field<Quaternion> {
+  const id = uniqueId("q");
+  const input = el("input", {
+    id,
+    type: "text",
+    class: "quaternion-input",
+    spellcheck: "false",
+    autocomplete: "off",
+    "aria-describedby": `${id}-error`,
+  });
+  input.value = options.value.toString();
+  const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
+  message.hidden = true;
+  const clear = validatedInput(input, message, () => Quaternion.parse(input.value), options);
+  const element = el("div", { class: "field" }, el("label", { for: id }, options.label), input, message);
+  return {
+    element,
+    set(value) {
+      input.value = value.toString();
+      clear();
+    },
+  };
+}
+
+/**
+ * Three number inputs x, y, z in a fieldset. `nonZero` refuses the zero vector (an axis).
+ * Components are read with Number(), so "1e3" works and "abc" or "" is refused.
+ */
+export function vectorField(options: FieldOptions<Vec3> & { nonZero?: boolean; step?: number }): Field<Vec3> {
+  const id = uniqueId("v");
+  const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
+  message.hidden = true;
+  const inputs = (["x", "y", "z"] as const).map((name, n) => {
+    const input = el("input", {
+      id: `${id}-${name}`,
+      type: "number",
+      step: String(options.step ?? 0.1),
+      inputmode: "decimal",
+      "aria-describedby": `${id}-error`,
+    });
+    input.value = String(options.value[n]);
+    return input;
+  });
+  const read = (): Vec3 => {
+    const values = inputs.map((input) => (input.value.trim() === "" ? Number.NaN : Number(input.value)));
+    if (!values.every(Number.isFinite) || values.some((v) => Math.abs(v) > 1e6)) {
+      throw new QuaternionError("non-finite", "vector", "Vector components must be finite numbers");
+    }
+    const v: Vec3 = [values[0], values[1], values[2]];
+    if (options.nonZero && v.every((c) => c === 0)) {
+      throw new QuaternionError("zero-axis", "axis", "The axis must not be the zero vector");
+    }
+    return v;
+  };
+  const clears = inputs.map((input) => validatedInput(input, message, read, options));
+  const element = el(
+    "fieldset",
+    { class: "field vector-field" },
+    el("legend", {}, options.label),
+    ...inputs.map((input, n) =>
+      el("label", { for: input.id, class: "component" }, el("span", {}, ["x", "y", "z"][n]), input),
+    ),
+    message,
+  );
+  return {
+    element,
+    set(value) {
+      inputs.forEach((input, n) => {
+        input.value = String(Number(value[n].toFixed(6)));
+      });
+      for (const clear of clears) clear();
+    },
+  };
+}
+
+/** A range slider with its value shown beside it; arrow keys move it by `step`. */
+export function slider(options: {
+  label: string;
+  min: number;
+  max: number;
+  step: number;
+  value: number;
+  unit?: string;
+  onInput: (value: number) => void;
+}): Field<number> {
+  const id = uniqueId("s");
+  const input = el("input", {
+    id,
+    type: "range",
+    min: String(options.min),
+    max: String(options.max),
+    step: String(options.step),
+  });
+  input.value = String(options.value);
+  const output = el("output", { for: id });
+  const show = (): void => {
+    output.textContent = `${input.value}${options.unit ?? ""}`;
+    input.setAttribute("aria-valuetext", output.textContent);
+  };
+  show();
+  input.addEventListener("input", () => {
+    show();
+    options.onInput(Number(input.value));
+  });
+  const element = el(
+    "div",
+    { class: "field slider-field" },
+    el("label", { for: id }, options.label),
+    input,
+    output,
+  );
+  return {
+    element,
+    set(value) {
+      input.value = String(value);
+      show();
+    },
+  };
+}
+
+/** A labelled checkbox. */
+export function toggle(options: {
+  label: string;
+  checked: boolean;
+  onChange: (checked: boolean) => void;
+}): Field<boolean> {
+  const id = uniqueId("t");
+  const input = el("input", { id, type: "checkbox" });
+  input.checked = options.checked;
+  input.addEventListener("change", () => options.onChange(input.checked));
+  const element = el("div", { class: "field toggle-field" }, input, el("label", { for: id }, options.label));
+  return {
+    element,
+    set(value) {
+      input.checked = value;
+    },
+  };
+}
+
+export function button(
+  label: string,
+  onClick: () => void,
+  attributes: Record<string, string> = {},
+): HTMLButtonElement {
+  const b = el("button", { type: "button", ...attributes }, label);
+  b.addEventListener("click", onClick);
+  return b;
+}
