@@ -1,8 +1,16 @@
+import { resolve } from "node:path";
 import { defineConfig } from "vite";
+import { lessonPages } from "./build/lesson-pages";
 
 // base "./" makes every URL in the build relative, so the site works from any sub-path
 // (a course server's /course/quaternions/) and from a plain static file server.
 export default defineConfig({
   base: "./",
-  build: { target: "es2022" },
+  plugins: [lessonPages()],
+  build: {
+    target: "es2022",
+    rollupOptions: {
+      input: { index: resolve(import.meta.dirname, "index.html") },
+    },
+  },
 });

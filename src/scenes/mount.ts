@@ -1,0 +1,98 @@
+/**
+ * Finds every `[data-scene="id"]` under a root and mounts that figure into it, loading the
+ * figure's module (and three.js with it) only when the placeholder comes near the viewport,
+ * the way distill's d-figure wakes figures. The lesson page and the embed page both mount
+ * through here; the scenes themselves never learn which page they are on.
+ */
+import type { Lang } from "../i18n/lang";
+import { isSceneId, loadScene, SCENE_IDS, type SceneId } from "./registry";
+import type { SceneInstance } from "./scene";
+
+/** How far outside the viewport a figure starts loading, so it is ready when scrolled to. */
+const WAKE_MARGIN = "600px 0px";
+
+export interface MountOptions {
+  lang: Lang;
+  /** Initial state for a scene id, merged over the scene's defaults (e.g. from the URL). */
+  initialState?: (id: SceneId) => object | undefined;
+  /** Every change a reader makes in a scene. */
+  onStateChange?: (id: SceneId, state: object) => void;
+  /** Mount at once instead of when near the viewport (embeds, tests). */
+  eager?: boolean;
+}
+
+export interface MountedScenes {
+  /** Resolves when every placeholder that is mounting now has finished. */
+  readonly ready: Promise<void>;
+  instance(id: SceneId): SceneInstance<object> | undefined;
+  dispose(): void;
+}
+
+export function mountScenes(root: ParentNode, options: MountOptions): MountedScenes {
+  const instances = new Map<SceneId, SceneInstance<object>>();
+  const pending: Promise<void>[] = [];
+  let disposed = false;
+
+  const mountOne = (element: HTMLElement): void => {
+    const id = element.dataset.scene;
+    if (!isSceneId(id)) {
+      showUnknownScene(element, id ?? "", options.lang);
+      return;
+    }
+    const job = loadScene(id).then((definition) => {
+      if (disposed) return;
+      const initial = { ...definition.defaultState(), ...(options.initialState?.(id) ?? {}) };
+      const instance = definition.create(element, initial, {
+        lang: options.lang,
+        onStateChange: (state: object) => options.onStateChange?.(id, state),
+      });
+      instances.set(id, instance);
+      element.dataset.mounted = "true";
+    });
+    pending.push(job);
+  };
+
+  const placeholders = [...root.querySelectorAll<HTMLElement>("[data-scene]")];
+  let observer: IntersectionObserver | undefined;
+  if (options.eager || typeof IntersectionObserver === "undefined") {
+    for (const element of placeholders) mountOne(element);
+  } else {
+    observer = new IntersectionObserver(
+      (entries) => {
+        for (const entry of entries) {
+          if (!entry.isIntersecting) continue;
+          observer?.unobserve(entry.target);
+          mountOne(entry.target as HTMLElement);
+        }
+      },
+      { rootMargin: WAKE_MARGIN },
+    );
+    for (const element of placeholders) observer.observe(element);
+  }
+
+  return {
+    get ready() {
+      return Promise.all(pending).then(() => undefined);
+    },
+    instance: (id) => instances.get(id),
+    dispose() {
+      disposed = true;
+      observer?.disconnect();
+      for (const instance of instances.values()) instance.dispose();
+      instances.clear();
+    },
+  };
+}
+
+/** An unknown id is a typo in someone's course page: say so, and list the ids that exist. */
+function showUnknownScene(element: HTMLElement, id: string, lang: Lang): void {
+  const text =
+    lang === "pl"
+      ? `Nie ma sceny o nazwie „${id}”. Dostępne sceny: ${SCENE_IDS.join(", ")}.`
+      : `There is no scene called “${id}”. Available scenes: ${SCENE_IDS.join(", ")}.`;
+  const message = document.createElement("p");
+  message.className = "scene-error";
+  message.setAttribute("role", "alert");
+  message.textContent = text;
+  element.replaceChildren(message);
+}
