@@ -10,7 +10,10 @@ export default defineConfig({
   build: {
     target: "es2022",
     rollupOptions: {
-      input: { index: resolve(import.meta.dirname, "index.html") },
+      input: {
+        index: resolve(import.meta.dirname, "index.html"),
+        embed: resolve(import.meta.dirname, "embed.html"),
+      },
     },
   },
 });

@@ -3,20 +3,54 @@
  * into one <template> per language; this picks the reader's language, shows it, and mounts
  * the figures as they come near the viewport. It is kept small on purpose: KaTeX and three.js
  * arrive with the figures, not before the first text.
+ *
+ * URL: `?lang=pl|en`, and `scene=ID` with that figure's parameters (see src/embed/params.ts)
+ * for the figure the reader changed last, so a copied address restores the view. The address
+ * is replaced, not pushed: changing a slider does not flood the history.
  */
 import "katex/dist/katex.min.css";
 import "./styles/base.css";
 import "./styles/lesson.css";
 import "./scenes/controls.css";
+import { readSceneParams, writeSceneParams } from "./embed/params";
 import { detectLang, isLang, type Lang } from "./i18n/lang";
+import { addFigureTools } from "./page/figure-tools";
 import { type MountedScenes, mountScenes } from "./scenes/mount";
-import type { SceneId } from "./scenes/registry";
+import { isSceneId, type SceneId } from "./scenes/registry";
 
 const root = document.getElementById("lesson") as HTMLElement;
 let mounted: MountedScenes | undefined;
 
 function template(lang: Lang): HTMLTemplateElement {
   return document.querySelector(`template[data-lang="${lang}"]`) as HTMLTemplateElement;
+}
+
+/** The address for "this figure in this state", replacing the current history entry. */
+function rememberState(scene: SceneId, state: object, lang: Lang): void {
+  const url = new URL(location.href);
+  url.search = "";
+  url.searchParams.set("lang", lang);
+  url.searchParams.set("scene", scene);
+  for (const [name, value] of writeSceneParams(scene, state as Record<string, unknown>)) {
+    url.searchParams.set(name, value);
+  }
+  url.hash = `scene-${scene}`;
+  history.replaceState(null, "", url);
+}
+
+/** A URL parameter that could not be read: say so beside the figure it was meant for. */
+function showParamErrors(scene: SceneId, errors: string[]): void {
+  const figure = root.querySelector<HTMLElement>(`[data-scene="${scene}"]`);
+  if (!figure || errors.length === 0) return;
+  const box = document.createElement("div");
+  box.setAttribute("role", "alert");
+  for (const error of errors) {
+    const line = document.createElement("p");
+    line.className = "scene-error";
+    line.textContent = error;
+    box.append(line);
+  }
+  figure.before(box);
 }
 
 function show(lang: Lang, states: Map<SceneId, object>): void {
@@ -28,16 +62,26 @@ function show(lang: Lang, states: Map<SceneId, object>): void {
   document
     .querySelector('meta[name="description"]')
     ?.setAttribute("content", source.dataset.description ?? "");
-  mounted = mountScenes(root, { lang, initialState: (id) => states.get(id) });
+  const current = mountScenes(root, {
+    lang,
+    initialState: (id) => states.get(id),
+    onStateChange: (id, state) => rememberState(id, state, lang),
+  });
+  mounted = current;
+  for (const figure of root.querySelectorAll<HTMLElement>("[data-scene]")) {
+    const id = figure.dataset.scene;
+    if (isSceneId(id))
+      addFigureTools(figure, id, lang, () => current.instance(id)?.getState() ?? states.get(id));
+  }
 }
 
 /** Switches language in place, keeping every figure's state and the reader's place. */
 function switchTo(lang: Lang): void {
   const states = new Map<SceneId, object>();
   for (const element of root.querySelectorAll<HTMLElement>("[data-scene]")) {
-    const id = element.dataset.scene as SceneId;
-    const state = mounted?.instance(id)?.getState();
-    if (state) states.set(id, state);
+    const id = element.dataset.scene;
+    const state = isSceneId(id) ? mounted?.instance(id)?.getState() : undefined;
+    if (isSceneId(id) && state) states.set(id, state);
   }
   const url = new URL(location.href);
   url.searchParams.set("lang", lang);
@@ -53,7 +97,18 @@ root.addEventListener("click", (event) => {
   if (lang !== document.documentElement.lang) switchTo(lang);
 });
 
-show(detectLang(location.search, navigator.languages), new Map());
+const params = new URLSearchParams(location.search);
+const lang = detectLang(location.search, navigator.languages);
+const linked = params.get("scene");
+const initial = new Map<SceneId, object>();
+let errors: string[] = [];
+if (isSceneId(linked)) {
+  const result = readSceneParams(linked, params, lang);
+  initial.set(linked, result.patch);
+  errors = result.errors;
+}
+show(lang, initial);
+if (isSceneId(linked)) showParamErrors(linked, errors);
 // The browser looked for the #fragment before the lesson existed: look again.
 if (location.hash.length > 1)
   document.getElementById(decodeURIComponent(location.hash.slice(1)))?.scrollIntoView();

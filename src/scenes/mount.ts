@@ -13,7 +13,7 @@ const WAKE_MARGIN = "600px 0px";
 
 export interface MountOptions {
   lang: Lang;
-  /** Initial state for a scene id, merged over the scene's defaults (e.g. from the URL). */
+  /** State for a scene id from outside (a URL, a language switch), applied over its defaults. */
   initialState?: (id: SceneId) => object | undefined;
   /** Every change a reader makes in a scene. */
   onStateChange?: (id: SceneId, state: object) => void;
@@ -41,11 +41,14 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
     }
     const job = loadScene(id).then((definition) => {
       if (disposed) return;
-      const initial = { ...definition.defaultState(), ...(options.initialState?.(id) ?? {}) };
-      const instance = definition.create(element, initial, {
+      const instance = definition.create(element, definition.defaultState(), {
         lang: options.lang,
         onStateChange: (state: object) => options.onStateChange?.(id, state),
       });
+      // Outside state (a URL, the other language's page) goes through setState, where each
+      // scene checks it and keeps its defaults for anything invalid.
+      const outside = options.initialState?.(id);
+      if (outside && Object.keys(outside).length > 0) instance.setState(outside);
       instances.set(id, instance);
       element.dataset.mounted = "true";
     });

@@ -1,0 +1,38 @@
+/**
+ * Links between the lesson and the embeds, built from a scene's state. Relative to the page
+ * the reader is on, so they keep working when the site lives under a sub-path.
+ */
+import type { Lang } from "../i18n/lang";
+import type { SceneId } from "../scenes/registry";
+import { writeSceneParams } from "./params";
+
+function query(scene: SceneId, state: object | undefined, lang: Lang): URLSearchParams {
+  const params = new URLSearchParams({ scene });
+  for (const [name, value] of writeSceneParams(scene, (state ?? {}) as Record<string, unknown>)) {
+    params.set(name, value);
+  }
+  params.set("lang", lang);
+  return params;
+}
+
+/** The embed page for one scene in this state. */
+export function embedUrl(base: string, scene: SceneId, state: object | undefined, lang: Lang): string {
+  const url = new URL("embed.html", base);
+  url.search = query(scene, state, lang).toString();
+  return url.toString();
+}
+
+/** The full lesson, scrolled to the scene's figure, in the same state. */
+export function lessonUrl(base: string, scene: SceneId, state: object | undefined, lang: Lang): string {
+  const url = new URL("index.html", base);
+  url.search = query(scene, state, lang).toString();
+  url.hash = `scene-${scene}`;
+  return url.toString();
+}
+
+/** A ready <iframe> for a course page. Attribute values are escaped: the title comes from our tables, the URL from the state. */
+export function iframeSnippet(src: string, title: string): string {
+  const attr = (text: string): string =>
+    text.replace(/&/g, "&amp;").replace(/"/g, "&quot;").replace(/</g, "&lt;");
+  return `<iframe src="${attr(src)}" title="${attr(title)}" width="100%" height="600" style="border:0;max-width:100%" loading="lazy" allow="clipboard-write"></iframe>`;
+}

@@ -1,0 +1,224 @@
+/**
+ * URL parameters ⇄ scene state: the thin layer that lets a link or an iframe carry what a
+ * reader sees. Parameters speak degrees and the lecture's notation:
+ *
+ *   rotation, matrix:          axis=0,0,1&angle=90&p=1,0,0        (rotation also inverse=1)
+ *   product, properties:       a=[2,-2i+3j-4k]&b=[1,-2i+5j-6k]    (product also lambda=2)
+ *   units:                     a=i&b=j
+ *   noncommutative, slerp:     q1=AXIS_X,AXIS_Y,AXIS_Z,ANGLE&q2=…  (slerp also t=0.5)
+ *   composition:               q1=…&q2=…&p=1,0,0
+ *
+ * Reading never throws: each parameter that cannot be read becomes a message in the page's
+ * language and is left out of the patch, so the scene keeps its default (or last valid) value.
+ */
+import { describeError } from "../i18n/errors";
+import type { Lang } from "../i18n/lang";
+import { roundedNumber } from "../math/notation";
+import { Quaternion, type Vec3 } from "../math/quaternion";
+import type { SceneId } from "../scenes/registry";
+
+export interface ParamsResult {
+  readonly patch: Record<string, unknown>;
+  /** One sentence per unreadable parameter, in the page's language. */
+  readonly errors: string[];
+}
+
+type Reader = (text: string, lang: Lang) => unknown;
+type Writer = (value: unknown) => string;
+
+interface Param {
+  /** Name in the URL. */
+  readonly name: string;
+  /** Key in the scene's state. */
+  readonly key: string;
+  readonly read: Reader;
+  readonly write: Writer;
+}
+
+/** Largest magnitude accepted for a vector component or a number: beyond it, the figures' own fields refuse. */
+const LIMIT = 1e6;
+
+class ParamError extends Error {}
+
+function message(lang: Lang, pl: string, en: string): never {
+  throw new ParamError(lang === "pl" ? pl : en);
+}
+
+function readNumberList(text: string, count: number, lang: Lang): number[] {
+  const parts = text
+    .replace(/^\s*[([]\s*|\s*[)\]]\s*$/g, "")
+    .split(",")
+    .map((part) => part.trim().replace(/[\u2212\u2013]/g, "-"));
+  const values = parts.map((part) =>
+    /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(part) ? Number(part) : Number.NaN,
+  );
+  if (parts.length !== count || !values.every((v) => Number.isFinite(v) && Math.abs(v) <= LIMIT)) {
+    message(
+      lang,
+      `oczekiwano ${count} liczb rozdzielonych przecinkami (każda co najwyżej ${LIMIT} co do wartości bezwzględnej)`,
+      `expected ${count} numbers separated by commas (each at most ${LIMIT} in absolute value)`,
+    );
+  }
+  return values;
+}
+
+const vector: Reader = (text, lang) => readNumberList(text, 3, lang) as unknown as Vec3;
+
+const axis: Reader = (text, lang) => {
+  const v = readNumberList(text, 3, lang);
+  if (v.every((c) => c === 0))
+    message(lang, "oś obrotu nie może być wektorem zerowym", "the axis cannot be the zero vector");
+  return v;
+};
+
+function degrees(maxDeg: number): Reader {
+  return (text, lang) => {
+    const [angle] = readNumberList(text, 1, lang);
+    if (Math.abs(angle) > maxDeg) {
+      message(
+        lang,
+        `kąt w stopniach od −${maxDeg} do ${maxDeg}`,
+        `an angle in degrees from −${maxDeg} to ${maxDeg}`,
+      );
+    }
+    return angle;
+  };
+}
+
+function rotation(maxDeg: number): Reader {
+  return (text, lang) => {
+    const values = readNumberList(text, 4, lang);
+    const [x, y, z, angle] = values;
+    if (x === 0 && y === 0 && z === 0) {
+      message(lang, "oś obrotu nie może być wektorem zerowym", "the axis cannot be the zero vector");
+    }
+    if (Math.abs(angle) > maxDeg) {
+      message(
+        lang,
+        `czwarta liczba to kąt w stopniach od −${maxDeg} do ${maxDeg}`,
+        `the fourth number is an angle in degrees from −${maxDeg} to ${maxDeg}`,
+      );
+    }
+    return { axis: [x, y, z], angleDeg: angle };
+  };
+}
+
+/**
+ * A quaternion in the lecture's notation. Typed by hand into an address, `a=[2,-2i+3j-4k]`
+ * arrives as `[2,-2i 3j-4k]`, because a bare "+" in a query means a space: so when the text
+ * does not read as it is, a space in front of a term is read as the "+" it was.
+ */
+const quaternionText: Reader = (text, lang) => {
+  try {
+    return Quaternion.parse(text).toString();
+  } catch (error) {
+    try {
+      return Quaternion.parse(text.replace(/(?<=[\dijk.])\s+(?=[\d.ijk])/gi, "+")).toString();
+    } catch {
+      throw new ParamError(describeError(error, lang));
+    }
+  }
+};
+
+function numberIn(min: number, max: number): Reader {
+  return (text, lang) => {
+    const [n] = readNumberList(text, 1, lang);
+    if (n < min || n > max) message(lang, `liczba od ${min} do ${max}`, `a number from ${min} to ${max}`);
+    return n;
+  };
+}
+
+const flag: Reader = (text, lang) => {
+  if (text === "1" || text === "true") return true;
+  if (text === "0" || text === "false") return false;
+  return message(lang, "oczekiwano 1 (tak) lub 0 (nie)", "expected 1 (yes) or 0 (no)");
+};
+
+const unit: Reader = (text, lang) => {
+  const u = text.trim().toLowerCase();
+  if (u === "1" || u === "i" || u === "j" || u === "k") return u;
+  return message(lang, "oczekiwano jednej z jednostek 1, i, j, k", "expected one of the units 1, i, j, k");
+};
+
+const list: Writer = (value) => (value as number[]).map((n) => roundedNumber(n, 6)).join(",");
+const plain: Writer = (value) => (typeof value === "boolean" ? (value ? "1" : "0") : String(value));
+const writeRotation: Writer = (value) => {
+  const r = value as { axis: number[]; angleDeg: number };
+  return list([...r.axis, r.angleDeg]);
+};
+
+const p = (name: string, key: string, read: Reader, write: Writer = plain): Param => ({
+  name,
+  key,
+  read,
+  write,
+});
+
+const AXIS_ANGLE_P = [
+  p("axis", "axis", axis, list),
+  p("angle", "angleDeg", degrees(360)),
+  p("p", "p", vector, list),
+];
+
+export const SCENE_PARAMS: Record<SceneId, readonly Param[]> = {
+  units: [p("a", "a", unit), p("b", "b", unit)],
+  product: [
+    p("a", "a", quaternionText),
+    p("b", "b", quaternionText),
+    p("lambda", "lambda", numberIn(-LIMIT, LIMIT)),
+  ],
+  properties: [p("a", "a", quaternionText), p("b", "b", quaternionText)],
+  rotation: [...AXIS_ANGLE_P, p("inverse", "inverse", flag)],
+  matrix: AXIS_ANGLE_P,
+  noncommutative: [p("q1", "q1", rotation(360), writeRotation), p("q2", "q2", rotation(360), writeRotation)],
+  composition: [
+    p("q1", "q1", rotation(360), writeRotation),
+    p("q2", "q2", rotation(360), writeRotation),
+    p("p", "p", vector, list),
+  ],
+  slerp: [
+    p("q1", "qa", rotation(360), writeRotation),
+    p("q2", "qb", rotation(360), writeRotation),
+    p("t", "t", numberIn(0, 1)),
+  ],
+};
+
+/** The names a scene reads from a URL, for documentation and the embed snippet. */
+export function paramNames(scene: SceneId): string[] {
+  return SCENE_PARAMS[scene].map((param) => param.name);
+}
+
+/** Reads a scene's parameters; never throws. Parameters that are absent are simply not in the patch. */
+export function readSceneParams(scene: SceneId, params: URLSearchParams, lang: Lang): ParamsResult {
+  const patch: Record<string, unknown> = {};
+  const errors: string[] = [];
+  for (const param of SCENE_PARAMS[scene]) {
+    const text = params.get(param.name);
+    if (text === null) continue;
+    try {
+      patch[param.key] = param.read(text, lang);
+    } catch (error) {
+      const reason = (error instanceof ParamError ? error.message : describeError(error, lang)).replace(
+        /\.$/,
+        "",
+      );
+      const shown = text.length > 40 ? `${text.slice(0, 40)}…` : text;
+      errors.push(
+        lang === "pl"
+          ? `Parametr „${param.name}=${shown}” pominięto: ${reason}.`
+          : `Ignored the parameter “${param.name}=${shown}”: ${reason}.`,
+      );
+    }
+  }
+  return { patch, errors };
+}
+
+/** A scene's state as URL parameters, in the same form `readSceneParams` reads. */
+export function writeSceneParams(scene: SceneId, state: Record<string, unknown>): [string, string][] {
+  const out: [string, string][] = [];
+  for (const param of SCENE_PARAMS[scene]) {
+    if (state[param.key] === undefined) continue;
+    out.push([param.name, param.write(state[param.key])]);
+  }
+  return out;
+}

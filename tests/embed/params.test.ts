@@ -1,0 +1,169 @@
+import fc from "fast-check";
+import { describe, expect, test } from "vitest";
+import { readSceneParams, SCENE_PARAMS, writeSceneParams } from "../../src/embed/params";
+import { LANGS } from "../../src/i18n/lang";
+import { Quaternion } from "../../src/math/quaternion";
+import { SCENE_IDS } from "../../src/scenes/registry";
+
+const read = (scene: Parameters<typeof readSceneParams>[0], query: string, lang: "pl" | "en" = "en") =>
+  readSceneParams(scene, new URLSearchParams(query), lang);
+
+describe("reading the documented examples", () => {
+  test("rotation: axis, angle in degrees, p", () => {
+    const { patch, errors } = read("rotation", "axis=0,0,1&angle=90&p=1,0,0&inverse=1");
+    expect(errors).toEqual([]);
+    expect(patch).toEqual({ axis: [0, 0, 1], angleDeg: 90, p: [1, 0, 0], inverse: true });
+  });
+
+  test("product: quaternions in the lecture's notation, URL-encoded or not", () => {
+    const query = `a=${encodeURIComponent("[2,-2i+3j-4k]")}&b=[1,-2i+5j-6k]&lambda=-1.5`;
+    const { patch, errors } = read("product", query);
+    expect(errors).toEqual([]);
+    expect(Quaternion.parse(patch.a as string).equals(new Quaternion(2, -2, 3, -4), 0)).toBe(true);
+    // An unencoded "+" in a query is a space; the notation allows free spacing, so it still reads.
+    expect(Quaternion.parse(patch.b as string).equals(new Quaternion(1, -2, 5, -6), 0)).toBe(true);
+    expect(patch.lambda).toBe(-1.5);
+  });
+
+  test("noncommutative and composition: q1=AXIS,ANGLE", () => {
+    const { patch, errors } = read("composition", "q1=1,0,0,90&q2=0,1,0,-45&p=(1, 2, 3)");
+    expect(errors).toEqual([]);
+    expect(patch).toEqual({
+      q1: { axis: [1, 0, 0], angleDeg: 90 },
+      q2: { axis: [0, 1, 0], angleDeg: -45 },
+      p: [1, 2, 3],
+    });
+  });
+
+  test("absent parameters are simply left out", () => {
+    expect(read("rotation", "")).toEqual({ patch: {}, errors: [] });
+  });
+});
+
+describe("bad parameters: a message in the page's language, the parameter left out", () => {
+  const cases: [Parameters<typeof readSceneParams>[0], string, string][] = [
+    ["rotation", "axis=0,0,0", "axis"],
+    ["rotation", "axis=NaN,0,1", "axis"],
+    ["rotation", "axis=1,2", "axis"],
+    ["rotation", "angle=1e308", "angle"],
+    ["rotation", "angle=", "angle"],
+    ["rotation", "p=<script>alert(1)</script>", "p"],
+    ["product", "a=[1,2i", "a"],
+    ["product", "a=", "a"],
+    ["product", "a=<img src=x onerror=alert(1)>", "a"],
+    ["product", "lambda=Infinity", "lambda"],
+    ["units", "a=x", "a"],
+    ["noncommutative", "q1=0,0,0,90", "q1"],
+    ["noncommutative", "q1=1,0,0", "q1"],
+    ["slerp", "t=2", "t"],
+    ["rotation", "inverse=maybe", "inverse"],
+  ];
+  test.each(cases)("%s ?%s", (scene, query, name) => {
+    for (const lang of LANGS) {
+      const { patch, errors } = read(scene, query, lang);
+      expect(Object.keys(patch)).toEqual([]);
+      expect(errors).toHaveLength(1);
+      expect(errors[0]).toContain(name);
+      expect(errors[0]).toMatch(lang === "pl" ? /Parametr/ : /Ignored the parameter/);
+    }
+  });
+
+  test("one bad parameter does not spoil the good ones", () => {
+    const { patch, errors } = read("rotation", "axis=0,0,0&angle=45");
+    expect(patch).toEqual({ angleDeg: 45 });
+    expect(errors).toHaveLength(1);
+  });
+});
+
+describe("round trip: what a scene's state writes, the same scene reads back", () => {
+  const vec = fc.tuple(
+    fc.integer({ min: -50, max: 50 }),
+    fc.integer({ min: -50, max: 50 }),
+    fc.integer({ min: 1, max: 50 }),
+  );
+  const rot = fc.record({ axis: vec, angleDeg: fc.integer({ min: -360, max: 360 }) });
+  test("rotation", () => {
+    fc.assert(
+      fc.property(
+        vec,
+        fc.integer({ min: -360, max: 360 }),
+        vec,
+        fc.boolean(),
+        (axis, angleDeg, p, inverse) => {
+          const state = { axis, angleDeg, p, inverse };
+          const query = new URLSearchParams(writeSceneParams("rotation", state)).toString();
+          expect(read("rotation", query)).toEqual({ patch: state, errors: [] });
+        },
+      ),
+    );
+  });
+  test("composition", () => {
+    fc.assert(
+      fc.property(rot, rot, vec, (q1, q2, p) => {
+        const state = { q1, q2, p };
+        const query = new URLSearchParams(writeSceneParams("composition", state)).toString();
+        expect(read("composition", query)).toEqual({ patch: state, errors: [] });
+      }),
+    );
+  });
+  test("product", () => {
+    const q = fc
+      .tuple(
+        fc.integer({ min: -9, max: 9 }),
+        fc.integer({ min: -9, max: 9 }),
+        fc.integer({ min: -9, max: 9 }),
+        fc.integer({ min: -9, max: 9 }),
+      )
+      .map(([s, x, y, z]) => new Quaternion(s, x, y, z).toString());
+    fc.assert(
+      fc.property(q, q, fc.integer({ min: -10, max: 10 }), (a, b, lambda) => {
+        const state = { a, b, lambda };
+        const query = new URLSearchParams(writeSceneParams("product", state)).toString();
+        expect(read("product", query)).toEqual({ patch: state, errors: [] });
+      }),
+    );
+  });
+});
+
+test("fuzz: thousands of random strings through every parameter of every scene never throw", () => {
+  const hostile = fc.oneof(
+    fc.string({ maxLength: 40 }),
+    fc.string({ unit: "binary", maxLength: 40 }),
+    fc.constantFrom(
+      "",
+      "NaN",
+      "Infinity",
+      "-0",
+      "1e999",
+      "[",
+      "]",
+      "((1,2,3)",
+      "<script>alert(1)</script>",
+      "0,0,0",
+    ),
+    fc
+      .array(
+        fc.constantFrom("1", "-", "+", ",", "i", "j", "k", "[", "]", "(", ")", ".", "e", " ", "−", "9e9"),
+        {
+          maxLength: 20,
+        },
+      )
+      .map((parts) => parts.join("")),
+  );
+  let runs = 0;
+  fc.assert(
+    fc.property(fc.constantFrom(...SCENE_IDS), hostile, fc.constantFrom(...LANGS), (scene, text, lang) => {
+      for (const param of SCENE_PARAMS[scene]) {
+        const params = new URLSearchParams();
+        params.set(param.name, text);
+        const { patch, errors } = readSceneParams(scene, params, lang);
+        // Either the value was read or there is exactly one message about it; never both, never neither.
+        expect(Object.keys(patch).length + errors.length).toBe(1);
+        for (const value of Object.values(patch)) expect(JSON.stringify(value)).not.toMatch(/null|NaN/);
+        runs++;
+      }
+    }),
+    { numRuns: 1500 },
+  );
+  expect(runs).toBeGreaterThanOrEqual(1500);
+});
