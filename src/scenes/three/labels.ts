@@ -1,0 +1,106 @@
+/**
+ * Text in the 3D view: a sprite that always faces the camera, drawn on a CanvasTexture.
+ * Every coloured thing in a figure carries one of these, because colour must never be the
+ * only cue (see palette.ts). The text sits on a pill of the object's own colour, in black or
+ * white, whichever contrasts more, so even the palette's yellow stays readable.
+ */
+import { CanvasTexture, LinearFilter, Sprite, SpriteMaterial, SRGBColorSpace } from "three";
+
+const FONT_PX = 64;
+const PADDING_PX = 18;
+const FONT = `600 ${FONT_PX}px system-ui, -apple-system, "Segoe UI", Roboto, "Noto Sans", sans-serif`;
+
+export interface LabelOptions {
+  /** Background colour of the pill, `#rrggbb`. */
+  colour: string;
+  /** Height of the label in world units. */
+  size?: number;
+  /** 0..1; faint labels for "before" objects. */
+  opacity?: number;
+}
+
+/** WCAG relative luminance of `#rrggbb`. */
+export function luminance(colour: string): number {
+  const channel = (offset: number): number => {
+    const c = Number.parseInt(colour.slice(offset, offset + 2), 16) / 255;
+    return c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4;
+  };
+  return 0.2126 * channel(1) + 0.7152 * channel(3) + 0.0722 * channel(5);
+}
+
+/** Black or white text, whichever has the higher contrast ratio on `colour`. */
+export function textColourOn(colour: string): "#000000" | "#ffffff" {
+  const l = luminance(colour);
+  return (l + 0.05) / 0.05 >= 1.05 / (l + 0.05) ? "#000000" : "#ffffff";
+}
+
+export class Label extends Sprite {
+  private readonly canvas: HTMLCanvasElement;
+  private readonly texture: CanvasTexture;
+  private readonly size: number;
+  private readonly colour: string;
+  private text = "";
+
+  constructor(text: string, options: LabelOptions) {
+    const canvas = document.createElement("canvas");
+    const texture = new CanvasTexture(canvas);
+    texture.colorSpace = SRGBColorSpace;
+    texture.minFilter = LinearFilter;
+    texture.generateMipmaps = false;
+    const opacity = options.opacity ?? 1;
+    // Drawn last and without depth test: a label half hidden by an arrow would be unreadable.
+    super(
+      new SpriteMaterial({ map: texture, transparent: true, opacity, depthTest: false, depthWrite: false }),
+    );
+    this.renderOrder = 10;
+    this.canvas = canvas;
+    this.texture = texture;
+    this.size = options.size ?? 0.2;
+    this.colour = options.colour;
+    this.setText(text);
+  }
+
+  get value(): string {
+    return this.text;
+  }
+
+  setText(text: string): void {
+    if (text === this.text) return;
+    this.text = text;
+    const context = this.canvas.getContext("2d");
+    // Without a 2D canvas (tests, exotic browsers) the label keeps a sensible shape but no text.
+    let textWidth = text.length * FONT_PX * 0.6;
+    if (context) {
+      context.font = FONT;
+      textWidth = context.measureText(text).width;
+    }
+    const height = FONT_PX + 2 * PADDING_PX;
+    const width = Math.max(height, Math.ceil(textWidth) + 2 * PADDING_PX);
+    if (width !== this.canvas.width || height !== this.canvas.height) {
+      // three.js allocates texture storage once; a new size needs a fresh upload.
+      this.texture.dispose();
+      this.canvas.width = width;
+      this.canvas.height = height;
+    }
+    if (context) {
+      context.clearRect(0, 0, width, height);
+      context.font = FONT;
+      context.fillStyle = this.colour;
+      context.beginPath();
+      context.roundRect(1, 1, width - 2, height - 2, height / 2 - 1);
+      context.fill();
+      context.fillStyle = textColourOn(this.colour);
+      context.textAlign = "center";
+      context.textBaseline = "middle";
+      context.fillText(text, width / 2, height / 2 + FONT_PX * 0.04);
+    }
+    this.texture.needsUpdate = true;
+    this.scale.set((this.size * width) / height, this.size, 1);
+  }
+
+  override dispose(): void {
+    super.dispose();
+    this.texture.dispose();
+    this.material.dispose();
+  }
+}

@@ -1,0 +1,408 @@
+/**
+ * ThreeView: the 3D view every three.js figure is drawn in.
+ *
+ * It owns a responsive canvas (sized by CSS), a PerspectiveCamera (z up, as in the lecture's
+ * pictures), a Scene and OrbitControls, and takes care of what every figure would otherwise
+ * get wrong:
+ * - render on demand: `requestRender()` any number of times, one frame is drawn; nothing is
+ *   drawn while nothing changes (three.js manual, "Rendering on demand");
+ * - `animate(step)` / `tween(ms, update)` run a frame loop only while an animation is in
+ *   progress and the view is on screen; with prefers-reduced-motion they jump to the end;
+ * - wake/sleep like distill's d-figure: the WebGLRenderer is made only when the figure comes
+ *   within 200px of the viewport, and off screen nothing is drawn. At most 6 contexts are
+ *   live on the page (./budget.ts); a view that loses its slot keeps its scene graph and
+ *   makes a new renderer when it is scrolled back to;
+ * - no WebGL: the canvas is replaced by the scene's explanation; the scene's HTML controls
+ *   and readouts keep working, and nothing is thrown or logged;
+ * - context lost → wait; restored → redraw. Resize → new drawing-buffer size and a redraw;
+ * - `dispose()` frees every tracked geometry, material and texture, the renderer, observers
+ *   and listeners, and removes the view's elements.
+ *
+ * Usage, in a scene's `create(container, state, { lang })`:
+ *
+ *   const view = new ThreeView(container, {
+ *     label: TEXT[lang].canvasLabel,          // what the picture shows, for screen readers
+ *     fallbackText: TEXT[lang].noWebGL,       // "This 3D figure needs WebGL, which …"
+ *     legend: [...axisLegendItems(lang), { colour: PALETTE.vector, label: "p" }],
+ *   });
+ *   view.add(new Axes());
+ *   const arrow = view.add(new Arrow({ colour: PALETTE.vector, label: "p" }));
+ *   const update = (p: Vec3) => { arrow.setVector(p); view.requestRender(); };
+ *   view.tween(1000, (t) => arrow.setVector(rotatedBy(t)));   // t from 0 to 1, ~1 s
+ *   // SceneInstance.render → view.requestRender(); SceneInstance.dispose → view.dispose()
+ *
+ * Two viewports with one renderer: pass `draw(renderer, width, height)` and use
+ * renderer.setScissorTest / setScissor / setViewport there (sizes are CSS pixels).
+ *
+ * `framesDrawn` (and `data-frames` on the canvas) counts the frames actually drawn, for the
+ * browser tests and benchmarks that check that an idle figure draws nothing.
+ */
+import { type Object3D, PerspectiveCamera, Scene, Vector3, type WebGLRenderer } from "three";
+import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import type { Vec3 } from "../../math/vec3";
+import { el } from "../controls";
+import type { BudgetMember } from "./budget";
+import { pageEnvironment, type ViewEnvironment } from "./environment";
+import { createLegend, type LegendItem } from "./legend";
+import { ResourceTracker } from "./resources";
+import { type AnimationHandle, type AnimationStep, RenderScheduler } from "./scheduler";
+import "./view.css";
+
+export interface ThreeViewOptions {
+  /** What the picture shows, read by screen readers (the canvas is role="img"). */
+  label: string;
+  /** Shown instead of the canvas when WebGL is unavailable, in the page's language. */
+  fallbackText: string;
+  /** Width / height of the drawing; CSS clamps the height for phones and tall screens. */
+  aspect?: number;
+  /** The camera; it looks at `target` from `position`, with `up` (default z) pointing up. */
+  camera?: { position?: Vec3; target?: Vec3; up?: Vec3; fov?: number };
+  /** Custom drawing, e.g. two viewports; the default renders `scene` with `camera`. */
+  draw?: (renderer: WebGLRenderer, width: number, height: number) => void;
+  /** A key under the canvas: swatch and name for each colour used. */
+  legend?: readonly LegendItem[];
+  /** Replaces parts of the page environment (tests: renderer factory, budget, observers). */
+  environment?: Partial<ViewEnvironment>;
+}
+
+/**
+ * - "waiting": no renderer yet (off screen, or waiting for a context slot);
+ * - "live": a renderer exists; it draws while the view is on screen;
+ * - "lost": the browser took the WebGL context; waiting for it to come back;
+ * - "unavailable": no WebGL on this page, the explanation is shown;
+ * - "disposed".
+ */
+export type ViewStatus = "waiting" | "live" | "lost" | "unavailable" | "disposed";
+
+const DEFAULT_CAMERA_POSITION: Vec3 = [5.4, 3.2, 2.9];
+const MAX_PIXEL_RATIO = 2;
+
+/** Like `animate`, but the step gets Infinity: the state an animation must jump to. */
+const JUMP_TO_END = Number.POSITIVE_INFINITY;
+
+export class ThreeView {
+  /** The element the view adds to its parent: the stage and the legend. */
+  readonly root: HTMLDivElement;
+  /** The drawing area: holds the canvas (or the fallback text); pointer events land here. */
+  readonly element: HTMLDivElement;
+  readonly scene = new Scene();
+  readonly camera: PerspectiveCamera;
+  readonly controls: OrbitControls;
+  readonly resources = new ResourceTracker();
+
+  private readonly env: ViewEnvironment;
+  private readonly scheduler: RenderScheduler;
+  /** This view as the context budget sees it; `visible` is kept current by `setVisible`. */
+  private readonly member: BudgetMember & { visible: boolean };
+  private readonly drawFrame: ((renderer: WebGLRenderer, width: number, height: number) => void) | undefined;
+  private readonly fallbackText: string;
+  private readonly canvasLabel: string;
+  private readonly legend: HTMLUListElement | undefined;
+  private readonly cleanups: (() => void)[] = [];
+  private currentRenderer: WebGLRenderer | null = null;
+  private currentCanvas: HTMLCanvasElement | null = null;
+  private removeCanvasListeners: (() => void) | undefined;
+  private width = 0;
+  private height = 0;
+  private frames = 0;
+  private state: ViewStatus = "waiting";
+
+  constructor(parent: HTMLElement, options: ThreeViewOptions) {
+    this.env = { ...pageEnvironment, ...options.environment };
+    this.fallbackText = options.fallbackText;
+    this.canvasLabel = options.label;
+    this.drawFrame = options.draw;
+
+    this.element = el("div", { class: "three-stage" });
+    this.element.style.setProperty("--three-aspect", String(options.aspect ?? 4 / 3));
+    this.root = el("div", { class: "three-view" }, this.element);
+    if (options.legend && options.legend.length > 0) {
+      this.legend = createLegend(options.legend);
+      this.root.append(this.legend);
+    }
+    parent.append(this.root);
+
+    const camera = options.camera ?? {};
+    this.camera = new PerspectiveCamera(camera.fov ?? 35, options.aspect ?? 4 / 3, 0.05, 100);
+    this.camera.up.set(...(camera.up ?? [0, 0, 1]));
+    this.camera.position.set(...(camera.position ?? DEFAULT_CAMERA_POSITION));
+    const target = new Vector3(...(camera.target ?? [0, 0, 0]));
+    this.camera.lookAt(target);
+
+    // No damping: damping needs a frame every tick to settle, which is what on demand avoids.
+    this.controls = new OrbitControls(this.camera, this.element);
+    this.controls.target.copy(target);
+    this.controls.enableDamping = false;
+    this.controls.enablePan = false;
+    const distance = this.camera.position.distanceTo(target);
+    this.controls.minDistance = distance * 0.4;
+    this.controls.maxDistance = distance * 2.5;
+    this.controls.update();
+    const onControlsChange = (): void => this.requestRender();
+    this.controls.addEventListener("change", onControlsChange);
+    this.cleanups.push(() => this.controls.removeEventListener("change", onControlsChange));
+
+    // A wheel over a figure in a long lesson is the reader scrolling the page, not zooming:
+    // only a pinch (ctrl + wheel on trackpads) or ctrl/cmd + wheel zooms.
+    const onWheel = (event: WheelEvent): void => {
+      if (!event.ctrlKey && !event.metaKey) event.stopPropagation();
+    };
+    this.element.addEventListener("wheel", onWheel, { capture: true });
+    this.cleanups.push(() => this.element.removeEventListener("wheel", onWheel, { capture: true }));
+
+    this.scheduler = new RenderScheduler(() => this.drawNow(), this.env.frames);
+    this.member = {
+      visible: false,
+      revoke: () => this.releaseRenderer("waiting"),
+      grant: () => this.startRenderer(),
+    };
+
+    if (this.env.webgl.supported === false) {
+      this.showFallback();
+      return;
+    }
+    this.cleanups.push(this.env.observeSize(this.element, (width, height) => this.resize(width, height)));
+    this.cleanups.push(this.env.observeVisibility(this.element, (visible) => this.setVisible(visible)));
+  }
+
+  get status(): ViewStatus {
+    return this.state;
+  }
+
+  /** The renderer, while one exists (null when asleep without a context, or without WebGL). */
+  get renderer(): WebGLRenderer | null {
+    return this.currentRenderer;
+  }
+
+  /** The canvas being drawn into, while a renderer exists. */
+  get canvas(): HTMLCanvasElement | null {
+    return this.currentCanvas;
+  }
+
+  /** Frames actually drawn since the view was made (also `data-frames` on the canvas). */
+  get framesDrawn(): number {
+    return this.frames;
+  }
+
+  /** Whether the reader asked for reduced motion: scenes should not autoplay then. */
+  get reducedMotion(): boolean {
+    return this.env.prefersReducedMotion();
+  }
+
+  /** The drawing area's size in CSS pixels. */
+  get size(): { width: number; height: number } {
+    return { width: this.width, height: this.height };
+  }
+
+  /** Adds objects to the scene, tracks their GPU resources for dispose, and redraws. */
+  add<T extends Object3D>(object: T, ...more: Object3D[]): T {
+    for (const item of [object, ...more]) {
+      this.resources.track(item);
+      this.scene.add(item);
+    }
+    this.requestRender();
+    return object;
+  }
+
+  /** Tracks a geometry, material, texture or object for dispose without adding it. */
+  track<T>(resource: T): T {
+    return this.resources.track(resource);
+  }
+
+  /** Something changed: draw once on the next animation frame (or when the view wakes). */
+  requestRender(): void {
+    if (this.state === "disposed" || this.state === "unavailable") return;
+    this.scheduler.request();
+  }
+
+  /**
+   * Runs `step(elapsed)` every frame while the view is awake, until it returns false; each
+   * frame is drawn after the steps. `elapsed` is the awake time in ms since the start (0 on
+   * the first frame), or Infinity once when the animation must jump to its end state (reduced
+   * motion, no WebGL, `finishAnimations`): a step must handle that.
+   */
+  animate(step: AnimationStep, onEnd?: () => void): AnimationHandle {
+    if (this.reducedMotion || this.state === "unavailable" || this.state === "disposed") {
+      step(JUMP_TO_END);
+      onEnd?.();
+      this.requestRender();
+      return { cancel() {}, running: false };
+    }
+    return this.scheduler.animate(step, onEnd);
+  }
+
+  /** A tween over `duration` ms: `update(t)` with t from 0 to 1 (exactly 1 at the end). */
+  tween(duration: number, update: (t: number) => void, onEnd?: () => void): AnimationHandle {
+    return this.animate((elapsed) => {
+      const t = duration > 0 ? Math.min(1, elapsed / duration) : 1;
+      update(t);
+      return t < 1;
+    }, onEnd);
+  }
+
+  /** Jumps every running animation to its end. */
+  finishAnimations(): void {
+    this.scheduler.finishAll();
+  }
+
+  get animating(): boolean {
+    return this.scheduler.animating;
+  }
+
+  /** Frees everything and removes the view's elements from the page. Safe to call twice. */
+  dispose(): void {
+    if (this.state === "disposed") return;
+    this.scheduler.stop();
+    for (const cleanup of this.cleanups.splice(0)) cleanup();
+    this.releaseRenderer("disposed");
+    this.env.budget.leave(this.member);
+    this.controls.dispose();
+    this.resources.dispose();
+    this.scene.clear();
+    this.root.remove();
+    this.state = "disposed";
+  }
+
+  private setVisible(visible: boolean): void {
+    if (this.state === "disposed" || this.state === "unavailable") return;
+    this.member.visible = visible;
+    if (!visible) {
+      this.scheduler.setAwake(false);
+      this.env.budget.sleep(this.member);
+      return;
+    }
+    if (this.state === "lost") {
+      // A context the browser took (too many on the page, a GPU reset) and never gave back:
+      // start afresh with a new canvas rather than stay blank.
+      this.releaseRenderer("waiting");
+    }
+    if (this.currentRenderer) {
+      this.env.budget.seen(this.member);
+      this.scheduler.setAwake(true);
+    } else if (this.env.budget.request(this.member)) {
+      this.startRenderer();
+    }
+  }
+
+  private startRenderer(): void {
+    if (this.state !== "waiting" || this.currentRenderer) return;
+    if (this.env.webgl.supported === false) {
+      this.env.budget.leave(this.member);
+      this.showFallback();
+      return;
+    }
+    const canvas = el("canvas", { class: "three-canvas", role: "img", "aria-label": this.canvasLabel });
+    let renderer: WebGLRenderer | null = null;
+    try {
+      renderer = this.env.createRenderer(canvas);
+    } catch {
+      // A browser that refuses WebGL may throw rather than return null: same outcome.
+      renderer = null;
+    }
+    if (!renderer) {
+      this.env.webgl.supported = false;
+      this.env.budget.leave(this.member);
+      this.showFallback();
+      return;
+    }
+    this.env.webgl.supported = true;
+    renderer.setClearColor(0x000000, 0);
+    this.currentRenderer = renderer;
+    this.currentCanvas = canvas;
+    canvas.dataset.frames = String(this.frames);
+    this.watchContext(canvas);
+    this.element.replaceChildren(canvas);
+    this.state = "live";
+    this.applySize();
+    this.scheduler.request();
+    this.scheduler.setAwake(this.member.visible);
+  }
+
+  /** Frees the renderer and its context; the scene graph stays for the next renderer. */
+  private releaseRenderer(next: ViewStatus): void {
+    this.scheduler.setAwake(false);
+    this.removeCanvasListeners?.();
+    this.removeCanvasListeners = undefined;
+    const renderer = this.currentRenderer;
+    if (renderer) {
+      try {
+        renderer.dispose();
+        // dispose() leaves the context alive until garbage collection; the budget needs it gone now.
+        renderer.forceContextLoss();
+      } catch {
+        // Already lost: nothing left to free.
+      }
+    }
+    this.currentCanvas?.remove();
+    this.currentRenderer = null;
+    this.currentCanvas = null;
+    if (this.state !== "unavailable") this.state = next;
+    // Whatever is drawn next is drawn on a fresh canvas.
+    if (next === "waiting") this.scheduler.request();
+  }
+
+  private watchContext(canvas: HTMLCanvasElement): void {
+    const onLost = (event: Event): void => {
+      // preventDefault tells the browser we want the context back when it can.
+      event.preventDefault();
+      this.state = "lost";
+      this.scheduler.setAwake(false);
+    };
+    const onRestored = (): void => {
+      // three.js re-creates its GPU state and re-uploads buffers and textures on its own.
+      this.state = "live";
+      this.scheduler.request();
+      this.scheduler.setAwake(this.member.visible);
+    };
+    canvas.addEventListener("webglcontextlost", onLost);
+    canvas.addEventListener("webglcontextrestored", onRestored);
+    this.removeCanvasListeners = () => {
+      canvas.removeEventListener("webglcontextlost", onLost);
+      canvas.removeEventListener("webglcontextrestored", onRestored);
+    };
+  }
+
+  private showFallback(): void {
+    this.state = "unavailable";
+    this.scheduler.finishAll();
+    this.scheduler.stop();
+    this.controls.disconnect();
+    this.element.classList.add("three-stage-fallback");
+    this.element.replaceChildren(el("p", { class: "three-fallback" }, this.fallbackText));
+    if (this.legend) this.legend.hidden = true;
+  }
+
+  private resize(width: number, height: number): void {
+    if (width === this.width && height === this.height) return;
+    this.width = width;
+    this.height = height;
+    this.applySize();
+    this.requestRender();
+  }
+
+  private applySize(): void {
+    if (this.width <= 0 || this.height <= 0) return;
+    this.camera.aspect = this.width / this.height;
+    this.camera.updateProjectionMatrix();
+    const renderer = this.currentRenderer;
+    if (!renderer) return;
+    renderer.setPixelRatio(Math.min(globalThis.devicePixelRatio || 1, MAX_PIXEL_RATIO));
+    // false: the CSS sizes the canvas; three.js only sets the drawing-buffer size.
+    renderer.setSize(this.width, this.height, false);
+  }
+
+  private drawNow(): void {
+    const renderer = this.currentRenderer;
+    if (!renderer || this.state !== "live" || this.width <= 0 || this.height <= 0) return;
+    try {
+      if (this.drawFrame) this.drawFrame(renderer, this.width, this.height);
+      else renderer.render(this.scene, this.camera);
+    } catch {
+      // A frame that fails (a context lost mid-frame) is simply not counted; the next
+      // change draws again. Throwing here would repeat in the console on every frame.
+      return;
+    }
+    this.frames += 1;
+    if (this.currentCanvas) this.currentCanvas.dataset.frames = String(this.frames);
+  }
+}

@@ -1,0 +1,327 @@
+// @vitest-environment happy-dom
+import { BoxGeometry, Mesh, MeshBasicMaterial } from "three";
+import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
+import { ThreeView, type ThreeViewOptions } from "../../../src/scenes/three/view";
+import { fakeEnvironment } from "./fake-environment";
+
+const FALLBACK =
+  "This 3D figure needs WebGL, which this browser has turned off. The numbers below still work.";
+
+let container: HTMLElement;
+const errors: unknown[] = [];
+
+beforeEach(() => {
+  container = document.createElement("div");
+  document.body.append(container);
+  errors.length = 0;
+  vi.spyOn(console, "error").mockImplementation((...args) => errors.push(args));
+  vi.spyOn(console, "warn").mockImplementation((...args) => errors.push(args));
+});
+
+afterEach(() => {
+  container.remove();
+  vi.restoreAllMocks();
+});
+
+function makeView(
+  env: ReturnType<typeof fakeEnvironment>,
+  options: Partial<ThreeViewOptions> = {},
+): ThreeView {
+  return new ThreeView(container, {
+    label: "A test figure",
+    fallbackText: FALLBACK,
+    legend: [{ colour: "#d55e00", label: "x axis" }],
+    environment: env.environment,
+    ...options,
+  });
+}
+
+describe("ThreeView: lazy renderer and render on demand", () => {
+  it("makes no renderer until the figure comes near the viewport", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env);
+    expect(env.creations).toBe(0);
+    expect(view.canvas).toBeNull();
+    expect(view.status).toBe("waiting");
+    env.setVisible(view.element, true);
+    expect(env.creations).toBe(1);
+    expect(view.status).toBe("live");
+    expect(view.element.querySelector("canvas")).toBe(view.canvas);
+  });
+
+  it("draws once on waking, then nothing while nothing changes", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env);
+    env.setVisible(view.element, true);
+    env.frames.runAll();
+    expect(view.framesDrawn).toBe(1);
+    expect(view.canvas?.dataset.frames).toBe("1");
+    for (let n = 0; n < 30; n++) env.frames.tick();
+    expect(view.framesDrawn).toBe(1);
+    expect(env.renderers[0].renders).toBe(1);
+  });
+
+  it("coalesces many requests between two frames into one draw", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env);
+    env.setVisible(view.element, true);
+    env.frames.runAll();
+    for (let n = 0; n < 25; n++) view.requestRender();
+    expect(env.frames.queued).toBe(1);
+    env.frames.runAll();
+    expect(view.framesDrawn).toBe(2);
+    expect(view.canvas?.dataset.frames).toBe("2");
+  });
+
+  it("draws nothing off screen, and catches up with one frame when scrolled back", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env);
+    env.setVisible(view.element, true);
+    env.frames.runAll();
+    env.setVisible(view.element, false);
+    view.requestRender();
+    view.requestRender();
+    env.frames.runAll();
+    expect(view.framesDrawn).toBe(1);
+    env.setVisible(view.element, true);
+    env.frames.runAll();
+    expect(view.framesDrawn).toBe(2);
+  });
+
+  it("sizes the drawing buffer from the CSS size, with the pixel ratio capped at 2", () => {
+    const env = fakeEnvironment({ size: [500, 375] });
+    const ratio = globalThis.devicePixelRatio;
+    Object.defineProperty(globalThis, "devicePixelRatio", { value: 3, configurable: true });
+    try {
+      const view = makeView(env);
+      env.setVisible(view.element, true);
+      expect(env.renderers[0].size).toEqual([500, 375]);
+      expect(env.renderers[0].pixelRatio).toBe(2);
+      expect(view.camera.aspect).toBeCloseTo(500 / 375, 12);
+      env.frames.runAll();
+      env.resize(view.element, 320, 240);
+      expect(env.renderers[0].size).toEqual([320, 240]);
+      env.frames.runAll();
+      expect(view.framesDrawn).toBe(2);
+    } finally {
+      Object.defineProperty(globalThis, "devicePixelRatio", { value: ratio, configurable: true });
+    }
+  });
+
+  it("uses the scene's own draw function, with the CSS size, instead of rendering scene and camera", () => {
+    const env = fakeEnvironment({ size: [600, 300] });
+    const calls: [unknown, number, number][] = [];
+    const view = makeView(env, { draw: (renderer, w, h) => calls.push([renderer, w, h]) });
+    env.setVisible(view.element, true);
+    env.frames.runAll();
+    expect(calls).toEqual([[view.renderer, 600, 300]]);
+    expect(env.renderers[0].renders).toBe(0);
+    expect(view.framesDrawn).toBe(1);
+  });
+});
+
+describe("ThreeView: animations", () => {
+  it("a tween runs over about its duration, ends at exactly 1 and then stops the frame loop", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env);
+    env.setVisible(view.element, true);
+    env.frames.runAll();
+    const seen: number[] = [];
+    let ended = false;
+    view.tween(
+      1000,
+      (t) => seen.push(t),
+      () => {
+        ended = true;
+      },
+    );
+    const frames = env.frames.runAll(20);
+    expect(frames).toBe(51);
+    expect(seen[0]).toBe(0);
+    expect(seen[seen.length - 1]).toBe(1);
+    expect(seen.every((t, n) => n === 0 || t > seen[n - 1])).toBe(true);
+    expect(ended).toBe(true);
+    const drawn = view.framesDrawn;
+    for (let n = 0; n < 10; n++) env.frames.tick();
+    expect(view.framesDrawn).toBe(drawn);
+  });
+
+  it("with prefers-reduced-motion a tween jumps to its end: no frame loop", () => {
+    const env = fakeEnvironment({ reducedMotion: true });
+    const view = makeView(env);
+    env.setVisible(view.element, true);
+    env.frames.runAll();
+    const seen: number[] = [];
+    view.tween(1000, (t) => seen.push(t));
+    expect(seen).toEqual([1]);
+    expect(view.animating).toBe(false);
+    expect(env.frames.runAll()).toBe(1);
+  });
+
+  it("pauses off screen and goes on where it was when scrolled back", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env);
+    env.setVisible(view.element, true);
+    const seen: number[] = [];
+    view.tween(100, (t) => seen.push(t));
+    env.frames.tick(20);
+    env.frames.tick(20);
+    env.setVisible(view.element, false);
+    env.frames.tick(5000);
+    expect(seen).toEqual([0, 0.2]);
+    env.setVisible(view.element, true);
+    env.frames.runAll(20);
+    expect(seen).toEqual([0, 0.2, 0.2, 0.4, 0.6, 0.8, 1]);
+  });
+});
+
+describe("ThreeView: the page's context budget", () => {
+  it("a sleeping view gives its context to a view that wakes when the budget is full, and gets one back later", () => {
+    const env = fakeEnvironment({ limit: 2 });
+    const a = makeView(env);
+    const b = makeView(env);
+    const c = makeView(env);
+    const mesh = a.add(new Mesh(new BoxGeometry(), new MeshBasicMaterial()));
+    env.setVisible(a.element, true);
+    env.setVisible(b.element, true);
+    env.frames.runAll();
+    const firstCanvas = a.canvas;
+    env.setVisible(a.element, false);
+    env.setVisible(c.element, true);
+    // a was the least recently visible sleeping view: its renderer and context are gone.
+    expect(env.renderers[0].disposed).toBe(true);
+    expect(env.renderers[0].contextLost).toBe(true);
+    expect(a.canvas).toBeNull();
+    expect(firstCanvas?.isConnected).toBe(false);
+    expect(c.status).toBe("live");
+    // Its scene graph survives for the next renderer.
+    expect(a.scene.children).toContain(mesh);
+    // Back on screen while b and c are visible: a waits; when c leaves, a gets the slot.
+    env.setVisible(a.element, true);
+    expect(a.status).toBe("waiting");
+    env.setVisible(c.element, false);
+    expect(a.status).toBe("live");
+    expect(env.creations).toBe(4);
+    env.frames.runAll();
+    expect(env.renderers[3].renders).toBe(1);
+    expect(a.canvas).not.toBe(firstCanvas);
+  });
+
+  it("dispose frees the slot for a waiting view", () => {
+    const env = fakeEnvironment({ limit: 1 });
+    const a = makeView(env);
+    const b = makeView(env);
+    env.setVisible(a.element, true);
+    env.setVisible(b.element, true);
+    expect(b.status).toBe("waiting");
+    a.dispose();
+    expect(b.status).toBe("live");
+  });
+});
+
+describe("ThreeView without WebGL", () => {
+  for (const webgl of [false, "throw"] as const) {
+    it(`shows the scene's explanation in place of the canvas when the renderer ${webgl === false ? "cannot be made" : "throws"}`, () => {
+      const env = fakeEnvironment({ webgl });
+      const view = makeView(env);
+      env.setVisible(view.element, true);
+      expect(view.status).toBe("unavailable");
+      expect(view.element.querySelector("canvas")).toBeNull();
+      expect(view.element.textContent).toBe(FALLBACK);
+      expect(view.root.querySelector<HTMLElement>(".three-legend")?.hidden).toBe(true);
+      view.requestRender();
+      expect(env.frames.queued).toBe(0);
+      expect(errors).toEqual([]);
+    });
+  }
+
+  it("detects once per page: later views show the explanation without trying again", () => {
+    const env = fakeEnvironment({ webgl: false });
+    const first = makeView(env);
+    env.setVisible(first.element, true);
+    const second = makeView(env);
+    expect(second.status).toBe("unavailable");
+    expect(second.element.textContent).toBe(FALLBACK);
+    env.setVisible(second.element, true);
+    expect(env.creations).toBe(1);
+    expect(env.environment.budget.live).toBe(0);
+  });
+
+  it("animations jump to their end, since nothing will ever draw them", () => {
+    const env = fakeEnvironment({ webgl: false });
+    const view = makeView(env);
+    env.setVisible(view.element, true);
+    const seen: number[] = [];
+    view.tween(1000, (t) => seen.push(t));
+    expect(seen).toEqual([1]);
+  });
+
+  it("an animation started before the failure is detected jumps to its end then", () => {
+    const env = fakeEnvironment({ webgl: false });
+    const view = makeView(env);
+    const seen: number[] = [];
+    view.tween(1000, (t) => seen.push(t));
+    expect(seen).toEqual([]);
+    env.setVisible(view.element, true);
+    expect(seen).toEqual([1]);
+  });
+});
+
+describe("ThreeView: lost contexts", () => {
+  it("prevents the default on context loss, draws nothing meanwhile and redraws on restore", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env);
+    env.setVisible(view.element, true);
+    env.frames.runAll();
+    const lost = new Event("webglcontextlost", { cancelable: true });
+    view.canvas?.dispatchEvent(lost);
+    expect(lost.defaultPrevented).toBe(true);
+    expect(view.status).toBe("lost");
+    view.requestRender();
+    env.frames.runAll();
+    expect(view.framesDrawn).toBe(1);
+    view.canvas?.dispatchEvent(new Event("webglcontextrestored"));
+    expect(view.status).toBe("live");
+    env.frames.runAll();
+    expect(view.framesDrawn).toBe(2);
+  });
+
+  it("a context that never comes back is replaced when the figure is scrolled to again", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env);
+    env.setVisible(view.element, true);
+    view.canvas?.dispatchEvent(new Event("webglcontextlost", { cancelable: true }));
+    env.setVisible(view.element, false);
+    env.setVisible(view.element, true);
+    expect(env.creations).toBe(2);
+    expect(view.status).toBe("live");
+    env.frames.runAll();
+    expect(env.renderers[1].renders).toBe(1);
+  });
+});
+
+describe("ThreeView.dispose", () => {
+  it("frees geometries, materials, textures, the renderer and observers, and leaves the container empty", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env);
+    const geometry = new BoxGeometry();
+    const material = new MeshBasicMaterial();
+    const disposed: string[] = [];
+    geometry.addEventListener("dispose", () => disposed.push("geometry"));
+    material.addEventListener("dispose", () => disposed.push("material"));
+    view.add(new Mesh(geometry, material));
+    env.setVisible(view.element, true);
+    env.frames.runAll();
+    view.dispose();
+    expect(disposed.sort()).toEqual(["geometry", "material"]);
+    expect(env.renderers[0].disposed).toBe(true);
+    expect(env.renderers[0].contextLost).toBe(true);
+    expect(env.observers).toBe(0);
+    expect(container.childNodes.length).toBe(0);
+    expect(env.environment.budget.live).toBe(0);
+    expect(view.status).toBe("disposed");
+    view.requestRender();
+    expect(env.frames.queued).toBe(0);
+    view.dispose();
+  });
+});
