@@ -31,6 +31,19 @@ export default defineConfig({
     viewport: { width: 1280, height: 900 },
     trace: "off",
   },
+  projects: [
+    { name: "webgl", testIgnore: "**/no-webgl.spec.ts" },
+    {
+      name: "no-webgl",
+      testMatch: "**/no-webgl.spec.ts",
+      use: {
+        launchOptions: {
+          executablePath: CHROMIUM_PATH,
+          args: ["--no-sandbox", "--disable-quic", "--disable-gpu", "--disable-software-rasterizer"],
+        },
+      },
+    },
+  ],
   webServer: {
     // The production build, served as a static site would be.
     command: `npm run build && node_modules/.bin/vite preview --port ${PORT} --strictPort --host 127.0.0.1`,
