@@ -23,7 +23,7 @@ import {
 } from "three";
 import type { Vec3 } from "../../math/vec3";
 import { PALETTE } from "../palette";
-import { Label } from "./labels";
+import { DEFAULT_WORLD_PER_PIXEL, Label, type PixelSized } from "./labels";
 
 const UP = new Vector3(0, 1, 0);
 const direction = new Vector3();
@@ -44,27 +44,37 @@ export interface ArrowOptions {
   label?: string;
   /** 0..1; "before" states are drawn faint. */
   opacity?: number;
-  /** Shaft radius in world units. */
+  /** Shaft radius in world units; never thinner on screen than about 2.5 CSS pixels. */
   radius?: number;
   headLength?: number;
-  labelSize?: number;
+  /** Label height in CSS pixels. */
+  labelPixels?: number;
 }
+
+/** The thinnest a shaft may look, in CSS pixels of radius, however small the figure. */
+const MIN_RADIUS_PIXELS = 1.25;
+/** Gap between an arrow's tip and the edge of its label, in CSS pixels. */
+const LABEL_GAP_PIXELS = 5;
 
 /**
  * A vector as an arrow: a cylinder shaft and a cone head (WebGL lines are 1 pixel wide on most
  * devices, too thin to see on a phone), with its label beyond the tip.
  */
-export class Arrow extends Group {
+export class Arrow extends Group implements PixelSized {
   readonly label: Label | undefined;
   private readonly shaft: Mesh<CylinderGeometry, MeshBasicMaterial>;
   private readonly head: Mesh<ConeGeometry, MeshBasicMaterial>;
   private readonly headLength: number;
+  private readonly radius: number;
   private tip: Vec3 = [0, 0, 0];
+  private length = 0;
+  private worldPerPixel = DEFAULT_WORLD_PER_PIXEL;
 
   constructor(options: ArrowOptions) {
     super();
     const opacity = options.opacity ?? 1;
     const radius = options.radius ?? 0.025;
+    this.radius = radius;
     this.headLength = options.headLength ?? 0.16;
     const shaftGeometry = new CylinderGeometry(radius, radius, 1, 12);
     shaftGeometry.translate(0, 0.5, 0);
@@ -74,7 +84,11 @@ export class Arrow extends Group {
     this.head = new Mesh(headGeometry, basicMaterial(options.colour, opacity));
     this.add(this.shaft, this.head);
     if (options.label !== undefined) {
-      this.label = new Label(options.label, { colour: options.colour, opacity, size: options.labelSize });
+      this.label = new Label(options.label, {
+        colour: options.colour,
+        opacity,
+        pixelHeight: options.labelPixels,
+      });
       this.add(this.label);
     }
     this.setVector([1, 0, 0]);
@@ -89,17 +103,31 @@ export class Arrow extends Group {
     this.shaft.visible = visible;
     this.head.visible = visible;
     this.tip = [origin[0] + v[0], origin[1] + v[1], origin[2] + v[2]];
-    if (!visible) {
-      this.quaternion.identity();
-      this.label?.position.set(0, 0.18, 0);
-      return;
-    }
-    this.quaternion.setFromUnitVectors(UP, direction.divideScalar(length));
-    const head = Math.min(this.headLength, length * 0.5);
-    this.shaft.scale.set(1, length - head, 1);
-    this.head.scale.set(1, head, 1);
+    this.length = visible ? length : 0;
+    if (visible) this.quaternion.setFromUnitVectors(UP, direction.divideScalar(length));
+    else this.quaternion.identity();
+    this.layout();
+  }
+
+  setPixelScale(worldPerPixel: number): void {
+    this.worldPerPixel = worldPerPixel;
+    this.label?.setPixelScale(worldPerPixel);
+    this.layout();
+  }
+
+  private layout(): void {
+    const length = this.length;
+    const thickness = Math.max(1, (MIN_RADIUS_PIXELS * this.worldPerPixel) / this.radius);
+    const head = Math.min(this.headLength * Math.min(thickness, 2), length * 0.5);
+    this.shaft.scale.set(thickness, length - head, thickness);
+    this.head.scale.set(thickness, head, thickness);
     this.head.position.set(0, length - head, 0);
-    this.label?.position.set(0, length + 0.17, 0);
+    if (this.label) {
+      // Beyond the tip by half the label's larger side, so the pill never covers the head.
+      const [width, height] = this.label.pixelSize;
+      const offset = (Math.max(width, height) / 2 + LABEL_GAP_PIXELS) * this.worldPerPixel;
+      this.label.position.set(0, length + offset, 0);
+    }
   }
 
   /** Where the tip is now, in the parent's coordinates. */

@@ -10,11 +10,27 @@ const FONT_PX = 64;
 const PADDING_PX = 18;
 const FONT = `600 ${FONT_PX}px system-ui, -apple-system, "Segoe UI", Roboto, "Noto Sans", sans-serif`;
 
+/**
+ * Objects whose size is set in screen pixels rather than world units. The view tells them how
+ * many world units one CSS pixel spans at the camera's target, on every resize and zoom, so
+ * labels stay readable on a 320px phone and do not balloon on a wide screen.
+ */
+export interface PixelSized {
+  setPixelScale(worldPerPixel: number): void;
+}
+
+export function isPixelSized(object: unknown): object is PixelSized {
+  return typeof (object as Partial<PixelSized>).setPixelScale === "function";
+}
+
+/** Until the view measures itself: about right for a 600px-wide figure. */
+export const DEFAULT_WORLD_PER_PIXEL = 0.012;
+
 export interface LabelOptions {
   /** Background colour of the pill, `#rrggbb`. */
   colour: string;
-  /** Height of the label in world units. */
-  size?: number;
+  /** Height of the label in CSS pixels. */
+  pixelHeight?: number;
   /** 0..1; faint labels for "before" objects. */
   opacity?: number;
 }
@@ -34,12 +50,13 @@ export function textColourOn(colour: string): "#000000" | "#ffffff" {
   return (l + 0.05) / 0.05 >= 1.05 / (l + 0.05) ? "#000000" : "#ffffff";
 }
 
-export class Label extends Sprite {
+export class Label extends Sprite implements PixelSized {
   private readonly canvas: HTMLCanvasElement;
   private readonly texture: CanvasTexture;
-  private readonly size: number;
+  private readonly pixelHeight: number;
   private readonly colour: string;
   private text = "";
+  private worldPerPixel = DEFAULT_WORLD_PER_PIXEL;
 
   constructor(text: string, options: LabelOptions) {
     const canvas = document.createElement("canvas");
@@ -55,7 +72,7 @@ export class Label extends Sprite {
     this.renderOrder = 10;
     this.canvas = canvas;
     this.texture = texture;
-    this.size = options.size ?? 0.2;
+    this.pixelHeight = options.pixelHeight ?? 22;
     this.colour = options.colour;
     this.setText(text);
   }
@@ -95,7 +112,22 @@ export class Label extends Sprite {
       context.fillText(text, width / 2, height / 2 + FONT_PX * 0.04);
     }
     this.texture.needsUpdate = true;
-    this.scale.set((this.size * width) / height, this.size, 1);
+    this.applyScale();
+  }
+
+  /** The label's size on screen in CSS pixels, `[width, height]`. */
+  get pixelSize(): [number, number] {
+    return [(this.pixelHeight * this.canvas.width) / this.canvas.height, this.pixelHeight];
+  }
+
+  setPixelScale(worldPerPixel: number): void {
+    this.worldPerPixel = worldPerPixel;
+    this.applyScale();
+  }
+
+  private applyScale(): void {
+    const [width, height] = this.pixelSize;
+    this.scale.set(width * this.worldPerPixel, height * this.worldPerPixel, 1);
   }
 
   override dispose(): void {

@@ -43,6 +43,7 @@ import type { Vec3 } from "../../math/vec3";
 import { el } from "../controls";
 import type { BudgetMember } from "./budget";
 import { pageEnvironment, type ViewEnvironment } from "./environment";
+import { isPixelSized } from "./labels";
 import { createLegend, type LegendItem } from "./legend";
 import { ResourceTracker } from "./resources";
 import { type AnimationHandle, type AnimationStep, RenderScheduler } from "./scheduler";
@@ -138,7 +139,11 @@ export class ThreeView {
     this.controls.minDistance = distance * 0.4;
     this.controls.maxDistance = distance * 2.5;
     this.controls.update();
-    const onControlsChange = (): void => this.requestRender();
+    const onControlsChange = (): void => {
+      // A zoom changes how big a pixel is at the target; a turn does not, but is as cheap.
+      this.updatePixelScale();
+      this.requestRender();
+    };
     this.controls.addEventListener("change", onControlsChange);
     this.cleanups.push(() => this.controls.removeEventListener("change", onControlsChange));
 
@@ -200,6 +205,7 @@ export class ThreeView {
       this.resources.track(item);
       this.scene.add(item);
     }
+    this.updatePixelScale();
     this.requestRender();
     return object;
   }
@@ -380,10 +386,28 @@ export class ThreeView {
     this.requestRender();
   }
 
+  /**
+   * World units per CSS pixel at the orbit target, handed to every PixelSized object (labels,
+   * arrows) so text and line widths keep their size on screen at any figure width or zoom.
+   */
+  get worldPerPixel(): number {
+    const height = this.height > 0 ? this.height : 450;
+    const distance = this.camera.position.distanceTo(this.controls.target);
+    return (2 * Math.tan((this.camera.fov * Math.PI) / 360) * distance) / height;
+  }
+
+  private updatePixelScale(): void {
+    const scale = this.worldPerPixel;
+    this.scene.traverse((object) => {
+      if (isPixelSized(object)) object.setPixelScale(scale);
+    });
+  }
+
   private applySize(): void {
     if (this.width <= 0 || this.height <= 0) return;
     this.camera.aspect = this.width / this.height;
     this.camera.updateProjectionMatrix();
+    this.updatePixelScale();
     const renderer = this.currentRenderer;
     if (!renderer) return;
     renderer.setPixelRatio(Math.min(globalThis.devicePixelRatio || 1, MAX_PIXEL_RATIO));

@@ -70,12 +70,28 @@ describe("labels", () => {
     expect(textColourOn(PALETTE.rotationAxis)).toBe("#ffffff"); // dark grey
   });
 
-  it("change text and keep a height in world units", () => {
-    const label = new Label("x", { colour: PALETTE.axisX, size: 0.3 });
+  it("change text and keep their height in screen pixels", () => {
+    const label = new Label("x", { colour: PALETTE.axisX, pixelHeight: 20 });
+    label.setPixelScale(0.01);
+    expect(label.scale.y).toBeCloseTo(0.2, 12);
     label.setText("R·i");
     expect(label.value).toBe("R·i");
-    expect(label.scale.y).toBeCloseTo(0.3, 12);
+    expect(label.scale.y).toBeCloseTo(0.2, 12);
     expect(label.scale.x).toBeGreaterThan(label.scale.y);
+    label.setPixelScale(0.02);
+    expect(label.scale.y).toBeCloseTo(0.4, 12);
+  });
+
+  it("an arrow's label sits beyond its tip, clear of it by at least half the label", () => {
+    const arrow = new Arrow({ colour: PALETTE.vector, label: "p" });
+    arrow.setPixelScale(0.01);
+    arrow.setVector([0, 0, 2]);
+    arrow.updateMatrixWorld(true);
+    const centre = new Vector3().setFromMatrixPosition(arrow.label?.matrixWorld ?? arrow.matrixWorld);
+    const [, height] = arrow.label?.pixelSize ?? [0, 0];
+    expect(centre.x).toBeCloseTo(0, 9);
+    expect(centre.y).toBeCloseTo(0, 9);
+    expect(centre.z).toBeGreaterThan(2 + (height / 2) * 0.01);
   });
 });
 

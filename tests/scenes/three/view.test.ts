@@ -1,6 +1,7 @@
 // @vitest-environment happy-dom
-import { BoxGeometry, Mesh, MeshBasicMaterial } from "three";
+import { BoxGeometry, Mesh, MeshBasicMaterial, Vector3 } from "three";
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
+import { Label } from "../../../src/scenes/three/labels";
 import { ThreeView, type ThreeViewOptions } from "../../../src/scenes/three/view";
 import { fakeEnvironment } from "./fake-environment";
 
@@ -106,6 +107,29 @@ describe("ThreeView: lazy renderer and render on demand", () => {
     } finally {
       Object.defineProperty(globalThis, "devicePixelRatio", { value: ratio, configurable: true });
     }
+  });
+
+  it("knows how many world units one CSS pixel spans at the target, and tells the labels", () => {
+    const env = fakeEnvironment({ size: [400, 300] });
+    const view = makeView(env);
+    const label = view.add(new Label("p", { colour: "#e69f00", pixelHeight: 20 }));
+    env.setVisible(view.element, true);
+    // Independently: two points worldPerPixel × 100 apart across the line of sight, at the
+    // target, project 100 pixels apart on a 300-pixel-high canvas.
+    view.camera.updateMatrixWorld(true);
+    const up = new Vector3()
+      .crossVectors(view.camera.getWorldDirection(new Vector3()), new Vector3(1, 0, 0))
+      .normalize();
+    const a = view.controls.target.clone().project(view.camera);
+    const b = view.controls.target
+      .clone()
+      .addScaledVector(up, view.worldPerPixel * 100)
+      .project(view.camera);
+    expect(Math.hypot(b.x - a.x, ((b.y - a.y) * 300) / 400) * 200).toBeCloseTo(100, 6);
+    expect(label.scale.y).toBeCloseTo(20 * view.worldPerPixel, 12);
+    env.resize(view.element, 200, 150);
+    expect(label.scale.y).toBeCloseTo(20 * view.worldPerPixel, 12);
+    expect(view.worldPerPixel).toBeGreaterThan(0);
   });
 
   it("uses the scene's own draw function, with the CSS size, instead of rendering scene and camera", () => {
