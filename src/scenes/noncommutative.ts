@@ -1,19 +1,533 @@
-// Placeholder until the figure is built: it only reserves the id in the registry.
+/**
+ * "Order matters" (lecture rows 6 and 19): the same airplane turned by q₁ then q₂, beside the
+ * same airplane turned by q₂ then q₁. One renderer draws two viewports (scissor + viewport)
+ * that share the camera, so orbiting one orbits both and the two results stay comparable.
+ *
+ * The orientations are q₂q₁ and q₁q₂. By the product formula
+ *   [s₁, v₁][s₂, v₂] = [s₁s₂ − v₁·v₂, s₁v₂ + s₂v₁ + v₁ × v₂]
+ * only the cross product changes sign when the factors swap, so q₂q₁ − q₁q₂ = [0, 2(v₂ × v₁)]:
+ * the products agree exactly when the vector parts are parallel (a shared axis, or a turn by
+ * 0° whose vector part is zero). The figure says which case it is in.
+ */
+import type { WebGLRenderer } from "three";
+import type { Bilingual, Lang } from "../i18n/lang";
+import { renderTex, texQuaternion } from "../lesson/formulas";
+import { formatRounded } from "../math/notation";
+import { Quaternion, type Vec3 } from "../math/quaternion";
+import { norm3 } from "../math/vec3";
+import { Airplane, airplaneLegendItems, airplaneLights } from "./asymmetric-object";
+import {
+  type AxisAngle,
+  axisAngleControls,
+  formatAxisAngle,
+  readAxisAngle,
+  toQuaternion,
+} from "./axis-angle";
+import { button, el } from "./controls";
+import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
+import { Axes, Polyline } from "./three/helpers";
+import { isPixelSized, Label } from "./three/labels";
+import { axisLegendItems } from "./three/legend";
+import type { AnimationHandle } from "./three/scheduler";
+import { ThreeView } from "./three/view";
+import "./rotation-figures.css";
 
-export const noncommutativeScene: SceneDefinition<Record<string, never>> = {
+/** 0: the start; 1: after the first rotation; 2: after both. */
+export type Step = 0 | 1 | 2;
+
+export interface NoncommutativeState {
+  q1: AxisAngle;
+  q2: AxisAngle;
+  step: Step;
+}
+
+const MAX_ANGLE = 180;
+/** Milliseconds per rotation step when animated. */
+const STEP_MS = 1100;
+
+/**
+ * How the two products relate:
+ * - "differ": different quaternions and different orientations;
+ * - "opposite": q₂q₁ = −q₁q₂, different quaternions but the same rotation (double cover);
+ * - "shared-axis": equal, because the axes are parallel;
+ * - "identity": equal, because one rotation is by 0° (no vector part at all).
+ */
+export type Relation = "differ" | "opposite" | "shared-axis" | "identity";
+
+export interface NoncommutativeNumbers {
+  q1: Quaternion;
+  q2: Quaternion;
+  /** q₁ then q₂. */
+  q2q1: Quaternion;
+  /** q₂ then q₁. */
+  q1q2: Quaternion;
+  /** q₂q₁ − q₁q₂, which is [0, 2(v₂ × v₁)]. */
+  difference: Quaternion;
+  relation: Relation;
+}
+
+/** Below this, a vector part or a difference is rounding noise (e.g. sin 180° in doubles). */
+const EPS = 1e-12;
+
+export function noncommutativeNumbers(state: NoncommutativeState): NoncommutativeNumbers {
+  const q1 = toQuaternion(state.q1);
+  const q2 = toQuaternion(state.q2);
+  const q2q1 = q2.mul(q1);
+  const q1q2 = q1.mul(q2);
+  const difference = q2q1.sub(q1q2);
+  let relation: Relation;
+  if (q2q1.equals(q1q2, EPS)) {
+    relation = norm3(q1.vector) <= EPS || norm3(q2.vector) <= EPS ? "identity" : "shared-axis";
+  } else {
+    relation = q2q1.sameRotation(q1q2, EPS) ? "opposite" : "differ";
+  }
+  return { q1, q2, q2q1, q1q2, difference, relation };
+}
+
+/**
+ * The orientation of one of the two airplanes at `progress` 0..2: 0 is the rest pose, 1 is
+ * after `first`, 2 after `first` then `second`. In between, the current rotation is partly
+ * done, about its own axis (which is what the airplane is seen to do).
+ */
+export function orientationAt(first: AxisAngle, second: AxisAngle, progress: number): Quaternion {
+  const turn = (r: AxisAngle, fraction: number): Quaternion =>
+    Quaternion.fromAxisAngle(r.axis, (fraction * r.angleDeg * Math.PI) / 180);
+  if (progress <= 0) return Quaternion.ONE;
+  if (progress <= 1) return turn(first, progress);
+  return turn(second, Math.min(progress, 2) - 1).mul(toQuaternion(first));
+}
+
+interface Text {
+  rotation: string;
+  firstThenSecond: (a: string, b: string) => string;
+  products: (q2q1: string, q1q2: string) => string;
+  relation: Record<Relation, (difference: string) => string>;
+  verdict: Record<Relation, string>;
+  shown: readonly [string, string, string];
+  stepButtons: readonly [string, string, string];
+  stepGroup: string;
+  play: string;
+  captionLeft: string;
+  captionRight: string;
+  /** Per view: at the start, turning by the first, after it, turning by the second, after both. */
+  captionStep: { left: readonly string[]; right: readonly string[] };
+  numbersHeading: string;
+  whyHeading: string;
+  why: string;
+  canvasLabel: string;
+  noWebGL: string;
+  rotationAxis: (name: string) => string;
+}
+
+const TEXT: Bilingual<Text> = {
+  en: {
+    rotation: "Rotation",
+    firstThenSecond: (a, b) => `${a} applied first, then ${b}`,
+    products: (q2q1, q1q2) => `q₁ then q₂ gives q₂q₁ = ${q2q1}; q₂ then q₁ gives q₁q₂ = ${q1q2}.`,
+    relation: {
+      differ: (d) =>
+        `q₂q₁ ≠ q₁q₂: they differ by q₂q₁ − q₁q₂ = [0, 2(v₂ × v₁)] = ${d}, so the two airplanes end up turned differently.`,
+      opposite: (d) =>
+        `q₂q₁ ≠ q₁q₂ (the difference is ${d}), but q₂q₁ = −q₁q₂: q and −q are the same rotation, so both airplanes end up turned alike.`,
+      "shared-axis": () =>
+        "q₂q₁ = q₁q₂: the two rotations share an axis, so they commute and the order does not matter.",
+      identity: () =>
+        "q₂q₁ = q₁q₂: one rotation is by 0°, which changes nothing, so the order does not matter.",
+    },
+    verdict: {
+      differ: "Different results: the order of the rotations matters.",
+      opposite:
+        "Different quaternions, opposite in sign, but the same rotation: here the order happens not to matter.",
+      "shared-axis": "Equal: the rotations share an axis, so they commute.",
+      identity: "Equal: a rotation by 0° commutes with every rotation.",
+    },
+    shown: ["Shown: the start.", "Shown: after the first rotation.", "Shown: after both rotations."],
+    stepButtons: ["Start", "After the first rotation", "After the second rotation"],
+    stepGroup: "Which stage to show",
+    play: "Play",
+    captionLeft: "q₁ applied first, then q₂ → q₂q₁",
+    captionRight: "q₂ applied first, then q₁ → q₁q₂",
+    captionStep: {
+      left: ["start", "turning by q₁…", "after q₁", "after q₁, turning by q₂…", "after q₁, then q₂"],
+      right: ["start", "turning by q₂…", "after q₂", "after q₂, turning by q₁…", "after q₂, then q₁"],
+    },
+    numbersHeading: "The two products",
+    whyHeading: "Why they differ",
+    why: "In [s₁, v₁][s₂, v₂] = [s₁s₂ − v₁·v₂, s₁v₂ + s₂v₁ + v₁ × v₂] only the cross product changes sign when the factors swap, so the difference is twice the cross product of the vector parts. It vanishes only when they are parallel.",
+    canvasLabel:
+      "Two views of the same airplane: in the first it is turned by q₁ and then by q₂, in the second by q₂ and then by q₁.",
+    noWebGL:
+      "This 3D figure needs WebGL, which this browser does not provide. The controls, the numbers and the description below still work.",
+    rotationAxis: (name) => `axis of ${name} (dashed)`,
+  },
+  pl: {
+    rotation: "Obrót",
+    firstThenSecond: (a, b) => `najpierw ${a}, potem ${b}`,
+    products: (q2q1, q1q2) =>
+      `Najpierw q₁, potem q₂ daje q₂q₁ = ${q2q1}; najpierw q₂, potem q₁ daje q₁q₂ = ${q1q2}.`,
+    relation: {
+      differ: (d) =>
+        `q₂q₁ ≠ q₁q₂, bo mnożenie nie jest przemienne: różnica q₂q₁ − q₁q₂ = [0, 2(v₂ × v₁)] = ${d}, więc samoloty kończą w różnych orientacjach.`,
+      opposite: (d) =>
+        `q₂q₁ ≠ q₁q₂ (różnica to ${d}), ale q₂q₁ = −q₁q₂: q i −q opisują ten sam obrót, więc oba samoloty kończą w tej samej orientacji.`,
+      "shared-axis": () =>
+        "q₂q₁ = q₁q₂: oba obroty mają wspólną oś, więc są przemienne i kolejność nie ma znaczenia.",
+      identity: () =>
+        "q₂q₁ = q₁q₂: jeden z obrotów jest o 0°, czyli niczego nie zmienia, więc kolejność nie ma znaczenia.",
+    },
+    verdict: {
+      differ: "Różne wyniki: kolejność obrotów ma znaczenie.",
+      opposite:
+        "Różne kwaterniony, przeciwne co do znaku, ale ten sam obrót: tu kolejność akurat nie ma znaczenia.",
+      "shared-axis": "Równe: obroty mają wspólną oś, więc są przemienne.",
+      identity: "Równe: obrót o 0° jest przemienny z każdym obrotem.",
+    },
+    shown: ["Widok: początek.", "Widok: po pierwszym obrocie.", "Widok: po obu obrotach."],
+    stepButtons: ["Początek", "Po pierwszym obrocie", "Po drugim obrocie"],
+    stepGroup: "Który etap pokazać",
+    play: "Odtwórz",
+    captionLeft: "najpierw q₁, potem q₂ → q₂q₁",
+    captionRight: "najpierw q₂, potem q₁ → q₁q₂",
+    captionStep: {
+      left: ["początek", "w trakcie obrotu q₁…", "po q₁", "po q₁, w trakcie obrotu q₂…", "po q₁, potem q₂"],
+      right: ["początek", "w trakcie obrotu q₂…", "po q₂", "po q₂, w trakcie obrotu q₁…", "po q₂, potem q₁"],
+    },
+    numbersHeading: "Oba iloczyny",
+    whyHeading: "Skąd różnica",
+    why: "We wzorze [s₁, v₁][s₂, v₂] = [s₁s₂ − v₁·v₂, s₁v₂ + s₂v₁ + v₁ × v₂] po zamianie czynników znak zmienia tylko iloczyn wektorowy, więc różnica to podwojony iloczyn wektorowy części wektorowych. Znika tylko wtedy, gdy są one równoległe.",
+    canvasLabel:
+      "Dwa widoki tego samego samolotu: w pierwszym obrócony najpierw przez q₁, potem przez q₂, w drugim najpierw przez q₂, potem przez q₁.",
+    noWebGL:
+      "Ta trójwymiarowa ilustracja wymaga WebGL, którego ta przeglądarka nie udostępnia. Pola, liczby i opis poniżej nadal działają.",
+    rotationAxis: (name) => `oś ${name} (przerywana)`,
+  },
+};
+
+const rounded = (q: Quaternion): string => formatRounded(q.s, q.x, q.y, q.z);
+/** A quaternion as one TeX group: a narrow screen may wrap the line at "=", never inside [ ]. */
+const texQ = (q: Quaternion): string => `{${texQuaternion(q)}}`;
+
+/** The readout: the state and the result as one plain sentence per idea. */
+export function describeNoncommutative(state: NoncommutativeState, lang: Lang): string {
+  const text = TEXT[lang];
+  const n = noncommutativeNumbers(state);
+  const rotation = (name: string, r: AxisAngle): string =>
+    lang === "pl"
+      ? `${name}: obrót o ${formatAxisAngle(r, lang)}`
+      : `${name}: rotation by ${formatAxisAngle(r, lang)}`;
+  return [
+    `${rotation("q₁", state.q1)}; ${rotation("q₂", state.q2)}.`,
+    text.products(rounded(n.q2q1), rounded(n.q1q2)),
+    text.relation[n.relation](rounded(n.difference)),
+    text.shown[state.step],
+  ].join(" ");
+}
+
+function isStep(value: unknown): value is Step {
+  return value === 0 || value === 1 || value === 2;
+}
+
+/** Smooth start and stop within each step, so the animation pauses at "after the first". */
+function easeSteps(progress: number): number {
+  const whole = Math.floor(progress);
+  const f = progress - whole;
+  return whole + f * f * (3 - 2 * f);
+}
+
+const AXIS_LENGTH = 1.85;
+
+/** A dashed line along a rotation axis through the origin, labelled with its quaternion. */
+class RotationAxis {
+  readonly line = new Polyline({ colour: PALETTE.rotationAxis, dashed: true, opacity: 0.85 });
+  readonly label: Label;
+  constructor(name: string) {
+    this.label = new Label(name, { colour: PALETTE.rotationAxis });
+  }
+  set(axis: Vec3): void {
+    const n = norm3(axis);
+    const u: Vec3 = [axis[0] / n, axis[1] / n, axis[2] / n];
+    this.line.setPoints([
+      [-AXIS_LENGTH * u[0], -AXIS_LENGTH * u[1], -AXIS_LENGTH * u[2]],
+      [AXIS_LENGTH * u[0], AXIS_LENGTH * u[1], AXIS_LENGTH * u[2]],
+    ]);
+    // Beyond the coordinate axes' own labels, which a rotation about x, y or z would cover.
+    const at = AXIS_LENGTH + 0.35;
+    this.label.position.set(at * u[0], at * u[1], at * u[2]);
+  }
+}
+
+export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
   id: "noncommutative",
-  usesWebGL: false,
-  defaultState: () => ({}),
-  create(container) {
-    container.textContent = "noncommutative";
+  usesWebGL: true,
+  defaultState: () => ({
+    q1: { axis: [1, 0, 0], angleDeg: 90 },
+    q2: { axis: [0, 1, 0], angleDeg: 90 },
+    step: 2,
+  }),
+  create(container, initial, context) {
+    const lang = context.lang;
+    const text = TEXT[lang];
+    const defaults = noncommutativeScene.defaultState();
+    let state: NoncommutativeState = {
+      q1: readAxisAngle(initial.q1, MAX_ANGLE) ?? defaults.q1,
+      q2: readAxisAngle(initial.q2, MAX_ANGLE) ?? defaults.q2,
+      step: isStep(initial.step) ? initial.step : defaults.step,
+    };
+    /** The stage drawn now, 0..2; differs from state.step only while animating. */
+    let progress: number = state.step;
+    let tween: AnimationHandle | undefined;
+
+    // ------------------------------------------------------------------ the 3D view
+    const figure = el("div", { class: "rf-figure nc-figure" });
+    const captionLeft = el("p", { class: "nc-caption nc-caption-first" });
+    const captionRight = el("p", { class: "nc-caption nc-caption-second" });
+    const captionLine = (title: string): [HTMLElement, HTMLElement] => {
+      const stage = el("span", { class: "nc-caption-stage" });
+      return [el("span", { class: "nc-caption-title" }, title), stage];
+    };
+    const [leftTitle, leftStage] = captionLine(text.captionLeft);
+    const [rightTitle, rightStage] = captionLine(text.captionRight);
+    captionLeft.append(leftTitle, leftStage);
+    captionRight.append(rightTitle, rightStage);
+    const overlay = el("div", { class: "nc-overlay" }, captionLeft, captionRight);
+
+    let stacked: boolean | undefined;
+    const airplanes = [new Airplane(), new Airplane()] as const;
+    const view = new ThreeView(figure, {
+      label: text.canvasLabel,
+      fallbackText: text.noWebGL,
+      aspect: 2,
+      camera: { position: [6.6, 4.1, 3.4], target: [0, 0, 0.2] },
+      legend: [
+        ...axisLegendItems(lang),
+        ...airplaneLegendItems(lang),
+        { colour: PALETTE.rotationAxis, label: text.rotationAxis("q₁, q₂"), style: "dashed" },
+      ],
+      draw: (renderer, width, height) => drawTwoViews(renderer, width, height),
+    });
+    // Over the stage (not the legend below it): drawTwoViews gives it the stage's height.
+    figure.insertBefore(overlay, figure.firstChild);
+    view.add(new Axes({ length: 1.6 }), airplaneLights(), ...airplanes);
+    const axisLines = [new RotationAxis("q₁"), new RotationAxis("q₂")] as const;
+    for (const axis of axisLines) view.add(axis.line, axis.label);
+
+    function drawTwoViews(renderer: WebGLRenderer, width: number, height: number): void {
+      // Whichever split gives the squarer views: stacked when the stage is taller than wide
+      // (the CSS makes it so on narrow figures), side by side otherwise.
+      const nowStacked = height > width;
+      if (nowStacked !== stacked) {
+        stacked = nowStacked;
+        figure.classList.toggle("nc-stacked", stacked);
+      }
+      overlay.style.height = `${height}px`;
+      const w = stacked ? width : width / 2;
+      const h = stacked ? height / 2 : height;
+      // Viewport rectangles count from the bottom left, in CSS pixels (three.js applies the
+      // pixel ratio). Stacked: the first view on top.
+      const rects = stacked
+        ? [
+            [0, h, w, h],
+            [0, 0, w, h],
+          ]
+        : [
+            [0, 0, w, h],
+            [w, 0, w, h],
+          ];
+      const camera = view.camera;
+      camera.aspect = w / h;
+      camera.updateProjectionMatrix();
+      // The view sizes labels for one viewport as tall as the stage; stacked views are half
+      // as tall, so one pixel spans twice the world there.
+      const worldPerPixel = (view.worldPerPixel * height) / h;
+      view.scene.traverse((object) => {
+        if (isPixelSized(object)) object.setPixelScale(worldPerPixel);
+      });
+      renderer.setScissorTest(true);
+      rects.forEach(([x, y, rw, rh], n) => {
+        airplanes[0].visible = n === 0;
+        airplanes[1].visible = n === 1;
+        renderer.setViewport(x, y, rw, rh);
+        renderer.setScissor(x, y, rw, rh);
+        renderer.render(view.scene, camera);
+      });
+      renderer.setScissorTest(false);
+      airplanes[0].visible = true;
+      airplanes[1].visible = true;
+    }
+
+    // ------------------------------------------------------------------ controls
+    const changed = (): void => {
+      update();
+      context.onStateChange?.(getState());
+    };
+    const rotationFields = (["q1", "q2"] as const).map((key) =>
+      axisAngleControls({
+        name: key === "q1" ? "q₁" : "q₂",
+        lang,
+        value: state[key],
+        maxDeg: MAX_ANGLE,
+        onChange: (rotation) => {
+          state = { ...state, [key]: rotation };
+          stopTween();
+          progress = state.step;
+          changed();
+        },
+      }),
+    );
+    const rotationGroups = rotationFields.map((field, n) =>
+      el(
+        "fieldset",
+        { class: "rf-rotation" },
+        el("legend", {}, `${text.rotation} ${n === 0 ? "q₁" : "q₂"}`),
+        field.element,
+      ),
+    );
+    const stepButtons = ([0, 1, 2] as const).map((step) =>
+      button(text.stepButtons[step], () => {
+        if (state.step === step && !tween) return;
+        state = { ...state, step };
+        animateTo(step, progress);
+        changed();
+      }),
+    );
+    const playButton = button(text.play, () => {
+      state = { ...state, step: 2 };
+      animateTo(2, 0);
+      changed();
+    });
+    const steps = el(
+      "div",
+      { class: "rf-buttons", role: "group", "aria-label": text.stepGroup },
+      playButton,
+      ...stepButtons,
+    );
+
+    // ------------------------------------------------------------------ numbers and readout
+    const formulas = {
+      q1: el("div", { class: "rf-math" }),
+      q2: el("div", { class: "rf-math" }),
+      q2q1: el("div", { class: "rf-math" }),
+      q1q2: el("div", { class: "rf-math" }),
+      relation: el("div", { class: "rf-math" }),
+    };
+    const relationNote = el("p", { class: "rf-note" });
+    const readout = el("p", { class: "rf-readout", role: "status" });
+    const numbers = el(
+      "section",
+      { class: "rf-numbers" },
+      el("h3", { class: "rf-heading" }, text.numbersHeading),
+      formulas.q1,
+      formulas.q2,
+      formulas.q2q1,
+      formulas.q1q2,
+      formulas.relation,
+      relationNote,
+      el("details", { class: "rf-details" }, el("summary", {}, text.whyHeading), el("p", {}, text.why)),
+    );
+
+    const root = el(
+      "div",
+      { class: "rf-scene nc-scene" },
+      figure,
+      el("div", { class: "rf-controls" }, ...rotationGroups, steps),
+      numbers,
+      readout,
+    );
+    container.replaceChildren(root);
+
+    // ------------------------------------------------------------------ updating
+    function stopTween(): void {
+      tween?.cancel();
+      tween = undefined;
+    }
+
+    function animateTo(step: Step, from: number): void {
+      stopTween();
+      const distance = Math.abs(step - from);
+      if (distance === 0) {
+        progress = step;
+        showProgress();
+        return;
+      }
+      tween = view.tween(
+        STEP_MS * distance,
+        (t) => {
+          progress = t >= 1 ? step : easeSteps(from + (step - from) * t);
+          showProgress();
+        },
+        () => {
+          tween = undefined;
+        },
+      );
+    }
+
+    /** Puts both airplanes where `progress` says and names the stage in the captions. */
+    function showProgress(): void {
+      airplanes[0].setOrientation(orientationAt(state.q1, state.q2, progress));
+      airplanes[1].setOrientation(orientationAt(state.q2, state.q1, progress));
+      // Even entries are the stages themselves, odd ones the turns between them.
+      const whole = Math.floor(progress);
+      const stage = progress === whole ? 2 * whole : 2 * whole + 1;
+      leftStage.textContent = text.captionStep.left[stage];
+      rightStage.textContent = text.captionStep.right[stage];
+      view.requestRender();
+    }
+
+    function update(): void {
+      const n = noncommutativeNumbers(state);
+      axisLines[0].set(state.q1.axis);
+      axisLines[1].set(state.q2.axis);
+      showProgress();
+      renderTex(
+        formulas.q1,
+        `q_1 = {[\\cos\\tfrac{1}{2}\\theta_1,\\ \\sin\\tfrac{1}{2}\\theta_1\\,\\hat{v}_1]} = ${texQ(n.q1)}`,
+      );
+      renderTex(formulas.q2, `q_2 = ${texQ(n.q2)}`);
+      renderTex(formulas.q2q1, `q_2 q_1 = ${texQ(n.q2q1)}`);
+      renderTex(formulas.q1q2, `q_1 q_2 = ${texQ(n.q1q2)}`);
+      const sign = n.relation === "differ" || n.relation === "opposite" ? "\\neq" : "=";
+      renderTex(
+        formulas.relation,
+        `q_2 q_1 ${sign} q_1 q_2,\\qquad q_2 q_1 - q_1 q_2 = {[0,\\ 2(v_2 \\times v_1)]} = ${texQ(n.difference)}`,
+      );
+      relationNote.textContent = text.verdict[n.relation];
+      relationNote.dataset.relation = n.relation;
+      stepButtons.forEach((b, step) => {
+        b.setAttribute("aria-pressed", String(state.step === step));
+      });
+      readout.textContent = describeNoncommutative(state, lang);
+    }
+
+    function getState(): NoncommutativeState {
+      return {
+        q1: { axis: [...state.q1.axis], angleDeg: state.q1.angleDeg },
+        q2: { axis: [...state.q2.axis], angleDeg: state.q2.angleDeg },
+        step: state.step,
+      };
+    }
+
+    update();
+
     return {
-      setState() {},
-      getState: () => ({}),
-      describe: () => "",
-      render() {},
+      setState(patch) {
+        const q1 = patch.q1 === undefined ? state.q1 : (readAxisAngle(patch.q1, MAX_ANGLE) ?? state.q1);
+        const q2 = patch.q2 === undefined ? state.q2 : (readAxisAngle(patch.q2, MAX_ANGLE) ?? state.q2);
+        const step = isStep(patch.step) ? patch.step : state.step;
+        state = { q1, q2, step };
+        rotationFields[0].set(q1);
+        rotationFields[1].set(q2);
+        stopTween();
+        progress = step;
+        update();
+      },
+      getState,
+      describe: () => describeNoncommutative(state, lang),
+      render: () => view.requestRender(),
       dispose() {
-        container.textContent = "";
+        stopTween();
+        view.dispose();
+        container.replaceChildren();
       },
     };
   },
