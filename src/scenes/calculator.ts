@@ -1,0 +1,295 @@
+/**
+ * What the three figures without WebGL (units, product, properties) share: numbers written for
+ * reading at any size, formula boxes that scroll on their own instead of the page, and input
+ * fields whose text may also arrive from outside (a URL, `setState`) and still gets the same
+ * message when it is bad.
+ */
+import { describeError } from "../i18n/errors";
+import type { Bilingual, Lang } from "../i18n/lang";
+import { texNumber, texToHtml } from "../lesson/formulas";
+import { roundedNumber } from "../math/notation";
+import { Quaternion, QuaternionError } from "../math/quaternion";
+import type { Vec3 } from "../math/vec3";
+import { el, quaternionField, uniqueId } from "./controls";
+
+/** From a million on, a power of ten: 21 digits of 1e20 help nobody, and 1e200 has 201. */
+const SCIENTIFIC_FROM = 1e6;
+
+function powerOfTen(n: number): { mantissa: string; exponent: string } {
+  const [mantissa, exponent] = n.toExponential(3).split("e");
+  return { mantissa: String(Number(mantissa)), exponent: String(Number(exponent)) };
+}
+
+/** A number as TeX: at most `digits` decimals, or m·10ⁿ for large magnitudes. */
+export function texNum(n: number, digits = 3): string {
+  if (Math.abs(n) < SCIENTIFIC_FROM) return texNumber(n, digits);
+  const { mantissa, exponent } = powerOfTen(n);
+  return `${mantissa} \\cdot 10^{${exponent}}`;
+}
+
+/** The same number as plain text, for readouts: `-5.745`, `1.5 × 10^200`. */
+export function plainNum(n: number): string {
+  if (Math.abs(n) < SCIENTIFIC_FROM) return roundedNumber(n, 3);
+  const { mantissa, exponent } = powerOfTen(n);
+  return `${mantissa} × 10^${exponent}`;
+}
+
+/**
+ * A number as a factor or base: negative numbers and powers of ten in parentheses,
+ * `(-2) \cdot 5`, `(1.5 \cdot 10^{200})^2`.
+ */
+export function texFactor(n: number, digits = 3): string {
+  const t = texNum(n, digits);
+  return t.startsWith("-") || t.includes("\\cdot") ? `(${t})` : t;
+}
+
+/** True when showing `values` with `digits` decimals changes one of them (then "≈", not "="). */
+export function isRoundedTo(digits: number, ...values: number[]): boolean {
+  return values.some((n) => Math.abs(n) >= SCIENTIFIC_FROM || Number(n.toFixed(digits)) !== n);
+}
+
+/** isRoundedTo with the usual three decimals. */
+export function isRounded(...values: number[]): boolean {
+  return isRoundedTo(3, ...values);
+}
+
+function signedTerms(values: readonly number[], units: readonly string[], format: (n: number) => string) {
+  return values
+    .map((n, index) => {
+      const t = format(n);
+      if (index === 0) return `${t}${units[index]}`;
+      return t.startsWith("-") ? ` - ${t.slice(1)}${units[index]}` : ` + ${t}${units[index]}`;
+    })
+    .join("");
+}
+
+/** A vector xi + yj + zk as TeX, every term present as on the slides: `-2i + 3j - 4k`. */
+export function texVec(v: Vec3, digits = 3): string {
+  return signedTerms(v, ["i", "j", "k"], (n) => texNum(n, digits));
+}
+
+/** [s, xi + yj + zk] as TeX, with large components as powers of ten. */
+export function texQ(q: Quaternion, digits = 3): string {
+  return `[${texNum(q.s, digits)},\\ ${texVec(q.vector, digits)}]`;
+}
+
+/** [s, xi + yj + zk] as plain text for readouts. */
+export function plainQ(q: Quaternion): string {
+  return `[${plainNum(q.s)}, ${signedTerms(q.vector, ["i", "j", "k"], plainNum)}]`;
+}
+
+/** (x, y, z) as plain text. */
+export function plainVec(v: Vec3): string {
+  return `(${v.map(plainNum).join(", ")})`;
+}
+
+/**
+ * Throws QuaternionError("non-finite") when an intermediate value overflowed. The module
+ * guards its own results; the written-out steps (a·b, a × b, L(q_a)·q_b) are checked here so
+ * that no Infinity or NaN ever reaches the screen.
+ */
+export function requireFinite(what: string, ...values: number[]): void {
+  if (!values.every(Number.isFinite)) {
+    throw new QuaternionError("non-finite", what, `An intermediate value of ${what} is not finite`);
+  }
+}
+
+/**
+ * A box for wide formulas: it scrolls sideways itself so the page never does. Focusable and
+ * named, so keyboard users can scroll it and screen readers say what it holds.
+ */
+export function mathBox(label: string, ...children: HTMLElement[]): HTMLElement {
+  return el("div", { class: "math-scroll", role: "group", tabindex: "0", "aria-label": label }, ...children);
+}
+
+/** A block for one display formula (filled by renderTex). */
+export function formulaSlot(className = "formula"): HTMLElement {
+  return el("div", { class: className });
+}
+
+/** Inline TeX written by the scene itself (never reader text) as an element. */
+export function inlineTex(tex: string): HTMLElement {
+  const span = el("span", { class: "inline-math" });
+  span.innerHTML = texToHtml(tex);
+  return span;
+}
+
+/** Text with inline formulas written by the scene: `["The product ", { tex: "q_a q_b" }]`. */
+export type Rich = readonly (string | { readonly tex: string })[];
+
+function richNodes(parts: Rich): (Node | string)[] {
+  return parts.map((part) => (typeof part === "string" ? part : inlineTex(part.tex)));
+}
+
+/** The same text without typesetting, for aria-labels and first labels: TeX stays as typed. */
+export function plainOf(parts: Rich): string {
+  return parts.map((part) => (typeof part === "string" ? part : part.tex)).join("");
+}
+
+/** A paragraph mixing plain text and inline formulas. */
+export function richText(tag: "p" | "span" | "li", parts: Rich, className = ""): HTMLElement {
+  return el(tag, className === "" ? {} : { class: className }, ...richNodes(parts));
+}
+
+/** A titled part of a figure. The title is no heading element: the page around sets the levels. */
+export function section(heading: Rich, ...children: HTMLElement[]): HTMLElement {
+  return el("section", { class: "calc-section" }, richText("p", heading, "calc-heading"), ...children);
+}
+
+/** Gives a field built by controls.ts a label with formulas in it (q_a with a real subscript). */
+export function relabel(field: HTMLElement, parts: Rich): void {
+  const label = Array.from(field.children).find(
+    (child) => child.tagName === "LABEL" || child.tagName === "LEGEND",
+  );
+  label?.replaceChildren(...richNodes(parts));
+}
+
+/** The plain-text sentence every scene keeps up to date, read politely by screen readers. */
+export function readoutElement(): HTMLElement {
+  return el("p", { class: "calc-readout", role: "status" });
+}
+
+/** A verdict that does not rely on colour: a mark and words. */
+export function verdictElement(holds: boolean, yes: Rich | string, no: Rich | string): HTMLElement {
+  const words = holds ? yes : no;
+  return el(
+    "span",
+    { class: holds ? "verdict verdict-yes" : "verdict verdict-no" },
+    el("span", { "aria-hidden": "true" }, holds ? "✓ " : "✗ "),
+    ...(typeof words === "string" ? [words] : richNodes(words)),
+  );
+}
+
+/** Shows `message` as the field's own error (role=alert, aria-invalid), as controls.ts does. */
+function showFieldError(field: HTMLElement, message: string): void {
+  const input = field.querySelector("input");
+  const error = field.querySelector<HTMLElement>(".field-error");
+  if (input === null || error === null) return;
+  input.setAttribute("aria-invalid", "true");
+  error.textContent = message;
+  error.hidden = false;
+}
+
+export interface TextField<T> {
+  readonly element: HTMLElement;
+  /** Shows a valid value without calling back, and clears any message. */
+  set(value: T): void;
+  /**
+   * Text from outside the field (a URL, `setState`): shown in the field as if typed. Returns
+   * the value when it reads; otherwise shows the message and returns undefined.
+   */
+  showText(text: string): T | undefined;
+  /** A reason the scene cannot use an otherwise readable value (say, the product overflows). */
+  showError(message: string): void;
+}
+
+/** quaternionField plus `showText` and `showError`. */
+export function textQuaternionField(options: {
+  label: string;
+  value: Quaternion;
+  lang: Lang;
+  onValid: (value: Quaternion) => void;
+}): TextField<Quaternion> {
+  const field = quaternionField(options);
+  return {
+    element: field.element,
+    set: (value) => field.set(value),
+    showText(text) {
+      try {
+        const value = Quaternion.parse(text);
+        field.set(value);
+        return value;
+      } catch (error) {
+        const input = field.element.querySelector("input");
+        if (input !== null) input.value = text;
+        showFieldError(field.element, describeError(error, options.lang));
+        return undefined;
+      }
+    },
+    showError: (message) => showFieldError(field.element, message),
+  };
+}
+
+const NUMBER_TEXT: Bilingual<{ invalid: string }> = {
+  pl: { invalid: "Podaj skończoną liczbę, np. 2 lub -0.5." },
+  en: { invalid: "Enter a finite number, e.g. 2 or -0.5." },
+};
+
+const DECIMAL = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?$/i;
+
+/** Reads a decimal number (a decimal comma and the Unicode minus allowed); throws otherwise. */
+function readNumber(text: string): number {
+  const trimmed = text
+    .trim()
+    .replace(",", ".")
+    .replace(/[\u2212\u2013]/g, "-");
+  const value = DECIMAL.test(trimmed) ? Number(trimmed) : Number.NaN;
+  if (!Number.isFinite(value)) throw new QuaternionError("non-finite", "number", "Not a finite number");
+  return value;
+}
+
+/** A labelled number input with the same message behaviour as the quaternion fields. */
+export function numberField(options: {
+  label: string;
+  value: number;
+  lang: Lang;
+  onValid: (value: number) => void;
+}): TextField<number> {
+  const id = uniqueId("n");
+  const input = el("input", {
+    id,
+    type: "text",
+    inputmode: "decimal",
+    class: "number-input",
+    spellcheck: "false",
+    autocomplete: "off",
+    "aria-describedby": `${id}-error`,
+  });
+  input.value = String(options.value);
+  const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
+  message.hidden = true;
+  const element = el(
+    "div",
+    { class: "field number-field" },
+    el("label", { for: id }, options.label),
+    input,
+    message,
+  );
+  const clear = (): void => {
+    input.removeAttribute("aria-invalid");
+    message.textContent = "";
+    message.hidden = true;
+  };
+  const invalid = NUMBER_TEXT[options.lang].invalid;
+  const check = (): void => {
+    let value: number;
+    try {
+      value = readNumber(input.value);
+    } catch {
+      showFieldError(element, invalid);
+      return;
+    }
+    clear();
+    options.onValid(value);
+  };
+  input.addEventListener("input", check);
+  return {
+    element,
+    set(value) {
+      input.value = String(value);
+      clear();
+    },
+    showText(text) {
+      input.value = text;
+      try {
+        const value = readNumber(text);
+        clear();
+        return value;
+      } catch {
+        showFieldError(element, invalid);
+        return undefined;
+      }
+    },
+    showError: (text) => showFieldError(element, text),
+  };
+}
