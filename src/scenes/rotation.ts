@@ -1,20 +1,632 @@
-// Placeholder until the figure is built: it only reserves the id in the registry.
-import type { SceneDefinition } from "./scene";
+/**
+ * Rotating a vector with a quaternion (lecture rows 16 and 17): q = [cos ½θ, sin ½θ v̂] and
+ * the pure quaternion p = [0, p] give q p q⁻¹, the pure quaternion of p turned by θ about v̂;
+ * q⁻¹ p q turns it by −θ.
+ *
+ * The figure shows why both factors are needed: q p alone has the scalar part
+ * −sin ½θ (v̂ · p), which is 0 only when p is perpendicular to the axis (or θ is a multiple of
+ * 360°), so q p is in general no vector at all; the q⁻¹ on the right brings the scalar back to
+ * 0. In 3D, p travels to q p q⁻¹ along its circle about v̂ at constant angular speed, leaving
+ * its arc behind.
+ *
+ * Every number on screen comes from src/math/quaternion.ts; three.js only places meshes.
+ */
+import type { Bilingual, Lang } from "../i18n/lang";
+import { renderTex, texNumber, texQuaternion } from "../lesson/formulas";
+import { roundedNumber } from "../math/notation";
+import { Quaternion, type Vec3 } from "../math/quaternion";
+import { add3, dot3, norm3, scale3, sub3 } from "../math/vec3";
+import { formatVector } from "./axis-angle";
+import { button, el, type Field, slider, toggle, vectorField } from "./controls";
+import { PALETTE } from "./palette";
+import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
+import { enableDrag, GrabHandle } from "./three/drag";
+import type { ViewEnvironment } from "./three/environment";
+import { Arrow, Axes, circleAbout, Polyline, Trail } from "./three/helpers";
+import { axisLegendItems, type LegendItem } from "./three/legend";
+import type { AnimationHandle } from "./three/scheduler";
+import { ThreeView } from "./three/view";
+import "./rotation.css";
 
-export const rotationScene: SceneDefinition<Record<string, never>> = {
-  id: "rotation",
-  usesWebGL: false,
-  defaultState: () => ({}),
-  create(container) {
-    container.textContent = "rotation";
-    return {
-      setState() {},
-      getState: () => ({}),
-      describe: () => "",
-      render() {},
-      dispose() {
-        container.textContent = "";
-      },
-    };
+export interface RotationState {
+  /** The axis as the reader typed it (any non-zero length); v̂ is its normalised form. */
+  axis: Vec3;
+  /** θ in degrees, −360..360. */
+  angleDeg: number;
+  p: Vec3;
+  /** Show q⁻¹ p q (the rotation by −θ) instead of q p q⁻¹. */
+  inverse: boolean;
+}
+
+export const MAX_ANGLE = 360;
+/** The vector fields refuse larger components; state from elsewhere (URLs) is held to the same. */
+const COMPONENT_LIMIT = 1e6;
+/** Steps of the "step" buttons: the turn is shown in eighths. */
+const STEPS = 8;
+const PLAY_MS = 1000;
+/** A dragged p stays within this length, so it cannot leave the picture. */
+const DRAG_LIMIT = 2.5;
+/** The guide circle: neutral grey, dashed, so it reads as a guide and not as a vector. */
+const CIRCLE_COLOUR = "#6b6b6b";
+/** The axis line runs from −AXIS_BACK·v̂ to AXIS_FRONT·v̂, past the axes' tips. */
+const AXIS_BACK = 1.5;
+const AXIS_FRONT = 1.75;
+
+export function defaultRotationState(): RotationState {
+  // The lecture's simplest case, checkable by hand: i turned by 90° about k is j.
+  return { axis: [0, 0, 1], angleDeg: 90, p: [1, 0, 0], inverse: false };
+}
+
+function isVector(value: unknown): value is Vec3 {
+  return (
+    Array.isArray(value) &&
+    value.length === 3 &&
+    value.every((c) => typeof c === "number" && Number.isFinite(c) && Math.abs(c) <= COMPONENT_LIMIT)
+  );
+}
+
+/**
+ * `patch` merged over `base`, keeping each key of `base` whose new value is not valid: a
+ * zero or non-finite axis, an angle outside ±360°, a non-finite p, a non-boolean flag. So a
+ * bad URL parameter or a broken message never breaks the figure, it is just ignored.
+ */
+export function mergeRotationState(base: RotationState, patch: unknown): RotationState {
+  if (typeof patch !== "object" || patch === null) return base;
+  const { axis, angleDeg, p, inverse } = patch as Partial<Record<keyof RotationState, unknown>>;
+  return {
+    axis: isVector(axis) && axis.some((c) => c !== 0) ? [axis[0], axis[1], axis[2]] : base.axis,
+    angleDeg:
+      typeof angleDeg === "number" && Number.isFinite(angleDeg) && Math.abs(angleDeg) <= MAX_ANGLE
+        ? angleDeg
+        : base.angleDeg,
+    p: isVector(p) ? [p[0], p[1], p[2]] : base.p,
+    inverse: typeof inverse === "boolean" ? inverse : base.inverse,
+  };
+}
+
+/** Everything the figure shows, computed by the quaternion module. */
+export interface RotationNumbers {
+  /** v̂ = axis / ‖axis‖ */
+  unitAxis: Vec3;
+  /** q = [cos ½θ, sin ½θ v̂] */
+  q: Quaternion;
+  /** q⁻¹ = q* / |q|² */
+  qInverse: Quaternion;
+  /** [0, p] */
+  pure: Quaternion;
+  /** The left product: q p, or q⁻¹ p when inverse. */
+  half: Quaternion;
+  /** The sandwich: q p q⁻¹, or q⁻¹ p q when inverse, multiplied out as Hamilton products. */
+  sandwich: Quaternion;
+  /** The rotated vector: the vector part of the sandwich. */
+  rotated: Vec3;
+  /** The signed angle actually turned: θ, or −θ when inverse (degrees). */
+  turnDeg: number;
+}
+
+export function rotationNumbers(state: RotationState): RotationNumbers {
+  const theta = (state.angleDeg * Math.PI) / 180;
+  const q = Quaternion.fromAxisAngle(state.axis, theta);
+  const qInverse = q.inverse();
+  const pure = Quaternion.pure(state.p);
+  const [left, right] = state.inverse ? [qInverse, q] : [q, qInverse];
+  const half = left.mul(pure);
+  const sandwich = half.mul(right);
+  return {
+    unitAxis: scale3(state.axis, 1 / norm3(state.axis)),
+    q,
+    qInverse,
+    pure,
+    half,
+    sandwich,
+    rotated: sandwich.vector,
+    turnDeg: state.inverse ? -state.angleDeg : state.angleDeg,
+  };
+}
+
+/** p turned by the fraction `t` of the figure's rotation (0: p itself, 1: the result). */
+export function partialRotation(state: RotationState, t: number): Vec3 {
+  const turn = ((state.inverse ? -state.angleDeg : state.angleDeg) * t * Math.PI) / 180;
+  return Quaternion.fromAxisAngle(state.axis, turn).rotate(state.p);
+}
+
+interface Text {
+  sentence(p: string, angle: string, axis: string, result: string, inverse: boolean): string;
+  axis: string;
+  angle: string;
+  vector: string;
+  inverse: string;
+  play: string;
+  stepBack: string;
+  stepForward: string;
+  animation: string;
+  shown(turned: string, total: string): string;
+  dragHint: string;
+  canvasLabel: string;
+  noWebGL: string;
+  legendAxis: string;
+  legendP: string;
+  legendResult(name: string): string;
+  legendTrail: string;
+  legendCircle: string;
+  numbersHeading: string;
+  /** Why the scalar of the left product matters, for each case. */
+  notPure(first: string, scalar: string, closing: string): string;
+  perpendicular(first: string, half: string, scalarFormula: string, closing: string): string;
+  wholeTurn(angle: string, first: string, sandwich: string): string;
+  zeroVector: string;
+  tryP(p: string): string;
+  result(name: string, v: string): string;
+}
+
+const TEXT: Bilingual<Text> = {
+  en: {
+    sentence: (p, angle, axis, result, inverse) =>
+      `${inverse ? "q⁻¹ p q: " : ""}p = ${p} rotated by ${angle}° about ${axis} gives ${result}`,
+    axis: "Rotation axis v̂",
+    angle: "Angle θ",
+    vector: "Vector p",
+    inverse: "Show the inverse rotation q⁻¹ p q (by −θ)",
+    play: "▶ Play",
+    stepBack: "◀ Step back",
+    stepForward: "Step forward ▶",
+    animation: "Animation",
+    shown: (turned, total) => `Shown: ${turned}° of ${total}°`,
+    dragHint: "Drag the tip of p to move it; drag anywhere else to turn the view.",
+    canvasLabel:
+      "3D view: the vector p, its rotation about the axis v̂ through the origin, and the arc it travels. The same numbers are written out below the picture.",
+    noWebGL: "This 3D figure needs WebGL, which this browser has turned off. The numbers below still work.",
+    legendAxis: "v̂, the rotation axis",
+    legendP: "p, the vector being rotated",
+    legendResult: (name) => `${name}, the rotated vector`,
+    legendTrail: "the arc p travels",
+    legendCircle: "the circle of p about the axis",
+    numbersHeading: "The numbers",
+    notPure: (first, scalar, closing) =>
+      `The scalar part of ${first} is ${scalar}, not 0: ${first} is not a pure quaternion, so it is not a vector. Multiplying by ${closing} on the right brings the scalar back to 0 and leaves the pure quaternion of the rotated vector.`,
+    perpendicular: (first, half, scalarFormula, closing) =>
+      `Here p is perpendicular to the axis, so ${first} happens to be pure, but it is p turned by only ${half}°. As soon as p has a part along the axis, ${first} gets the scalar part ${scalarFormula} ≠ 0 and is no vector at all; multiplying by ${closing} on the right cancels it and completes the turn.`,
+    wholeTurn: (angle, first, sandwich) =>
+      `For θ = ${angle}° the quaternion q is ±1, so ${first} = ±p is already pure and ${sandwich} = p. At any other angle ${first} has a scalar part unless p is perpendicular to the axis.`,
+    zeroVector: "p is the zero vector, so every product here is 0.",
+    tryP: (p) => `Try p = ${p}`,
+    result: (name, v) => `${name} holds the rotated vector ${v}.`,
   },
+  pl: {
+    sentence: (p, angle, axis, result, inverse) =>
+      `${inverse ? "q⁻¹ p q: " : ""}p = ${p} obrócony o ${angle}° wokół osi ${axis} daje ${result}`,
+    axis: "Oś obrotu v̂",
+    angle: "Kąt θ",
+    vector: "Wektor p",
+    inverse: "Pokaż obrót odwrotny q⁻¹ p q (o −θ)",
+    play: "▶ Odtwórz",
+    stepBack: "◀ Krok wstecz",
+    stepForward: "Krok naprzód ▶",
+    animation: "Animacja",
+    shown: (turned, total) => `Pokazano: ${turned}° z ${total}°`,
+    dragHint: "Przeciągnij grot wektora p, aby go przesunąć; przeciągnij w innym miejscu, aby obrócić widok.",
+    canvasLabel:
+      "Widok 3D: wektor p, jego obrót wokół osi v̂ przechodzącej przez początek układu i łuk, który zakreśla. Te same liczby są wypisane pod rysunkiem.",
+    noWebGL:
+      "Ten rysunek 3D wymaga WebGL, który ta przeglądarka ma wyłączony. Liczby poniżej nadal działają.",
+    legendAxis: "v̂, oś obrotu",
+    legendP: "p, obracany wektor",
+    legendResult: (name) => `${name}, wektor po obrocie`,
+    legendTrail: "łuk zakreślany przez p",
+    legendCircle: "okrąg, po którym p obiega oś",
+    numbersHeading: "Liczby",
+    notPure: (first, scalar, closing) =>
+      `Część skalarna ${first} wynosi ${scalar}, a nie 0: ${first} nie jest czystym kwaternionem, więc nie jest wektorem. Pomnożenie z prawej strony przez ${closing} sprowadza część skalarną z powrotem do 0 i zostawia czysty kwaternion obróconego wektora.`,
+    perpendicular: (first, half, scalarFormula, closing) =>
+      `Tutaj p jest prostopadły do osi, więc ${first} przypadkiem jest czystym kwaternionem, ale to p obrócony tylko o ${half}°. Gdy tylko p ma składową wzdłuż osi, ${first} ma część skalarną ${scalarFormula} ≠ 0 i wcale nie jest wektorem; pomnożenie z prawej strony przez ${closing} ją znosi i dopełnia obrót.`,
+    wholeTurn: (angle, first, sandwich) =>
+      `Dla θ = ${angle}° kwaternion q jest równy ±1, więc ${first} = ±p jest już czysty, a ${sandwich} = p. Przy każdym innym kącie ${first} ma część skalarną, chyba że p jest prostopadły do osi.`,
+    zeroVector: "p jest wektorem zerowym, więc każdy iloczyn jest tu równy 0.",
+    tryP: (p) => `Wypróbuj p = ${p}`,
+    result: (name, v) => `${name} przechowuje obrócony wektor ${v}.`,
+  },
+};
+
+/** The readout: "p = (1, 0, 0) rotated by 90° about (0, 0, 1) gives (0, 1, 0)". */
+export function describeRotation(state: RotationState, lang: Lang): string {
+  const { rotated, turnDeg } = rotationNumbers(state);
+  return TEXT[lang].sentence(
+    formatVector(state.p),
+    roundedNumber(turnDeg, 1),
+    formatVector(state.axis),
+    formatVector(rotated),
+    state.inverse,
+  );
+}
+
+/** Which sentence explains the left product: see `sandwichCase`. */
+export type SandwichCase = "not-pure" | "perpendicular" | "whole-turn" | "zero-vector";
+
+/**
+ * Why q p is, or happens not to be, a non-vector. Decided on the rounded numbers the reader
+ * sees, so the sentence never contradicts the formula above it.
+ */
+export function sandwichCase(state: RotationState): SandwichCase {
+  const { half, q } = rotationNumbers(state);
+  if (norm3(state.p) === 0) return "zero-vector";
+  if (roundedNumber(half.s) !== "0") return "not-pure";
+  if (norm3(q.vector) < 5e-4) return "whole-turn";
+  return "perpendicular";
+}
+
+/**
+ * A p with a part along the axis, for the "try" button shown when p is perpendicular to it:
+ * p + ‖p‖ v̂, rounded for the fields. From (1, 0, 0) about (0, 0, 1) this is (1, 0, 1).
+ */
+export function suggestedP(state: RotationState): Vec3 {
+  const { unitAxis } = rotationNumbers(state);
+  const v = add3(state.p, scale3(unitAxis, norm3(state.p)));
+  return [Number(v[0].toFixed(3)), Number(v[1].toFixed(3)), Number(v[2].toFixed(3))];
+}
+
+/** Unicode names of the products, for text; TeX names for formulas. */
+function names(inverse: boolean) {
+  return inverse
+    ? {
+        first: "q⁻¹ p",
+        closing: "q",
+        sandwich: "q⁻¹ p q",
+        texFirst: "q^{-1} p",
+        texSandwich: "q^{-1} p\\, q",
+      }
+    : {
+        first: "q p",
+        closing: "q⁻¹",
+        sandwich: "q p q⁻¹",
+        texFirst: "q\\, p",
+        texSandwich: "q\\, p\\, q^{-1}",
+      };
+}
+
+/** A quaternion as TeX with its scalar part boxed and coloured (the part that must vanish). */
+function texHighlightScalar(q: Quaternion): string {
+  const tex = texQuaternion(q);
+  const scalar = texNumber(q.s);
+  const prefix = `[${scalar},`;
+  if (!tex.startsWith(prefix)) return tex;
+  // Boxed either way, to point at where the scalar lives; red only when it is not 0.
+  const boxed = scalar === "0" ? `\\boxed{0}` : `\\textcolor{#b00020}{\\boxed{${scalar}}}`;
+  return `[${boxed},${tex.slice(prefix.length)}`;
+}
+
+function texVector(v: Vec3): string {
+  return `(${v.map((c) => texNumber(c)).join(",\\ ")})`;
+}
+
+export function createRotationScene(
+  container: HTMLElement,
+  initial: RotationState,
+  context: SceneContext<RotationState>,
+  environment?: Partial<ViewEnvironment>,
+): SceneInstance<RotationState> {
+  const { lang } = context;
+  const text = TEXT[lang];
+  let state = mergeRotationState(defaultRotationState(), initial);
+  /** How much of the turn the picture shows, 0..1; the numbers always show the whole turn. */
+  let progress = 1;
+  let tween: AnimationHandle | undefined;
+
+  // ------------------------------------------------------------------ the 3D view
+  const figure = el("div", { class: "rot-figure" });
+  const resultName = (): string => names(state.inverse).sandwich;
+  function legendItems(): LegendItem[] {
+    return [
+      ...axisLegendItems(lang),
+      { colour: PALETTE.rotationAxis, label: text.legendAxis },
+      { colour: PALETTE.vector, label: text.legendP },
+      { colour: PALETTE.result, label: text.legendResult(resultName()) },
+      { colour: PALETTE.result, label: text.legendTrail, style: "faint" },
+      { colour: CIRCLE_COLOUR, label: text.legendCircle, style: "dashed" },
+    ];
+  }
+  const view = new ThreeView(figure, {
+    label: text.canvasLabel,
+    fallbackText: text.noWebGL,
+    camera: { position: [4.8, 3, 3], target: [0, 0, 0.25] },
+    narrowAspect: 1,
+    legend: legendItems(),
+    environment,
+  });
+  const axisArrow = new Arrow({ colour: PALETTE.rotationAxis, label: "v̂", radius: 0.012, headLength: 0.14 });
+  const pArrow = new Arrow({ colour: PALETTE.vector, label: "p" });
+  const resultArrow = new Arrow({ colour: PALETTE.result, label: resultName() });
+  const ghost = new Arrow({ colour: PALETTE.result, opacity: 0.3 });
+  const trail = new Trail({ colour: PALETTE.result, opacity: 0.75, radius: 0.014 });
+  const circle = new Polyline({ colour: CIRCLE_COLOUR, opacity: 0.7, dashed: true, capacity: 97 });
+  // The grab target: a generous invisible ball at p's tip, kinder to fingers than the arrowhead.
+  const grab = new GrabHandle();
+  view.add(new Axes({ length: 1.4 }), circle, trail, axisArrow, ghost, pArrow, resultArrow, grab);
+
+  // ------------------------------------------------------------------ controls
+  let shownInverse = state.inverse;
+  const changed = (): void => {
+    update();
+    context.onStateChange?.(getState());
+  };
+  const setState = (next: RotationState, animate = false): void => {
+    // Retyping the same number is no change: no redraw, no message to the page.
+    if (sameState(next, state) && !animate) return;
+    state = next;
+    stopTween();
+    progress = 1;
+    if (animate) play();
+    changed();
+  };
+  const axisField: Field<Vec3> = vectorField({
+    label: text.axis,
+    value: state.axis,
+    lang,
+    nonZero: true,
+    onValid: (axis) => setState({ ...state, axis }),
+  });
+  const angleField = slider({
+    label: text.angle,
+    min: -MAX_ANGLE,
+    max: MAX_ANGLE,
+    step: 1,
+    value: state.angleDeg,
+    unit: "°",
+    onInput: (angleDeg) => setState({ ...state, angleDeg }),
+  });
+  const pField: Field<Vec3> = vectorField({
+    label: text.vector,
+    value: state.p,
+    lang,
+    onValid: (p) => setState({ ...state, p }),
+  });
+  const inverseField = toggle({
+    label: text.inverse,
+    checked: state.inverse,
+    onChange: (inverse) => setState({ ...state, inverse }),
+  });
+
+  const playButton = button(text.play, () => play(), { class: "rot-button rot-button-primary" });
+  const backButton = button(text.stepBack, () => stepBy(-1), { class: "rot-button" });
+  const forwardButton = button(text.stepForward, () => stepBy(1), { class: "rot-button" });
+  const progressText = el("p", { class: "rot-progress" });
+  const animationGroup = el(
+    "div",
+    { class: "rot-animation", role: "group", "aria-label": text.animation },
+    playButton,
+    backButton,
+    forwardButton,
+    progressText,
+  );
+
+  // ------------------------------------------------------------------ numbers and readout
+  const formulas = {
+    q: el("div", { class: "rot-math" }),
+    half: el("div", { class: "rot-math" }),
+    sandwich: el("div", { class: "rot-math" }),
+  };
+  const why = el("p", { class: "rot-note" });
+  const tryButton = button("", () => setState({ ...state, p: suggestedP(state) }, true), {
+    class: "rot-button",
+  });
+  const resultNote = el("p", { class: "rot-note" });
+  const readout = el("p", { class: "rot-readout", role: "status" });
+
+  const root = el(
+    "div",
+    { class: "rot-scene" },
+    figure,
+    el("p", { class: "rot-hint" }, text.dragHint),
+    animationGroup,
+    el(
+      "div",
+      { class: "rot-controls" },
+      axisField.element,
+      pField.element,
+      angleField.element,
+      inverseField.element,
+    ),
+    el(
+      "section",
+      { class: "rot-numbers", "aria-label": text.numbersHeading },
+      formulas.q,
+      formulas.half,
+      why,
+      tryButton,
+      formulas.sandwich,
+      resultNote,
+    ),
+    readout,
+  );
+  container.replaceChildren(root);
+
+  const stopDrag = enableDrag(view, {
+    handle: grab,
+    point: () => state.p,
+    onStart: () => stopTween(),
+    onDrag: (to) => {
+      const length = norm3(to);
+      const limited = length > DRAG_LIMIT ? scale3(to, DRAG_LIMIT / length) : to;
+      const p: Vec3 = [round2(limited[0]), round2(limited[1]), round2(limited[2])];
+      if (norm3(sub3(p, state.p)) === 0) return;
+      pField.set(p);
+      setState({ ...state, p });
+    },
+  });
+
+  // ------------------------------------------------------------------ animation
+  function stopTween(): void {
+    tween?.cancel();
+    tween = undefined;
+  }
+
+  function play(): void {
+    stopTween();
+    progress = 0;
+    drawProgress();
+    tween = view.tween(
+      PLAY_MS,
+      (t) => {
+        progress = t;
+        drawProgress();
+      },
+      () => {
+        tween = undefined;
+        showProgressText();
+      },
+    );
+  }
+
+  function stepBy(direction: 1 | -1): void {
+    stopTween();
+    const step =
+      direction > 0 ? Math.floor(progress * STEPS + 1e-9) + 1 : Math.ceil(progress * STEPS - 1e-9) - 1;
+    progress = Math.min(STEPS, Math.max(0, step)) / STEPS;
+    drawProgress();
+  }
+
+  // ------------------------------------------------------------------ updating
+  /** Rebuilds the paths that depend on the state (not on the animation's progress). */
+  function updatePaths(numbers: RotationNumbers): void {
+    const { unitAxis } = numbers;
+    axisArrow.setVector(scale3(unitAxis, AXIS_BACK + AXIS_FRONT), scale3(unitAxis, -AXIS_BACK));
+    const along = dot3(unitAxis, state.p);
+    const radius = norm3(sub3(state.p, scale3(unitAxis, along)));
+    const turns = radius > 1e-6 && Math.abs(numbers.turnDeg) > 1e-9;
+    if (turns) {
+      const points: Vec3[] = [];
+      for (let n = 0; n <= 96; n++) points.push(partialRotation(state, n / 96));
+      trail.setPath(points);
+      circle.setPoints(circleAbout(unitAxis, state.p));
+    } else {
+      trail.setPath([]);
+      circle.setPoints([]);
+    }
+    circle.visible = turns;
+    ghost.setVector(numbers.rotated);
+    resultArrow.label?.setText(resultName());
+    pArrow.setVector(state.p);
+    grab.setPoint(state.p);
+  }
+
+  /** Places what moves with the animation: the turning vector, the trail, the ghost. */
+  function drawProgress(): void {
+    resultArrow.setVector(progress >= 1 ? rotationNumbers(state).rotated : partialRotation(state, progress));
+    trail.setProgress(progress);
+    ghost.visible = progress < 1;
+    showProgressText();
+    backButton.disabled = progress <= 0;
+    forwardButton.disabled = progress >= 1;
+    view.requestRender();
+  }
+
+  function showProgressText(): void {
+    const total = rotationNumbers(state).turnDeg;
+    progressText.textContent = text.shown(roundedNumber(total * progress, 1), roundedNumber(total, 1));
+  }
+
+  function updateNumbers(numbers: RotationNumbers): void {
+    const { q, qInverse, pure, half, sandwich, unitAxis } = numbers;
+    const n = names(state.inverse);
+    const halfAngle = texNumber(state.angleDeg / 2, 1);
+    renderTex(
+      formulas.q,
+      [
+        "\\begin{aligned}",
+        `\\hat v &= \\tfrac{v}{\\lVert v\\rVert} = ${texVector(unitAxis)}\\\\`,
+        `p &= [0,\\ p] = ${texQuaternion(pure)}\\\\`,
+        `q &= [\\cos\\tfrac12\\theta,\\ \\sin\\tfrac12\\theta\\,\\hat v]\\\\`,
+        `&= [\\cos ${halfAngle}^\\circ,\\ \\sin ${halfAngle}^\\circ\\,${texVector(unitAxis)}]\\\\`,
+        `&= ${texQuaternion(q)}\\\\`,
+        `q^{-1} &= \\tfrac{q^*}{|q|^2} = ${texQuaternion(qInverse)}`,
+        "\\end{aligned}",
+      ].join(""),
+      true,
+    );
+    renderTex(formulas.half, `${n.texFirst} = ${texHighlightScalar(half)}`, true);
+    renderTex(
+      formulas.sandwich,
+      `${n.texSandwich} = (${n.texFirst})\\,${state.inverse ? "q" : "q^{-1}"} = ${texQuaternion(sandwich)}`,
+      true,
+    );
+    const kind = sandwichCase(state);
+    why.dataset.case = kind;
+    const halfTurn = roundedNumber(numbers.turnDeg / 2, 1);
+    const scalarFormula = state.inverse ? "sin ½θ (v̂ · p)" : "−sin ½θ (v̂ · p)";
+    why.textContent =
+      kind === "not-pure"
+        ? text.notPure(n.first, roundedNumber(half.s), n.closing)
+        : kind === "perpendicular"
+          ? text.perpendicular(n.first, halfTurn, scalarFormula, n.closing)
+          : kind === "whole-turn"
+            ? text.wholeTurn(roundedNumber(state.angleDeg, 1), n.first, n.sandwich)
+            : text.zeroVector;
+    tryButton.hidden = kind !== "perpendicular";
+    if (kind === "perpendicular") tryButton.textContent = text.tryP(formatVector(suggestedP(state)));
+    resultNote.textContent = text.result(n.sandwich, formatVector(numbers.rotated));
+  }
+
+  function update(): void {
+    const numbers = rotationNumbers(state);
+    updatePaths(numbers);
+    drawProgress();
+    updateNumbers(numbers);
+    readout.textContent = describeRotation(state, lang);
+    if (state.inverse !== shownInverse) {
+      shownInverse = state.inverse;
+      view.setLegend(legendItems());
+    }
+  }
+
+  function getState(): RotationState {
+    return { axis: [...state.axis], angleDeg: state.angleDeg, p: [...state.p], inverse: state.inverse };
+  }
+
+  update();
+  // Play once when the figure is first seen (the view runs animations only while awake);
+  // with reduced motion the tween jumps straight to the end.
+  play();
+
+  return {
+    setState(patch) {
+      const next = mergeRotationState(state, patch);
+      state = next;
+      axisField.set(state.axis);
+      angleField.set(state.angleDeg);
+      pField.set(state.p);
+      inverseField.set(state.inverse);
+      stopTween();
+      progress = 1;
+      update();
+    },
+    getState,
+    describe: () => describeRotation(state, lang),
+    render: () => view.requestRender(),
+    dispose() {
+      stopTween();
+      stopDrag();
+      view.dispose();
+      container.replaceChildren();
+    },
+  };
+}
+
+function sameState(a: RotationState, b: RotationState): boolean {
+  return (
+    a.angleDeg === b.angleDeg &&
+    a.inverse === b.inverse &&
+    a.axis.every((c, n) => c === b.axis[n]) &&
+    a.p.every((c, n) => c === b.p[n])
+  );
+}
+
+function round2(n: number): number {
+  const r = Math.round(n * 100) / 100;
+  return r === 0 ? 0 : r;
+}
+
+export const rotationScene: SceneDefinition<RotationState> = {
+  id: "rotation",
+  usesWebGL: true,
+  defaultState: defaultRotationState,
+  create: (container, initial, context) => createRotationScene(container, initial, context),
 };

@@ -4,9 +4,44 @@
  * misses the handle goes on to OrbitControls and turns the view as usual. Keyboard users
  * edit the same value in the scene's number fields, so this adds nothing they lack.
  */
-import { type Object3D, Plane, Raycaster, Vector2, Vector3 } from "three";
+import {
+  Mesh,
+  MeshBasicMaterial,
+  type Object3D,
+  Plane,
+  Raycaster,
+  SphereGeometry,
+  Vector2,
+  Vector3,
+} from "three";
 import type { Vec3 } from "../../math/vec3";
+import type { PixelSized } from "./labels";
 import type { ThreeView } from "./view";
+
+/**
+ * An invisible ball to grab a point by: never drawn (its material is not visible) but hit by
+ * the pointer's ray, with a radius in CSS pixels so it is as easy to hit on a phone as on a
+ * desktop. Move it with `setPoint`.
+ */
+export class GrabHandle extends Mesh<SphereGeometry, MeshBasicMaterial> implements PixelSized {
+  constructor(private readonly radiusPixels = 22) {
+    super(new SphereGeometry(1, 12, 8), new MeshBasicMaterial({ visible: false }));
+  }
+
+  setPoint(p: Vec3): void {
+    this.position.set(p[0], p[1], p[2]);
+  }
+
+  setPixelScale(worldPerPixel: number): void {
+    this.scale.setScalar(this.radiusPixels * worldPerPixel);
+  }
+
+  override dispose(): void {
+    super.dispose();
+    this.geometry.dispose();
+    this.material.dispose();
+  }
+}
 
 export interface DragOptions {
   /** What can be grabbed (a generous invisible sphere is kinder to fingers than an arrow tip). */

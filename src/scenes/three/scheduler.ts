@@ -37,8 +37,11 @@ interface Running {
   onEnd: (() => void) | undefined;
 }
 
-/** Longest frame gap counted as animation time, so a stall does not skip an animation's middle. */
-const MAX_FRAME_GAP = 100;
+/**
+ * Longest frame gap counted as animation time, so a stall does not skip an animation's middle;
+ * long enough that a slow phone (4 frames a second) still finishes a 1 s tween in about 1 s.
+ */
+const MAX_FRAME_GAP = 250;
 
 export class RenderScheduler {
   private handle = 0;

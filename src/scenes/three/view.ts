@@ -56,6 +56,11 @@ export interface ThreeViewOptions {
   fallbackText: string;
   /** Width / height of the drawing; CSS clamps the height for phones and tall screens. */
   aspect?: number;
+  /**
+   * Width / height when the figure is at most 480px wide (a phone), where a wide picture
+   * would be too low to read; e.g. 1 for a square. Default: `aspect` at every width.
+   */
+  narrowAspect?: number;
   /** The camera; it looks at `target` from `position`, with `up` (default z) pointing up. */
   camera?: { position?: Vec3; target?: Vec3; up?: Vec3; fov?: number };
   /** Custom drawing, e.g. two viewports; the default renders `scene` with `camera`. */
@@ -98,7 +103,7 @@ export class ThreeView {
   private readonly drawFrame: ((renderer: WebGLRenderer, width: number, height: number) => void) | undefined;
   private readonly fallbackText: string;
   private readonly canvasLabel: string;
-  private readonly legend: HTMLUListElement | undefined;
+  private legend: HTMLUListElement | undefined;
   private readonly cleanups: (() => void)[] = [];
   private currentRenderer: WebGLRenderer | null = null;
   private currentCanvas: HTMLCanvasElement | null = null;
@@ -116,11 +121,15 @@ export class ThreeView {
 
     this.element = el("div", { class: "three-stage" });
     this.element.style.setProperty("--three-aspect", String(options.aspect ?? 4 / 3));
+    if (options.narrowAspect !== undefined) {
+      this.element.style.setProperty("--three-aspect-narrow", String(options.narrowAspect));
+    }
     this.root = el("div", { class: "three-view" }, this.element);
     if (options.legend && options.legend.length > 0) {
       this.legend = createLegend(options.legend);
       this.root.append(this.legend);
     }
+    this.root.dataset.status = this.state;
     parent.append(this.root);
 
     const camera = options.camera ?? {};
@@ -210,6 +219,15 @@ export class ThreeView {
     return object;
   }
 
+  /** Replaces the key under the canvas (e.g. when a toggle renames what an arrow shows). */
+  setLegend(items: readonly LegendItem[]): void {
+    const next = createLegend(items);
+    next.hidden = this.state === "unavailable";
+    if (this.legend) this.legend.replaceWith(next);
+    else this.root.append(next);
+    this.legend = next;
+  }
+
   /** Tracks a geometry, material, texture or object for dispose without adding it. */
   track<T>(resource: T): T {
     return this.resources.track(resource);
@@ -266,7 +284,13 @@ export class ThreeView {
     this.resources.dispose();
     this.scene.clear();
     this.root.remove();
-    this.state = "disposed";
+    this.setStatus("disposed");
+  }
+
+  /** Also shown as `data-status` on the root, for CSS (hide drag hints without WebGL) and tests. */
+  private setStatus(status: ViewStatus): void {
+    this.state = status;
+    this.root.dataset.status = status;
   }
 
   private setVisible(visible: boolean): void {
@@ -318,7 +342,7 @@ export class ThreeView {
     canvas.dataset.frames = String(this.frames);
     this.watchContext(canvas);
     this.element.replaceChildren(canvas);
-    this.state = "live";
+    this.setStatus("live");
     this.applySize();
     this.scheduler.request();
     this.scheduler.setAwake(this.member.visible);
@@ -342,7 +366,7 @@ export class ThreeView {
     this.currentCanvas?.remove();
     this.currentRenderer = null;
     this.currentCanvas = null;
-    if (this.state !== "unavailable") this.state = next;
+    if (this.state !== "unavailable") this.setStatus(next);
     // Whatever is drawn next is drawn on a fresh canvas.
     if (next === "waiting") this.scheduler.request();
   }
@@ -351,12 +375,12 @@ export class ThreeView {
     const onLost = (event: Event): void => {
       // preventDefault tells the browser we want the context back when it can.
       event.preventDefault();
-      this.state = "lost";
+      this.setStatus("lost");
       this.scheduler.setAwake(false);
     };
     const onRestored = (): void => {
       // three.js re-creates its GPU state and re-uploads buffers and textures on its own.
-      this.state = "live";
+      this.setStatus("live");
       this.scheduler.request();
       this.scheduler.setAwake(this.member.visible);
     };
@@ -369,7 +393,7 @@ export class ThreeView {
   }
 
   private showFallback(): void {
-    this.state = "unavailable";
+    this.setStatus("unavailable");
     this.scheduler.finishAll();
     this.scheduler.stop();
     this.controls.disconnect();

@@ -44,9 +44,11 @@ describe("ThreeView: lazy renderer and render on demand", () => {
     expect(env.creations).toBe(0);
     expect(view.canvas).toBeNull();
     expect(view.status).toBe("waiting");
+    expect(view.root.dataset.status).toBe("waiting");
     env.setVisible(view.element, true);
     expect(env.creations).toBe(1);
     expect(view.status).toBe("live");
+    expect(view.root.dataset.status).toBe("live");
     expect(view.element.querySelector("canvas")).toBe(view.canvas);
   });
 
@@ -250,6 +252,7 @@ describe("ThreeView without WebGL", () => {
       const view = makeView(env);
       env.setVisible(view.element, true);
       expect(view.status).toBe("unavailable");
+      expect(view.root.dataset.status).toBe("unavailable");
       expect(view.element.querySelector("canvas")).toBeNull();
       expect(view.element.textContent).toBe(FALLBACK);
       expect(view.root.querySelector<HTMLElement>(".three-legend")?.hidden).toBe(true);
