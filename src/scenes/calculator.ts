@@ -6,7 +6,7 @@
  */
 import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
-import { texNumber, texToHtml } from "../lesson/formulas";
+import { renderTex, texNumber, texToHtml } from "../lesson/formulas";
 import { roundedNumber } from "../math/notation";
 import { Quaternion, QuaternionError } from "../math/quaternion";
 import type { Vec3 } from "../math/vec3";
@@ -105,6 +105,18 @@ export function mathBox(label: string, ...children: HTMLElement[]): HTMLElement 
 /** A block for one display formula (filled by renderTex). */
 export function formulaSlot(className = "formula"): HTMLElement {
   return el("div", { class: className });
+}
+
+const shownTex = new WeakMap<HTMLElement, string>();
+
+/**
+ * Renders `tex` into `slot` unless it already shows exactly that: typing into one field then
+ * redraws only the formulas whose numbers changed.
+ */
+export function setTex(slot: HTMLElement, tex: string, display = true): void {
+  if (shownTex.get(slot) === tex) return;
+  renderTex(slot, tex, display);
+  shownTex.set(slot, tex);
 }
 
 /** Inline TeX written by the scene itself (never reader text) as an element. */

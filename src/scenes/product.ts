@@ -28,6 +28,7 @@ import {
   requireFinite,
   richText,
   section,
+  setTex,
   type TextField,
   texFactor,
   texNum,
@@ -499,21 +500,21 @@ export const productScene: SceneDefinition<ProductState> = {
 
     function draw(): void {
       const r = result;
-      renderTex(expansionFormula, expansionTex(r), true);
+      setTex(expansionFormula, expansionTex(r), true);
       for (const term of TERMS) {
         const slot = termFormulas.get(term);
-        if (slot !== undefined) renderTex(slot, coloured(term, termTex(term, r)));
+        if (slot !== undefined) setTex(slot, coloured(term, termTex(term, r)));
       }
-      renderTex(
+      setTex(
         sumFormula,
         `${coloured("saB", `(${texVec(r.saB)})`)} + ${coloured("sbA", `(${texVec(r.sbA)})`)} + ` +
           `${coloured("cross", `(${texVec(r.cross)})`)} = ${texVec(r.ab.vector)}`,
         true,
       );
 
-      renderTex(abFormula, `q_a q_b = ${texQ(r.ab)}`, true);
-      renderTex(baFormula, `q_b q_a = ${texQ(r.ba)}`, true);
-      renderTex(
+      setTex(abFormula, `q_a q_b = ${texQ(r.ab)}`, true);
+      setTex(baFormula, `q_b q_a = ${texQ(r.ba)}`, true);
+      setTex(
         differenceFormula,
         `\\begin{aligned} q_a q_b - q_b q_a &= [0,\\ 2(\\mathbf{a} \\times \\mathbf{b})] \\\\ ` +
           `&= [0,\\ 2(${texVec(r.cross)})] \\\\ &= ${texQ(r.difference)} \\end{aligned}`,
@@ -521,7 +522,7 @@ export const productScene: SceneDefinition<ProductState> = {
       );
       orderVerdict.replaceChildren(richText("span", t.orderVerdict(r.ab.equals(r.ba))));
 
-      renderTex(
+      setTex(
         matrixFormula,
         `\\begin{aligned} L(q_a) &= \\begin{bmatrix} s_a & -x_a & -y_a & -z_a \\\\ x_a & s_a & -z_a & y_a \\\\ ` +
           `y_a & z_a & s_a & -x_a \\\\ z_a & -y_a & x_a & s_a \\end{bmatrix} \\\\ &= ${matrixTex(r.matrix, 4)} \\\\[0.6em] ` +
@@ -532,7 +533,7 @@ export const productScene: SceneDefinition<ProductState> = {
       const sameAsProduct = r.matrixProduct.equals(r.ab);
       matrixVerdict.replaceChildren(verdictElement(sameAsProduct, t.matrixSame, t.matrixDifferent));
 
-      renderTex(linearFormula, linearTex(r), true);
+      setTex(linearFormula, linearTex(r), true);
       readout.textContent = t.readout(r);
       dirty = false;
     }

@@ -11,7 +11,6 @@ import "./controls.css";
 import "./calculators.css";
 import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
-import { renderTex } from "../lesson/formulas";
 import { Quaternion, QuaternionError } from "../math/quaternion";
 import { dot3, norm3, scale3, type Vec3 } from "../math/vec3";
 import {
@@ -29,6 +28,7 @@ import {
   requireFinite,
   richText,
   section,
+  setTex,
   type TextField,
   texFactor,
   texNum,
@@ -645,15 +645,15 @@ export const propertiesScene: SceneDefinition<PropertiesState> = {
 
     function draw(): void {
       const r = result;
-      renderTex(conjugateFormula, `q^* = [s,\\ -\\mathbf{v}] = ${texQ(r.conjugate)}`, true);
-      renderTex(normFormula, normTex(r), true);
+      setTex(conjugateFormula, `q^* = [s,\\ -\\mathbf{v}] = ${texQ(r.conjugate)}`, true);
+      setTex(normFormula, normTex(r), true);
 
       const n = texNum(r.norm);
       if (r.normalized === undefined) {
-        renderTex(normalizedFormula, `q' = \\frac{q}{|q|} = \\frac{${texQ(r.qa)}}{0}`, true);
+        setTex(normalizedFormula, `q' = \\frac{q}{|q|} = \\frac{${texQ(r.qa)}}{0}`, true);
         normalizedNote.hidden = false;
       } else {
-        renderTex(
+        setTex(
           normalizedFormula,
           `\\begin{aligned} q' &= \\frac{q}{|q|} = \\frac{${texQ(r.qa)}}{${n}} \\\\ &${qEq(r.normalized)} ${texQ(r.normalized)} \\end{aligned}`,
           true,
@@ -661,10 +661,10 @@ export const propertiesScene: SceneDefinition<PropertiesState> = {
         normalizedNote.hidden = true;
       }
       if (r.inverse === undefined) {
-        renderTex(inverseFormula, `q^{-1} = \\frac{q^*}{|q|^2} = \\frac{${texQ(r.conjugate)}}{0}`, true);
+        setTex(inverseFormula, `q^{-1} = \\frac{q^*}{|q|^2} = \\frac{${texQ(r.conjugate)}}{0}`, true);
         inverseNote.hidden = false;
       } else {
-        renderTex(
+        setTex(
           inverseFormula,
           `\\begin{aligned} q^{-1} &= \\frac{q^*}{|q|^2} = \\frac{${texQ(r.conjugate)}}{${texNum(r.normSquared)}} \\\\ &${qEq(r.inverse)} ${texQ(r.inverse)} \\end{aligned}`,
           true,
@@ -674,13 +674,9 @@ export const propertiesScene: SceneDefinition<PropertiesState> = {
 
       pureText.replaceChildren(richText("span", t.pure(r.pure, texNum(r.qa.s))));
       if (r.direction === undefined) {
-        renderTex(
-          vectorPartFormula,
-          `[0,\\ \\mathbf{v}] = [0,\\ 0] \\quad (\\mathbf{v} = \\mathbf{0})`,
-          true,
-        );
+        setTex(vectorPartFormula, `[0,\\ \\mathbf{v}] = [0,\\ 0] \\quad (\\mathbf{v} = \\mathbf{0})`, true);
       } else {
-        renderTex(
+        setTex(
           vectorPartFormula,
           `[0,\\ \\mathbf{v}] = \\lVert \\mathbf{v} \\rVert\\,[0,\\ \\hat{\\mathbf{v}}] ${eq(r.vectorNorm, ...r.direction)} ` +
             `${texNum(r.vectorNorm)}\\,[0,\\ ${texVec(r.direction)}]`,
@@ -692,7 +688,7 @@ export const propertiesScene: SceneDefinition<PropertiesState> = {
       for (const check of CHECKS) {
         const parts = checkParts.get(check);
         if (parts === undefined) continue;
-        renderTex(parts.formula, checkTex(check, r), true);
+        setTex(parts.formula, checkTex(check, r), true);
         const holds = checkHolds(check, r);
         if (holds === undefined) {
           parts.verdict.replaceChildren(
@@ -704,7 +700,7 @@ export const propertiesScene: SceneDefinition<PropertiesState> = {
       }
 
       const differ = !r.abConj.equals(r.aConjBConj, EPS);
-      renderTex(
+      setTex(
         counterFormula,
         `\\begin{aligned} (q_a q_b)^* &${qEq(r.abConj)} ${texQ(r.abConj)} \\\\[0.4em] ` +
           `q_a^* q_b^* &= ${texQ(r.conjugate)}\\,${texQ(r.qb.conjugate())} \\\\ &${qEq(r.aConjBConj)} ${texQ(r.aConjBConj)} \\\\[0.4em] ` +

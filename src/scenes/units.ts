@@ -9,7 +9,7 @@ import "./calculators.css";
 import type { Bilingual, Lang } from "../i18n/lang";
 import { renderTex } from "../lesson/formulas";
 import { Quaternion } from "../math/quaternion";
-import { formulaSlot, mathBox, readoutElement, texQ } from "./calculator";
+import { formulaSlot, mathBox, readoutElement, setTex, texQ } from "./calculator";
 import { el, uniqueId } from "./controls";
 import type { SceneDefinition, SceneInstance } from "./scene";
 
@@ -453,11 +453,11 @@ export const unitsScene: SceneDefinition<UnitsState> = {
 
       const product = productOf(a, b);
       const reverse = productOf(b, a);
-      renderTex(productFormula, `${a} \\cdot ${b} = ${tex(product)}`, true);
+      setTex(productFormula, `${a} \\cdot ${b} = ${tex(product)}`, true);
       reasonText.textContent = t.reason[reasonFor(a, b)](a, b, shown(product));
       swappedText.textContent = t.swapped(shown(product) === shown(reverse));
-      renderTex(swappedFormula, `${b} \\cdot ${a} = ${tex(reverse)}`, true);
-      renderTex(
+      setTex(swappedFormula, `${b} \\cdot ${a} = ${tex(reverse)}`, true);
+      setTex(
         quaternionFormula,
         `${texQ(AS_QUATERNION[a])}\\,${texQ(AS_QUATERNION[b])} = ${texQ(AS_QUATERNION[a].mul(AS_QUATERNION[b]))}`,
         true,

@@ -41,7 +41,8 @@ function radio(container: HTMLElement, group: 0 | 1, unit: Unit): HTMLInputEleme
   return input;
 }
 
-describe("units scene", () => {
+// KaTeX builds many nodes per redraw, which happy-dom does slowly (browsers do not).
+describe("units scene", { timeout: 30_000 }, () => {
   it("keeps its id and needs no WebGL", () => {
     expect(unitsScene.id).toBe("units");
     expect(unitsScene.usesWebGL).toBe(false);
