@@ -54,7 +54,8 @@ export function messageOf(container: HTMLElement, input: HTMLInputElement): HTML
 /**
  * The text of an element with each formula read from KaTeX's MathML (what screen readers get,
  * row by row even in aligned environments) rather than its positioned HTML copy or its TeX
- * source; spaces dropped, the typographic minus read as "-" and ⋅ as "·". So
+ * source; spaces dropped, and the operators MathML spells typographically (− ⋅ ∗ ∣) read as
+ * - · * |. A square root shows as its radicand alone. So
  * `[−41, −4i + 9j − 20k]` on screen becomes "[-41,-4i+9j-20k]".
  */
 export function visibleText(element: Element): string {
@@ -63,7 +64,9 @@ export function visibleText(element: Element): string {
   return (clone.textContent ?? "")
     .replace(/[\s\u200b]/g, "")
     .replace(/\u2212/g, "-")
-    .replace(/\u22c5/g, "·");
+    .replace(/\u22c5/g, "·")
+    .replace(/\u2217/g, "*")
+    .replace(/\u2223/g, "|");
 }
 
 /** The formulas of the whole figure, each normalised by `visibleText`, joined by " | ". */
