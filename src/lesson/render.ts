@@ -1,0 +1,146 @@
+/**
+ * The lesson page as an HTML string: pure (no DOM, no globals), so it runs in the browser and
+ * in Node alike and the page can be prerendered. All text is escaped; the only markup that
+ * passes through is KaTeX's output for TeX written in this repository.
+ *
+ * The figures are empty placeholders, `<div class="figure" data-scene="ID" id="scene-ID">`,
+ * which the page's own code mounts later; the text around each one stands without it.
+ */
+import type { Bilingual, Lang } from "../i18n/lang";
+import { LANGS } from "../i18n/lang";
+import type { SceneId } from "../scenes/registry";
+import { texToHtml } from "./formulas";
+import { escapeHtml, inlineToHtml, typeset } from "./inline";
+import { type Block, FORMULAS, type LessonSection, SECTIONS, WIDE_FORMULAS } from "./sections";
+import { en, type LessonText } from "./text/en";
+import { pl } from "./text/pl";
+
+export const LESSON_TEXT: Bilingual<LessonText> = { pl, en };
+
+/** For <title>. Plain text: escape it if you build HTML from it. */
+export function lessonTitle(lang: Lang): string {
+  return LESSON_TEXT[lang].chrome.pageTitle;
+}
+
+/** For <meta name="description">. Plain text. */
+export function lessonDescription(lang: Lang): string {
+  return LESSON_TEXT[lang].chrome.description;
+}
+
+/** A generic plain-text note for a 3D figure without WebGL, for code that mounts figures. */
+export function figureNeedsWebGLText(lang: Lang): string {
+  return LESSON_TEXT[lang].chrome.figureNeedsWebGL;
+}
+
+/** The id of the element that wraps the lesson (the skip link's target). */
+export const LESSON_MAIN_ID = "lesson-main";
+
+/** The whole page body: skip link, header, main (heading, contents, sections), footer. */
+export function renderLessonHtml(lang: Lang): string {
+  const page = new PageWriter(lang);
+  const { chrome } = page.text;
+  return [
+    `<div class="lesson">`,
+    `<a class="lesson-skip" href="#${LESSON_MAIN_ID}">${page.plain(chrome.skipLink)}</a>`,
+    page.header(),
+    `<main id="${LESSON_MAIN_ID}" class="lesson-main" tabindex="-1">`,
+    `<h1 class="lesson-title">${page.plain(chrome.heading)}</h1>`,
+    `<p class="lesson-lead">${page.inline(chrome.lead)}</p>`,
+    page.contents(),
+    ...SECTIONS.map((section) => page.section(section)),
+    `</main>`,
+    `<footer class="lesson-footer"><p>${page.inline(chrome.credit)}</p></footer>`,
+    `</div>`,
+  ].join("\n");
+}
+
+/** The pieces of the page in one language. */
+class PageWriter {
+  readonly text: LessonText;
+
+  constructor(readonly lang: Lang) {
+    this.text = LESSON_TEXT[lang];
+  }
+
+  /** Plain text for element content. */
+  plain(text: string): string {
+    return escapeHtml(typeset(text, this.lang));
+  }
+
+  /** Text with inline markup ($tex$, **bold**, *italic*). */
+  inline(text: string): string {
+    return inlineToHtml(text, this.lang);
+  }
+
+  header(): string {
+    const links = LANGS.map((target) => {
+      const name = LESSON_TEXT[target].chrome.languageName;
+      const current = target === this.lang ? ` aria-current="page"` : "";
+      return `<li><a href="?lang=${target}" hreflang="${target}" lang="${target}"${current}>${escapeHtml(name)}</a></li>`;
+    });
+    const { chrome } = this.text;
+    return [
+      `<header class="lesson-header">`,
+      `<p class="lesson-site">${this.plain(chrome.siteName)}</p>`,
+      `<nav class="lesson-lang" aria-label="${escapeHtml(chrome.languageNav)}"><ul>${links.join("")}</ul></nav>`,
+      `</header>`,
+    ].join("\n");
+  }
+
+  contents(): string {
+    const items = SECTIONS.map(
+      (section) =>
+        `<li><a href="#${section.id}">${this.plain(this.text.sections[section.id].title)}</a></li>`,
+    );
+    return [
+      `<nav class="lesson-toc" aria-labelledby="lesson-toc-heading">`,
+      `<h2 id="lesson-toc-heading">${this.plain(this.text.chrome.tocHeading)}</h2>`,
+      `<ol>${items.join("")}</ol>`,
+      `</nav>`,
+    ].join("\n");
+  }
+
+  section(section: LessonSection): string {
+    const words = this.text.sections[section.id];
+    const headingId = `${section.id}-title`;
+    const linkLabel = escapeHtml(`${this.text.chrome.sectionLink} ${words.title}`);
+    const lines = [
+      `<section id="${section.id}" class="lesson-section" aria-labelledby="${headingId}" data-rows="${section.rows.join(" ")}">`,
+      `<div class="lesson-heading"><h2 id="${headingId}">${this.plain(words.title)}</h2>` +
+        `<a class="lesson-anchor" href="#${section.id}" aria-label="${linkLabel}">#</a></div>`,
+    ];
+    if (section.beyondLecture) {
+      lines.push(`<p class="lesson-badge"><span>${this.plain(this.text.chrome.beyondLecture)}</span></p>`);
+    }
+    const paragraphs = words.paragraphs as Readonly<Record<string, string>>;
+    for (const block of section.body) lines.push(this.block(block, paragraphs));
+    lines.push(`</section>`);
+    return lines.join("\n");
+  }
+
+  block(block: Block, paragraphs: Readonly<Record<string, string>>): string {
+    switch (block.kind) {
+      case "p":
+        return `<p>${this.inline(paragraphs[block.key])}</p>`;
+      case "formula": {
+        const math = texToHtml(FORMULAS[block.id], true);
+        if (!WIDE_FORMULAS.has(block.id)) return `<div class="lesson-formula">${math}</div>`;
+        const label = escapeHtml(this.text.chrome.wideFormula);
+        return `<div class="lesson-formula" tabindex="0" role="group" aria-label="${label}">${math}</div>`;
+      }
+      case "figure":
+        return this.figure(block.scene);
+    }
+  }
+
+  figure(scene: SceneId): string {
+    const { title, caption } = this.text.figures[scene];
+    return [
+      `<figure class="lesson-figure">`,
+      `<div class="figure" data-scene="${scene}" id="scene-${scene}"></div>`,
+      `<noscript><p class="lesson-figure-note">${this.plain(this.text.chrome.figureNeedsScript)}</p></noscript>`,
+      `<figcaption><span class="lesson-figure-title">${this.inline(title)}</span> ${this.inline(caption)}</figcaption>`,
+      `</figure>`,
+    ].join("\n");
+  }
+}

@@ -1,0 +1,174 @@
+/**
+ * The rendered page: it follows the lecture's outline, mounts every figure once, is well
+ * structured for assistive technology, and speaks the lecture's Polish terms.
+ * Runs in the Node environment: renderLessonHtml must not need a DOM.
+ */
+import { Window } from "happy-dom";
+import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import type { Lang } from "../../src/i18n/lang";
+import {
+  figureNeedsWebGLText,
+  LESSON_MAIN_ID,
+  lessonDescription,
+  lessonTitle,
+  renderLessonHtml,
+} from "../../src/lesson/render";
+import { SECTION_IDS, SECTIONS, sectionOfScene } from "../../src/lesson/sections";
+import { SCENE_IDS } from "../../src/scenes/registry";
+import { readOutline } from "./outline";
+
+const window = new Window();
+afterAll(() => window.happyDOM.close());
+
+const html: Record<Lang, string> = { pl: renderLessonHtml("pl"), en: renderLessonHtml("en") };
+
+// Parsing the page (KaTeX makes it large) is the slow part, so each language is parsed once.
+const parsed = new Map<Lang, HTMLElement>();
+function parse(lang: Lang): HTMLElement {
+  let root = parsed.get(lang);
+  if (!root) {
+    root = window.document.createElement("div") as unknown as HTMLElement;
+    root.innerHTML = html[lang];
+    parsed.set(lang, root);
+  }
+  return root;
+}
+
+/** The page's text with every formula read as its TeX, and spaces normalised. */
+function readableText(lang: Lang): string {
+  const read = (node: Node): string => {
+    if (node.nodeType === 3) return node.textContent ?? "";
+    if (node.nodeType !== 1) return "";
+    const element = node as Element;
+    if (element.classList.contains("katex"))
+      return ` ${element.querySelector("annotation")?.textContent ?? ""} `;
+    return [...element.childNodes].map(read).join("");
+  };
+  return read(parse(lang)).replace(/[\s\u00a0]+/g, " ");
+}
+
+describe("renderLessonHtml", () => {
+  // happy-dom takes seconds for a page this size; do it once, outside the per-test timeout.
+  beforeAll(() => {
+    parse("pl");
+    parse("en");
+  }, 60_000);
+
+  it("runs without a DOM (so the page can be prerendered in Node)", () => {
+    expect(typeof globalThis.document).toBe("undefined");
+    expect(html.pl.length).toBeGreaterThan(10_000);
+  });
+
+  it("covers every OUTLINE row, in the lecture's order", () => {
+    const outlineRows = readOutline().map((row) => row.number);
+    expect(outlineRows).toEqual(Array.from({ length: 20 }, (_, n) => n + 1));
+    const covered = SECTIONS.flatMap((section) => section.rows);
+    expect(new Set(covered)).toEqual(new Set(outlineRows));
+    for (let n = 1; n < covered.length; n++) expect(covered[n]).toBeGreaterThanOrEqual(covered[n - 1]);
+    // Material beyond the lecture comes after the lecture's last row.
+    const firstExtra = SECTIONS.findIndex((section) => section.beyondLecture);
+    expect(SECTIONS.slice(firstExtra).every((section) => section.beyondLecture)).toBe(true);
+  });
+
+  it.each(["pl", "en"] as const)("mounts each registered figure exactly once (%s)", (lang) => {
+    const root = parse(lang);
+    const placeholders = [...root.querySelectorAll("[data-scene]")];
+    expect(placeholders.map((p) => p.getAttribute("data-scene")).sort()).toEqual([...SCENE_IDS].sort());
+    for (const placeholder of placeholders) {
+      const id = placeholder.getAttribute("data-scene");
+      expect(placeholder.id).toBe(`scene-${id}`);
+      expect(placeholder.className).toBe("figure");
+      expect(placeholder.innerHTML).toBe("");
+      const figure = placeholder.closest("figure");
+      expect(figure?.querySelector("figcaption")?.textContent?.trim().length).toBeGreaterThan(40);
+      expect(placeholder.closest("section")?.id).toBe(sectionOfScene(id as (typeof SCENE_IDS)[number]));
+    }
+  });
+
+  it.each(["pl", "en"] as const)("has one h1 and no skipped heading levels (%s)", (lang) => {
+    const levels = [...parse(lang).querySelectorAll("h1, h2, h3, h4, h5, h6")].map((h) =>
+      Number(h.tagName[1]),
+    );
+    expect(levels[0]).toBe(1);
+    expect(levels.filter((level) => level === 1)).toHaveLength(1);
+    for (let n = 1; n < levels.length; n++) expect(levels[n]).toBeLessThanOrEqual(levels[n - 1] + 1);
+  });
+
+  it.each(["pl", "en"] as const)(
+    "gives every section a stable id and a heading that names it (%s)",
+    (lang) => {
+      const root = parse(lang);
+      const sections = [...root.querySelectorAll("section")];
+      expect(sections.map((s) => s.id)).toEqual([...SECTION_IDS]);
+      for (const section of sections) {
+        const heading = root.querySelector(`#${section.getAttribute("aria-labelledby")}`);
+        expect(heading?.tagName).toBe("H2");
+        expect(section.contains(heading)).toBe(true);
+        expect(section.querySelector(`a[href="#${section.id}"]`)).not.toBeNull();
+      }
+      const contents = [...root.querySelectorAll(".lesson-toc a")].map((a) => a.getAttribute("href"));
+      expect(contents).toEqual(SECTION_IDS.map((id) => `#${id}`));
+    },
+  );
+
+  it.each(["pl", "en"] as const)("has the landmarks and a working skip link (%s)", (lang) => {
+    const root = parse(lang);
+    expect(root.querySelectorAll("header, main, footer").length).toBe(3);
+    expect(root.querySelector(`main#${LESSON_MAIN_ID}`)).not.toBeNull();
+    expect(root.querySelector(".lesson-skip")?.getAttribute("href")).toBe(`#${LESSON_MAIN_ID}`);
+    const navNames = [...root.querySelectorAll("nav")].map(
+      (nav) => nav.getAttribute("aria-label") ?? nav.getAttribute("aria-labelledby"),
+    );
+    expect(navNames.every((name) => name !== null && name !== "")).toBe(true);
+    expect(new Set(navNames).size).toBe(navNames.length);
+    const ids = [...root.querySelectorAll("[id]")].map((element) => element.id);
+    expect(new Set(ids).size).toBe(ids.length);
+  });
+
+  it.each(["pl", "en"] as const)(
+    "switches language with links marked by hreflang and aria-current (%s)",
+    (lang) => {
+      const links = [...parse(lang).querySelectorAll(".lesson-lang a")];
+      expect(links.map((a) => a.getAttribute("href"))).toEqual(["?lang=pl", "?lang=en"]);
+      expect(links.map((a) => a.getAttribute("hreflang"))).toEqual(["pl", "en"]);
+      expect(links.map((a) => a.getAttribute("lang"))).toEqual(["pl", "en"]);
+      expect(links.map((a) => a.getAttribute("aria-current"))).toEqual(
+        ["pl", "en"].map((target) => (target === lang ? "page" : null)),
+      );
+    },
+  );
+
+  it("uses the lecture's Polish terms on the Polish page", () => {
+    const text = readableText("pl").toLowerCase();
+    const terms = readOutline().flatMap((row) => row.terms);
+    expect(terms.length).toBeGreaterThan(15);
+    for (const term of terms) {
+      expect(text, term).toContain(term.toLowerCase().replace("ℍ", "\\mathbb{h}"));
+    }
+    // The standards' list, which includes the forms the outline only implies.
+    for (const term of ["kwaternion znormalizowany", "złożenie obrotów", "czysty kwaternion jednostkowy"]) {
+      expect(text, term).toContain(term);
+    }
+  });
+
+  it.each(["pl", "en"] as const)("credits the lecture (%s)", (lang) => {
+    const footer = parse(lang).querySelector("footer")?.textContent ?? "";
+    for (const part of ["Krzysztof Gdawiec", "Grafika czasu rzeczywistego", "Uniwersytet Śląski"]) {
+      expect(footer).toContain(part);
+    }
+  });
+
+  it.each(["pl", "en"] as const)("creates no elements from text and leaks no placeholders (%s)", (lang) => {
+    const root = parse(lang);
+    expect(root.querySelectorAll("script, img, iframe, style, [onerror], [onclick]").length).toBe(0);
+    expect(html[lang]).not.toMatch(/undefined|\[object Object\]|NaN/);
+  });
+
+  it("renders the head strings and the fallback note in each language", () => {
+    expect(lessonTitle("pl")).not.toBe(lessonTitle("en"));
+    expect(lessonDescription("pl").length).toBeGreaterThan(50);
+    expect(lessonDescription("en").length).toBeGreaterThan(50);
+    expect(figureNeedsWebGLText("pl")).toContain("WebGL");
+    expect(figureNeedsWebGLText("en")).toContain("WebGL");
+  });
+});
