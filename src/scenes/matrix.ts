@@ -1,20 +1,408 @@
-// Placeholder until the figure is built: it only reserves the id in the registry.
-import type { SceneDefinition } from "./scene";
+/**
+ * The rotation matrix of the lecture (row 18): for |q| = 1, q p q⁻¹ = diag(1, R)·(0, x_p, y_p, z_p)ᵀ
+ * with
+ *   R = [1 − 2(y² + z²)  2(xy − sz)  2(xz + sy); 2(xy + sz)  1 − 2(x² + z²)  2(yz − sx);
+ *        2(xz − sy)  2(yz + sx)  1 − 2(x² + y²)].
+ *
+ * The figure shows R's entries live from q (`toMatrix3`), beside the slide's symbolic form,
+ * draws R's columns as the images of i, j and k (over the faint original basis), and shows
+ * that R·p and the sandwich q p q⁻¹, computed independently, are the same vector.
+ */
+import type { Bilingual, Lang } from "../i18n/lang";
+import { renderTex, texNumber, texQuaternion } from "../lesson/formulas";
+import { roundedNumber } from "../math/notation";
+import { Quaternion, type Vec3 } from "../math/quaternion";
+import { norm3, scale3, sub3 } from "../math/vec3";
+import { formatVector } from "./axis-angle";
+import { el, type Field, slider, vectorField } from "./controls";
+import { PALETTE } from "./palette";
+import { MAX_ANGLE, mergeRotationState } from "./rotation";
+import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
+import { enableDrag, GrabHandle } from "./three/drag";
+import type { ViewEnvironment } from "./three/environment";
+import { Arrow, AXIS_COLOURS, Axes } from "./three/helpers";
+import type { LegendItem } from "./three/legend";
+import { ThreeView } from "./three/view";
+import "./rotation.css";
+import "./matrix.css";
 
-export const matrixScene: SceneDefinition<Record<string, never>> = {
-  id: "matrix",
-  usesWebGL: false,
-  defaultState: () => ({}),
-  create(container) {
-    container.textContent = "matrix";
-    return {
-      setState() {},
-      getState: () => ({}),
-      describe: () => "",
-      render() {},
-      dispose() {
-        container.textContent = "";
-      },
-    };
+export interface MatrixState {
+  axis: Vec3;
+  /** θ in degrees, −360..360. */
+  angleDeg: number;
+  p: Vec3;
+}
+
+/** A dragged p stays within this length, so it cannot leave the picture. */
+const DRAG_LIMIT = 2.5;
+/** Agreement of R·p and q p q⁻¹ beyond this would mean a bug, not rounding. */
+const AGREEMENT = 1e-9;
+
+export function defaultMatrixState(): MatrixState {
+  // A quarter turn about (1, 0, 1): every basis vector moves somewhere new (an axis along i,
+  // j or k would leave one where it was, hiding the faint original under its image), and the
+  // entries are simple, 0, ±0.5 and ±0.707.
+  return { axis: [1, 0, 1], angleDeg: 90, p: [1, 0.5, 0] };
+}
+
+/** `patch` over `base`, keeping each key whose new value is invalid (see mergeRotationState). */
+export function mergeMatrixState(base: MatrixState, patch: unknown): MatrixState {
+  const merged = mergeRotationState({ ...base, inverse: false }, patch);
+  return { axis: merged.axis, angleDeg: merged.angleDeg, p: merged.p };
+}
+
+export interface MatrixNumbers {
+  q: Quaternion;
+  /** R, row-major, from q by the slide's formula. */
+  matrix: number[];
+  /** The columns of R: the images of i, j, k. */
+  columns: [Vec3, Vec3, Vec3];
+  /** R·p, as a matrix times a column. */
+  matrixTimesP: Vec3;
+  /** q p q⁻¹, multiplied out as two Hamilton products. */
+  sandwich: Quaternion;
+  /** The largest difference between R·p and q p q⁻¹ (scalar part included, which should be 0). */
+  difference: number;
+}
+
+export function matrixNumbers(state: MatrixState): MatrixNumbers {
+  const q = Quaternion.fromAxisAngle(state.axis, (state.angleDeg * Math.PI) / 180);
+  const m = q.toMatrix3();
+  const column = (c: number): Vec3 => [m[c], m[3 + c], m[6 + c]];
+  const [px, py, pz] = state.p;
+  const matrixTimesP: Vec3 = [
+    m[0] * px + m[1] * py + m[2] * pz,
+    m[3] * px + m[4] * py + m[5] * pz,
+    m[6] * px + m[7] * py + m[8] * pz,
+  ];
+  const sandwich = q.mul(Quaternion.pure(state.p)).mul(q.inverse());
+  const difference = Math.max(
+    Math.abs(sandwich.s),
+    ...sandwich.vector.map((c, n) => Math.abs(c - matrixTimesP[n])),
+  );
+  return { q, matrix: m, columns: [column(0), column(1), column(2)], matrixTimesP, sandwich, difference };
+}
+
+interface Text {
+  sentence(angle: string, axis: string, columns: [string, string, string], p: string, rp: string): string;
+  disagree(sandwich: string): string;
+  axis: string;
+  angle: string;
+  vector: string;
+  dragHint: string;
+  canvasLabel: string;
+  noWebGL: string;
+  legendColumn(n: number, basis: string): string;
+  legendBefore: string;
+  legendAxis: string;
+  legendP: string;
+  legendRp: string;
+  numbersHeading: string;
+  columnsHeading: string;
+  columnNote(basis: string, v: string): string;
+  agree(difference: string): string;
+  agreeExactly: string;
+  differ(difference: string): string;
+}
+
+const BASIS = ["i", "j", "k"] as const;
+
+const TEXT: Bilingual<Text> = {
+  en: {
+    sentence: (angle, axis, [ri, rj, rk], p, rp) =>
+      `R for ${angle}° about ${axis} has the columns R·i = ${ri}, R·j = ${rj}, R·k = ${rk}; R·p = ${rp} for p = ${p}, the same as q p q⁻¹`,
+    disagree: (sandwich) => `, but q p q⁻¹ gives ${sandwich}`,
+    axis: "Rotation axis v̂",
+    angle: "Angle θ",
+    vector: "Vector p",
+    dragHint: "Drag the tip of p to move it; drag anywhere else to turn the view.",
+    canvasLabel:
+      "3D view: the basis vectors i, j, k faint, their images R·i, R·j, R·k (the columns of R), the rotation axis v̂, and the vectors p and R·p. The same numbers are written out below the picture.",
+    noWebGL: "This 3D figure needs WebGL, which this browser has turned off. The numbers below still work.",
+    legendColumn: (n, basis) => `${basis} → R·${basis}, column ${n} of R`,
+    legendBefore: "faint: i, j, k before the rotation",
+    legendAxis: "v̂, the rotation axis",
+    legendP: "p",
+    legendRp: "R·p = q p q⁻¹",
+    numbersHeading: "The numbers",
+    columnsHeading: "The columns of R are where i, j and k go:",
+    columnNote: (basis, v) => `R·${basis} = ${v}`,
+    agree: (difference) =>
+      `✓ R·p and q p q⁻¹ are the same vector: they differ by at most ${difference}, which is rounding.`,
+    agreeExactly: "✓ R·p and q p q⁻¹ are exactly the same vector.",
+    differ: (difference) => `✗ R·p and q p q⁻¹ differ by ${difference}.`,
   },
+  pl: {
+    sentence: (angle, axis, [ri, rj, rk], p, rp) =>
+      `Macierz obrotu R dla obrotu o ${angle}° wokół osi ${axis} ma kolumny R·i = ${ri}, R·j = ${rj}, R·k = ${rk}; R·p = ${rp} dla p = ${p}, tak samo jak q p q⁻¹`,
+    disagree: (sandwich) => `, ale q p q⁻¹ daje ${sandwich}`,
+    axis: "Oś obrotu v̂",
+    angle: "Kąt θ",
+    vector: "Wektor p",
+    dragHint: "Przeciągnij grot wektora p, aby go przesunąć; przeciągnij w innym miejscu, aby obrócić widok.",
+    canvasLabel:
+      "Widok 3D: blade wektory bazy i, j, k, ich obrazy R·i, R·j, R·k (kolumny macierzy R), oś obrotu v̂ oraz wektory p i R·p. Te same liczby są wypisane pod rysunkiem.",
+    noWebGL:
+      "Ten rysunek 3D wymaga WebGL, który ta przeglądarka ma wyłączony. Liczby poniżej nadal działają.",
+    legendColumn: (n, basis) => `${basis} → R·${basis}, kolumna ${n} macierzy R`,
+    legendBefore: "blade: i, j, k przed obrotem",
+    legendAxis: "v̂, oś obrotu",
+    legendP: "p",
+    legendRp: "R·p = q p q⁻¹",
+    numbersHeading: "Liczby",
+    columnsHeading: "Kolumny macierzy R to obrazy wektorów i, j oraz k:",
+    columnNote: (basis, v) => `R·${basis} = ${v}`,
+    agree: (difference) =>
+      `✓ R·p i q p q⁻¹ to ten sam wektor: różnią się co najwyżej o ${difference}, czyli tylko zaokrągleniem.`,
+    agreeExactly: "✓ R·p i q p q⁻¹ to dokładnie ten sam wektor.",
+    differ: (difference) => `✗ R·p i q p q⁻¹ różnią się o ${difference}.`,
+  },
+};
+
+/** The readout, e.g. "R for 120° about (1, 1, 1) has the columns R·i = (0, 1, 0), …". */
+export function describeMatrix(state: MatrixState, lang: Lang): string {
+  const n = matrixNumbers(state);
+  const text = TEXT[lang];
+  const sentence = text.sentence(
+    roundedNumber(state.angleDeg, 1),
+    formatVector(state.axis),
+    [formatVector(n.columns[0]), formatVector(n.columns[1]), formatVector(n.columns[2])],
+    formatVector(state.p),
+    formatVector(n.matrixTimesP),
+  );
+  return n.difference <= AGREEMENT ? sentence : sentence + text.disagree(formatVector(n.sandwich.vector));
+}
+
+/** "2.2 × 10⁻¹⁶" for the agreement note. */
+function scientific(x: number): string {
+  const [mantissa, exponent] = x.toExponential(1).split("e");
+  const superscript = Number(exponent)
+    .toString()
+    .replace(/-/g, "⁻")
+    .replace(/\d/g, (d) => "⁰¹²³⁴⁵⁶⁷⁸⁹"[Number(d)]);
+  return `${mantissa} × 10${superscript}`;
+}
+
+const SYMBOLIC_R = [
+  "R = \\begin{bmatrix}",
+  "1 - 2(y^2 + z^2) & 2(xy - sz) & 2(xz + sy)\\\\",
+  "2(xy + sz) & 1 - 2(x^2 + z^2) & 2(yz - sx)\\\\",
+  "2(xz - sy) & 2(yz + sx) & 1 - 2(x^2 + y^2)",
+  "\\end{bmatrix}",
+].join("");
+
+function texMatrix(m: readonly number[]): string {
+  const rows = [0, 1, 2].map((r) => [0, 1, 2].map((c) => texNumber(m[3 * r + c])).join(" & "));
+  return `\\begin{bmatrix}${rows.join("\\\\")}\\end{bmatrix}`;
+}
+
+function texColumn(v: Vec3): string {
+  return `\\begin{bmatrix}${v.map((c) => texNumber(c)).join("\\\\")}\\end{bmatrix}`;
+}
+
+export function createMatrixScene(
+  container: HTMLElement,
+  initial: MatrixState,
+  context: SceneContext<MatrixState>,
+  environment?: Partial<ViewEnvironment>,
+): SceneInstance<MatrixState> {
+  const { lang } = context;
+  const text = TEXT[lang];
+  let state = mergeMatrixState(defaultMatrixState(), initial);
+
+  // ------------------------------------------------------------------ the 3D view
+  const figure = el("div", { class: "rot-figure" });
+  const legend: LegendItem[] = [
+    ...AXIS_COLOURS.map((colour, n) => ({ colour, label: text.legendColumn(n + 1, BASIS[n]) })),
+    { colour: "#555555", label: text.legendBefore, style: "faint" as const },
+    { colour: PALETTE.rotationAxis, label: text.legendAxis },
+    { colour: PALETTE.vector, label: text.legendP },
+    { colour: PALETTE.result, label: text.legendRp },
+  ];
+  const view = new ThreeView(figure, {
+    label: text.canvasLabel,
+    fallbackText: text.noWebGL,
+    camera: { position: [3.7, 2.4, 2.1], target: [0, 0, 0.15] },
+    narrowAspect: 1,
+    legend,
+    environment,
+  });
+  const before = new Axes({ length: 1, opacity: 0.3, labels: BASIS, negative: false });
+  const columns = AXIS_COLOURS.map(
+    (colour, n) => new Arrow({ colour, label: `R·${BASIS[n]}`, radius: 0.02, headLength: 0.13 }),
+  );
+  const axisArrow = new Arrow({ colour: PALETTE.rotationAxis, label: "v̂", radius: 0.009, headLength: 0.12 });
+  const pArrow = new Arrow({ colour: PALETTE.vector, label: "p" });
+  const rpArrow = new Arrow({ colour: PALETTE.result, label: "R·p" });
+  const grab = new GrabHandle();
+  view.add(before, axisArrow, ...columns, pArrow, rpArrow, grab);
+
+  // ------------------------------------------------------------------ controls
+  const setState = (next: MatrixState): void => {
+    if (sameState(next, state)) return;
+    state = next;
+    update();
+    context.onStateChange?.(getState());
+  };
+  const axisField: Field<Vec3> = vectorField({
+    label: text.axis,
+    value: state.axis,
+    lang,
+    nonZero: true,
+    onValid: (axis) => setState({ ...state, axis }),
+  });
+  const angleField = slider({
+    label: text.angle,
+    min: -MAX_ANGLE,
+    max: MAX_ANGLE,
+    step: 1,
+    value: state.angleDeg,
+    unit: "°",
+    onInput: (angleDeg) => setState({ ...state, angleDeg }),
+  });
+  const pField: Field<Vec3> = vectorField({
+    label: text.vector,
+    value: state.p,
+    lang,
+    onValid: (p) => setState({ ...state, p }),
+  });
+
+  // ------------------------------------------------------------------ numbers and readout
+  const formulas = {
+    q: el("div", { class: "rot-math" }),
+    symbolic: el("div", { class: "rot-math mx-matrix mx-symbolic" }),
+    numeric: el("div", { class: "rot-math mx-matrix" }),
+    product: el("div", { class: "rot-math" }),
+    sandwich: el("div", { class: "rot-math" }),
+  };
+  const columnList = el("ul", { class: "mx-columns" });
+  const agreement = el("p", { class: "rot-note" });
+  const readout = el("p", { class: "rot-readout", role: "status" });
+  renderTex(formulas.symbolic, SYMBOLIC_R, true);
+
+  const root = el(
+    "div",
+    { class: "rot-scene mx-scene" },
+    figure,
+    el("p", { class: "rot-hint" }, text.dragHint),
+    el("div", { class: "rot-controls" }, axisField.element, pField.element, angleField.element),
+    el(
+      "section",
+      { class: "rot-numbers", "aria-label": text.numbersHeading },
+      formulas.q,
+      el("div", { class: "mx-matrices" }, formulas.symbolic, formulas.numeric),
+      el("p", { class: "rot-note" }, text.columnsHeading),
+      columnList,
+      formulas.product,
+      formulas.sandwich,
+      agreement,
+    ),
+    readout,
+  );
+  container.replaceChildren(root);
+
+  const stopDrag = enableDrag(view, {
+    handle: grab,
+    point: () => state.p,
+    onDrag: (to) => {
+      const length = norm3(to);
+      const limited = length > DRAG_LIMIT ? scale3(to, DRAG_LIMIT / length) : to;
+      const p: Vec3 = [round2(limited[0]), round2(limited[1]), round2(limited[2])];
+      if (norm3(sub3(p, state.p)) === 0) return;
+      pField.set(p);
+      setState({ ...state, p });
+    },
+  });
+
+  // ------------------------------------------------------------------ updating
+  function update(): void {
+    const n = matrixNumbers(state);
+    const unitAxis = scale3(state.axis, 1 / norm3(state.axis));
+    axisArrow.setVector(scale3(unitAxis, 3), scale3(unitAxis, -1.4));
+    n.columns.forEach((column, c) => {
+      columns[c].setVector(column);
+    });
+    pArrow.setVector(state.p);
+    rpArrow.setVector(n.matrixTimesP);
+    grab.setPoint(state.p);
+    view.requestRender();
+
+    const { s, x, y, z } = n.q;
+    const halfAngle = texNumber(state.angleDeg / 2, 1);
+    renderTex(
+      formulas.q,
+      [
+        "\\begin{aligned}",
+        `q &= [\\cos ${halfAngle}^\\circ,\\ \\sin ${halfAngle}^\\circ\\,\\hat v] = ${texQuaternion(n.q)}\\\\`,
+        `&= [s,\\ xi + yj + zk]\\\\`,
+        `s &= ${texNumber(s)},\\ x = ${texNumber(x)},\\ y = ${texNumber(y)},\\ z = ${texNumber(z)}`,
+        "\\end{aligned}",
+      ].join(""),
+      true,
+    );
+    renderTex(formulas.numeric, `R = ${texMatrix(n.matrix)}`, true);
+    columnList.replaceChildren(
+      ...n.columns.map((column, c) => {
+        const swatch = el("span", { class: "three-legend-swatch", "aria-hidden": "true" });
+        swatch.style.setProperty("--swatch", AXIS_COLOURS[c]);
+        return el("li", {}, swatch, text.columnNote(BASIS[c], formatVector(column)));
+      }),
+    );
+    renderTex(
+      formulas.product,
+      `\\begin{aligned}R\\,p &= ${texMatrix(n.matrix)}${texColumn(state.p)}\\\\&= ${texColumn(n.matrixTimesP)}\\end{aligned}`,
+      true,
+    );
+    renderTex(formulas.sandwich, `q\\,p\\,q^{-1} = ${texQuaternion(n.sandwich)}`, true);
+    const agree = n.difference <= AGREEMENT;
+    agreement.dataset.agree = String(agree);
+    agreement.textContent = !agree
+      ? text.differ(scientific(n.difference))
+      : n.difference === 0
+        ? text.agreeExactly
+        : text.agree(scientific(n.difference));
+    readout.textContent = describeMatrix(state, lang);
+  }
+
+  function getState(): MatrixState {
+    return { axis: [...state.axis], angleDeg: state.angleDeg, p: [...state.p] };
+  }
+
+  update();
+
+  return {
+    setState(patch) {
+      state = mergeMatrixState(state, patch);
+      axisField.set(state.axis);
+      angleField.set(state.angleDeg);
+      pField.set(state.p);
+      update();
+    },
+    getState,
+    describe: () => describeMatrix(state, lang),
+    render: () => view.requestRender(),
+    dispose() {
+      stopDrag();
+      view.dispose();
+      container.replaceChildren();
+    },
+  };
+}
+
+function sameState(a: MatrixState, b: MatrixState): boolean {
+  return (
+    a.angleDeg === b.angleDeg && a.axis.every((c, n) => c === b.axis[n]) && a.p.every((c, n) => c === b.p[n])
+  );
+}
+
+function round2(n: number): number {
+  const r = Math.round(n * 100) / 100;
+  return r === 0 ? 0 : r;
+}
+
+export const matrixScene: SceneDefinition<MatrixState> = {
+  id: "matrix",
+  usesWebGL: true,
+  defaultState: defaultMatrixState,
+  create: (container, initial, context) => createMatrixScene(container, initial, context),
 };

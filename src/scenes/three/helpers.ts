@@ -49,6 +49,8 @@ export interface ArrowOptions {
   headLength?: number;
   /** Label height in CSS pixels. */
   labelPixels?: number;
+  /** Default: "outline" for faint arrows (readable text on a pale object), else "solid". */
+  labelStyle?: "solid" | "outline";
 }
 
 /** The thinnest a shaft may look, in CSS pixels of radius, however small the figure. */
@@ -84,10 +86,13 @@ export class Arrow extends Group implements PixelSized {
     this.head = new Mesh(headGeometry, basicMaterial(options.colour, opacity));
     this.add(this.shaft, this.head);
     if (options.label !== undefined) {
+      const style = options.labelStyle ?? (opacity < 1 ? "outline" : "solid");
       this.label = new Label(options.label, {
         colour: options.colour,
-        opacity,
+        // An outlined label is the faint cue itself; its text stays at full strength.
+        opacity: style === "outline" ? 1 : opacity,
         pixelHeight: options.labelPixels,
+        style,
       });
       this.add(this.label);
     }

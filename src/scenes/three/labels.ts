@@ -33,7 +33,14 @@ export interface LabelOptions {
   pixelHeight?: number;
   /** 0..1; faint labels for "before" objects. */
   opacity?: number;
+  /**
+   * "solid": text on a pill of the colour. "outline": dark text on white inside a ring of the
+   * colour, for faint objects, whose label must stay readable although the object is pale.
+   */
+  style?: "solid" | "outline";
 }
+
+const INK = "#1b1f24";
 
 /** WCAG relative luminance of `#rrggbb`. */
 export function luminance(colour: string): number {
@@ -55,6 +62,7 @@ export class Label extends Sprite implements PixelSized {
   private readonly texture: CanvasTexture;
   private readonly pixelHeight: number;
   private readonly colour: string;
+  private readonly outline: boolean;
   private text = "";
   private worldPerPixel = DEFAULT_WORLD_PER_PIXEL;
 
@@ -74,6 +82,7 @@ export class Label extends Sprite implements PixelSized {
     this.texture = texture;
     this.pixelHeight = options.pixelHeight ?? 22;
     this.colour = options.colour;
+    this.outline = options.style === "outline";
     this.setText(text);
   }
 
@@ -102,11 +111,24 @@ export class Label extends Sprite implements PixelSized {
     if (context) {
       context.clearRect(0, 0, width, height);
       context.font = FONT;
+      const ring = this.outline ? 7 : 0;
       context.fillStyle = this.colour;
       context.beginPath();
       context.roundRect(1, 1, width - 2, height - 2, height / 2 - 1);
       context.fill();
-      context.fillStyle = textColourOn(this.colour);
+      if (this.outline) {
+        context.fillStyle = "#ffffff";
+        context.beginPath();
+        context.roundRect(
+          1 + ring,
+          1 + ring,
+          width - 2 - 2 * ring,
+          height - 2 - 2 * ring,
+          height / 2 - 1 - ring,
+        );
+        context.fill();
+      }
+      context.fillStyle = this.outline ? INK : textColourOn(this.colour);
       context.textAlign = "center";
       context.textBaseline = "middle";
       context.fillText(text, width / 2, height / 2 + FONT_PX * 0.04);
