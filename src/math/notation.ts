@@ -124,31 +124,39 @@ function readSum(reader: Reader, vectorOnly: boolean, seen: string[]): Component
     const partStart = reader.pos;
     const magnitude = reader.readNumber();
     reader.skipSpace();
+    let times = false;
     if (magnitude !== undefined && reader.peek() === "*") {
       reader.pos++;
       reader.skipSpace();
+      times = true;
     }
-    const unit = reader.peek().toLowerCase();
+    // A run of letters is one word: `Infinity` is refused as a whole, not read as i + "nfinity".
+    const word = /^\p{L}*/u.exec(reader.rest())?.[0] ?? "";
+    const unit = word.toLowerCase();
     let index: number;
     if (unit === "i" || unit === "j" || unit === "k") {
       reader.pos++;
       index = UNIT_INDEX[unit];
-    } else if (/\p{L}/u.test(unit)) {
-      throw reader.fail(`unknown unit "${reader.peek()}": the units are i, j and k`);
+    } else if (word !== "") {
+      throw reader.fail(`unknown unit "${word}": the units are i, j and k`, reader.pos + word.length);
+    } else if (times) {
+      throw reader.fail("expected i, j or k after *");
     } else if (magnitude === undefined) {
       throw reader.fail(vectorOnly ? "expected a term such as 3j" : "expected a number or i, j, k");
     } else if (vectorOnly && first && magnitude === 0 && reader.peek() === "]") {
       // `[s, 0]`: the slides' [s, v] with v the zero vector, written as a bare zero.
       break;
     } else if (vectorOnly) {
+      const end = reader.pos;
       reader.pos = partStart;
-      throw reader.fail("the vector part takes terms with i, j or k only");
+      throw reader.fail("the vector part takes terms with i, j or k only", end);
     } else {
       index = 0;
     }
     if (seen[index] !== "") {
+      const end = reader.pos;
       reader.pos = partStart;
-      throw reader.fail(`the ${PART_NAMES[index]} part is given twice`);
+      throw reader.fail(`the ${PART_NAMES[index]} part is given twice`, end);
     }
     seen[index] = PART_NAMES[index];
     result[index] = sign * (magnitude ?? 1);
@@ -183,7 +191,7 @@ class Reader {
     const value = Number(match[0]);
     if (!Number.isFinite(value)) {
       this.pos -= match[0].length;
-      throw this.fail("the number is too large");
+      throw this.fail("the number is too large", this.pos + match[0].length);
     }
     return value;
   }
@@ -202,15 +210,24 @@ class Reader {
     }
     return sign * n;
   }
-  fail(reason: string): QuaternionError {
-    return parseError(this.original, this.pos, reason);
+  /** An error at the current position; `end`, when known, ends the unreadable part. */
+  fail(reason: string, end?: number): QuaternionError {
+    return parseError(this.original, this.pos, reason, end);
   }
 }
 
-/** The fragment named in the message: the next word-ish run from where reading stopped. */
-function parseError(text: string, position: number, reason: string): QuaternionError {
+/**
+ * The fragment named in the message: the unreadable part when the reader knows where it ends
+ * (a number, a word, a term), otherwise the next word-ish run from where reading stopped.
+ */
+function parseError(text: string, position: number, reason: string, end?: number): QuaternionError {
   const tail = text.slice(position);
-  const fragment = tail === "" ? "" : (/^\S{1,12}/.exec(tail.trimStart())?.[0] ?? tail.slice(0, 12));
+  const fragment =
+    end !== undefined
+      ? text.slice(position, end).trim()
+      : tail === ""
+        ? ""
+        : (/^\S{1,12}/.exec(tail.trimStart())?.[0] ?? tail.slice(0, 12));
   const where = fragment === "" ? "at the end" : `at "${fragment}" (position ${position + 1})`;
   const shown = text.length > 40 ? `${text.slice(0, 40)}…` : text;
   return new QuaternionError(

@@ -36,17 +36,21 @@ export class Quaternion {
   readonly y: number;
   readonly z: number;
 
-  /** q = s + xi + yj + zk. Throws QuaternionError("non-finite") for NaN or ±Infinity. */
+  /**
+   * q = s + xi + yj + zk. Throws QuaternionError("non-finite") for NaN, ±Infinity or a value
+   * that is not a number; `detail` names the component.
+   */
   constructor(s: number, x: number, y: number, z: number) {
-    const values = [s, x, y, z];
-    for (let n = 0; n < 4; n++) {
-      if (typeof values[n] !== "number" || !Number.isFinite(values[n])) {
-        throw new QuaternionError(
-          "non-finite",
-          COMPONENT_NAMES[n],
-          `Quaternion component ${COMPONENT_NAMES[n]} must be a finite number, got ${String(values[n])}`,
-        );
-      }
+    // Number.isFinite is false for non-numbers too. The fast path allocates nothing, because
+    // every product and sum of the class goes through here.
+    if (!(Number.isFinite(s) && Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) {
+      const values = [s, x, y, z];
+      const n = values.findIndex((value) => !Number.isFinite(value));
+      throw new QuaternionError(
+        "non-finite",
+        COMPONENT_NAMES[n],
+        `Quaternion component ${COMPONENT_NAMES[n]} must be a finite number, got ${describeValue(values[n])}`,
+      );
     }
     this.s = s;
     this.x = x;
@@ -71,19 +75,22 @@ export class Quaternion {
    */
   static fromAxisAngle(axis: Vec3, angle: number): Quaternion {
     checkVector(axis, "axis");
-    if (typeof angle !== "number" || !Number.isFinite(angle)) {
+    if (!Number.isFinite(angle)) {
       throw new QuaternionError(
         "non-finite",
         "angle",
-        `The rotation angle must be a finite number, got ${String(angle)}`,
+        `The rotation angle must be a finite number, got ${describeValue(angle)}`,
       );
     }
     const length = scaledHypot(axis[0], axis[1], axis[2], 0);
     if (length === 0) {
       throw new QuaternionError("zero-axis", "axis", "The rotation axis must not be the zero vector");
     }
-    const k = Math.sin(angle / 2) / length;
-    return new Quaternion(Math.cos(angle / 2), axis[0] * k, axis[1] * k, axis[2] * k);
+    // Normalise the axis before scaling by sin ½θ: sin ½θ / length would overflow for an axis
+    // as short as 1e-310, which is still a direction.
+    const [ux, uy, uz] = direction(axis[0], axis[1], axis[2]);
+    const sin = Math.sin(angle / 2);
+    return new Quaternion(Math.cos(angle / 2), ux * sin, uy * sin, uz * sin);
   }
 
   /** The pure quaternion [0, v] that carries the vector v. */
@@ -113,16 +120,23 @@ export class Quaternion {
 
   /** [s_a ± s_b, a ± b] */
   add(b: Quaternion): Quaternion {
-    return new Quaternion(this.s + b.s, this.x + b.x, this.y + b.y, this.z + b.z);
+    return result(this.s + b.s, this.x + b.x, this.y + b.y, this.z + b.z, "add");
   }
 
   sub(b: Quaternion): Quaternion {
-    return new Quaternion(this.s - b.s, this.x - b.x, this.y - b.y, this.z - b.z);
+    return result(this.s - b.s, this.x - b.x, this.y - b.y, this.z - b.z, "sub");
   }
 
-  /** λ[s, v] = [λs, λv] */
+  /** λ[s, v] = [λs, λv]. Throws for a non-finite λ (`detail` "factor") and on overflow. */
   scale(k: number): Quaternion {
-    return new Quaternion(this.s * k, this.x * k, this.y * k, this.z * k);
+    if (!Number.isFinite(k)) {
+      throw new QuaternionError(
+        "non-finite",
+        "factor",
+        `The scale factor must be a finite number, got ${describeValue(k)}`,
+      );
+    }
+    return result(this.s * k, this.x * k, this.y * k, this.z * k, "scale");
   }
 
   negate(): Quaternion {
@@ -137,11 +151,12 @@ export class Quaternion {
    */
   mul(b: Quaternion): Quaternion {
     const { s, x, y, z } = this;
-    return new Quaternion(
+    return result(
       s * b.s - x * b.x - y * b.y - z * b.z,
       s * b.x + x * b.s + y * b.z - z * b.y,
       s * b.y - x * b.z + y * b.s + z * b.x,
       s * b.z + x * b.y - y * b.x + z * b.s,
+      "mul",
     );
   }
 
@@ -157,13 +172,14 @@ export class Quaternion {
 
   /** s_a s_b + a·b, the 4D dot product; for unit quaternions cos of half the angle between them. */
   dot(b: Quaternion): number {
-    return this.s * b.s + this.x * b.x + this.y * b.y + this.z * b.z;
+    const d = this.s * b.s + this.x * b.x + this.y * b.y + this.z * b.z;
+    if (!Number.isFinite(d)) throw overflow("dot");
+    return d;
   }
 
   /** q' = q / |q|. Throws for the zero quaternion, which has no direction. */
   normalize(): Quaternion {
-    const n = this.nonZeroNorm("normalize");
-    return new Quaternion(this.s / n, this.x / n, this.y / n, this.z / n);
+    return this.unit("normalize");
   }
 
   /**
@@ -172,7 +188,8 @@ export class Quaternion {
    */
   inverse(): Quaternion {
     const n = this.nonZeroNorm("inverse");
-    return new Quaternion(this.s / n / n, -this.x / n / n, -this.y / n / n, -this.z / n / n);
+    // Finite unless |q| is subnormal (below about 1e-308), where 1/|q| itself overflows.
+    return result(this.s / n / n, -this.x / n / n, -this.y / n / n, -this.z / n / n, "inverse");
   }
 
   /**
@@ -189,8 +206,8 @@ export class Quaternion {
 
   /** True when q and b rotate every vector alike: b = λq for some λ ≠ 0 (this includes −q). */
   sameRotation(b: Quaternion, eps = 1e-12): boolean {
-    const u = this.normalize();
-    const v = b.normalize();
+    const u = this.unit("sameRotation");
+    const v = b.unit("sameRotation");
     return u.equals(v, eps) || u.equals(v.negate(), eps);
   }
 
@@ -205,7 +222,7 @@ export class Quaternion {
   rotate(p: Vec3): Vec3 {
     checkVector(p, "vector");
     const out: [number, number, number] = [0, 0, 0];
-    rotateInto(out, this.normalize().toArray(), p);
+    rotateInto(out, this.unit("rotate").toArray(), p);
     return checkResult(out);
   }
 
@@ -213,7 +230,7 @@ export class Quaternion {
   rotateInverse(p: Vec3): Vec3 {
     checkVector(p, "vector");
     const out: [number, number, number] = [0, 0, 0];
-    rotateInto(out, this.normalize().conjugate().toArray(), p);
+    rotateInto(out, this.unit("rotateInverse").conjugate().toArray(), p);
     return checkResult(out);
   }
 
@@ -225,7 +242,7 @@ export class Quaternion {
    * Its columns are the images of the basis vectors i, j, k.
    */
   toMatrix3(): number[] {
-    const { s, x, y, z } = this.normalize();
+    const { s, x, y, z } = this.unit("toMatrix3");
     // biome-ignore format: the rows of the matrix as on the slide
     return [
       1 - 2 * (y * y + z * z), 2 * (x * y - s * z), 2 * (x * z + s * y),
@@ -254,15 +271,16 @@ export class Quaternion {
 
   /**
    * The axis v̂ and angle θ with q/|q| = [cos ½θ, sin ½θ v̂], θ in [0, 2π].
-   * θ = 2·atan2(‖v‖, s) stays accurate near 0 and π, where acos would not. For the identity
-   * (no vector part) the axis is arbitrary and reported as (1, 0, 0).
-   * −q gives 2π − θ about −v̂: the same rotation (the double cover).
+   * θ = 2·atan2(‖v‖, s) stays accurate near 0 and π, where acos would not. Without a vector
+   * part the axis is arbitrary and reported as (1, 0, 0): angle 0 for q = [1, 0] and 2π for
+   * q = [−1, 0]. −q gives 2π − θ about −v̂: the same rotation (the double cover).
    */
   toAxisAngle(): { axis: Vec3; angle: number } {
-    const { s, x, y, z } = this.normalize();
+    const { s, x, y, z } = this.unit("toAxisAngle");
     const length = scaledHypot(x, y, z, 0);
-    if (length === 0) return { axis: [1, 0, 0], angle: 0 };
-    return { axis: [x / length, y / length, z / length], angle: 2 * Math.atan2(length, s) };
+    const angle = 2 * Math.atan2(length, s);
+    if (length === 0) return { axis: [1, 0, 0], angle };
+    return { axis: direction(x, y, z), angle };
   }
 
   /**
@@ -272,15 +290,15 @@ export class Quaternion {
    * has unit norm.
    */
   slerp(b: Quaternion, t: number): Quaternion {
-    if (typeof t !== "number" || !Number.isFinite(t)) {
+    if (!Number.isFinite(t)) {
       throw new QuaternionError(
         "non-finite",
         "t",
-        `The slerp parameter must be a finite number, got ${String(t)}`,
+        `The slerp parameter must be a finite number, got ${describeValue(t)}`,
       );
     }
-    const u = this.normalize();
-    let v = b.normalize();
+    const u = this.unit("slerp");
+    let v = b.unit("slerp");
     let cos = u.dot(v);
     if (cos < 0) {
       v = v.negate();
@@ -306,16 +324,57 @@ export class Quaternion {
     return formatComponents(this.s, this.x, this.y, this.z);
   }
 
-  private nonZeroNorm(operation: string): number {
+  /** q/|q|; for the zero quaternion an error that names the operation the caller asked for. */
+  private unit(operation: ZeroOperation): Quaternion {
+    const n = this.nonZeroNorm(operation);
+    return new Quaternion(this.s / n, this.x / n, this.y / n, this.z / n);
+  }
+
+  private nonZeroNorm(operation: ZeroOperation): number {
     const n = this.norm();
     if (n === 0) {
-      throw new QuaternionError(
-        "zero-quaternion",
-        operation,
-        `Cannot ${operation === "rotate" ? "rotate by" : `take the ${operation === "inverse" ? "inverse" : "normalised form"} of`} the zero quaternion`,
-      );
+      throw new QuaternionError("zero-quaternion", operation, `${operation}(): ${ZERO_MESSAGES[operation]}`);
     }
     return n;
+  }
+}
+
+/** What each operation says about the zero quaternion; `detail` is the operation's name. */
+const ZERO_MESSAGES = {
+  inverse: "the zero quaternion has no inverse",
+  normalize: "the zero quaternion has no direction to normalise",
+  rotate: "the zero quaternion is not a rotation (q p q⁻¹ needs q⁻¹)",
+  rotateInverse: "the zero quaternion is not a rotation (q⁻¹ p q needs q⁻¹)",
+  toMatrix3: "the zero quaternion has no rotation matrix",
+  toAxisAngle: "the zero quaternion has no axis and angle",
+  slerp: "cannot interpolate to or from the zero quaternion",
+  sameRotation: "the zero quaternion is not a rotation",
+} as const;
+type ZeroOperation = keyof typeof ZERO_MESSAGES;
+
+/** A computed quaternion, or a "non-finite" error naming the operation that overflowed. */
+function result(s: number, x: number, y: number, z: number, operation: string): Quaternion {
+  if (!(Number.isFinite(s) && Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) {
+    throw overflow(operation);
+  }
+  return new Quaternion(s, x, y, z);
+}
+
+function overflow(operation: string): QuaternionError {
+  return new QuaternionError(
+    "non-finite",
+    operation,
+    `The result of ${operation} is too large to represent: a component overflows past ±1.8e308`,
+  );
+}
+
+/** A value for a message: strings quoted (so "1" is not mistaken for 1), never throwing. */
+function describeValue(value: unknown): string {
+  if (typeof value === "string") return JSON.stringify(value);
+  try {
+    return String(value);
+  } catch {
+    return typeof value;
   }
 }
 
@@ -323,16 +382,29 @@ function close(a: number, b: number, eps: number): boolean {
   return Math.abs(a - b) <= eps * Math.max(1, Math.abs(a), Math.abs(b));
 }
 
+/**
+ * v/‖v‖ for a non-zero v. Scaled by the largest component first: dividing by ‖v‖ directly
+ * gives a vector that is not of unit length when ‖v‖ is subnormal and so rounded coarsely.
+ */
+function direction(x: number, y: number, z: number): Vec3 {
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  const a = x / m;
+  const b = y / m;
+  const c = z / m;
+  const n = Math.sqrt(a * a + b * b + c * c);
+  return [a / n, b / n, c / n];
+}
+
 function checkVector(v: Vec3, what: string): void {
   if (v?.length !== 3) {
     throw new QuaternionError("non-finite", what, `The ${what} must have three components`);
   }
   for (let n = 0; n < 3; n++) {
-    if (typeof v[n] !== "number" || !Number.isFinite(v[n])) {
+    if (!Number.isFinite(v[n])) {
       throw new QuaternionError(
         "non-finite",
         what,
-        `The ${what} must have finite components, got ${String(v[n])} at position ${n + 1}`,
+        `The ${what} must have finite components, got ${describeValue(v[n])} at position ${n + 1}`,
       );
     }
   }
