@@ -11,6 +11,8 @@
  *   first, so the result may overwrite an input);
  * - an untimed warm-up round first, then rounds that alternate which side goes first, with a
  *   pause for the page after every chunk so that it stays responsive;
+ * - medians over the rounds, and the ratio as the median of each round's own ratio, so that a
+ *   round slowed down by something else on the machine (a busy tab, a GC) does not decide;
  * - at the end the two chains must describe the same rotation: proof that both did the
  *   same work, and that the JIT could not skip it (the results are read).
  * The result is a ratio measured in one run; the absolute nanoseconds depend on the machine.
@@ -83,9 +85,10 @@ export interface TimingOptions {
 export interface TimingResult {
   /** Timed compositions on each side. */
   compositions: number;
+  /** Median over the rounds of the time per composition. */
   quaternionNs: number;
   matrixNs: number;
-  /** matrixNs / quaternionNs: how many times longer the matrix chain took. */
+  /** Median over the rounds of matrix time / quaternion time: how many times longer matrices took. */
   ratio: number;
   /** Largest entry of |R(quaternion chain) − matrix chain|. */
   maxDifference: number;
@@ -114,6 +117,13 @@ function randomRotations(count: number): Quaternion[] {
   return rotations;
 }
 
+function median(values: readonly number[]): number {
+  if (values.length === 0) return Number.NaN;
+  const sorted = [...values].sort((a, b) => a - b);
+  const middle = sorted.length >> 1;
+  return sorted.length % 2 === 1 ? sorted[middle] : (sorted[middle - 1] + sorted[middle]) / 2;
+}
+
 const defaultPause = (): Promise<void> => new Promise((resolve) => setTimeout(resolve, 0));
 
 /**
@@ -128,8 +138,8 @@ export async function timeCompositions(options: TimingOptions): Promise<TimingRe
   const matrices = rotations.map((q) => Float64Array.from(q.toMatrix3()));
   const quaternionChain = Float64Array.of(1, 0, 0, 0);
   const matrixChain = Float64Array.of(1, 0, 0, 0, 1, 0, 0, 0, 1);
-  let quaternionMs = 0;
-  let matrixMs = 0;
+  const quaternionMs: number[] = [];
+  const matrixMs: number[] = [];
   let position = 0;
   const totalRounds = options.rounds + 1;
 
@@ -142,8 +152,7 @@ export async function timeCompositions(options: TimingOptions): Promise<TimingRe
       if (side === "quaternion") chainQuaternions(quaternionChain, quaternions, position, options.chunk);
       else chainMatrices(matrixChain, matrices, position, options.chunk);
       const elapsed = now() - started;
-      if (timed && side === "quaternion") quaternionMs += elapsed;
-      if (timed && side === "matrix") matrixMs += elapsed;
+      if (timed) (side === "quaternion" ? quaternionMs : matrixMs).push(elapsed);
       await pause();
     }
     position = (position + options.chunk) % quaternions.length;
@@ -154,14 +163,13 @@ export async function timeCompositions(options: TimingOptions): Promise<TimingRe
   const expected = Quaternion.fromArray(quaternionChain).toMatrix3();
   let maxDifference = 0;
   for (let n = 0; n < 9; n++) maxDifference = Math.max(maxDifference, Math.abs(expected[n] - matrixChain[n]));
-  const compositions = options.rounds * options.chunk;
-  const quaternionNs = (quaternionMs * 1e6) / compositions;
-  const matrixNs = (matrixMs * 1e6) / compositions;
+  // A round the clock could not resolve (0 ms on a side) says nothing about the ratio.
+  const ratios = matrixMs.map((m, n) => m / quaternionMs[n]).filter((r) => Number.isFinite(r) && r > 0);
   return {
-    compositions,
-    quaternionNs,
-    matrixNs,
-    ratio: quaternionNs > 0 ? matrixNs / quaternionNs : Number.NaN,
+    compositions: options.rounds * options.chunk,
+    quaternionNs: (median(quaternionMs) * 1e6) / options.chunk,
+    matrixNs: (median(matrixMs) * 1e6) / options.chunk,
+    ratio: ratios.length > 0 ? median(ratios) : Number.NaN,
     maxDifference,
   };
 }

@@ -1,19 +1,690 @@
-// Placeholder until the figure is built: it only reserves the id in the registry.
+/**
+ * Composition of rotations (lecture rows 19–20): first q₁, then q₂, is the single rotation
+ * q₂q₁, because q₂(q₁ p q₁⁻¹)q₂⁻¹ = (q₂q₁) p (q₂q₁)⁻¹.
+ *
+ * The picture: p turned by q₁ and then by q₂ (two arcs) against p turned once by q₂q₁ (one
+ * arc), reaching the same vector; the numbers of both ways are shown and compared. Below, the
+ * cost of composing as quaternions and as matrices: operation counts found by running the
+ * formulas (./composition-counts.ts) and a live timing in the reader's browser
+ * (./composition-timing.ts).
+ */
+import type { Bilingual, Lang } from "../i18n/lang";
+import { renderTex, texNumber, texQuaternion } from "../lesson/formulas";
+import { formatRounded } from "../math/notation";
+import { Quaternion, type Vec3 } from "../math/quaternion";
+import { norm3 } from "../math/vec3";
+import {
+  type AxisAngle,
+  axisAngleControls,
+  formatAxisAngle,
+  formatVector,
+  readAxisAngle,
+  toQuaternion,
+} from "./axis-angle";
+import { type CompositionCosts, compositionCosts, type OperationCounts } from "./composition-counts";
+import { type TimingResult, timeCompositions } from "./composition-timing";
+import { button, el, vectorField } from "./controls";
+import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
+import { Arrow, Axes, Polyline, Trail } from "./three/helpers";
+import { Label } from "./three/labels";
+import { axisLegendItems } from "./three/legend";
+import type { AnimationHandle } from "./three/scheduler";
+import { ThreeView } from "./three/view";
+import "./rotation-figures.css";
 
-export const compositionScene: SceneDefinition<Record<string, never>> = {
+export interface CompositionState {
+  q1: AxisAngle;
+  q2: AxisAngle;
+  p: Vec3;
+}
+
+/** As the URL parameters (src/embed/params.ts): a full turn either way. */
+const MAX_ANGLE = 360;
+/** The vector field's own limit, so that a URL cannot smuggle in what the field refuses. */
+const VECTOR_LIMIT = 1e6;
+const PLAY_MS = 2600;
+/**
+ * Compositions per side per round, and timed rounds: 5 000 000 each way. A chunk takes a few
+ * milliseconds, long against the coarse clock browsers give pages (0.1 ms) and short enough
+ * that the page stays responsive between chunks.
+ */
+const TIMING_CHUNK = 250_000;
+const TIMING_ROUNDS = 20;
+
+export interface CompositionNumbers {
+  q1: Quaternion;
+  q2: Quaternion;
+  /** The single rotation: q₁ then q₂. */
+  q2q1: Quaternion;
+  /** q₁ p q₁⁻¹ */
+  afterFirst: Vec3;
+  /** q₂ (q₁ p q₁⁻¹) q₂⁻¹ */
+  stepwise: Vec3;
+  /** (q₂q₁) p (q₂q₁)⁻¹ */
+  single: Vec3;
+  /** Largest component of |stepwise − single|. */
+  difference: number;
+  /** The two ways agree to rounding. */
+  agree: boolean;
+  /** q₂q₁ as one rotation, with the angle in [0°, 180°]. */
+  combined: { axis: Vec3; angleDeg: number };
+}
+
+/** The rotation q describes, as an axis and an angle from 0° to 180° (−q gives the same). */
+export function asRotation(q: Quaternion): { axis: Vec3; angleDeg: number } {
+  const { axis, angle } = q.toAxisAngle();
+  // toAxisAngle gives θ in [0, 2π]; θ > π about v̂ is the same rotation as 2π − θ about −v̂.
+  if (angle > Math.PI) {
+    return { axis: [-axis[0], -axis[1], -axis[2]], angleDeg: ((2 * Math.PI - angle) * 180) / Math.PI };
+  }
+  return { axis, angleDeg: (angle * 180) / Math.PI };
+}
+
+export function compositionNumbers(state: CompositionState): CompositionNumbers {
+  const q1 = toQuaternion(state.q1);
+  const q2 = toQuaternion(state.q2);
+  const q2q1 = q2.mul(q1);
+  const afterFirst = q1.rotate(state.p);
+  const stepwise = q2.rotate(afterFirst);
+  const single = q2q1.rotate(state.p);
+  const difference = Math.max(...stepwise.map((c, n) => Math.abs(c - single[n])));
+  const size = Math.max(1, norm3(state.p));
+  return {
+    q1,
+    q2,
+    q2q1,
+    afterFirst,
+    stepwise,
+    single,
+    difference,
+    agree: difference <= 1e-12 * size,
+    combined: asRotation(q2q1),
+  };
+}
+
+/** Points along the turn of p by `rotation`, from p (fraction 0) to its image (fraction 1). */
+export function arcPoints(
+  rotation: AxisAngle | { axis: Vec3; angleDeg: number },
+  p: Vec3,
+  count = 48,
+): Vec3[] {
+  const points: Vec3[] = [];
+  for (let n = 0; n <= count; n++) {
+    const angle = ((n / count) * rotation.angleDeg * Math.PI) / 180;
+    points.push(Quaternion.fromAxisAngle(rotation.axis, angle).rotate(p));
+  }
+  return points;
+}
+
+interface Text {
+  rotation: string;
+  vector: string;
+  play: string;
+  describe: (parts: {
+    p: string;
+    q1: string;
+    q2: string;
+    afterFirst: string;
+    stepwise: string;
+    q2q1: string;
+    combined: string;
+    single: string;
+    agree: boolean;
+  }) => string;
+  zeroVector: string;
+  numbersHeading: string;
+  agree: (difference: string) => string;
+  agreeExactly: string;
+  disagree: (difference: string) => string;
+  combined: (rotation: string) => string;
+  costHeading: string;
+  costIntro: string;
+  costColumns: readonly [string, string, string, string];
+  /** Column names short enough for a phone: the symbols the note explains. */
+  costSymbols: readonly [string, string, string];
+  costRows: Record<keyof CompositionCosts, string>;
+  costNote: string;
+  timingHeading: string;
+  timingIntro: (compositions: string) => string;
+  measure: string;
+  measuring: (percent: string) => string;
+  timingResult: (r: {
+    quaternion: string;
+    matrix: string;
+    ratio: string;
+    compositions: string;
+    rounds: string;
+    difference: string;
+    agree: boolean;
+  }) => string;
+  tooFast: string;
+  legend: { p: string; first: string; second: string; single: string; afterFirst: string; axes: string };
+  canvasLabel: string;
+  noWebGL: string;
+}
+
+const TEXT: Bilingual<Text> = {
+  en: {
+    rotation: "Rotation",
+    vector: "Vector p",
+    play: "Play",
+    describe: (d) =>
+      `p = ${d.p}. First q₁: rotation by ${d.q1}, then q₂: rotation by ${d.q2}. Step by step, q₁ takes p to ${d.afterFirst} and q₂ takes that to ${d.stepwise}. In one step, q₂q₁ = ${d.q2q1}, ${d.combined}, takes p to ${d.single}: ${d.agree ? "the same vector" : "a different vector, which should never happen"}.`,
+    zeroVector: "p is the zero vector, which every rotation leaves where it is.",
+    numbersHeading: "Step by step and in one step",
+    agree: (d) => `The same vector both ways (largest difference ${d}, rounding only).`,
+    agreeExactly: "Exactly the same vector both ways.",
+    disagree: (d) => `The two ways differ by ${d}: this is a bug, please report it.`,
+    combined: (r) => `one rotation by ${r}`,
+    costHeading: "What composing costs",
+    costIntro:
+      "The lecture: converting the quaternions to matrices and multiplying the matrices is not the most efficient way to combine rotations; better combine them as quaternions and convert the result to a matrix once.",
+    costColumns: ["Operation", "Multiplications", "Additions", "Doublings"],
+    costSymbols: ["×", "+", "2·"],
+    costRows: {
+      quaternionProduct: "Quaternion product q₂q₁",
+      matrixProduct: "3×3 matrix product R₂R₁",
+      toMatrix: "Quaternion to rotation matrix",
+      viaQuaternions: "Two rotations to one matrix, as quaternions: q₂q₁, then one conversion",
+      viaMatrices: "Two rotations to one matrix, as matrices: two conversions, then R₂R₁",
+    },
+    costNote:
+      "× multiplications, + additions (subtractions count as additions), 2· doublings. Counted by running each formula on numbers that count every operation they take part in, not copied from a book.",
+    timingHeading: "Measured in this browser",
+    timingIntro: (n) =>
+      `The measurement chains ${n} random rotations each way: as quaternions with the module's multiplyInto, and as 3×3 matrices with a plain matrix product, in small interleaved rounds so the page stays responsive. Times follow the counts only roughly: a processor overlaps independent operations, and loads, stores and the loop cost time too.`,
+    measure: "Measure",
+    measuring: (percent) => `Measuring… ${percent} done.`,
+    timingResult: (r) =>
+      `Quaternions: ${r.quaternion} ns per composition. 3×3 matrices: ${r.matrix} ns per composition. The matrices took ${r.ratio}× as long. ${r.compositions} compositions each way in ${r.rounds} interleaved rounds, medians over the rounds; ${r.agree ? `both chains reached the same rotation (largest difference ${r.difference}).` : `the chains differ by ${r.difference}, so the figures are not comparable.`} Figures vary between runs and machines; the ratio is the point.`,
+    tooFast: "The browser's clock was too coarse to time this; try again.",
+    legend: {
+      p: "p",
+      afterFirst: "p₁ = q₁ p q₁⁻¹",
+      first: "turn by q₁",
+      second: "then by q₂, ending at p₂",
+      single: "one turn by q₂q₁, ending at p′ (faint, wide)",
+      axes: "rotation axes (dashed)",
+    },
+    canvasLabel:
+      "The vector p turned first by q₁ and then by q₂ along two arcs, and turned once by q₂q₁ along one arc, ending at the same vector.",
+    noWebGL:
+      "This 3D figure needs WebGL, which this browser does not provide. The controls, the numbers and the measurement below still work.",
+  },
+  pl: {
+    rotation: "Obrót",
+    vector: "Wektor p",
+    play: "Odtwórz",
+    describe: (d) =>
+      `p = ${d.p}. Najpierw q₁: obrót o ${d.q1}, potem q₂: obrót o ${d.q2}. Krok po kroku: q₁ przenosi p na ${d.afterFirst}, a q₂ przenosi ten wektor na ${d.stepwise}. Jednym obrotem: q₂q₁ = ${d.q2q1}, ${d.combined}, przenosi p na ${d.single}: ${d.agree ? "ten sam wektor" : "inny wektor, co nie powinno się nigdy zdarzyć"}.`,
+    zeroVector: "p jest wektorem zerowym, którego żaden obrót nie przesuwa.",
+    numbersHeading: "Krok po kroku i jednym obrotem",
+    agree: (d) => `Oba sposoby dają ten sam wektor (największa różnica ${d}, to tylko zaokrąglenia).`,
+    agreeExactly: "Oba sposoby dają dokładnie ten sam wektor.",
+    disagree: (d) => `Oba sposoby różnią się o ${d}: to błąd, prosimy o zgłoszenie.`,
+    combined: (r) => `czyli jeden obrót o ${r}`,
+    costHeading: "Ile kosztuje złożenie obrotów",
+    costIntro:
+      "Z wykładu: przekonwertowanie kwaternionów na macierze i wymnożenie macierzy nie jest najbardziej efektywnym sposobem łączenia obrotów; lepiej łączyć je jako kwaterniony, a otrzymany kwaternion przekonwertować na macierz raz.",
+    costColumns: ["Działanie", "Mnożenia", "Dodawania", "Podwojenia"],
+    costSymbols: ["×", "+", "2·"],
+    costRows: {
+      quaternionProduct: "Iloczyn kwaternionów q₂q₁",
+      matrixProduct: "Iloczyn macierzy 3×3 R₂R₁",
+      toMatrix: "Kwaternion na macierz obrotu",
+      viaQuaternions: "Dwa obroty w jedną macierz przez kwaterniony: q₂q₁, potem jedna konwersja",
+      viaMatrices: "Dwa obroty w jedną macierz przez macierze: dwie konwersje, potem R₂R₁",
+    },
+    costNote:
+      "× mnożenia, + dodawania (odejmowania liczą się jako dodawania), 2· podwojenia. Policzone przez wykonanie każdego wzoru na liczbach, które zliczają każde działanie, w którym biorą udział, a nie przepisane z książki.",
+    timingHeading: "Zmierzone w tej przeglądarce",
+    timingIntro: (n) =>
+      `Pomiar składa ${n} losowych obrotów na dwa sposoby: jako kwaterniony funkcją multiplyInto z modułu i jako macierze 3×3 zwykłym iloczynem macierzy, w małych przeplatanych rundach, żeby strona nie przestała odpowiadać. Czas tylko z grubsza odpowiada liczbie działań: procesor wykonuje niezależne działania równocześnie, a odczyty, zapisy i sama pętla też zajmują czas.`,
+    measure: "Zmierz",
+    measuring: (percent) => `Mierzenie… ${percent} gotowe.`,
+    timingResult: (r) =>
+      `Kwaterniony: ${r.quaternion} ns na złożenie. Macierze 3×3: ${r.matrix} ns na złożenie. Macierze zajęły ${r.ratio} raza więcej czasu. ${r.compositions} złożeń każdym sposobem w ${r.rounds} przeplatanych rundach, mediany z rund; ${r.agree ? `oba łańcuchy doszły do tego samego obrotu (największa różnica ${r.difference}).` : `łańcuchy różnią się o ${r.difference}, więc wyników nie da się porównać.`} Wyniki zmieniają się między pomiarami i komputerami; liczy się stosunek.`,
+    tooFast: "Zegar przeglądarki był zbyt mało dokładny, by to zmierzyć; spróbuj ponownie.",
+    legend: {
+      p: "p",
+      afterFirst: "p₁ = q₁ p q₁⁻¹",
+      first: "obrót o q₁",
+      second: "potem o q₂, do p₂",
+      single: "jeden obrót o q₂q₁, do p′ (blady, szeroki)",
+      axes: "osie obrotów (przerywane)",
+    },
+    canvasLabel:
+      "Wektor p obrócony najpierw przez q₁, potem przez q₂ wzdłuż dwóch łuków, oraz obrócony raz przez q₂q₁ wzdłuż jednego łuku; oba kończą w tym samym wektorze.",
+    noWebGL:
+      "Ta trójwymiarowa ilustracja wymaga WebGL, którego ta przeglądarka nie udostępnia. Pola, liczby i pomiar poniżej nadal działają.",
+  },
+};
+
+const roundedQ = (q: Quaternion): string => formatRounded(q.s, q.x, q.y, q.z);
+
+function rotationText(r: { axis: Vec3; angleDeg: number }, lang: Lang): string {
+  return formatAxisAngle(r, lang);
+}
+
+export function describeComposition(state: CompositionState, lang: Lang): string {
+  const text = TEXT[lang];
+  const n = compositionNumbers(state);
+  const sentence = text.describe({
+    p: formatVector(state.p),
+    q1: rotationText(state.q1, lang),
+    q2: rotationText(state.q2, lang),
+    afterFirst: formatVector(n.afterFirst),
+    stepwise: formatVector(n.stepwise),
+    q2q1: roundedQ(n.q2q1),
+    combined: text.combined(rotationText(n.combined, lang)),
+    single: formatVector(n.single),
+    agree: n.agree,
+  });
+  return norm3(state.p) === 0 ? `${sentence} ${text.zeroVector}` : sentence;
+}
+
+function readVector(value: unknown): Vec3 | undefined {
+  if (!Array.isArray(value) || value.length !== 3) return undefined;
+  if (!value.every((c) => typeof c === "number" && Number.isFinite(c) && Math.abs(c) <= VECTOR_LIMIT)) {
+    return undefined;
+  }
+  return [value[0], value[1], value[2]];
+}
+
+/** A whole number with the language's grouping (1 000 000 / 1,000,000). */
+function formatCount(n: number, lang: Lang): string {
+  return new Intl.NumberFormat(lang === "pl" ? "pl-PL" : "en-GB").format(n);
+}
+
+function formatDecimal(n: number, lang: Lang, digits: number): string {
+  return new Intl.NumberFormat(lang === "pl" ? "pl-PL" : "en-GB", {
+    maximumFractionDigits: digits,
+    minimumFractionDigits: digits,
+  }).format(n);
+}
+
+const SUPERSCRIPT = "⁰¹²³⁴⁵⁶⁷⁸⁹";
+
+/** A tiny number for prose: 1.7·10⁻¹⁰ (1,7·10⁻¹⁰ in Polish), or 0. */
+export function formatSmall(n: number, lang: Lang): string {
+  if (n === 0) return "0";
+  const [mantissa, exponent] = n.toExponential(1).split("e");
+  const digits = [...String(Math.abs(Number(exponent)))].map((d) => SUPERSCRIPT[Number(d)]).join("");
+  const sign = Number(exponent) < 0 ? "⁻" : "";
+  return `${formatDecimal(Number(mantissa), lang, 1)}·10${sign}${digits}`;
+}
+
+/** The timing result as a sentence in the page's language. */
+export function describeTiming(result: TimingResult, lang: Lang): string {
+  const text = TEXT[lang];
+  if (!(result.quaternionNs > 0) || !(result.matrixNs > 0) || !Number.isFinite(result.ratio))
+    return text.tooFast;
+  return text.timingResult({
+    quaternion: formatDecimal(result.quaternionNs, lang, 1),
+    matrix: formatDecimal(result.matrixNs, lang, 1),
+    ratio: formatDecimal(result.ratio, lang, 2),
+    compositions: formatCount(result.compositions, lang),
+    rounds: formatCount(TIMING_ROUNDS, lang),
+    difference: formatSmall(result.maxDifference, lang),
+    agree: result.maxDifference < 1e-6,
+  });
+}
+
+/** The length every vector is drawn with: rotations keep lengths, so one scale fits all. */
+const DRAWN_LENGTH = 1.35;
+const AXIS_LENGTH = 1.75;
+
+/** A dashed line along a rotation axis through the origin, with a label at its positive end. */
+class AxisLine {
+  readonly line: Polyline;
+  readonly label: Label;
+  constructor(name: string, colour: string) {
+    this.line = new Polyline({ colour, dashed: true, opacity: 0.9 });
+    this.label = new Label(name, { colour });
+  }
+  set(axis: Vec3): void {
+    const n = norm3(axis);
+    const u: Vec3 = [axis[0] / n, axis[1] / n, axis[2] / n];
+    this.line.setPoints([
+      [-AXIS_LENGTH * u[0], -AXIS_LENGTH * u[1], -AXIS_LENGTH * u[2]],
+      [AXIS_LENGTH * u[0], AXIS_LENGTH * u[1], AXIS_LENGTH * u[2]],
+    ]);
+    const at = AXIS_LENGTH + 0.2;
+    this.label.position.set(at * u[0], at * u[1], at * u[2]);
+  }
+  get objects(): [Polyline, Label] {
+    return [this.line, this.label];
+  }
+}
+
+/** Where a point moving along `points` is at fraction t (0..1), linearly between samples. */
+function along(points: readonly Vec3[], t: number): Vec3 {
+  const f = Math.min(1, Math.max(0, t)) * (points.length - 1);
+  const n = Math.min(points.length - 2, Math.floor(f));
+  const u = f - n;
+  const a = points[n];
+  const b = points[n + 1];
+  return [a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u, a[2] + (b[2] - a[2]) * u];
+}
+
+/** An arc too short to draw as a tube (turn by 0°, or p on the axis). */
+function degenerate(points: readonly Vec3[]): boolean {
+  const a = points[0];
+  return points.every((b) => Math.abs(a[0] - b[0]) + Math.abs(a[1] - b[1]) + Math.abs(a[2] - b[2]) < 1e-6);
+}
+
+export const compositionScene: SceneDefinition<CompositionState> = {
   id: "composition",
-  usesWebGL: false,
-  defaultState: () => ({}),
-  create(container) {
-    container.textContent = "composition";
+  usesWebGL: true,
+  defaultState: () => ({
+    q1: { axis: [0, 0, 1], angleDeg: 90 },
+    q2: { axis: [1, 0, 0], angleDeg: 90 },
+    p: [1, 0, 0],
+  }),
+  create(container, initial, context) {
+    const lang = context.lang;
+    const text = TEXT[lang];
+    const defaults = compositionScene.defaultState();
+    let state: CompositionState = {
+      q1: readAxisAngle(initial.q1, MAX_ANGLE) ?? defaults.q1,
+      q2: readAxisAngle(initial.q2, MAX_ANGLE) ?? defaults.q2,
+      p: readVector(initial.p) ?? defaults.p,
+    };
+    let tween: AnimationHandle | undefined;
+    /** Animation progress, 0..1; 1 at rest: both paths fully drawn, both arrows at the end. */
+    let progress = 1;
+    const timing = new AbortController();
+
+    // ------------------------------------------------------------------ the 3D view
+    const figure = el("div", { class: "rf-figure cmp-figure" });
+    const view = new ThreeView(figure, {
+      label: text.canvasLabel,
+      fallbackText: text.noWebGL,
+      // Looking a little down on the upper half, where p travels by default.
+      camera: { position: [4.6, 3.0, 3.1], target: [0, 0, 0.35] },
+      legend: [
+        ...axisLegendItems(lang),
+        { colour: PALETTE.vector, label: text.legend.p },
+        { colour: PALETTE.first, label: text.legend.first },
+        { colour: PALETTE.first, label: text.legend.afterFirst, style: "faint" },
+        { colour: PALETTE.second, label: text.legend.second },
+        { colour: PALETTE.result, label: text.legend.single, style: "faint" },
+        { colour: PALETTE.rotationAxis, label: text.legend.axes, style: "dashed" },
+      ],
+    });
+    const arrowP = new Arrow({ colour: PALETTE.vector, label: "p" });
+    const arrowFirst = new Arrow({ colour: PALETTE.first, label: "p₁", opacity: 0.55 });
+    const arrowStepwise = new Arrow({ colour: PALETTE.second, label: "p₂" });
+    // Wide and faint, so that where the two ways agree the thin arrow shows inside it.
+    const arrowSingle = new Arrow({ colour: PALETTE.result, label: "p′", opacity: 0.45, radius: 0.05 });
+    const arcFirst = new Trail({ colour: PALETTE.first });
+    const arcSecond = new Trail({ colour: PALETTE.second });
+    const arcSingle = new Trail({ colour: PALETTE.result, radius: 0.028, opacity: 0.45 });
+    const axisLines = [
+      new AxisLine("q₁", PALETTE.rotationAxis),
+      new AxisLine("q₂", PALETTE.rotationAxis),
+      new AxisLine("q₂q₁", PALETTE.result),
+    ] as const;
+    view.add(new Axes({ length: 1.6 }), arcFirst, arcSecond, arcSingle);
+    view.add(arrowP, arrowFirst, arrowStepwise, arrowSingle);
+    for (const axis of axisLines) view.add(...axis.objects);
+    let paths: { first: Vec3[]; second: Vec3[]; single: Vec3[] } = { first: [], second: [], single: [] };
+
+    // ------------------------------------------------------------------ controls
+    const changed = (): void => {
+      update();
+      context.onStateChange?.(getState());
+    };
+    const rotationFields = (["q1", "q2"] as const).map((key) =>
+      axisAngleControls({
+        name: key === "q1" ? "q₁" : "q₂",
+        lang,
+        value: state[key],
+        maxDeg: MAX_ANGLE,
+        onChange: (rotation) => {
+          state = { ...state, [key]: rotation };
+          changed();
+        },
+      }),
+    );
+    const pField = vectorField({
+      label: text.vector,
+      value: state.p,
+      lang,
+      onValid: (p) => {
+        state = { ...state, p };
+        changed();
+      },
+    });
+    const playButton = button(text.play, () => play());
+    const controls = el(
+      "div",
+      { class: "rf-controls" },
+      ...rotationFields.map((field, n) =>
+        el(
+          "fieldset",
+          { class: "rf-rotation" },
+          el("legend", {}, `${text.rotation} ${n === 0 ? "q₁" : "q₂"}`),
+          field.element,
+        ),
+      ),
+      el("div", { class: "rf-rotation cmp-vector" }, pField.element),
+      el("div", { class: "rf-buttons" }, playButton),
+    );
+
+    // ------------------------------------------------------------------ numbers
+    const math = {
+      first: el("div", { class: "rf-math" }),
+      second: el("div", { class: "rf-math" }),
+      product: el("div", { class: "rf-math" }),
+      single: el("div", { class: "rf-math" }),
+    };
+    const verdict = el("p", { class: "rf-note" });
+    const numbers = el(
+      "section",
+      { class: "rf-numbers" },
+      el("h3", { class: "rf-heading" }, text.numbersHeading),
+      math.first,
+      math.second,
+      math.product,
+      math.single,
+      verdict,
+    );
+
+    // ------------------------------------------------------------------ costs
+    const costs = compositionCosts();
+    const cell = (counts: OperationCounts, key: keyof OperationCounts): HTMLElement =>
+      el("td", {}, counts[key] === 0 ? "–" : String(counts[key]));
+    const table = el(
+      "table",
+      { class: "rf-table" },
+      el(
+        "thead",
+        {},
+        el(
+          "tr",
+          {},
+          el("th", { scope: "col" }, text.costColumns[0]),
+          // The words for wide tables and screen readers, the symbols on narrow screens.
+          ...text.costSymbols.map((symbol, n) =>
+            el(
+              "th",
+              { scope: "col" },
+              el("span", { class: "rf-long" }, text.costColumns[n + 1]),
+              el("span", { class: "rf-short", "aria-hidden": "true" }, symbol),
+            ),
+          ),
+        ),
+      ),
+      el(
+        "tbody",
+        {},
+        ...(Object.keys(text.costRows) as (keyof CompositionCosts)[]).map((key) =>
+          el(
+            "tr",
+            {},
+            el("th", { scope: "row" }, text.costRows[key]),
+            cell(costs[key], "multiplications"),
+            cell(costs[key], "additions"),
+            cell(costs[key], "doublings"),
+          ),
+        ),
+      ),
+    );
+    const timingOutput = el("p", { class: "cmp-timing-result", "aria-live": "polite" });
+    const measureButton = button(text.measure, () => void measure(), {
+      class: "rf-action rf-action-primary",
+    });
+    const cost = el(
+      "section",
+      { class: "rf-numbers cmp-cost" },
+      el("h3", { class: "rf-heading" }, text.costHeading),
+      el("p", { class: "rf-note-plain" }, text.costIntro),
+      el("div", { class: "rf-table-wrap" }, table),
+      el("p", { class: "rf-small" }, text.costNote),
+      el("h3", { class: "rf-heading" }, text.timingHeading),
+      el("p", {}, text.timingIntro(formatCount(TIMING_CHUNK * TIMING_ROUNDS, lang))),
+      el("div", { class: "rf-buttons" }, measureButton),
+      timingOutput,
+    );
+
+    const readout = el("p", { class: "rf-readout", role: "status" });
+    container.replaceChildren(
+      el("div", { class: "rf-scene cmp-scene" }, figure, controls, numbers, readout, cost),
+    );
+
+    // ------------------------------------------------------------------ behaviour
+    async function measure(): Promise<void> {
+      measureButton.disabled = true;
+      timingOutput.textContent = text.measuring("0%");
+      try {
+        const result = await timeCompositions({
+          chunk: TIMING_CHUNK,
+          rounds: TIMING_ROUNDS,
+          signal: timing.signal,
+          onProgress: (fraction) => {
+            timingOutput.textContent = text.measuring(`${Math.round(fraction * 100)}%`);
+          },
+        });
+        if (result) timingOutput.textContent = describeTiming(result, lang);
+      } finally {
+        measureButton.disabled = false;
+      }
+    }
+
+    function play(): void {
+      tween?.cancel();
+      tween = view.tween(
+        PLAY_MS,
+        (t) => {
+          progress = t;
+          showProgress();
+        },
+        () => {
+          tween = undefined;
+        },
+      );
+    }
+
+    /** Puts the moving arrows and the growing arcs where `progress` says. */
+    function showProgress(): void {
+      const t = progress;
+      // The two-step path spends the first half on q₁ and the second on q₂.
+      const firstShare = Math.min(1, 2 * t);
+      const secondShare = Math.max(0, 2 * t - 1);
+      arcFirst.setProgress(firstShare);
+      arcSecond.setProgress(secondShare);
+      arcSingle.setProgress(t);
+      const stepwiseTip = t < 0.5 ? along(paths.first, firstShare) : along(paths.second, secondShare);
+      arrowStepwise.setVector(stepwiseTip);
+      arrowSingle.setVector(along(paths.single, t));
+      arrowFirst.visible = t >= 0.5;
+      // At rest the two final arrows coincide: one label for both then.
+      const together = t >= 1;
+      arrowStepwise.label?.setText(together ? "p₂ = p′" : "p₂");
+      if (arrowSingle.label) arrowSingle.label.visible = !together;
+      view.requestRender();
+    }
+
+    function update(): void {
+      const n = compositionNumbers(state);
+      const length = norm3(state.p);
+      const scale = length > 0 ? DRAWN_LENGTH / length : 0;
+      const drawn = (v: Vec3): Vec3 => [v[0] * scale, v[1] * scale, v[2] * scale];
+      const p = drawn(state.p);
+      paths = {
+        first: arcPoints(state.q1, p),
+        second: arcPoints(state.q2, drawn(n.afterFirst)),
+        single: arcPoints(n.combined, p),
+      };
+      arcFirst.setPath(degenerate(paths.first) ? [] : paths.first);
+      arcSecond.setPath(degenerate(paths.second) ? [] : paths.second);
+      arcSingle.setPath(degenerate(paths.single) ? [] : paths.single);
+      arrowP.setVector(p);
+      arrowFirst.setVector(drawn(n.afterFirst));
+      axisLines[0].set(state.q1.axis);
+      axisLines[1].set(state.q2.axis);
+      const combinedVisible = n.combined.angleDeg > 1e-9;
+      axisLines[2].line.visible = combinedVisible;
+      axisLines[2].label.visible = combinedVisible;
+      if (combinedVisible) axisLines[2].set(n.combined.axis);
+      tween?.cancel();
+      tween = undefined;
+      progress = 1;
+      showProgress();
+
+      const pure = (v: Vec3): string => texQuaternion({ s: 0, x: v[0], y: v[1], z: v[2] });
+      renderTex(math.first, `q_1 = {${texQuaternion(n.q1)}},\\quad q_1 p q_1^{-1} = {${pure(n.afterFirst)}}`);
+      renderTex(
+        math.second,
+        `q_2 = {${texQuaternion(n.q2)}},\\quad q_2 (q_1 p q_1^{-1}) q_2^{-1} = {${pure(n.stepwise)}}`,
+      );
+      renderTex(
+        math.product,
+        `q_2 q_1 = {${texQuaternion(n.q2q1)}}\\ \\ (\\theta = ${texNumber(n.combined.angleDeg, 1)}^\\circ)`,
+      );
+      renderTex(math.single, `(q_2 q_1)\\, p\\, (q_2 q_1)^{-1} = {${pure(n.single)}}`);
+      const difference = formatSmall(n.difference, lang);
+      verdict.textContent = !n.agree
+        ? text.disagree(difference)
+        : n.difference === 0
+          ? text.agreeExactly
+          : text.agree(difference);
+      verdict.dataset.agree = String(n.agree);
+      readout.textContent = describeComposition(state, lang);
+    }
+
+    function getState(): CompositionState {
+      return {
+        q1: { axis: [...state.q1.axis], angleDeg: state.q1.angleDeg },
+        q2: { axis: [...state.q2.axis], angleDeg: state.q2.angleDeg },
+        p: [...state.p],
+      };
+    }
+
+    update();
+
     return {
-      setState() {},
-      getState: () => ({}),
-      describe: () => "",
-      render() {},
+      setState(patch) {
+        state = {
+          q1: patch.q1 === undefined ? state.q1 : (readAxisAngle(patch.q1, MAX_ANGLE) ?? state.q1),
+          q2: patch.q2 === undefined ? state.q2 : (readAxisAngle(patch.q2, MAX_ANGLE) ?? state.q2),
+          p: patch.p === undefined ? state.p : (readVector(patch.p) ?? state.p),
+        };
+        rotationFields[0].set(state.q1);
+        rotationFields[1].set(state.q2);
+        pField.set(state.p);
+        update();
+      },
+      getState,
+      describe: () => describeComposition(state, lang),
+      render: () => view.requestRender(),
       dispose() {
-        container.textContent = "";
+        timing.abort();
+        tween?.cancel();
+        view.dispose();
+        container.replaceChildren();
       },
     };
   },

@@ -42,7 +42,8 @@ export interface NoncommutativeState {
   step: Step;
 }
 
-const MAX_ANGLE = 180;
+/** As the URL parameters (src/embed/params.ts) and the other rotation figures: a full turn either way. */
+const MAX_ANGLE = 360;
 /** Milliseconds per rotation step when animated. */
 const STEP_MS = 1100;
 

@@ -37,6 +37,27 @@ describe("timeCompositions (structure only: no timing is asserted)", () => {
     expect(progress).toEqual([...progress].sort((a, b) => a - b));
   });
 
+  it("uses medians, so one round slowed down by something else does not decide", async () => {
+    // Chunks run in pairs per round, quaternions first in even rounds (round 0 is the warm-up);
+    // quaternion chunks take 1 ms, matrix chunks 2 ms, except one matrix chunk that takes 100.
+    const durations: number[] = [];
+    for (let round = 0; round <= 5; round++) {
+      const matrix = round === 3 ? 100 : 2;
+      durations.push(...(round % 2 === 0 ? [1, matrix] : [matrix, 1]));
+    }
+    let reads = 0;
+    let t = 0;
+    const now = () => {
+      if (reads % 2 === 1) t += durations[(reads - 1) / 2];
+      reads += 1;
+      return t;
+    };
+    const result = await timeCompositions({ chunk: 1000, rounds: 5, now, pause: instant });
+    expect(result?.quaternionNs).toBeCloseTo(1e6 / 1000, 9);
+    expect(result?.matrixNs).toBeCloseTo(2e6 / 1000, 9);
+    expect(result?.ratio).toBeCloseTo(2, 12);
+  });
+
   it("both chains end at the same rotation, so both sides did the same work", async () => {
     const result = await timeCompositions({ chunk: 300, rounds: 3, pause: instant });
     expect(result?.maxDifference).toBeLessThan(1e-10);
