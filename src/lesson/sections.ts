@@ -40,8 +40,8 @@ export const FORMULAS = {
   "worked-given": String.raw`\begin{aligned} q_a &= [2, -2i + 3j - 4k], \\ q_b &= [1, -2i + 5j - 6k] \end{aligned}`,
   "worked-dot": String.raw`\begin{aligned} \mathbf{a}\cdot\mathbf{b} &= (-2)\cdot(-2) + 3\cdot 5 + (-4)\cdot(-6) \\ &= 43 \end{aligned}`,
   "worked-cross": String.raw`\begin{aligned} \mathbf{a}\times\mathbf{b} &= (3\cdot(-6) - (-4)\cdot 5)\,i \\ &\quad - ((-2)\cdot(-6) - (-4)\cdot(-2))\,j \\ &\quad + ((-2)\cdot 5 - 3\cdot(-2))\,k \\ &= 2i - 4j - 4k \end{aligned}`,
-  "worked-ab": String.raw`\begin{aligned} q_a q_b = [\,&2\cdot 1 - 43, \\ &2(-2i + 5j - 6k) \\ &+ 1(-2i + 3j - 4k) \\ &+ (2i - 4j - 4k)\,] \\ = [\,&-41, -4i + 9j - 20k\,] \end{aligned}`,
-  "worked-ba": String.raw`\begin{aligned} q_b q_a = [\,&1\cdot 2 - 43, \\ &1(-2i + 3j - 4k) \\ &+ 2(-2i + 5j - 6k) \\ &- (2i - 4j - 4k)\,] \\ = [\,&-41, -8i + 17j - 12k\,] \end{aligned}`,
+  "worked-ab": String.raw`\begin{aligned} q_a q_b = [\,&2\cdot 1 - 43, \\ &2(-2i + 5j - 6k) \\ &+ 1(-2i + 3j - 4k) \\ &+ (2i - 4j - 4k)\,] \\ = [\,&{-41}, -4i + 9j - 20k\,] \end{aligned}`,
+  "worked-ba": String.raw`\begin{aligned} q_b q_a = [\,&1\cdot 2 - 43, \\ &1(-2i + 3j - 4k) \\ &+ 2(-2i + 5j - 6k) \\ &- (2i - 4j - 4k)\,] \\ = [\,&{-41}, -8i + 17j - 12k\,] \end{aligned}`,
   "worked-difference": String.raw`\begin{aligned} q_a q_b - q_b q_a &= [0,\ 2\,\mathbf{a}\times\mathbf{b}] \\ &= [0, 4i - 8j - 8k] \end{aligned}`,
 
   // Row 7. The slides write the matrix out; L(q_a) is this site's name for it.

@@ -169,7 +169,7 @@ export const en = {
         split:
           "Any non-zero vector is its length times a vector of length one, $\\mathbf{v} = v\\hat{\\mathbf{v}}$ with $v = \\|\\mathbf{v}\\|$ and $\\|\\hat{\\mathbf{v}}\\| = 1$, so every pure quaternion splits the same way:",
         example: "For example, $\\|3i + 4k\\| = 5$, so",
-        role: "Pure quaternions will hold the points we rotate. The product of two of them, $[0, \\mathbf{a}][0, \\mathbf{b}] = [-\\mathbf{a}\\cdot\\mathbf{b},\\ \\mathbf{a}\\times\\mathbf{b}]$, is in general *not* pure, which is why a rotation will need more than a single product.",
+        role: "Pure quaternions will hold the points we rotate. The product of two of them, $[0, \\mathbf{a}][0, \\mathbf{b}] = [-\\mathbf{a}\\cdot\\mathbf{b},\\ \\mathbf{a}\\times\\mathbf{b}]$, is in general *not* pure: a first hint of why rotating a point will take more than a single product.",
       },
     },
     "unit-quaternion": {
@@ -269,7 +269,7 @@ export const en = {
         columns:
           "is the **rotation matrix** of $q$. Its columns are the images of $i$, $j$ and $k$. For the quarter turn about $k$ from the *Rotation* section, the matrix takes $i$ to $j$ and $j$ to $-i$, as it should:",
         notes:
-          "Every entry is quadratic in $s, x, y, z$, so $q$ and $-q$ give the same matrix. The formula assumes $|q| = 1$; any other quaternion must be normalised first. Once built, the matrix rotates a point with 9 multiplications and 6 additions, which is why a renderer converts a quaternion to a matrix once and then applies the matrix to thousands of vertices.",
+          "Every entry is built from products of two of $s, x, y, z$, so replacing $q$ by $-q$ changes nothing: $q$ and $-q$ give the same matrix. The formula assumes $|q| = 1$; any other quaternion must be normalised first. Once built, the matrix rotates a point with 9 multiplications and 6 additions, which is why a renderer converts a quaternion to a matrix once and then applies the matrix to thousands of vertices.",
       },
     },
     composition: {

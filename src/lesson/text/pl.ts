@@ -120,7 +120,7 @@ export const pl = {
         split:
           "Każdy niezerowy wektor to jego długość razy wektor o długości jeden, $\\mathbf{v} = v\\hat{\\mathbf{v}}$, gdzie $v = \\|\\mathbf{v}\\|$ i $\\|\\hat{\\mathbf{v}}\\| = 1$, więc czysty kwaternion możemy przedstawić w postaci",
         example: "Na przykład $\\|3i + 4k\\| = 5$, więc",
-        role: "W czystych kwaternionach będziemy przechowywać obracane punkty. Iloczyn dwóch czystych kwaternionów, $[0, \\mathbf{a}][0, \\mathbf{b}] = [-\\mathbf{a}\\cdot\\mathbf{b},\\ \\mathbf{a}\\times\\mathbf{b}]$, w ogólności *nie* jest czysty — dlatego do obrotu nie wystarczy jedno mnożenie.",
+        role: "W czystych kwaternionach będziemy przechowywać obracane punkty. Iloczyn dwóch czystych kwaternionów, $[0, \\mathbf{a}][0, \\mathbf{b}] = [-\\mathbf{a}\\cdot\\mathbf{b},\\ \\mathbf{a}\\times\\mathbf{b}]$, w ogólności *nie* jest czysty — to pierwsza wskazówka, dlaczego do obrotu punktu nie wystarczy jedno mnożenie.",
       },
     },
     "unit-quaternion": {
@@ -221,7 +221,7 @@ export const pl = {
         columns:
           "reprezentuje **macierz obrotu** kwaternionu $q$. Jej kolumny to obrazy $i$, $j$ i $k$. Dla obrotu o 90° wokół $k$ z sekcji *Obrót* macierz przeprowadza $i$ na $j$, a $j$ na $-i$, tak jak powinna:",
         notes:
-          "Każdy wyraz jest kwadratowy względem $s, x, y, z$, więc $q$ i $-q$ dają tę samą macierz. Wzór zakłada $|q| = 1$; każdy inny kwaternion trzeba najpierw znormalizować. Gotowa macierz obraca punkt kosztem 9 mnożeń i 6 dodawań, dlatego renderer zamienia kwaternion na macierz raz, a potem stosuje ją do tysięcy wierzchołków.",
+          "Każdy wyraz składa się z iloczynów dwóch spośród $s, x, y, z$, więc zamiana $q$ na $-q$ niczego nie zmienia: $q$ i $-q$ dają tę samą macierz. Wzór zakłada $|q| = 1$; każdy inny kwaternion trzeba najpierw znormalizować. Gotowa macierz obraca punkt kosztem 9 mnożeń i 6 dodawań, dlatego renderer zamienia kwaternion na macierz raz, a potem stosuje ją do tysięcy wierzchołków.",
       },
     },
     composition: {
@@ -271,7 +271,7 @@ export const pl = {
           "Animacja często potrzebuje orientacji pośrednich między dwiema klatkami kluczowymi $q_a$ i $q_b$. Interpolacja kątów Eulera albo wyrazów macierzy daje nierówny, a nawet niepoprawny ruch. Kwaterniony jednostkowe leżą na sferze jednostkowej w $\\mathbb{R}^4$, więc naturalną drogą jest łuk koła wielkiego między nimi, przebyty ze stałą prędkością: *sferyczna interpolacja liniowa*, w skrócie **slerp** (Ken Shoemake, 1985).",
         angle: "Kąt $\\Omega$ między kwaternionami daje ich czterowymiarowy iloczyn skalarny:",
         formula: "a dla $t$ od 0 do 1",
-        sign: "Jeśli $q_a \\cdot q_b < 0$, najpierw zastępujemy $q_b$ przez $-q_b$: to ten sam obrót (podwójne pokrycie), a łuk do niego jest krótszy, więc animacja idzie krótszą drogą. Obrót między obiema orientacjami jest o kąt $2\\Omega$, a slerp przechodzi go ze stałą prędkością kątową. W połowie drogi od braku obrotu do obrotu o 90° wokół $k$ leży obrót o 45°:",
+        sign: "Jeśli $q_a \\cdot q_b < 0$, najpierw zastępujemy $q_b$ przez $-q_b$: to ten sam obrót (podwójne pokrycie), a łuk do niego jest krótszy, więc animacja idzie krótszą drogą. Obie orientacje dzieli obrót o kąt $2\\Omega$, a slerp przechodzi go ze stałą prędkością kątową. W połowie drogi od braku obrotu do obrotu o 90° wokół $k$ leży obrót o 45°:",
         nlerp:
           "Tańsze przybliżenie, znormalizowana interpolacja liniowa ($(1 - t)\\,q_a + t\\,q_b$ podzielone przez normę), idzie tą samą drogą, ale nie ze stałą prędkością; dla bliskich klatek kluczowych różnica jest niewielka.",
       },
