@@ -9,7 +9,6 @@
  * the products agree exactly when the vector parts are parallel (a shared axis, or a turn by
  * 0° whose vector part is zero). The figure says which case it is in.
  */
-import type { WebGLRenderer } from "three";
 import type { Bilingual, Lang } from "../i18n/lang";
 import { renderTex, texQuaternion } from "../lesson/formulas";
 import { formatRounded } from "../math/notation";
@@ -26,8 +25,9 @@ import {
 import { button, el } from "./controls";
 import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
+import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./split-views";
 import { Axes, Polyline } from "./three/helpers";
-import { isPixelSized, Label } from "./three/labels";
+import { Label } from "./three/labels";
 import { axisLegendItems } from "./three/legend";
 import type { AnimationHandle } from "./three/scheduler";
 import { ThreeView } from "./three/view";
@@ -281,81 +281,26 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
 
     // ------------------------------------------------------------------ the 3D view
     const figure = el("div", { class: "rf-figure nc-figure" });
-    const captionLeft = el("p", { class: "nc-caption nc-caption-first" });
-    const captionRight = el("p", { class: "nc-caption nc-caption-second" });
-    const captionLine = (title: string): [HTMLElement, HTMLElement] => {
-      const stage = el("span", { class: "nc-caption-stage" });
-      return [el("span", { class: "nc-caption-title" }, title), stage];
-    };
-    const [leftTitle, leftStage] = captionLine(text.captionLeft);
-    const [rightTitle, rightStage] = captionLine(text.captionRight);
-    captionLeft.append(leftTitle, leftStage);
-    captionRight.append(rightTitle, rightStage);
-    const overlay = el("div", { class: "nc-overlay" }, captionLeft, captionRight);
-
-    let stacked: boolean | undefined;
+    const split = new SplitViews([text.captionLeft, text.captionRight]);
+    const [leftStage, rightStage] = split.stages;
     const airplanes = [new Airplane(), new Airplane()] as const;
     const view = new ThreeView(figure, {
       label: text.canvasLabel,
       fallbackText: text.noWebGL,
-      aspect: 2,
-      camera: { position: [6.6, 4.1, 3.4], target: [0, 0, 0.2] },
+      aspect: SPLIT_ASPECT,
+      narrowAspect: SPLIT_NARROW_ASPECT,
+      camera: { position: [6.6, 4.1, 3.4], target: [0, 0, 0.3] },
       legend: [
         ...axisLegendItems(lang),
         ...airplaneLegendItems(lang),
         { colour: PALETTE.rotationAxis, label: text.rotationAxis("q₁, q₂"), style: "dashed" },
       ],
-      draw: (renderer, width, height) => drawTwoViews(renderer, width, height),
+      draw: (renderer, width, height) => split.draw(renderer, width, height),
     });
-    // Over the stage (not the legend below it): drawTwoViews gives it the stage's height.
-    figure.insertBefore(overlay, figure.firstChild);
     view.add(new Axes({ length: 1.6 }), airplaneLights(), ...airplanes);
+    split.attach(view, figure, [[airplanes[0]], [airplanes[1]]]);
     const axisLines = [new RotationAxis("q₁"), new RotationAxis("q₂")] as const;
     for (const axis of axisLines) view.add(axis.line, axis.label);
-
-    function drawTwoViews(renderer: WebGLRenderer, width: number, height: number): void {
-      // Whichever split gives the squarer views: stacked when the stage is taller than wide
-      // (the CSS makes it so on narrow figures), side by side otherwise.
-      const nowStacked = height > width;
-      if (nowStacked !== stacked) {
-        stacked = nowStacked;
-        figure.classList.toggle("nc-stacked", stacked);
-      }
-      overlay.style.height = `${height}px`;
-      const w = stacked ? width : width / 2;
-      const h = stacked ? height / 2 : height;
-      // Viewport rectangles count from the bottom left, in CSS pixels (three.js applies the
-      // pixel ratio). Stacked: the first view on top.
-      const rects = stacked
-        ? [
-            [0, h, w, h],
-            [0, 0, w, h],
-          ]
-        : [
-            [0, 0, w, h],
-            [w, 0, w, h],
-          ];
-      const camera = view.camera;
-      camera.aspect = w / h;
-      camera.updateProjectionMatrix();
-      // The view sizes labels for one viewport as tall as the stage; stacked views are half
-      // as tall, so one pixel spans twice the world there.
-      const worldPerPixel = (view.worldPerPixel * height) / h;
-      view.scene.traverse((object) => {
-        if (isPixelSized(object)) object.setPixelScale(worldPerPixel);
-      });
-      renderer.setScissorTest(true);
-      rects.forEach(([x, y, rw, rh], n) => {
-        airplanes[0].visible = n === 0;
-        airplanes[1].visible = n === 1;
-        renderer.setViewport(x, y, rw, rh);
-        renderer.setScissor(x, y, rw, rh);
-        renderer.render(view.scene, camera);
-      });
-      renderer.setScissorTest(false);
-      airplanes[0].visible = true;
-      airplanes[1].visible = true;
-    }
 
     // ------------------------------------------------------------------ controls
     const changed = (): void => {

@@ -1,19 +1,516 @@
-// Placeholder until the figure is built: it only reserves the id in the registry.
+/**
+ * Beyond the lecture: the double cover and slerp.
+ *
+ * q and −q turn every vector alike (q p q⁻¹ has q twice), so every orientation has two
+ * quaternions, and between two orientations qa, qb there are two great arcs on the unit
+ * sphere of quaternions: towards qb and towards −qb. Quaternion.slerp takes the shorter one
+ * (it replaces qb by −qb when qa·qb < 0) and moves along it at constant speed:
+ *   slerp(qa, qb′, t) = sin((1 − t)Ω)/sin Ω · qa + sin(tΩ)/sin Ω · qb′,  cos Ω = qa·qb′ ≥ 0,
+ * which turns the object by 2Ω in all. The other arc turns it by 360° − 2Ω, the long way round.
+ *
+ * The figure animates an airplane by slerp(qa, qb, t), lets the reader put −qb in place of qb
+ * (the numbers change sign, the orientation does not) and compares the short arc with the
+ * long one by the path the nose tip takes along each.
+ */
+import type { Bilingual, Lang } from "../i18n/lang";
+import { renderTex, texNumber, texQuaternion } from "../lesson/formulas";
+import { formatRounded, roundedNumber } from "../math/notation";
+import { Quaternion, type Vec3 } from "../math/quaternion";
+import { Airplane, airplaneLegendItems, airplaneLights, NOSE_TIP } from "./asymmetric-object";
+import {
+  type AxisAngle,
+  axisAngleControls,
+  formatAxisAngle,
+  formatVector,
+  readAxisAngle,
+  toQuaternion,
+} from "./axis-angle";
+import { button, el, slider, toggle } from "./controls";
+import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
+import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./split-views";
+import { Axes, Polyline, Trail } from "./three/helpers";
+import { Label } from "./three/labels";
+import { axisLegendItems } from "./three/legend";
+import type { AnimationHandle } from "./three/scheduler";
+import { ThreeView } from "./three/view";
+import "./rotation-figures.css";
 
-export const slerpScene: SceneDefinition<Record<string, never>> = {
+export interface SlerpState {
+  qa: AxisAngle;
+  qb: AxisAngle;
+  /** 0 at qa, 1 at qb. */
+  t: number;
+  /** Use −qb in place of qb: the same orientation, the opposite quaternion. */
+  negateB: boolean;
+}
+
+/** As the URL parameters (src/embed/params.ts): a full turn either way. */
+const MAX_ANGLE = 360;
+const PLAY_MS = 2400;
+const PATH_SAMPLES = 64;
+/** The labels at the ends of the nose paths: a neutral grey, apart from every part colour. */
+const END_COLOUR = "#5f6870";
+
+export interface SlerpNumbers {
+  qa: Quaternion;
+  /** qb, or −qb when `negateB`: the end the reader chose. */
+  end: Quaternion;
+  /** qa·end, the 4D dot product. */
+  dot: number;
+  /** The end slerp actually heads for: `end`, or −end when dot < 0. */
+  nearEnd: Quaternion;
+  /** The other one, the end of the long arc. */
+  farEnd: Quaternion;
+  /** Ω, half the turn along the short arc, in degrees: cos Ω = |qa·qb|. */
+  omegaDeg: number;
+  /** The whole turn along the short arc (2Ω) and along the long one (360° − 2Ω), degrees. */
+  shortTurnDeg: number;
+  longTurnDeg: number;
+  /** slerp(qa, end, t), and the rotation it describes (angle in [0°, 360°]). */
+  q: Quaternion;
+  qRotation: { axis: Vec3; angleDeg: number };
+  /** The same moment on the long arc. */
+  qLong: Quaternion;
+}
+
+/**
+ * The point at fraction t of the turn from qa to `to`, without any shortest-arc flip: the
+ * relative turn d = to·qa⁻¹ as an axis and angle (0..360°, so more than 180° goes the long way),
+ * a fraction t of it, applied after qa. For the near end this is exactly slerp (tested).
+ */
+export function turnTowards(qa: Quaternion, to: Quaternion, t: number): Quaternion {
+  const { axis, angle } = to.normalize().mul(qa.normalize().inverse()).toAxisAngle();
+  return Quaternion.fromAxisAngle(axis, t * angle).mul(qa.normalize());
+}
+
+export function slerpNumbers(state: SlerpState): SlerpNumbers {
+  const qa = toQuaternion(state.qa);
+  const qb = toQuaternion(state.qb);
+  const end = state.negateB ? qb.negate() : qb;
+  const dot = qa.dot(end);
+  const nearEnd = dot < 0 ? end.negate() : end;
+  const farEnd = nearEnd.negate();
+  const omega = Math.acos(Math.min(1, Math.abs(dot)));
+  const omegaDeg = (omega * 180) / Math.PI;
+  const q = qa.slerp(end, state.t);
+  const { axis, angle } = q.toAxisAngle();
+  return {
+    qa,
+    end,
+    dot,
+    nearEnd,
+    farEnd,
+    omegaDeg,
+    shortTurnDeg: 2 * omegaDeg,
+    longTurnDeg: 360 - 2 * omegaDeg,
+    q,
+    qRotation: { axis, angleDeg: (angle * 180) / Math.PI },
+    qLong: turnTowards(qa, farEnd, state.t),
+  };
+}
+
+/** Where the nose tip goes along a path of orientations, sampled from t = 0 to 1. */
+export function nosePath(orientationAt: (t: number) => Quaternion, count = PATH_SAMPLES): Vec3[] {
+  return Array.from({ length: count + 1 }, (_, n) => orientationAt(n / count).rotate(NOSE_TIP));
+}
+
+const rounded = (q: Quaternion): string => formatRounded(q.s, q.x, q.y, q.z);
+const texQ = (q: Quaternion): string => `{${texQuaternion(q)}}`;
+const other = (name: string): string => (name === "qb" ? "−qb" : "qb");
+/** "qa·(−qb)", not "qa·−qb". */
+const dotted = (name: string): string => (name.startsWith("−") ? `(${name})` : name);
+
+interface Text {
+  orientation: string;
+  t: string;
+  play: string;
+  negate: string;
+  captions: readonly [string, string];
+  towards: (name: string, turn: string) => string;
+  describe: (d: {
+    qa: string;
+    qb: string;
+    t: string;
+    q: string;
+    qRotation: string;
+    negated: string | undefined;
+    endName: string;
+    dot: string;
+    towardsNear: boolean;
+    nearName: string;
+    farName: string;
+    shortTurn: string;
+    longTurn: string;
+  }) => string;
+  numbersHeading: string;
+  flipNote: (d: { endName: string; nearName: string; dot: string }) => string;
+  straightNote: (d: { endName: string; dot: string }) => string;
+  doubleCoverNote: string;
+  legend: { short: string; long: string; ends: string };
+  canvasLabel: string;
+  noWebGL: string;
+}
+
+const TEXT: Bilingual<Text> = {
+  en: {
+    orientation: "Orientation",
+    t: "t",
+    play: "Play from t = 0",
+    negate: "Use −qb in place of qb (the same orientation)",
+    captions: ["Short arc: slerp(qa, qb, t)", "Long arc: no shortest-arc flip"],
+    towards: (name, turn) => `towards ${name}, ${turn}° in all`,
+    describe: (d) =>
+      `qa: rotation by ${d.qa}; qb: rotation by ${d.qb}.${d.negated ? ` In place of qb the figure uses −qb = ${d.negated}: every number changes sign, the orientation does not.` : ""} At t = ${d.t}, q(t) = slerp(qa, ${d.endName}, t) = ${d.q}, a rotation by ${d.qRotation}. qa·${dotted(d.endName)} = ${d.dot}, so slerp ${d.towardsNear ? `heads straight for ${d.nearName}` : `heads for ${d.nearName} instead, the same orientation`}: the short arc, turning by ${d.shortTurn}° in all. The long arc, towards ${d.farName}, would turn by ${d.longTurn}°.`,
+    numbersHeading: "The numbers",
+    flipNote: (d) =>
+      `qa·${dotted(d.endName)} = ${d.dot} < 0: the arc to ${d.endName} is the long one, so slerp uses ${d.nearName}, the same orientation, and takes the short arc.`,
+    straightNote: (d) =>
+      `qa·${dotted(d.endName)} = ${d.dot} ≥ 0: the arc to ${d.endName} is already the short one.`,
+    doubleCoverNote:
+      "Double cover: q and −q turn every vector alike, because q p q⁻¹ contains q twice. So every orientation has two quaternions, and between two orientations run two arcs.",
+    legend: {
+      short: "path of the nose tip, short arc (solid)",
+      long: "path of the nose tip, long arc (dashed)",
+      ends: "where the nose tip is at qa and at qb",
+    },
+    canvasLabel:
+      "Two views of an airplane turning from orientation qa to orientation qb: in the first along the short arc that slerp takes, in the second along the long arc; each with the path of its nose tip.",
+    noWebGL:
+      "This 3D figure needs WebGL, which this browser does not provide. The controls, the numbers and the description below still work.",
+  },
+  pl: {
+    orientation: "Orientacja",
+    t: "t",
+    play: "Odtwórz od t = 0",
+    negate: "Użyj −qb zamiast qb (ta sama orientacja)",
+    captions: ["Krótszy łuk: slerp(qa, qb, t)", "Dłuższy łuk: bez zamiany na krótszy"],
+    towards: (name, turn) => `do ${name}, łącznie ${turn}°`,
+    describe: (d) =>
+      `qa: obrót o ${d.qa}; qb: obrót o ${d.qb}.${d.negated ? ` Zamiast qb ilustracja używa −qb = ${d.negated}: każda liczba zmienia znak, orientacja pozostaje ta sama.` : ""} Dla t = ${d.t}: q(t) = slerp(qa, ${d.endName}, t) = ${d.q}, czyli obrót o ${d.qRotation}. qa·${dotted(d.endName)} = ${d.dot}, więc slerp ${d.towardsNear ? `zmierza wprost do ${d.nearName}` : `zmierza zamiast tego do ${d.nearName}, tej samej orientacji`}: krótszym łukiem, łącznie obrót o ${d.shortTurn}°. Dłuższy łuk, do ${d.farName}, dałby obrót o ${d.longTurn}°.`,
+    numbersHeading: "Liczby",
+    flipNote: (d) =>
+      `qa·${dotted(d.endName)} = ${d.dot} < 0: łuk do ${d.endName} jest dłuższy, więc slerp używa ${d.nearName}, tej samej orientacji, i idzie krótszym łukiem.`,
+    straightNote: (d) => `qa·${dotted(d.endName)} = ${d.dot} ≥ 0: łuk do ${d.endName} jest już krótszy.`,
+    doubleCoverNote:
+      "Podwójne pokrycie: q i −q obracają każdy wektor tak samo, bo w q p q⁻¹ kwaternion q występuje dwa razy. Każda orientacja ma więc dwa kwaterniony, a między dwiema orientacjami biegną dwa łuki.",
+    legend: {
+      short: "droga czubka dziobu, krótszy łuk (ciągła)",
+      long: "droga czubka dziobu, dłuższy łuk (przerywana)",
+      ends: "położenie czubka dziobu w qa i w qb",
+    },
+    canvasLabel:
+      "Dwa widoki samolotu obracającego się od orientacji qa do orientacji qb: w pierwszym krótszym łukiem, którym idzie slerp, w drugim dłuższym łukiem; w każdym z drogą czubka dziobu.",
+    noWebGL:
+      "Ta trójwymiarowa ilustracja wymaga WebGL, którego ta przeglądarka nie udostępnia. Pola, liczby i opis poniżej nadal działają.",
+  },
+};
+
+export function describeSlerp(state: SlerpState, lang: Lang): string {
+  const n = slerpNumbers(state);
+  const endName = state.negateB ? "−qb" : "qb";
+  const nearName = n.dot < 0 ? other(endName) : endName;
+  const withQ = (r: AxisAngle): string => `${formatAxisAngle(r, lang)} = ${rounded(toQuaternion(r))}`;
+  return TEXT[lang].describe({
+    qa: withQ(state.qa),
+    qb: withQ(state.qb),
+    t: roundedNumber(state.t, 2),
+    q: rounded(n.q),
+    qRotation: `${roundedNumber(n.qRotation.angleDeg, 1)}° ${lang === "pl" ? "wokół osi" : "about"} ${formatVector(n.qRotation.axis)}`,
+    negated: state.negateB ? rounded(n.end) : undefined,
+    endName,
+    dot: roundedNumber(n.dot),
+    towardsNear: n.dot >= 0,
+    nearName,
+    farName: other(nearName),
+    shortTurn: roundedNumber(n.shortTurnDeg, 1),
+    longTurn: roundedNumber(n.longTurnDeg, 1),
+  });
+}
+
+function readT(value: unknown): number | undefined {
+  return typeof value === "number" && Number.isFinite(value) && value >= 0 && value <= 1 ? value : undefined;
+}
+
+function readFlag(value: unknown): boolean | undefined {
+  return typeof value === "boolean" ? value : undefined;
+}
+
+export const slerpScene: SceneDefinition<SlerpState> = {
   id: "slerp",
-  usesWebGL: false,
-  defaultState: () => ({}),
-  create(container) {
-    container.textContent = "slerp";
+  usesWebGL: true,
+  defaultState: () => ({
+    qa: { axis: [0, 0, 1], angleDeg: 30 },
+    qb: { axis: [1, 1, 1], angleDeg: 150 },
+    t: 0.5,
+    negateB: false,
+  }),
+  create(container, initial, context) {
+    const lang = context.lang;
+    const text = TEXT[lang];
+    const defaults = slerpScene.defaultState();
+    let state: SlerpState = {
+      qa: readAxisAngle(initial.qa, MAX_ANGLE) ?? defaults.qa,
+      qb: readAxisAngle(initial.qb, MAX_ANGLE) ?? defaults.qb,
+      t: readT(initial.t) ?? defaults.t,
+      negateB: readFlag(initial.negateB) ?? defaults.negateB,
+    };
+    /** The t drawn now: differs from state.t only while playing. */
+    let shownT = state.t;
+    let tween: AnimationHandle | undefined;
+
+    // ------------------------------------------------------------------ the 3D view
+    const figure = el("div", { class: "rf-figure slerp-figure" });
+    const split = new SplitViews(text.captions);
+    const view = new ThreeView(figure, {
+      label: text.canvasLabel,
+      fallbackText: text.noWebGL,
+      aspect: SPLIT_ASPECT,
+      narrowAspect: SPLIT_NARROW_ASPECT,
+      camera: { position: [5.8, 3.6, 3.2], target: [0, 0, 0.3] },
+      legend: [
+        ...axisLegendItems(lang),
+        ...airplaneLegendItems(lang),
+        { colour: PALETTE.rotationAxis, label: text.legend.short },
+        { colour: PALETTE.rotationAxis, label: text.legend.long, style: "dashed" },
+        { colour: END_COLOUR, label: text.legend.ends },
+      ],
+      draw: (renderer, width, height) => split.draw(renderer, width, height),
+    });
+    const plane = new Airplane();
+    const longPlane = new Airplane();
+    const labelA = new Label("qa", { colour: END_COLOUR });
+    const labelB = new Label("qb", { colour: END_COLOUR });
+    // The whole path faintly, and the part travelled up to t as a tube.
+    const shortPath = new Polyline({
+      colour: PALETTE.rotationAxis,
+      opacity: 0.35,
+      capacity: PATH_SAMPLES + 1,
+    });
+    const shortTrail = new Trail({ colour: PALETTE.rotationAxis, radius: 0.016 });
+    const longPath = new Polyline({
+      colour: PALETTE.rotationAxis,
+      dashed: true,
+      opacity: 0.8,
+      capacity: PATH_SAMPLES + 1,
+    });
+    const longTrail = new Trail({ colour: PALETTE.rotationAxis, radius: 0.016, opacity: 0.35 });
+    view.add(new Axes({ length: 1.6 }), airplaneLights(), plane, longPlane);
+    view.add(labelA, labelB, shortPath, shortTrail, longPath, longTrail);
+    split.attach(view, figure, [
+      [plane, shortPath, shortTrail],
+      [longPlane, longPath, longTrail],
+    ]);
+
+    // ------------------------------------------------------------------ controls
+    const changed = (): void => {
+      update();
+      context.onStateChange?.(getState());
+    };
+    const orientationFields = (["qa", "qb"] as const).map((key) =>
+      axisAngleControls({
+        name: key,
+        lang,
+        value: state[key],
+        maxDeg: MAX_ANGLE,
+        onChange: (rotation) => {
+          state = { ...state, [key]: rotation };
+          changed();
+        },
+      }),
+    );
+    const tField = slider({
+      label: text.t,
+      min: 0,
+      max: 1,
+      step: 0.01,
+      value: state.t,
+      onInput: (t) => {
+        stopTween();
+        state = { ...state, t };
+        changed();
+      },
+    });
+    const negateField = toggle({
+      label: text.negate,
+      checked: state.negateB,
+      onChange: (negateB) => {
+        state = { ...state, negateB };
+        changed();
+      },
+    });
+    const playButton = button(text.play, () => {
+      state = { ...state, t: 1 };
+      stopTween();
+      update();
+      shownT = 0;
+      showT();
+      tween = view.tween(
+        PLAY_MS,
+        (t) => {
+          shownT = t;
+          showT();
+        },
+        () => {
+          tween = undefined;
+        },
+      );
+      context.onStateChange?.(getState());
+    });
+    const controls = el(
+      "div",
+      { class: "rf-controls" },
+      ...orientationFields.map((field, n) =>
+        el(
+          "fieldset",
+          { class: "rf-rotation" },
+          el("legend", {}, `${text.orientation} ${n === 0 ? "qa" : "qb"}`),
+          field.element,
+        ),
+      ),
+      el("div", { class: "rf-rotation slerp-t" }, tField.element, negateField.element),
+      el("div", { class: "rf-buttons" }, playButton),
+    );
+
+    // ------------------------------------------------------------------ numbers and readout
+    // One formula per line: a phone may wrap a line at "=", which reads badly inside a list.
+    const math = {
+      qa: el("div", { class: "rf-math" }),
+      end: el("div", { class: "rf-math" }),
+      dot: el("div", { class: "rf-math" }),
+      formula: el("div", { class: "rf-math" }),
+      omega: el("div", { class: "rf-math" }),
+      q: el("div", { class: "rf-math" }),
+      angles: el("div", { class: "rf-math" }),
+      long: el("div", { class: "rf-math" }),
+      longAngle: el("div", { class: "rf-math" }),
+    };
+    const flipNote = el("p", { class: "rf-note" });
+    const numbers = el(
+      "section",
+      { class: "rf-numbers" },
+      el("h3", { class: "rf-heading" }, text.numbersHeading),
+      math.qa,
+      math.end,
+      math.dot,
+      flipNote,
+      math.formula,
+      math.omega,
+      math.q,
+      math.angles,
+      math.long,
+      math.longAngle,
+      el("p", { class: "rf-small" }, text.doubleCoverNote),
+    );
+    const readout = el("p", { class: "rf-readout", role: "status" });
+    container.replaceChildren(
+      el("div", { class: "rf-scene slerp-scene" }, figure, controls, numbers, readout),
+    );
+
+    // ------------------------------------------------------------------ updating
+    let numbersNow = slerpNumbers(state);
+
+    function stopTween(): void {
+      tween?.cancel();
+      tween = undefined;
+    }
+
+    /** Everything that follows t: both airplanes, both trails, the slider while playing. */
+    function showT(): void {
+      const n = numbersNow;
+      plane.setOrientation(shownT === state.t ? n.q : n.qa.slerp(n.end, shownT));
+      longPlane.setOrientation(turnTowards(n.qa, n.farEnd, shownT));
+      shortTrail.setProgress(shownT);
+      longTrail.setProgress(shownT);
+      if (tween) tField.set(Math.round(shownT * 100) / 100);
+      view.requestRender();
+    }
+
+    function update(): void {
+      const n = slerpNumbers(state);
+      numbersNow = n;
+      const endName = state.negateB ? "−qb" : "qb";
+      const tip = (q: Quaternion): Vec3 => q.rotate([NOSE_TIP[0] * 1.3, NOSE_TIP[1], NOSE_TIP[2]]);
+      labelA.position.set(...tip(n.qa));
+      labelB.position.set(...tip(n.end));
+      const short = nosePath((t) => n.qa.slerp(n.end, t));
+      const long = nosePath((t) => turnTowards(n.qa, n.farEnd, t));
+      // A path that goes nowhere (the nose on the turn's axis, or qa = ±qb) has no tube.
+      const moves = (path: Vec3[]): boolean =>
+        path.some((p) => Math.hypot(p[0] - path[0][0], p[1] - path[0][1], p[2] - path[0][2]) > 1e-6);
+      shortPath.setPoints(short);
+      shortTrail.setPath(moves(short) ? short : []);
+      longPath.setPoints(long);
+      longTrail.setPath(moves(long) ? long : []);
+      shownT = state.t;
+      showT();
+      const nearName = n.dot < 0 ? other(endName) : endName;
+      split.stages[0].textContent = text.towards(nearName, roundedNumber(n.shortTurnDeg, 1));
+      split.stages[1].textContent = text.towards(other(nearName), roundedNumber(n.longTurnDeg, 1));
+
+      const endTex = state.negateB ? "-q_b" : "q_b";
+      const nearTex = n.dot < 0 ? (state.negateB ? "q_b" : "-q_b") : endTex;
+      const t = texNumber(state.t, 2);
+      const degrees = (x: number): string => `${texNumber(x, 1)}^\\circ`;
+      renderTex(math.qa, `q_a = ${texQ(n.qa)}`);
+      renderTex(math.end, `${endTex} = ${texQ(n.end)}`);
+      renderTex(
+        math.dot,
+        `q_a \\cdot ${state.negateB ? "(-q_b)" : "q_b"} = ${texNumber(n.dot)} ${n.dot < 0 ? "< 0" : "\\ge 0"}`,
+      );
+      const near = nearTex.startsWith("-") ? `(${nearTex})` : nearTex;
+      renderTex(
+        math.formula,
+        `q(t) = \\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}\\,q_a + \\frac{\\sin(t\\Omega)}{\\sin\\Omega}\\,${near}`,
+      );
+      renderTex(math.omega, `\\Omega = \\arccos|q_a \\cdot q_b| = ${degrees(n.omegaDeg)}`);
+      renderTex(math.q, `q(${t}) = ${texQ(n.q)}`);
+      renderTex(
+        math.angles,
+        `{\\theta(${t}) = ${degrees(n.qRotation.angleDeg)}},\\quad {2\\Omega = ${degrees(n.shortTurnDeg)}}`,
+      );
+      renderTex(math.long, `q_{\\text{long}}(${t}) = ${texQ(n.qLong)}`);
+      renderTex(math.longAngle, `360^\\circ - 2\\Omega = ${degrees(n.longTurnDeg)}`);
+      flipNote.textContent =
+        n.dot < 0
+          ? text.flipNote({ endName, nearName: other(endName), dot: roundedNumber(n.dot) })
+          : text.straightNote({ endName, dot: roundedNumber(n.dot) });
+      readout.textContent = describeSlerp(state, lang);
+    }
+
+    function getState(): SlerpState {
+      return {
+        qa: { axis: [...state.qa.axis], angleDeg: state.qa.angleDeg },
+        qb: { axis: [...state.qb.axis], angleDeg: state.qb.angleDeg },
+        t: state.t,
+        negateB: state.negateB,
+      };
+    }
+
+    update();
+
     return {
-      setState() {},
-      getState: () => ({}),
-      describe: () => "",
-      render() {},
+      setState(patch) {
+        state = {
+          qa: patch.qa === undefined ? state.qa : (readAxisAngle(patch.qa, MAX_ANGLE) ?? state.qa),
+          qb: patch.qb === undefined ? state.qb : (readAxisAngle(patch.qb, MAX_ANGLE) ?? state.qb),
+          t: readT(patch.t) ?? state.t,
+          negateB: readFlag(patch.negateB) ?? state.negateB,
+        };
+        orientationFields[0].set(state.qa);
+        orientationFields[1].set(state.qb);
+        tField.set(state.t);
+        negateField.set(state.negateB);
+        stopTween();
+        update();
+      },
+      getState,
+      describe: () => describeSlerp(state, lang),
+      render: () => view.requestRender(),
       dispose() {
-        container.textContent = "";
+        stopTween();
+        view.dispose();
+        container.replaceChildren();
       },
     };
   },

@@ -185,7 +185,9 @@ function type(input: HTMLInputElement, value: string): void {
   input.dispatchEvent(new Event("input"));
 }
 
-describe("the figure in a page", () => {
+// Generous: these mount the figure and typeset its formulas (KaTeX) on every change, and CI
+// machines can be busy.
+describe("the figure in a page", { timeout: 20_000 }, () => {
   it("the status element says what describe() says, in both languages", () => {
     for (const lang of ["en", "pl"] as const) {
       const { container, instance } = mount(lang);

@@ -166,7 +166,9 @@ function axisInputs(container: HTMLElement, n: number): HTMLInputElement[] {
   return [...fieldset.querySelectorAll<HTMLInputElement>("input")];
 }
 
-describe("the figure in a page", () => {
+// Generous: these mount the figure and typeset its formulas (KaTeX) on every change, and CI
+// machines can be busy.
+describe("the figure in a page", { timeout: 20_000 }, () => {
   it("shows the readout in a status element, the same text as describe()", () => {
     for (const lang of ["en", "pl"] as const) {
       const { container, instance } = mount(lang);

@@ -1,0 +1,114 @@
+/**
+ * Two views of one ThreeView scene, drawn by its one renderer with scissor and viewport
+ * (a page has few WebGL contexts to spare), for figures that compare two outcomes: q₂q₁
+ * against q₁q₂, the short arc against the long one. Both views share the camera, so orbiting
+ * either turns both and the comparison stays fair.
+ *
+ * Side by side on a wide stage, stacked on a tall one (the figures ask the view for a tall
+ * stage on phones with `narrowAspect`): whichever gives the squarer views. Each view has an
+ * HTML caption over its corner, so the comparison is also told in words.
+ *
+ * Usage: create the SplitViews, pass `draw: (r, w, h) => split.draw(r, w, h)` to the view,
+ * then `split.attach(view, figure, [objectsOnlyInFirst, objectsOnlyInSecond])`.
+ */
+import type { Object3D, WebGLRenderer } from "three";
+import { el } from "./controls";
+import { isPixelSized } from "./three/labels";
+import type { ThreeView } from "./three/view";
+
+/** For ThreeViewOptions: two square views side by side, or stacked on a phone. */
+export const SPLIT_ASPECT = 2;
+export const SPLIT_NARROW_ASPECT = 5 / 8;
+
+export class SplitViews {
+  /** The captions' second lines, for what each view shows at the moment. */
+  readonly stages: readonly [HTMLElement, HTMLElement];
+  private readonly overlay: HTMLElement;
+  private view: ThreeView | undefined;
+  private only: readonly [readonly Object3D[], readonly Object3D[]] = [[], []];
+  private stacked: boolean | undefined;
+
+  constructor(titles: readonly [string, string]) {
+    const caption = (title: string, n: number): [HTMLElement, HTMLElement] => {
+      const stage = el("span", { class: "rf-caption-stage" });
+      const element = el(
+        "p",
+        { class: `rf-caption rf-caption-${n === 0 ? "first" : "second"}` },
+        el("span", { class: "rf-caption-title" }, title),
+        stage,
+      );
+      return [element, stage];
+    };
+    const [first, firstStage] = caption(titles[0], 0);
+    const [second, secondStage] = caption(titles[1], 1);
+    this.stages = [firstStage, secondStage];
+    this.overlay = el("div", { class: "rf-split-overlay" }, first, second);
+  }
+
+  /**
+   * Puts the captions over the view's stage (the view must already be in `figure`), and names
+   * the objects that belong to one view only; everything else is drawn in both.
+   */
+  attach(
+    view: ThreeView,
+    figure: HTMLElement,
+    only: readonly [readonly Object3D[], readonly Object3D[]],
+  ): void {
+    this.view = view;
+    this.only = only;
+    figure.classList.add("rf-split");
+    figure.insertBefore(this.overlay, figure.firstChild);
+  }
+
+  /** The view's draw hook. */
+  draw(renderer: WebGLRenderer, width: number, height: number): void {
+    const view = this.view;
+    if (!view) return;
+    const stacked = height > width;
+    if (stacked !== this.stacked) {
+      this.stacked = stacked;
+      this.overlay.classList.toggle("rf-stacked", stacked);
+    }
+    // The captions cover the stage, not the legend under it.
+    this.overlay.style.height = `${height}px`;
+    const w = stacked ? width : width / 2;
+    const h = stacked ? height / 2 : height;
+    // Viewports count from the bottom left, in CSS pixels (three.js applies the pixel ratio).
+    const corners = stacked
+      ? [
+          [0, h],
+          [0, 0],
+        ]
+      : [
+          [0, 0],
+          [w, 0],
+        ];
+    const camera = view.camera;
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+    // The view sizes labels for a viewport as tall as the stage; stacked views are half as
+    // tall, so a pixel spans twice as much of the world there.
+    const worldPerPixel = (view.worldPerPixel * height) / h;
+    view.scene.traverse((object) => {
+      if (isPixelSized(object)) object.setPixelScale(worldPerPixel);
+    });
+    const shown = this.only.map((objects) => objects.map((object) => object.visible));
+    renderer.setScissorTest(true);
+    corners.forEach(([x, y], n) => {
+      this.only.forEach((objects, m) => {
+        objects.forEach((object, k) => {
+          object.visible = shown[m][k] && m === n;
+        });
+      });
+      renderer.setViewport(x, y, w, h);
+      renderer.setScissor(x, y, w, h);
+      renderer.render(view.scene, camera);
+    });
+    renderer.setScissorTest(false);
+    this.only.forEach((objects, m) => {
+      objects.forEach((object, k) => {
+        object.visible = shown[m][k];
+      });
+    });
+  }
+}
