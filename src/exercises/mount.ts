@@ -1,0 +1,614 @@
+/**
+ * Puts self-study exercises into the page: every `[data-exercise="KIND"]` under a root becomes
+ * a problem the student answers in the page and checks at once, with feedback per component,
+ * a worked solution laid out like the slides, and progress counts that survive a reload.
+ * Every `[data-exercise-progress]` becomes a summary of the progress with a reset button.
+ *
+ * `?exercise=KIND&seed=N` opens problem N of that kind in its first placeholder, scrolled into
+ * view with the answer field focused. "New problem" picks a new seed and writes it into the
+ * address (history.replaceState, keeping `lang`), so the address always names the problem.
+ *
+ * The module is meant to be loaded lazily (it brings KaTeX, not three.js). Text from the
+ * student is only ever read from `.value` and shown with textContent; innerHTML is used only
+ * for KaTeX output of TeX built by the kinds from numbers.
+ */
+import "./exercises.css";
+import type { Lang } from "../i18n/lang";
+import { texToHtml } from "../lesson/formulas";
+import type { SectionId } from "../lesson/sections";
+import { el } from "../scenes/controls";
+import { describeReadProblem } from "./answer";
+import { type CheckOutcome, checkAnswers, type PartAnswer, type PartVerdict } from "./check";
+import {
+  generateProblem,
+  isKindId,
+  KIND_IDS,
+  KIND_SECTIONS,
+  type KindId,
+  kindInfo,
+  type Problem,
+} from "./kinds";
+import { textList, textQuat } from "./notation";
+import { availableStorage, openProgress, type Progress } from "./progress";
+import { freshSeed, parseSeed } from "./random";
+import { type ExerciseText, TEXT } from "./text";
+import type { Block, Inline, PartSpec } from "./types";
+
+export interface MountExercisesOptions {
+  /** Seeds to start each kind with (e.g. kept across a language switch); otherwise fresh ones. */
+  readonly seeds?: ReadonlyMap<string, number>;
+  /** Where new seeds come from (tests pass a fixed sequence). */
+  readonly newSeed?: () => number;
+  /** The storage for progress; default localStorage when it works; null for memory only. */
+  readonly storage?: Storage | null;
+}
+
+export interface MountedExercises {
+  /** The seed each kind shows now (the first placeholder of each kind). */
+  seeds(): ReadonlyMap<KindId, number>;
+  /** Removes every listener and timer and empties the placeholders. */
+  dispose(): void;
+}
+
+let nextId = 0;
+function uid(prefix: string): string {
+  nextId += 1;
+  return `${prefix}-${nextId}`;
+}
+
+export function mountExercises(
+  root: ParentNode,
+  lang: Lang,
+  params: URLSearchParams,
+  options: MountExercisesOptions = {},
+): MountedExercises {
+  const text = TEXT[lang];
+  const progress = openProgress(options.storage === undefined ? availableStorage() : options.storage);
+  const newSeed = options.newSeed ?? freshSeed;
+  const cleanups: (() => void)[] = [];
+  const widgets = new Map<KindId, Widget>();
+
+  const linkedKind = params.get("exercise");
+  const linkedSeedText = params.get("seed");
+  let linkedWidget: Widget | undefined;
+
+  const placeholders = [...root.querySelectorAll<HTMLElement>("[data-exercise]")];
+  for (const container of placeholders) {
+    const kind = container.dataset.exercise;
+    if (!isKindId(kind)) {
+      const message = el(
+        "p",
+        { class: "exercise-error", role: "alert" },
+        `${text.unknownKind(kind ?? "")} ${text.available(KIND_IDS.join(", "))}`,
+      );
+      container.replaceChildren(message);
+      cleanups.push(() => container.replaceChildren());
+      continue;
+    }
+    const linked = kind === linkedKind && !widgets.has(kind);
+    const linkedSeed = linked ? parseSeed(linkedSeedText) : undefined;
+    const seed = linkedSeed ?? (widgets.has(kind) ? undefined : options.seeds?.get(kind)) ?? newSeed();
+    const widget = createWidget(container, kind, seed, { lang, text, progress, newSeed });
+    if (linked && linkedSeedText !== null && linkedSeed === undefined)
+      widget.note(text.badSeed(linkedSeedText));
+    if (linked) linkedWidget = widget;
+    if (!widgets.has(kind)) widgets.set(kind, widget);
+    cleanups.push(() => widget.dispose());
+  }
+
+  for (const panel of root.querySelectorAll<HTMLElement>("[data-exercise-progress]")) {
+    const dispose = createProgressPanel(panel, text, progress);
+    cleanups.push(dispose);
+  }
+
+  if (linkedKind !== null && !isKindId(linkedKind) && placeholders.length > 0) {
+    // A mistyped link: say so once, above the first exercise on the page.
+    const message = el(
+      "p",
+      { class: "exercise-error", role: "alert" },
+      `${text.unknownLinked(linkedKind)} ${text.available(KIND_IDS.join(", "))}`,
+    );
+    placeholders[0].before(message);
+    cleanups.push(() => message.remove());
+  }
+
+  if (linkedWidget) linkedWidget.reveal();
+
+  return {
+    seeds: () => new Map([...widgets].map(([kind, widget]) => [kind, widget.seed()])),
+    dispose() {
+      for (const cleanup of cleanups.splice(0)) cleanup();
+    },
+  };
+}
+
+// ---------------------------------------------------------------- one exercise
+
+interface Context {
+  readonly lang: Lang;
+  readonly text: ExerciseText;
+  readonly progress: Progress;
+  readonly newSeed: () => number;
+}
+
+interface Widget {
+  seed(): number;
+  /** A message above the problem (e.g. about the address). */
+  note(message: string): void;
+  /** Scrolls the exercise into view and focuses its first answer field. */
+  reveal(): void;
+  dispose(): void;
+}
+
+interface PartView {
+  readonly spec: PartSpec;
+  readonly element: HTMLElement;
+  /** The text input, or the radio buttons of a yes/no part. */
+  readonly inputs: readonly HTMLInputElement[];
+  readonly error: HTMLElement;
+  readonly verdict: HTMLElement;
+  read(): PartAnswer;
+}
+
+function createWidget(container: HTMLElement, kind: KindId, initialSeed: number, context: Context): Widget {
+  const { lang, text, progress } = context;
+  const info = kindInfo(kind);
+  const titleId = uid("exercise-title");
+  const title = el("h3", { class: "exercise-title", id: titleId }, `${text.exercise}: ${info.title[lang]}`);
+  const notes = el("div", { class: "exercise-notes" });
+  const statement = el("div", { class: "exercise-statement" });
+  const partsBox = el("div", { class: "exercise-parts" });
+  const checkButton = el("button", { type: "submit", class: "exercise-button exercise-check" }, text.check);
+  const newButton = el("button", { type: "button", class: "exercise-button exercise-new" }, text.newProblem);
+  const form = el(
+    "form",
+    { class: "exercise-form", novalidate: "", "aria-labelledby": titleId },
+    partsBox,
+    el("p", { class: "exercise-tolerance" }, text.tolerance),
+    el("div", { class: "exercise-actions" }, checkButton, newButton),
+  );
+  const feedback = el("div", { class: "exercise-feedback", role: "status" });
+  const solutionBody = el("div", { class: "exercise-solution-body" });
+  const solutionSummary = el("summary", {}, text.showSolution);
+  const solution = el("details", { class: "exercise-solution" }, solutionSummary, solutionBody);
+  solution.hidden = true;
+  const footer = createProgressLine(text, progress, info.section);
+
+  container.classList.add("exercise");
+  container.replaceChildren(title, notes, statement, form, feedback, solution, footer.element);
+
+  let problem: Problem;
+  let parts: PartView[] = [];
+  let solutionShown = false;
+
+  const show = (seed: number): void => {
+    problem = generateProblem(kind, seed);
+    container.dataset.seed = String(seed);
+    container.dataset.section = problem.section;
+    container.dataset.problem = JSON.stringify(problem.data);
+    delete container.dataset.state;
+    statement.replaceChildren(...renderBlocks(problem.statement(lang)));
+    parts = problem.parts.map((spec) => createPart(spec, context));
+    partsBox.replaceChildren(...parts.map((part) => part.element));
+    feedback.replaceChildren();
+    delete feedback.dataset.verdict;
+    solution.hidden = true;
+    solution.open = false;
+    solutionBody.replaceChildren();
+    solutionShown = false;
+  };
+
+  const check = (): void => {
+    const answers: Record<string, PartAnswer> = {};
+    for (const part of parts) answers[part.spec.id] = part.read();
+    const outcome = checkAnswers(problem.parts, answers);
+    for (const part of parts) clearError(part);
+    if (!outcome.readable) {
+      // Unreadable: say what could not be read, next to its field; not an attempt.
+      let first: PartView | undefined;
+      for (const part of parts) {
+        const reason = outcome.problems.get(part.spec.id);
+        if (reason === undefined) continue;
+        first ??= part;
+        part.error.textContent = reason === "choose" ? text.chooseOne : describeReadProblem(reason, lang);
+        part.error.hidden = false;
+        for (const input of part.inputs) input.setAttribute("aria-invalid", "true");
+        part.verdict.replaceChildren();
+      }
+      feedback.replaceChildren();
+      delete feedback.dataset.verdict;
+      first?.inputs[0]?.focus();
+      return;
+    }
+    progress.record(`${kind}:${problem.seed}`, problem.section, outcome.verdict.correct);
+    showVerdict(outcome);
+  };
+
+  const showVerdict = (outcome: Extract<CheckOutcome, { readable: true }>): void => {
+    const { verdict, values } = outcome;
+    parts.forEach((part, n) => {
+      renderPartVerdict(part, verdict.parts[n], values[n], text);
+    });
+    const right = verdict.parts.filter((p) => p.correct).length;
+    const lines: HTMLElement[] = [
+      el(
+        "p",
+        { class: `exercise-verdict ${verdict.correct ? "is-correct" : "is-incorrect"}` },
+        verdict.correct ? `✓ ${text.correct}` : `✗ ${text.incorrect(right, verdict.parts.length)}`,
+      ),
+    ];
+    if (verdict.parts.some((p) => p.negated))
+      lines.push(el("p", { class: "exercise-remark" }, text.doubleCover));
+    feedback.replaceChildren(...lines);
+    feedback.dataset.verdict = verdict.correct ? "correct" : "incorrect";
+    container.dataset.state = verdict.correct ? "correct" : "incorrect";
+    if (!solutionShown) {
+      solutionBody.replaceChildren(...renderBlocks(problem.solution(lang)));
+      solutionShown = true;
+    }
+    solution.hidden = false;
+    solutionSummary.textContent = verdict.correct ? text.solution : text.showSolution;
+    if (verdict.correct) solution.open = true;
+  };
+
+  const onSubmit = (event: Event): void => {
+    event.preventDefault();
+    check();
+  };
+  const onKeydown = (event: KeyboardEvent): void => {
+    if (event.key !== "Enter" || event.isComposing) return;
+    const target = event.target;
+    if (!(target instanceof HTMLInputElement)) return;
+    // Handled here rather than by implicit submission, so that Enter on a radio button checks
+    // too, and each Enter checks exactly once.
+    event.preventDefault();
+    check();
+  };
+  const onNew = (): void => {
+    let seed = context.newSeed();
+    if (seed === problem.seed) seed = context.newSeed();
+    notes.replaceChildren();
+    show(seed);
+    rememberInAddress(kind, seed);
+    parts[0]?.inputs[0]?.focus();
+  };
+  form.addEventListener("submit", onSubmit);
+  form.addEventListener("keydown", onKeydown);
+  newButton.addEventListener("click", onNew);
+
+  show(initialSeed);
+
+  // Formulas wider than a phone scroll sideways in their box; those that do get a tab stop
+  // and a name, so keyboard users can scroll them too. Checked whenever the box changes size
+  // (a rotated phone, the solution opening).
+  const markWide = (): void => markScrollable(container, text.wideFormula);
+  const resize = typeof ResizeObserver === "undefined" ? undefined : new ResizeObserver(markWide);
+  resize?.observe(container);
+  solution.addEventListener("toggle", markWide);
+
+  return {
+    seed: () => problem.seed,
+    note(message) {
+      notes.replaceChildren(el("p", { class: "exercise-error", role: "alert" }, message));
+    },
+    reveal() {
+      if (typeof container.scrollIntoView === "function") container.scrollIntoView({ block: "start" });
+      parts[0]?.inputs[0]?.focus({ preventScroll: true });
+    },
+    dispose() {
+      resize?.disconnect();
+      solution.removeEventListener("toggle", markWide);
+      form.removeEventListener("submit", onSubmit);
+      form.removeEventListener("keydown", onKeydown);
+      newButton.removeEventListener("click", onNew);
+      footer.dispose();
+      container.replaceChildren();
+      container.classList.remove("exercise");
+      for (const name of ["seed", "section", "problem", "state"]) delete container.dataset[name];
+    },
+  };
+}
+
+function markScrollable(container: HTMLElement, label: string): void {
+  for (const box of container.querySelectorAll<HTMLElement>(".exercise-math")) {
+    if (box.scrollWidth > box.clientWidth + 1) {
+      box.setAttribute("tabindex", "0");
+      box.setAttribute("role", "group");
+      box.setAttribute("aria-label", label);
+    } else {
+      box.removeAttribute("tabindex");
+      box.removeAttribute("role");
+      box.removeAttribute("aria-label");
+    }
+  }
+}
+
+function clearError(part: PartView): void {
+  part.error.textContent = "";
+  part.error.hidden = true;
+  for (const input of part.inputs) input.removeAttribute("aria-invalid");
+}
+
+/** Writes `?exercise=KIND&seed=N` (keeping `lang`) into the address without a new history entry. */
+function rememberInAddress(kind: KindId, seed: number): void {
+  try {
+    const url = new URL(location.href);
+    const lang = url.searchParams.get("lang");
+    url.search = "";
+    if (lang !== null) url.searchParams.set("lang", lang);
+    url.searchParams.set("exercise", kind);
+    url.searchParams.set("seed", String(seed));
+    url.hash = "";
+    history.replaceState(history.state, "", url);
+  } catch {
+    // A sandboxed frame may refuse: the exercise works without the address.
+  }
+}
+
+// ---------------------------------------------------------------- answer fields
+
+function createPart(spec: PartSpec, context: Context): PartView {
+  const { lang, text } = context;
+  const id = uid("exercise-answer");
+  const error = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
+  error.hidden = true;
+  const verdict = el("p", { class: "exercise-part-verdict" });
+  const label = spec.labelText
+    ? el("span", {}, spec.labelText[lang])
+    : inlineMath(spec.labelTex, { "aria-hidden": "true" });
+
+  if (spec.shape === "choice") {
+    const legendId = `${id}-legend`;
+    const inputs = (["yes", "no"] as const).map((value) =>
+      el("input", { type: "radio", name: id, value, id: `${id}-${value}`, "data-part": spec.id }),
+    );
+    const options = inputs.map((input, n) =>
+      el("label", { for: input.id, class: "exercise-choice-option" }, input, n === 0 ? text.yes : text.no),
+    );
+    const element = el(
+      "fieldset",
+      { class: "exercise-part exercise-choice", "data-part": spec.id, "aria-describedby": `${id}-error` },
+      el("legend", { id: legendId }, label),
+      el("div", { class: "exercise-choice-options" }, ...options),
+      error,
+      verdict,
+    );
+    return {
+      spec,
+      element,
+      inputs,
+      error,
+      verdict,
+      read: () => {
+        const chosen = inputs.find((input) => input.checked);
+        return chosen ? chosen.value === "yes" : undefined;
+      },
+    };
+  }
+
+  const hintId = `${id}-hint`;
+  const input = el("input", {
+    id,
+    type: "text",
+    class: "exercise-input",
+    "data-part": spec.id,
+    autocomplete: "off",
+    autocapitalize: "off",
+    spellcheck: "false",
+    enterkeyhint: "done",
+    "aria-label": text.answerFor(spec.name[lang]),
+    "aria-describedby": `${hintId} ${id}-error`,
+  });
+  const root = el(
+    "button",
+    { type: "button", class: "exercise-root", "aria-label": text.insertRoot, title: text.insertRoot },
+    "√",
+  );
+  root.addEventListener("click", () => insertAtCursor(input, "√"));
+  const element = el(
+    "div",
+    { class: "exercise-part", "data-part": spec.id },
+    el("label", { for: id, class: "exercise-label" }, label),
+    el("div", { class: "exercise-input-row" }, input, root),
+    error,
+    el("p", { id: hintId, class: "exercise-hint" }, text.hints[spec.shape]),
+    verdict,
+  );
+  return { spec, element, inputs: [input], error, verdict, read: () => input.value };
+}
+
+function insertAtCursor(input: HTMLInputElement, insert: string): void {
+  const start = input.selectionStart ?? input.value.length;
+  const end = input.selectionEnd ?? start;
+  input.value = input.value.slice(0, start) + insert + input.value.slice(end);
+  input.focus();
+  input.setSelectionRange(start + insert.length, start + insert.length);
+}
+
+/** "s ✓ right · i ✗ wrong …", and how the answer was read. Text, not only colour. */
+function renderPartVerdict(
+  part: PartView,
+  verdict: PartVerdict,
+  values: readonly number[],
+  text: ExerciseText,
+): void {
+  const { shape } = part.spec;
+  const items: HTMLElement[] = [];
+  if (shape === "quaternion" || shape === "vector" || shape === "row") {
+    const names = text.componentNames[shape];
+    verdict.components.forEach((ok, n) => {
+      items.push(
+        el(
+          "span",
+          { class: `exercise-component ${ok ? "is-correct" : "is-incorrect"}` },
+          `${names[n]} ${ok ? "✓" : "✗"} ${ok ? text.right : text.wrong}`,
+        ),
+      );
+    });
+  } else {
+    const ok = verdict.correct;
+    items.push(
+      el(
+        "span",
+        { class: `exercise-component ${ok ? "is-correct" : "is-incorrect"}` },
+        `${ok ? "✓" : "✗"} ${ok ? text.right : text.wrong}`,
+      ),
+    );
+  }
+  const children: (Node | string)[] = [];
+  items.forEach((item, n) => {
+    if (n > 0) children.push(" · ");
+    children.push(item);
+  });
+  if (shape !== "choice") {
+    const read = shape === "quaternion" ? textQuat(values) : textList(values);
+    children.push(
+      el(
+        "span",
+        { class: "exercise-read" },
+        `${text.readAs}: ${shape === "number" ? read.slice(1, -1) : read}`,
+      ),
+    );
+  }
+  part.verdict.replaceChildren(...children);
+  part.element.dataset.verdict = verdict.correct ? "correct" : "incorrect";
+}
+
+// ---------------------------------------------------------------- text and formulas
+
+function inlineMath(tex: string, attributes: Record<string, string> = {}): HTMLElement {
+  const span = el("span", { class: "exercise-inline-math", ...attributes });
+  // TeX built by the kinds from numbers, never from typed text.
+  span.innerHTML = texToHtml(tex);
+  return span;
+}
+
+function renderInline(pieces: readonly Inline[]): (Node | string)[] {
+  return pieces.map((piece) => (typeof piece === "string" ? piece : inlineMath(piece.tex)));
+}
+
+function renderBlocks(blocks: readonly Block[]): HTMLElement[] {
+  return blocks.map((block) => {
+    if ("p" in block) return el("p", {}, ...renderInline(block.p));
+    const box = el("div", { class: "exercise-math" });
+    box.innerHTML = texToHtml(block.math, true);
+    return box;
+  });
+}
+
+// ---------------------------------------------------------------- progress
+
+function counts(progress: Progress, section: SectionId | undefined) {
+  return section ? progress.section(section) : progress.total();
+}
+
+/** The line under each exercise: this section's counts, the total, and the reset button. */
+function createProgressLine(
+  text: ExerciseText,
+  progress: Progress,
+  section: SectionId,
+): { element: HTMLElement; dispose(): void } {
+  const sectionLine = el("span", { class: "exercise-progress-section" });
+  const totalLine = el("span", { class: "exercise-progress-total" });
+  const note = el("span", { class: "exercise-progress-note" });
+  const reset = createResetButton(text, progress);
+  const element = el(
+    "div",
+    { class: "exercise-progress" },
+    el("p", {}, sectionLine, " ", totalLine, " ", note),
+    reset.element,
+  );
+  const update = (): void => {
+    const mine = counts(progress, section);
+    const all = counts(progress, undefined);
+    sectionLine.textContent = `${text.sectionLabel}: ${text.counts(mine.solved, mine.attempted)}.`;
+    totalLine.textContent = `${text.totalLabel}: ${text.counts(all.solved, all.attempted)}.`;
+    note.textContent = progress.persistent ? "" : text.notRemembered;
+  };
+  update();
+  const unsubscribe = progress.subscribe(update);
+  return {
+    element,
+    dispose() {
+      unsubscribe();
+      reset.dispose();
+    },
+  };
+}
+
+/**
+ * Reset asks twice without a dialog: the first click turns the button into "click again to
+ * erase", which reverts after a few seconds or when focus leaves it; the second click erases.
+ */
+function createResetButton(
+  text: ExerciseText,
+  progress: Progress,
+): { element: HTMLElement; dispose(): void } {
+  const button = el("button", { type: "button", class: "exercise-button exercise-reset" }, text.reset);
+  const announce = el("span", { class: "visually-hidden", role: "status" });
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  const disarm = (): void => {
+    if (timer !== undefined) clearTimeout(timer);
+    timer = undefined;
+    delete button.dataset.armed;
+    button.textContent = text.reset;
+  };
+  const onClick = (): void => {
+    if (button.dataset.armed === "true") {
+      disarm();
+      progress.reset();
+      announce.textContent = text.resetDone;
+      return;
+    }
+    button.dataset.armed = "true";
+    button.textContent = text.resetConfirm;
+    announce.textContent = "";
+    timer = setTimeout(disarm, 5000);
+  };
+  button.addEventListener("click", onClick);
+  button.addEventListener("blur", disarm);
+  return {
+    element: el("span", { class: "exercise-reset-box" }, button, announce),
+    dispose() {
+      disarm();
+      button.removeEventListener("click", onClick);
+      button.removeEventListener("blur", disarm);
+    },
+  };
+}
+
+/** A summary of all sections with exercises, with the total and a reset button. */
+function createProgressPanel(panel: HTMLElement, text: ExerciseText, progress: Progress): () => void {
+  const list = el("ul", { class: "exercise-summary-list" });
+  const total = el("p", { class: "exercise-summary-total" });
+  const note = el("p", { class: "exercise-progress-note" });
+  const reset = createResetButton(text, progress);
+  panel.classList.add("exercise-summary");
+  panel.replaceChildren(el("h2", {}, text.progressHeading), total, list, note, reset.element);
+  const sections = [...new Set(KIND_SECTIONS.values())];
+  const update = (): void => {
+    const all = progress.total();
+    total.textContent = `${text.totalLabel}: ${text.counts(all.solved, all.attempted)}.`;
+    list.replaceChildren(
+      ...sections.map((section) => {
+        const mine = progress.section(section);
+        // The section's own heading from the lesson page, when it is there.
+        const heading = document.getElementById(`${section}-title`)?.textContent?.trim() || section;
+        return el(
+          "li",
+          { "data-section": section },
+          `${heading}: ${text.counts(mine.solved, mine.attempted)}`,
+        );
+      }),
+    );
+    note.textContent = progress.persistent ? "" : text.notRemembered;
+  };
+  update();
+  const unsubscribe = progress.subscribe(update);
+  return () => {
+    unsubscribe();
+    reset.dispose();
+    panel.replaceChildren();
+    panel.classList.remove("exercise-summary");
+  };
+}

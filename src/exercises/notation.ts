@@ -1,0 +1,86 @@
+/**
+ * Writing the exercises' numbers, vectors and quaternions exactly, in the lecture's notation:
+ * as TeX for statements and worked solutions (`[2, -2i + 3j - 4k]`, `\tfrac{\sqrt{2}}{2}`), and
+ * as text a student could type into the answer field (`[√2/2, 0i + 0j + √2/2k]`), which the
+ * answer reader reads back to the same values.
+ */
+import type { Vec3 } from "../math/vec3";
+import { niceTex, niceText } from "./nice";
+import type { PartSpec } from "./types";
+
+const UNITS = ["i", "j", "k"] as const;
+
+/** A number as TeX. */
+export function tex(n: number): string {
+  return niceTex(n);
+}
+
+/** A number as TeX in brackets when negative, for products as on the slides: 2\cdot(-3). */
+export function texFactor(n: number): string {
+  const t = niceTex(n);
+  return t.startsWith("-") ? `(${t})` : t;
+}
+
+/** The coefficient of a unit: 1 → "", −1 → "-", 0 → "0", else the number. */
+function coefficient(n: number): string {
+  const t = niceTex(n);
+  if (t === "1") return "";
+  if (t === "-1") return "-";
+  return t;
+}
+
+/** The vector part as terms, every unit present so the pattern xi + yj + zk shows: `-2i + 5j - 6k`. */
+export function texTerms(v: Vec3): string {
+  return v
+    .map((c, n) => {
+      const term = `${coefficient(c)}${UNITS[n]}`;
+      if (n === 0) return term;
+      return term.startsWith("-") ? ` - ${term.slice(1)}` : ` + ${term}`;
+    })
+    .join("");
+}
+
+/** `[s, xi + yj + zk]` as TeX. */
+export function texQuat(q: { s: number; x: number; y: number; z: number }): string {
+  return `[${tex(q.s)}, ${texTerms([q.x, q.y, q.z])}]`;
+}
+
+/** `(x, y, z)` as TeX. */
+export function texVec(v: readonly number[]): string {
+  return `(${v.map(tex).join(", ")})`;
+}
+
+/** Text for the answer field: `[√2/2, 0i + 0j + √2/2k]`, ASCII minus. */
+export function textQuat(q: readonly number[]): string {
+  const terms = [1, 2, 3]
+    .map((n) => {
+      const t = `${niceText(q[n])}${UNITS[n - 1]}`;
+      if (n === 1) return t;
+      return t.startsWith("-") ? ` - ${t.slice(1)}` : ` + ${t}`;
+    })
+    .join("");
+  return `[${niceText(q[0])}, ${terms}]`;
+}
+
+/** Text for the answer field: `(1, -√3/2, 0)`. */
+export function textList(values: readonly number[]): string {
+  return `(${values.map(niceText).join(", ")})`;
+}
+
+/**
+ * The expected answer of a part as text in the lecture's notation, or undefined for a yes/no
+ * part (which has no text field).
+ */
+export function answerText(part: PartSpec): string | undefined {
+  switch (part.shape) {
+    case "quaternion":
+      return textQuat(part.expected);
+    case "vector":
+    case "row":
+      return textList(part.expected);
+    case "number":
+      return niceText(part.expected[0]);
+    case "choice":
+      return undefined;
+  }
+}

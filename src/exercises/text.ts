@@ -1,0 +1,145 @@
+/**
+ * The exercises' words around the problems, in both languages (the problems' own words live
+ * with their kinds). Polish uses the lecture's terms.
+ */
+import type { Bilingual } from "../i18n/lang";
+import type { AnswerShape } from "./answer";
+
+export interface ExerciseText {
+  /** Before the kind's title: "Exercise: The norm". */
+  exercise: string;
+  check: string;
+  newProblem: string;
+  yes: string;
+  no: string;
+  /** aria-label of the button that types √ into the field (phones have no √ key). */
+  insertRoot: string;
+  /** How to type an answer of each shape. */
+  hints: Record<AnswerShape, string>;
+  tolerance: string;
+  answerFor: (name: string) => string;
+  chooseOne: string;
+  correct: string;
+  incorrect: (right: number, total: number) => string;
+  right: string;
+  wrong: string;
+  componentNames: { quaternion: readonly string[]; vector: readonly string[]; row: readonly string[] };
+  readAs: string;
+  doubleCover: string;
+  solution: string;
+  showSolution: string;
+  /** "2 solved of 3 attempted" */
+  counts: (solved: number, attempted: number) => string;
+  sectionLabel: string;
+  totalLabel: string;
+  wideFormula: string;
+  notRemembered: string;
+  reset: string;
+  resetConfirm: string;
+  resetDone: string;
+  progressHeading: string;
+  unknownKind: (kind: string) => string;
+  available: (valid: string) => string;
+  badSeed: (seed: string) => string;
+  unknownLinked: (kind: string) => string;
+  couldNotShow: string;
+}
+
+export const TEXT: Bilingual<ExerciseText> = {
+  en: {
+    exercise: "Exercise",
+    check: "Check",
+    newProblem: "New problem",
+    yes: "yes",
+    no: "no",
+    insertRoot: "Type a square root sign √",
+    hints: {
+      quaternion:
+        "For example [1, 2i - 3j + 4k] or 1 + 2i - 3j + 4k; fractions (1/2) and roots (√2, sqrt(2)) are fine.",
+      vector: "For example (1, -2, √3/2).",
+      number: "For example 3, -1/2 or 2√3.",
+      row: "Four numbers, for example (2, 2, -3, 4).",
+    },
+    tolerance: "Decimals are fine too, to three places.",
+    answerFor: (name) => `Answer: ${name}`,
+    chooseOne: "Choose yes or no.",
+    correct: "Correct!",
+    incorrect: (right, total) =>
+      `Not yet: ${right} of ${total} ${total === 1 ? "answer is" : "answers are"} right. Try again, or open the worked solution.`,
+    right: "right",
+    wrong: "wrong",
+    componentNames: {
+      quaternion: ["s", "i", "j", "k"],
+      vector: ["x", "y", "z"],
+      row: ["1st", "2nd", "3rd", "4th"],
+    },
+    readAs: "Read as",
+    doubleCover:
+      "You gave −q rather than q. Both are right: (−q)p(−q)⁻¹ = qpq⁻¹, so q and −q rotate every vector alike (every rotation has two quaternions, the double cover).",
+    solution: "Worked solution",
+    showSolution: "Show the worked solution",
+    counts: (solved, attempted) => `${solved} solved of ${attempted} attempted`,
+    sectionLabel: "This section",
+    totalLabel: "All exercises",
+    wideFormula: "Wide formula: scroll sideways to see all of it",
+    notRemembered: "This browser does not let the page store data, so progress is not kept after a reload.",
+    reset: "Reset progress",
+    resetConfirm: "Click again to erase all progress",
+    resetDone: "Progress erased.",
+    progressHeading: "Your progress",
+    unknownKind: (kind) => `There is no exercise called “${kind}”.`,
+    available: (valid) => `Available exercises: ${valid}.`,
+    badSeed: (seed) =>
+      `The problem number “${seed}” in the address could not be read, so here is a new problem.`,
+    unknownLinked: (kind) => `The address asks for an exercise called “${kind}”, which does not exist.`,
+    couldNotShow: "This exercise could not be shown.",
+  },
+  pl: {
+    exercise: "Zadanie",
+    check: "Sprawdź",
+    newProblem: "Nowe zadanie",
+    yes: "tak",
+    no: "nie",
+    insertRoot: "Wpisz znak pierwiastka √",
+    hints: {
+      quaternion:
+        "Na przykład [1, 2i - 3j + 4k] lub 1 + 2i - 3j + 4k; ułamki (1/2) i pierwiastki (√2, sqrt(2)) są w porządku.",
+      vector: "Na przykład (1, -2, √3/2).",
+      number: "Na przykład 3, -1/2 lub 2√3.",
+      row: "Cztery liczby, na przykład (2, 2, -3, 4).",
+    },
+    tolerance: "Można też podać ułamki dziesiętne, z dokładnością do trzech miejsc po przecinku.",
+    answerFor: (name) => `Odpowiedź: ${name}`,
+    chooseOne: "Wybierz „tak” lub „nie”.",
+    correct: "Dobrze!",
+    incorrect: (right, total) =>
+      `Jeszcze nie: dobrze ${right} z ${total}. Spróbuj jeszcze raz albo otwórz rozwiązanie krok po kroku.`,
+    right: "dobrze",
+    wrong: "źle",
+    componentNames: {
+      quaternion: ["s", "i", "j", "k"],
+      vector: ["x", "y", "z"],
+      row: ["1.", "2.", "3.", "4."],
+    },
+    readAs: "Odczytano jako",
+    doubleCover:
+      "Podano −q zamiast q. Obie odpowiedzi są dobre: (−q)p(−q)⁻¹ = qpq⁻¹, więc q i −q obracają każdy wektor tak samo (każdy obrót ma dwa kwaterniony).",
+    solution: "Rozwiązanie krok po kroku",
+    showSolution: "Pokaż rozwiązanie krok po kroku",
+    counts: (solved, attempted) => `rozwiązane: ${solved} z ${attempted} podjętych`,
+    sectionLabel: "Ta sekcja",
+    totalLabel: "Wszystkie zadania",
+    wideFormula: "Szeroki wzór: przewiń w bok, aby zobaczyć całość",
+    notRemembered:
+      "Ta przeglądarka nie pozwala stronie zapisywać danych, więc postęp nie zostanie zachowany po odświeżeniu.",
+    reset: "Wyzeruj postęp",
+    resetConfirm: "Kliknij ponownie, aby usunąć cały postęp",
+    resetDone: "Postęp usunięty.",
+    progressHeading: "Twój postęp",
+    unknownKind: (kind) => `Nie ma zadania o nazwie „${kind}”.`,
+    available: (valid) => `Dostępne zadania: ${valid}.`,
+    badSeed: (seed) => `Nie można odczytać numeru zadania „${seed}” z adresu, więc oto nowe zadanie.`,
+    unknownLinked: (kind) => `Adres wskazuje zadanie o nazwie „${kind}”, które nie istnieje.`,
+    couldNotShow: "Nie udało się wyświetlić tego zadania.",
+  },
+};
