@@ -341,7 +341,7 @@ class AxisLine {
   readonly label: Label;
   constructor(name: string, colour: string) {
     this.line = new Polyline({ colour, dashed: true, opacity: 0.9 });
-    this.label = new Label(name, { colour });
+    this.label = new Label(name, { colour, pixelHeight: 18 });
   }
   set(axis: Vec3): void {
     const n = norm3(axis);

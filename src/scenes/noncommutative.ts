@@ -243,7 +243,8 @@ class RotationAxis {
   readonly line = new Polyline({ colour: PALETTE.rotationAxis, dashed: true, opacity: 0.85 });
   readonly label: Label;
   constructor(name: string) {
-    this.label = new Label(name, { colour: PALETTE.rotationAxis });
+    // A little smaller than the coordinate axes' labels, which a rotation about x, y or z sits beside.
+    this.label = new Label(name, { colour: PALETTE.rotationAxis, pixelHeight: 18 });
   }
   set(axis: Vec3): void {
     const n = norm3(axis);
@@ -253,7 +254,7 @@ class RotationAxis {
       [AXIS_LENGTH * u[0], AXIS_LENGTH * u[1], AXIS_LENGTH * u[2]],
     ]);
     // Beyond the coordinate axes' own labels, which a rotation about x, y or z would cover.
-    const at = AXIS_LENGTH + 0.35;
+    const at = AXIS_LENGTH + 0.45;
     this.label.position.set(at * u[0], at * u[1], at * u[2]);
   }
 }

@@ -1,5 +1,6 @@
 // @vitest-environment happy-dom
 import fc from "fast-check";
+import { BufferGeometry, Material, type Object3D } from "three";
 import { afterEach, describe, expect, it, vi } from "vitest";
 import type { Lang } from "../../src/i18n/lang";
 import { Quaternion, type Vec3 } from "../../src/math/quaternion";
@@ -14,6 +15,7 @@ import {
   formatSmall,
 } from "../../src/scenes/composition";
 import type { TimingOptions, TimingResult } from "../../src/scenes/composition-timing";
+import { ThreeView } from "../../src/scenes/three/view";
 
 // The figure's measurement is replaced by a stand-in: no test here times anything.
 const timing = vi.hoisted(() => ({
@@ -274,6 +276,38 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     mounted.pop();
     expect(signal?.aborted).toBe(true);
     expect(container.childNodes.length).toBe(0);
+  });
+
+  it("dispose frees every geometry and material the figure made", () => {
+    const added: Object3D[] = [];
+    const add = ThreeView.prototype.add;
+    const spy = vi.spyOn(ThreeView.prototype, "add").mockImplementation(function (
+      this: ThreeView,
+      ...objects
+    ) {
+      added.push(...objects);
+      return add.apply(this, objects);
+    });
+    const geometryDispose = vi.spyOn(BufferGeometry.prototype, "dispose");
+    const materialDispose = vi.spyOn(Material.prototype, "dispose");
+    const { instance } = mount("en");
+    const geometries = new Set<BufferGeometry>();
+    const materials = new Set<Material>();
+    for (const object of added) {
+      object.traverse((child) => {
+        const { geometry, material } = child as { geometry?: BufferGeometry; material?: Material };
+        if (geometry) geometries.add(geometry);
+        if (material) materials.add(material);
+      });
+    }
+    expect(geometries.size).toBeGreaterThan(10);
+    instance.dispose();
+    mounted.pop();
+    const freedGeometries = new Set(geometryDispose.mock.contexts);
+    const freedMaterials = new Set(materialDispose.mock.contexts);
+    for (const geometry of geometries) expect(freedGeometries.has(geometry)).toBe(true);
+    for (const material of materials) expect(freedMaterials.has(material)).toBe(true);
+    for (const mock of [spy, geometryDispose, materialDispose]) mock.mockRestore();
   });
 
   it("without WebGL the picture becomes an explanation and the rest still works", () => {
