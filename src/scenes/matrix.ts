@@ -16,7 +16,7 @@ import { norm3, scale3, sub3 } from "../math/vec3";
 import { formatVector } from "./axis-angle";
 import { el, type Field, slider, vectorField } from "./controls";
 import { PALETTE } from "./palette";
-import { MAX_ANGLE, mergeRotationState } from "./rotation";
+import { MAX_ANGLE, mathBoxes, mergeRotationState } from "./rotation";
 import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
 import { enableDrag, GrabHandle } from "./three/drag";
 import type { ViewEnvironment } from "./three/environment";
@@ -103,6 +103,7 @@ interface Text {
   agree(difference: string): string;
   agreeExactly: string;
   differ(difference: string): string;
+  formulaRegion: string;
 }
 
 const BASIS = ["i", "j", "k"] as const;
@@ -131,6 +132,7 @@ const TEXT: Bilingual<Text> = {
       `✓ R·p and q p q⁻¹ are the same vector: they differ by at most ${difference}, which is rounding.`,
     agreeExactly: "✓ R·p and q p q⁻¹ are exactly the same vector.",
     differ: (difference) => `✗ R·p and q p q⁻¹ differ by ${difference}.`,
+    formulaRegion: "Formula (scrolls sideways)",
   },
   pl: {
     sentence: (angle, axis, [ri, rj, rk], p, rp) =>
@@ -156,6 +158,7 @@ const TEXT: Bilingual<Text> = {
       `✓ R·p i q p q⁻¹ to ten sam wektor: różnią się co najwyżej o ${difference}, czyli tylko zaokrągleniem.`,
     agreeExactly: "✓ R·p i q p q⁻¹ to dokładnie ten sam wektor.",
     differ: (difference) => `✗ R·p i q p q⁻¹ różnią się o ${difference}.`,
+    formulaRegion: "Wzór (przewijany w bok)",
   },
 };
 
@@ -268,12 +271,13 @@ export function createMatrixScene(
   });
 
   // ------------------------------------------------------------------ numbers and readout
+  const math = mathBoxes(text.formulaRegion);
   const formulas = {
-    q: el("div", { class: "rot-math" }),
-    symbolic: el("div", { class: "rot-math mx-matrix mx-symbolic" }),
-    numeric: el("div", { class: "rot-math mx-matrix" }),
-    product: el("div", { class: "rot-math" }),
-    sandwich: el("div", { class: "rot-math" }),
+    q: math.box(),
+    symbolic: math.box("mx-matrix mx-symbolic"),
+    numeric: math.box("mx-matrix"),
+    product: math.box(),
+    sandwich: math.box(),
   };
   const columnList = el("ul", { class: "mx-columns" });
   const agreement = el("p", { class: "rot-note" });
@@ -333,8 +337,8 @@ export function createMatrixScene(
       formulas.q,
       [
         "\\begin{aligned}",
-        `q &= [\\cos ${halfAngle}^\\circ,\\ \\sin ${halfAngle}^\\circ\\,\\hat v] = ${texQuaternion(n.q)}\\\\`,
-        `&= [s,\\ xi + yj + zk]\\\\`,
+        `q &= [\\cos ${halfAngle}^\\circ,\\ \\sin ${halfAngle}^\\circ\\,\\hat v]\\\\`,
+        `&= ${texQuaternion(n.q)}\\\\`,
         `s &= ${texNumber(s)},\\ x = ${texNumber(x)},\\ y = ${texNumber(y)},\\ z = ${texNumber(z)}`,
         "\\end{aligned}",
       ].join(""),
@@ -362,6 +366,7 @@ export function createMatrixScene(
         ? text.agreeExactly
         : text.agree(scientific(n.difference));
     readout.textContent = describeMatrix(state, lang);
+    math.refresh();
   }
 
   function getState(): MatrixState {
@@ -383,6 +388,7 @@ export function createMatrixScene(
     render: () => view.requestRender(),
     dispose() {
       stopDrag();
+      math.dispose();
       view.dispose();
       container.replaceChildren();
     },

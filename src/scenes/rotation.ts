@@ -157,6 +157,7 @@ interface Text {
   zeroVector: string;
   tryP(p: string): string;
   result(name: string, v: string): string;
+  formulaRegion: string;
 }
 
 const TEXT: Bilingual<Text> = {
@@ -191,6 +192,7 @@ const TEXT: Bilingual<Text> = {
     zeroVector: "p is the zero vector, so every product here is 0.",
     tryP: (p) => `Try p = ${p}`,
     result: (name, v) => `${name} holds the rotated vector ${v}.`,
+    formulaRegion: "Formula (scrolls sideways)",
   },
   pl: {
     sentence: (p, angle, axis, result, inverse) =>
@@ -224,6 +226,7 @@ const TEXT: Bilingual<Text> = {
     zeroVector: "p jest wektorem zerowym, więc każdy iloczyn jest tu równy 0.",
     tryP: (p) => `Wypróbuj p = ${p}`,
     result: (name, v) => `${name} przechowuje obrócony wektor ${v}.`,
+    formulaRegion: "Wzór (przewijany w bok)",
   },
 };
 
@@ -296,6 +299,44 @@ function texHighlightScalar(q: Quaternion): string {
 
 function texVector(v: Vec3): string {
   return `(${v.map((c) => texNumber(c)).join(",\\ ")})`;
+}
+
+/**
+ * The display formulas of a figure, each in a box that scrolls sideways only when it must (a
+ * phone too narrow for the formula, KaTeX's last pixel or two do not count). A box that
+ * scrolls becomes a focusable, named region so keyboard users can scroll it too; a box that
+ * fits is no tab stop. `refresh()` after rendering; boxes are re-measured when they resize.
+ */
+export function mathBoxes(regionLabel: string) {
+  const boxes: HTMLDivElement[] = [];
+  const refresh = (): void => {
+    for (const box of boxes) {
+      const scrolls = box.scrollWidth - box.clientWidth > 3;
+      box.classList.toggle("rot-math-scrolls", scrolls);
+      if (scrolls) {
+        box.tabIndex = 0;
+        box.setAttribute("role", "region");
+        box.setAttribute("aria-label", regionLabel);
+      } else {
+        box.removeAttribute("tabindex");
+        box.removeAttribute("role");
+        box.removeAttribute("aria-label");
+      }
+    }
+  };
+  const observer = typeof ResizeObserver === "undefined" ? undefined : new ResizeObserver(refresh);
+  return {
+    box(className = ""): HTMLDivElement {
+      const box = el("div", { class: `rot-math ${className}`.trim() });
+      boxes.push(box);
+      observer?.observe(box);
+      return box;
+    },
+    refresh,
+    dispose(): void {
+      observer?.disconnect();
+    },
+  };
 }
 
 export function createRotationScene(
@@ -399,11 +440,8 @@ export function createRotationScene(
   );
 
   // ------------------------------------------------------------------ numbers and readout
-  const formulas = {
-    q: el("div", { class: "rot-math" }),
-    half: el("div", { class: "rot-math" }),
-    sandwich: el("div", { class: "rot-math" }),
-  };
+  const math = mathBoxes(text.formulaRegion);
+  const formulas = { q: math.box(), half: math.box(), sandwich: math.box() };
   const why = el("p", { class: "rot-note" });
   const tryButton = button("", () => setState({ ...state, p: suggestedP(state) }, true), {
     class: "rot-button",
@@ -563,6 +601,7 @@ export function createRotationScene(
     tryButton.hidden = kind !== "perpendicular";
     if (kind === "perpendicular") tryButton.textContent = text.tryP(formatVector(suggestedP(state)));
     resultNote.textContent = text.result(n.sandwich, formatVector(numbers.rotated));
+    math.refresh();
   }
 
   function update(): void {
@@ -604,6 +643,7 @@ export function createRotationScene(
     dispose() {
       stopTween();
       stopDrag();
+      math.dispose();
       view.dispose();
       container.replaceChildren();
     },

@@ -9,6 +9,7 @@ import {
   createRotationScene,
   defaultRotationState,
   describeRotation,
+  mathBoxes,
   mergeRotationState,
   partialRotation,
   type RotationState,
@@ -392,5 +393,28 @@ describe("the scene with a (fake) renderer", () => {
     expect(env.renderers[0].disposed).toBe(true);
     expect(env.observers).toBe(0);
     expect(container.childNodes.length).toBe(0);
+  });
+});
+
+describe("formula boxes", () => {
+  it("scroll, as a focusable named region, only when the formula is wider than the box", () => {
+    const math = mathBoxes("Formula (scrolls sideways)");
+    const box = math.box();
+    const size = (scroll: number, client: number) => {
+      Object.defineProperty(box, "scrollWidth", { value: scroll, configurable: true });
+      Object.defineProperty(box, "clientWidth", { value: client, configurable: true });
+      math.refresh();
+    };
+    size(400, 300);
+    expect(box.classList.contains("rot-math-scrolls")).toBe(true);
+    expect(box.getAttribute("tabindex")).toBe("0");
+    expect(box.getAttribute("role")).toBe("region");
+    expect(box.getAttribute("aria-label")).toBe("Formula (scrolls sideways)");
+    // KaTeX's last pixel or two past the edge is no reason to scroll.
+    size(302, 300);
+    expect(box.classList.contains("rot-math-scrolls")).toBe(false);
+    expect(box.hasAttribute("tabindex")).toBe(false);
+    expect(box.hasAttribute("role")).toBe(false);
+    math.dispose();
   });
 });
