@@ -63,6 +63,10 @@ export interface CompositionNumbers {
   stepwise: Vec3;
   /** (q₂q₁) p (q₂q₁)⁻¹ */
   single: Vec3;
+  /** (q₁q₂) p (q₁q₂)⁻¹: the wrong order, q₂ first. */
+  wrongOrder: Vec3;
+  /** The wrong order lands elsewhere (false when the two rotations commute). */
+  wrongDiffers: boolean;
   /** Largest component of |stepwise − single|. */
   difference: number;
   /** The two ways agree to rounding. */
@@ -88,8 +92,10 @@ export function compositionNumbers(state: CompositionState): CompositionNumbers 
   const afterFirst = q1.rotate(state.p);
   const stepwise = q2.rotate(afterFirst);
   const single = q2q1.rotate(state.p);
+  const wrongOrder = q1.mul(q2).rotate(state.p);
   const difference = Math.max(...stepwise.map((c, n) => Math.abs(c - single[n])));
   const size = Math.max(1, norm3(state.p));
+  const wrongDifference = Math.max(...wrongOrder.map((c, n) => Math.abs(c - single[n])));
   return {
     q1,
     q2,
@@ -100,6 +106,8 @@ export function compositionNumbers(state: CompositionState): CompositionNumbers 
     difference,
     agree: difference <= 1e-12 * size,
     combined: asRotation(q2q1),
+    wrongOrder,
+    wrongDiffers: wrongDifference > 1e-9 * size,
   };
 }
 
@@ -131,6 +139,8 @@ interface Text {
     combined: string;
     single: string;
     agree: boolean;
+    wrong: string;
+    wrongDiffers: boolean;
   }) => string;
   zeroVector: string;
   numbersHeading: string;
@@ -159,7 +169,15 @@ interface Text {
     agree: boolean;
   }) => string;
   tooFast: string;
-  legend: { p: string; first: string; second: string; single: string; afterFirst: string; axes: string };
+  legend: {
+    p: string;
+    first: string;
+    second: string;
+    single: string;
+    afterFirst: string;
+    wrong: string;
+    axes: string;
+  };
   canvasLabel: string;
   noWebGL: string;
 }
@@ -170,7 +188,7 @@ const TEXT: Bilingual<Text> = {
     vector: "Vector p",
     play: "Play",
     describe: (d) =>
-      `p = ${d.p}. First q₁: rotation by ${d.q1}, then q₂: rotation by ${d.q2}. Step by step, q₁ takes p to ${d.afterFirst} and q₂ takes that to ${d.stepwise}. In one step, q₂q₁ = ${d.q2q1}, ${d.combined}, takes p to ${d.single}: ${d.agree ? "the same vector" : "a different vector, which should never happen"}.`,
+      `p = ${d.p}. First q₁: rotation by ${d.q1}, then q₂: rotation by ${d.q2}. Step by step, q₁ takes p to ${d.afterFirst} and q₂ takes that to ${d.stepwise}. In one step, q₂q₁ = ${d.q2q1}, ${d.combined}, takes p to ${d.single}: ${d.agree ? "the same vector" : "a different vector, which should never happen"}. The other order, q₁q₂, takes p to ${d.wrong}${d.wrongDiffers ? ", a different vector: the order matters" : ", the same vector: these two rotations commute"}.`,
     zeroVector: "p is the zero vector, which every rotation leaves where it is.",
     numbersHeading: "Step by step and in one step",
     agree: (d) => `The same vector both ways (largest difference ${d}, rounding only).`,
@@ -205,6 +223,7 @@ const TEXT: Bilingual<Text> = {
       first: "turn by q₁",
       second: "then by q₂, ending at p₂",
       single: "one turn by q₂q₁, ending at p′ (faint, wide)",
+      wrong: "p″ = (q₁q₂) p (q₁q₂)⁻¹, the wrong order (grey)",
       axes: "rotation axes (dashed)",
     },
     canvasLabel:
@@ -217,7 +236,7 @@ const TEXT: Bilingual<Text> = {
     vector: "Wektor p",
     play: "Odtwórz",
     describe: (d) =>
-      `p = ${d.p}. Najpierw q₁: obrót o ${d.q1}, potem q₂: obrót o ${d.q2}. Krok po kroku: q₁ przenosi p na ${d.afterFirst}, a q₂ przenosi ten wektor na ${d.stepwise}. Jednym obrotem: q₂q₁ = ${d.q2q1}, ${d.combined}, przenosi p na ${d.single}: ${d.agree ? "ten sam wektor" : "inny wektor, co nie powinno się nigdy zdarzyć"}.`,
+      `p = ${d.p}. Najpierw q₁: obrót o ${d.q1}, potem q₂: obrót o ${d.q2}. Krok po kroku: q₁ przenosi p na ${d.afterFirst}, a q₂ przenosi ten wektor na ${d.stepwise}. Jednym obrotem: q₂q₁ = ${d.q2q1}, ${d.combined}, przenosi p na ${d.single}: ${d.agree ? "ten sam wektor" : "inny wektor, co nie powinno się nigdy zdarzyć"}. Odwrotna kolejność, q₁q₂, przenosi p na ${d.wrong}${d.wrongDiffers ? ", inny wektor: kolejność ma znaczenie" : ", ten sam wektor: te dwa obroty są przemienne"}.`,
     zeroVector: "p jest wektorem zerowym, którego żaden obrót nie przesuwa.",
     numbersHeading: "Krok po kroku i jednym obrotem",
     agree: (d) => `Oba sposoby dają ten sam wektor (największa różnica ${d}, to tylko zaokrąglenia).`,
@@ -252,6 +271,7 @@ const TEXT: Bilingual<Text> = {
       first: "obrót o q₁",
       second: "potem o q₂, do p₂",
       single: "jeden obrót o q₂q₁, do p′ (blady, szeroki)",
+      wrong: "p″ = (q₁q₂) p (q₁q₂)⁻¹, odwrotna kolejność (szary)",
       axes: "osie obrotów (przerywane)",
     },
     canvasLabel:
@@ -280,6 +300,8 @@ export function describeComposition(state: CompositionState, lang: Lang): string
     combined: text.combined(rotationText(n.combined, lang)),
     single: formatVector(n.single),
     agree: n.agree,
+    wrong: formatVector(n.wrongOrder),
+    wrongDiffers: n.wrongDiffers,
   });
   return norm3(state.p) === 0 ? `${sentence} ${text.zeroVector}` : sentence;
 }
@@ -331,8 +353,13 @@ export function describeTiming(result: TimingResult, lang: Lang): string {
   });
 }
 
-/** The length every vector is drawn with: rotations keep lengths, so one scale fits all. */
-const DRAWN_LENGTH = 1.35;
+/**
+ * The length every vector is drawn with (rotations keep lengths, so one scale fits all): shorter
+ * than the axes, so that a vector along an axis keeps its label apart from the axis' label.
+ */
+const DRAWN_LENGTH = 1.15;
+/** The wrong order's arrow: grey, apart from the palette colours of the right answer. */
+const WRONG_COLOUR = "#7b848d";
 const AXIS_LENGTH = 1.75;
 
 /** A dashed line along a rotation axis through the origin, with a label at its positive end. */
@@ -410,6 +437,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
         { colour: PALETTE.first, label: text.legend.afterFirst, style: "faint" },
         { colour: PALETTE.second, label: text.legend.second },
         { colour: PALETTE.result, label: text.legend.single, style: "faint" },
+        { colour: WRONG_COLOUR, label: text.legend.wrong },
         { colour: PALETTE.rotationAxis, label: text.legend.axes, style: "dashed" },
       ],
     });
@@ -418,6 +446,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
     const arrowStepwise = new Arrow({ colour: PALETTE.second, label: "p₂" });
     // Wide and faint, so that where the two ways agree the thin arrow shows inside it.
     const arrowSingle = new Arrow({ colour: PALETTE.result, label: "p′", opacity: 0.45, radius: 0.05 });
+    const arrowWrong = new Arrow({ colour: WRONG_COLOUR, label: "p″", opacity: 0.7 });
     const arcFirst = new Trail({ colour: PALETTE.first });
     const arcSecond = new Trail({ colour: PALETTE.second });
     const arcSingle = new Trail({ colour: PALETTE.result, radius: 0.028, opacity: 0.45 });
@@ -427,7 +456,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       new AxisLine("q₂q₁", PALETTE.result),
     ] as const;
     view.add(new Axes({ length: 1.6 }), arcFirst, arcSecond, arcSingle);
-    view.add(arrowP, arrowFirst, arrowStepwise, arrowSingle);
+    view.add(arrowP, arrowFirst, arrowStepwise, arrowSingle, arrowWrong);
     for (const axis of axisLines) view.add(...axis.objects);
     let paths: { first: Vec3[]; second: Vec3[]; single: Vec3[] } = { first: [], second: [], single: [] };
 
@@ -474,22 +503,31 @@ export const compositionScene: SceneDefinition<CompositionState> = {
     );
 
     // ------------------------------------------------------------------ numbers
+    // One formula per line: a phone may wrap a line at "=", which reads badly inside a list.
     const math = {
+      q1: el("div", { class: "rf-math" }),
       first: el("div", { class: "rf-math" }),
+      q2: el("div", { class: "rf-math" }),
       second: el("div", { class: "rf-math" }),
       product: el("div", { class: "rf-math" }),
       single: el("div", { class: "rf-math" }),
+      wrong: el("div", { class: "rf-math" }),
+      wrongVerdict: el("div", { class: "rf-math" }),
     };
     const verdict = el("p", { class: "rf-note" });
     const numbers = el(
       "section",
       { class: "rf-numbers" },
       el("h3", { class: "rf-heading" }, text.numbersHeading),
+      math.q1,
       math.first,
+      math.q2,
       math.second,
       math.product,
       math.single,
       verdict,
+      math.wrong,
+      math.wrongVerdict,
     );
 
     // ------------------------------------------------------------------ costs
@@ -623,6 +661,14 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       arcSingle.setPath(degenerate(paths.single) ? [] : paths.single);
       arrowP.setVector(p);
       arrowFirst.setVector(drawn(n.afterFirst));
+      arrowWrong.setVector(drawn(n.wrongOrder));
+      // Where the order does not matter it would sit on the right answer, label over label.
+      arrowWrong.visible = n.wrongDiffers;
+      // It can also land on p₁ (it does by default): then one label names both.
+      const onFirst =
+        Math.max(...n.wrongOrder.map((c, k) => Math.abs(c - n.afterFirst[k]))) <= 1e-9 * Math.max(1, length);
+      arrowWrong.label?.setText(onFirst ? "p″ = p₁" : "p″");
+      if (arrowFirst.label) arrowFirst.label.visible = !onFirst || !n.wrongDiffers;
       axisLines[0].set(state.q1.axis);
       axisLines[1].set(state.q2.axis);
       const combinedVisible = n.combined.angleDeg > 1e-9;
@@ -635,16 +681,21 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       showProgress();
 
       const pure = (v: Vec3): string => texQuaternion({ s: 0, x: v[0], y: v[1], z: v[2] });
-      renderTex(math.first, `q_1 = {${texQuaternion(n.q1)}},\\quad q_1 p q_1^{-1} = {${pure(n.afterFirst)}}`);
-      renderTex(
-        math.second,
-        `q_2 = {${texQuaternion(n.q2)}},\\quad q_2 (q_1 p q_1^{-1}) q_2^{-1} = {${pure(n.stepwise)}}`,
-      );
+      const group = (tex: string): string => `{${tex}}`;
+      renderTex(math.q1, `q_1 = ${group(texQuaternion(n.q1))}`);
+      renderTex(math.first, `q_1 p q_1^{-1} = ${group(pure(n.afterFirst))}`);
+      renderTex(math.q2, `q_2 = ${group(texQuaternion(n.q2))}`);
+      renderTex(math.second, `q_2 (q_1 p q_1^{-1}) q_2^{-1} = ${group(pure(n.stepwise))}`);
       renderTex(
         math.product,
-        `q_2 q_1 = {${texQuaternion(n.q2q1)}}\\ \\ (\\theta = ${texNumber(n.combined.angleDeg, 1)}^\\circ)`,
+        `q_2 q_1 = ${group(texQuaternion(n.q2q1))}\\quad {(\\theta = ${texNumber(n.combined.angleDeg, 1)}^\\circ)}`,
       );
-      renderTex(math.single, `(q_2 q_1)\\, p\\, (q_2 q_1)^{-1} = {${pure(n.single)}}`);
+      renderTex(math.single, `(q_2 q_1)\\, p\\, (q_2 q_1)^{-1} = ${group(pure(n.single))}`);
+      renderTex(math.wrong, `(q_1 q_2)\\, p\\, (q_1 q_2)^{-1} = ${group(pure(n.wrongOrder))}`);
+      renderTex(
+        math.wrongVerdict,
+        `(q_1 q_2)\\, p\\, (q_1 q_2)^{-1} ${n.wrongDiffers ? "\\neq" : "="} (q_2 q_1)\\, p\\, (q_2 q_1)^{-1}`,
+      );
       const difference = formatSmall(n.difference, lang);
       verdict.textContent = !n.agree
         ? text.disagree(difference)

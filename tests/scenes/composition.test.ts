@@ -67,6 +67,19 @@ describe("the numbers", () => {
     closeVec(rodrigues(n.combined.axis, n.combined.angleDeg, [1, 0, 0]), [0, 0, 1]);
   });
 
+  it("the wrong order q₁q₂ turns p about x first (nothing moves), then about z: to (0, 1, 0)", () => {
+    const n = compositionNumbers(compositionScene.defaultState());
+    closeVec(n.wrongOrder, [0, 1, 0]);
+    expect(n.wrongDiffers).toBe(true);
+    const sameAxis = compositionNumbers({
+      q1: { axis: [0, 0, 1], angleDeg: 30 },
+      q2: { axis: [0, 0, 2], angleDeg: 50 },
+      p: [1, 2, 3],
+    });
+    expect(sameAxis.wrongDiffers).toBe(false);
+    closeVec(sameAxis.single, rodrigues([0, 0, 1], 80, [1, 2, 3]));
+  });
+
   it("step by step and in one step agree with Rodrigues' formula applied twice", () => {
     const component = fc.integer({ min: -4, max: 4 });
     const axis = fc.tuple(component, component, component).filter((v) => v.some((c) => c !== 0));
@@ -113,6 +126,9 @@ describe("the readout and the timing sentence", () => {
     expect(text).toContain("q₂q₁ = [0.5, 0.5i - 0.5j + 0.5k]");
     expect(text).toContain("one rotation by 120° about (0.577, -0.577, 0.577)");
     expect(text).toContain("the same vector");
+    expect(text).toContain(
+      "The other order, q₁q₂, takes p to (0, 1, 0), a different vector: the order matters.",
+    );
   });
 
   it("and in Polish", () => {
@@ -123,6 +139,9 @@ describe("the readout and the timing sentence", () => {
     expect(text).toContain("q₁ przenosi p na (0, 1, 0)");
     expect(text).toContain("czyli jeden obrót o 120° wokół osi (0.577, -0.577, 0.577)");
     expect(text).toContain("ten sam wektor");
+    expect(text).toContain(
+      "Odwrotna kolejność, q₁q₂, przenosi p na (0, 1, 0), inny wektor: kolejność ma znaczenie.",
+    );
   });
 
   it("says when p is the zero vector", () => {
@@ -215,7 +234,8 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
   it("the formulas show both ways with the same result", () => {
     const { container } = mount("en");
     const numbers = container.querySelector(".rf-numbers")?.textContent ?? "";
-    expect(container.querySelectorAll(".rf-numbers .katex").length).toBe(4);
+    expect(container.querySelectorAll(".rf-numbers .katex").length).toBe(8);
+    expect(numbers).toContain("≠");
     expect(numbers).toContain("Exactly the same vector both ways.");
   });
 
