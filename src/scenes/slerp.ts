@@ -158,7 +158,7 @@ const TEXT: Bilingual<Text> = {
     t: "t",
     play: "Play from t = 0",
     negate: "Use −qb in place of qb (the same orientation)",
-    captions: ["Short arc: slerp(qa, qb, t)", "Long arc: no shortest-arc flip"],
+    captions: ["Short arc: slerp(qa, qb, t)", "Long arc, the other way round"],
     towards: (name, turn) => `towards ${name}, ${turn}° in all`,
     describe: (d) =>
       `qa: rotation by ${d.qa}; qb: rotation by ${d.qb}.${d.negated ? ` In place of qb the figure uses −qb = ${d.negated}: every number changes sign, the orientation does not.` : ""} At t = ${d.t}, q(t) = slerp(qa, ${d.endName}, t) = ${d.q}, a rotation by ${d.qRotation}. qa·${dotted(d.endName)} = ${d.dot}, so slerp ${d.towardsNear ? `heads straight for ${d.nearName}` : `heads for ${d.nearName} instead, the same orientation`}: the short arc, turning by ${d.shortTurn}° in all. The long arc, towards ${d.farName}, would turn by ${d.longTurn}°.`,
@@ -184,7 +184,7 @@ const TEXT: Bilingual<Text> = {
     t: "t",
     play: "Odtwórz od t = 0",
     negate: "Użyj −qb zamiast qb (ta sama orientacja)",
-    captions: ["Krótszy łuk: slerp(qa, qb, t)", "Dłuższy łuk: bez zamiany na krótszy"],
+    captions: ["Krótszy łuk: slerp(qa, qb, t)", "Dłuższy łuk, w drugą stronę"],
     towards: (name, turn) => `do ${name}, łącznie ${turn}°`,
     describe: (d) =>
       `qa: obrót o ${d.qa}; qb: obrót o ${d.qb}.${d.negated ? ` Zamiast qb ilustracja używa −qb = ${d.negated}: każda liczba zmienia znak, orientacja pozostaje ta sama.` : ""} Dla t = ${d.t}: q(t) = slerp(qa, ${d.endName}, t) = ${d.q}, czyli obrót o ${d.qRotation}. qa·${dotted(d.endName)} = ${d.dot}, więc slerp ${d.towardsNear ? `zmierza wprost do ${d.nearName}` : `zmierza zamiast tego do ${d.nearName}, tej samej orientacji`}: krótszym łukiem, łącznie obrót o ${d.shortTurn}°. Dłuższy łuk, do ${d.farName}, dałby obrót o ${d.longTurn}°.`,

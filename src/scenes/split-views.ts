@@ -19,6 +19,8 @@ import type { ThreeView } from "./three/view";
 /** For ThreeViewOptions: two square views side by side, or stacked on a phone. */
 export const SPLIT_ASPECT = 2;
 export const SPLIT_NARROW_ASPECT = 5 / 8;
+/** How far each view's picture sits below its centre, as a fraction of the view's height. */
+const CAPTION_SHIFT = 0.08;
 
 export class SplitViews {
   /** The captions' second lines, for what each view shows at the moment. */
@@ -100,7 +102,9 @@ export class SplitViews {
           object.visible = shown[m][k] && m === n;
         });
       });
-      renderer.setViewport(x, y, w, h);
+      // The picture a little lower than centre: the caption covers the top of each view,
+      // and the lower edge holds only the faint negative half of the z axis.
+      renderer.setViewport(x, y - CAPTION_SHIFT * h, w, h);
       renderer.setScissor(x, y, w, h);
       renderer.render(view.scene, camera);
     });
