@@ -9,6 +9,8 @@ export default defineConfig({
   plugins: [lessonPages()],
   build: {
     target: "es2022",
+    // Fonts stay files: an inlined data: font would need font-src data: in the CSP.
+    assetsInlineLimit: (file) => (/\.(woff2?|ttf)$/.test(file) ? false : undefined),
     rollupOptions: {
       input: {
         index: resolve(import.meta.dirname, "index.html"),

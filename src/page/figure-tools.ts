@@ -9,6 +9,7 @@ import type { Bilingual, Lang } from "../i18n/lang";
 import { button, el } from "../scenes/controls";
 import type { SceneId } from "../scenes/registry";
 import { SCENE_TITLES } from "../scenes/titles";
+import "./figure-tools.css";
 
 const TEXT: Bilingual<{ embed: string; link: string; copied: string; copyByHand: string; label: string }> = {
   pl: {
@@ -71,6 +72,9 @@ export function addFigureTools(
     status,
     manual,
   );
-  figure.after(tools);
+  // At the foot of the lesson's <figure>, under the caption; beside the figure elsewhere.
+  const frame = figure.closest("figure");
+  if (frame) frame.append(tools);
+  else figure.after(tools);
   return tools;
 }

@@ -69,7 +69,6 @@ test("bad parameters: a message in the page's language, defaults kept, nothing i
 });
 
 test("the embed posts its state to the course page on every change", async ({ page, baseURL, problems }) => {
-  await page.goto("./favicon.svg");
   await page.setContent(
     `<iframe id="f" title="figure" style="width:800px;height:700px" src="${baseURL}/embed.html?scene=rotation&lang=en"></iframe>`,
   );

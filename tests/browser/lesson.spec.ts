@@ -10,6 +10,8 @@ import { expect, test } from "./fixtures";
 import { screenshotStats } from "./pixels";
 
 const LANGS = ["pl", "en"] as const;
+/** The figures drawn with three.js; the others are HTML and KaTeX only. */
+const WEBGL_SCENES = ["noncommutative", "rotation", "matrix", "composition", "slerp"] as const;
 
 async function mountAll(page: Page): Promise<void> {
   for (const id of SCENE_IDS) {
@@ -60,6 +62,7 @@ for (const lang of LANGS) {
     });
 
     test("the page is in the requested language and every scene mounts", async ({ page, problems }) => {
+      test.setTimeout(120_000);
       await expect(page.locator("html")).toHaveAttribute("lang", lang);
       await expect(page.locator("h1")).toBeVisible();
       await mountAll(page);
@@ -70,12 +73,16 @@ for (const lang of LANGS) {
       expect(problems.list).toEqual([]);
     });
 
-    test("every three.js canvas draws something and then stops drawing", async ({ page, problems }) => {
-      await mountAll(page);
-      const canvases = page.locator("[data-scene] canvas");
-      expect(await canvases.count()).toBeGreaterThanOrEqual(5);
-      for (const canvas of await canvases.all()) {
-        await canvas.scrollIntoViewIfNeeded();
+    for (const id of WEBGL_SCENES) {
+      test(`the three.js canvas of "${id}" draws something and then stops drawing`, async ({
+        page,
+        problems,
+      }) => {
+        const figure = page.locator(`[data-scene="${id}"]`);
+        await figure.scrollIntoViewIfNeeded();
+        await expect(figure).toHaveAttribute("data-mounted", "true");
+        const canvas = figure.locator("canvas").first();
+        await expect(canvas).toBeVisible();
         const frames = await settledFrames(canvas);
         const stats = await screenshotStats(page, canvas);
         expect(stats.colours, "more than a flat fill").toBeGreaterThan(8);
@@ -84,9 +91,9 @@ for (const lang of LANGS) {
         expect(Number(await canvas.getAttribute("data-frames")), "no frames while nothing changes").toBe(
           frames,
         );
-      }
-      expect(problems.list).toEqual([]);
-    });
+        expect(problems.list).toEqual([]);
+      });
+    }
 
     for (const id of SCENE_IDS) {
       test(`moving a control in "${id}" changes the numbers and the picture`, async ({ page, problems }) => {
@@ -113,8 +120,12 @@ for (const lang of LANGS) {
     }
 
     test("axe finds no accessibility violations", async ({ page, problems }) => {
+      // axe over the whole lesson is slow (thousands of KaTeX nodes): give it room.
+      test.setTimeout(240_000);
       await mountAll(page);
-      const results = await new AxeBuilder({ page }).analyze();
+      // KaTeX's own output is left out here, because checking its ~13 000 nodes per language
+      // takes minutes; the embed tests run axe on the formula-heavy figures with KaTeX included.
+      const results = await new AxeBuilder({ page }).exclude(".katex").analyze();
       expect(
         results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`),
       ).toEqual([]);
@@ -122,6 +133,7 @@ for (const lang of LANGS) {
     });
 
     test("a phone never scrolls sideways", async ({ page, problems }) => {
+      test.setTimeout(120_000);
       await page.setViewportSize({ width: 320, height: 700 });
       await mountAll(page);
       const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
