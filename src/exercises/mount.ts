@@ -160,11 +160,12 @@ function createWidget(container: HTMLElement, kind: KindId, initialSeed: number,
   const partsBox = el("div", { class: "exercise-parts" });
   const checkButton = el("button", { type: "submit", class: "exercise-button exercise-check" }, text.check);
   const newButton = el("button", { type: "button", class: "exercise-button exercise-new" }, text.newProblem);
+  const tolerance = el("p", { class: "exercise-tolerance" }, text.tolerance);
   const form = el(
     "form",
     { class: "exercise-form", novalidate: "", "aria-labelledby": titleId },
     partsBox,
-    el("p", { class: "exercise-tolerance" }, text.tolerance),
+    tolerance,
     el("div", { class: "exercise-actions" }, checkButton, newButton),
   );
   const feedback = el("div", { class: "exercise-feedback", role: "status" });
@@ -190,6 +191,8 @@ function createWidget(container: HTMLElement, kind: KindId, initialSeed: number,
     statement.replaceChildren(...renderBlocks(problem.statement(lang)));
     parts = problem.parts.map((spec) => createPart(spec, context));
     partsBox.replaceChildren(...parts.map((part) => part.element));
+    // Decimals only matter where something is typed.
+    tolerance.hidden = problem.parts.every((part) => part.shape === "choice");
     feedback.replaceChildren();
     delete feedback.dataset.verdict;
     solution.hidden = true;
@@ -367,7 +370,12 @@ function createPart(spec: PartSpec, context: Context): PartView {
     );
     const element = el(
       "fieldset",
-      { class: "exercise-part exercise-choice", "data-part": spec.id, "aria-describedby": `${id}-error` },
+      {
+        class: "exercise-part exercise-choice",
+        "data-part": spec.id,
+        "data-shape": spec.shape,
+        "aria-describedby": `${id}-error`,
+      },
       el("legend", { id: legendId }, label),
       el("div", { class: "exercise-choice-options" }, ...options),
       error,
@@ -407,7 +415,7 @@ function createPart(spec: PartSpec, context: Context): PartView {
   root.addEventListener("click", () => insertAtCursor(input, "√"));
   const element = el(
     "div",
-    { class: "exercise-part", "data-part": spec.id },
+    { class: "exercise-part", "data-part": spec.id, "data-shape": spec.shape },
     el("label", { for: id, class: "exercise-label" }, label),
     el("div", { class: "exercise-input-row" }, input, root),
     error,

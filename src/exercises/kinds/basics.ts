@@ -162,7 +162,7 @@ export const unitProductKind: KindDefinition<"unit-product"> = {
       solution: (lang) => [
         { p: [...UNITS_TEXT[lang].rule(UNIT_NAMES[u], UNIT_NAMES[w], signedUnitTex(sign, unit))] },
         {
-          math: String.raw`${expression} = ${texFactor(a)}\cdot ${texFactor(b)}\,(${UNIT_NAMES[u]}${UNIT_NAMES[w]}) = ${tex(a * b)}\cdot(${signedUnitTex(sign, unit)}) = ${signedUnitTex(a * b * sign, unit)}`,
+          math: String.raw`\begin{aligned} ${expression} &= ${texFactor(a)}\cdot ${texFactor(b)}\,(${UNIT_NAMES[u]}${UNIT_NAMES[w]}) \\ &= ${tex(a * b)}\cdot(${signedUnitTex(sign, unit)}) \\ &= ${signedUnitTex(a * b * sign, unit)} \end{aligned}`,
         },
       ],
     };
@@ -360,7 +360,7 @@ export const productReversed: KindDefinition<"product-reversed"> = {
         ...productBlocks(b, a, NAMES_B, NAMES_A),
         { p: [REVERSED_TEXT[lang].difference] },
         {
-          math: String.raw`q_a q_b - q_b q_a = [0,\ 2\,\mathbf{a}\times\mathbf{b}] = ${texQuat(ab.sub(ba))}`,
+          math: String.raw`\begin{aligned} q_a q_b - q_b q_a &= [0,\ 2\,\mathbf{a}\times\mathbf{b}] \\ &= ${texQuat(ab.sub(ba))} \end{aligned}`,
         },
       ],
     };
@@ -434,6 +434,7 @@ export const productMatrix: KindDefinition<"product-matrix"> = {
     const value = a.mul(b).toArray()[r - 1];
     const column = b.toArray();
     const rowLabel = [1, 2, 3, 4].map((c) => `L_{${r}${c}}`).join(", ");
+    const products = row.map((e, n) => `${texFactor(e)}\\cdot ${texFactor(column[n])}`);
     return {
       data: { qa: arrayOf(a), qb: arrayOf(b), row: r },
       parts: [
@@ -456,11 +457,11 @@ export const productMatrix: KindDefinition<"product-matrix"> = {
       solution: (lang) => [
         { p: MATRIX_TEXT[lang].matrix },
         {
-          math: String.raw`L(q_a) = \begin{bmatrix} s_a & -x_a & -y_a & -z_a \\ x_a & s_a & -z_a & y_a \\ y_a & z_a & s_a & -x_a \\ z_a & -y_a & x_a & s_a \end{bmatrix} = ${texMatrix(L, 4)}`,
+          math: String.raw`\begin{aligned} L(q_a) &= \begin{bmatrix} s_a & -x_a & -y_a & -z_a \\ x_a & s_a & -z_a & y_a \\ y_a & z_a & s_a & -x_a \\ z_a & -y_a & x_a & s_a \end{bmatrix} \\ &= ${texMatrix(L, 4)} \end{aligned}`,
         },
         { p: MATRIX_TEXT[lang].row(r) },
         {
-          math: String.raw`\begin{aligned} ${ROW_NAMES[r - 1]}_{ab} &= ${row.map((e, n) => `${texFactor(e)}\\cdot ${texFactor(column[n])}`).join(" + ")} \\ &= ${tex(value)} \end{aligned}`,
+          math: String.raw`\begin{aligned} ${ROW_NAMES[r - 1]}_{ab} &= ${products.slice(0, 2).join(" + ")} \\ &\quad + ${products.slice(2).join(" + ")} \\ &= ${tex(value)} \end{aligned}`,
         },
       ],
     };
@@ -514,7 +515,7 @@ export const sumDifference: KindDefinition<"sum-difference"> = {
       const pieces = [0, 1, 2, 3].map(
         (n) => `${texFactor(a.toArray()[n])} ${op} ${texFactor(b.toArray()[n])}`,
       );
-      return String.raw`q_a ${op} q_b &= [${pieces[0]},\ (${pieces[1]})i + (${pieces[2]})j + (${pieces[3]})k] \\ &= ${texQuat(result)}`;
+      return String.raw`q_a ${op} q_b &= [${pieces[0]}, \\ &\qquad (${pieces[1]})i + (${pieces[2]})j \\ &\qquad + (${pieces[3]})k] \\ &= ${texQuat(result)}`;
     };
     return {
       data: { qa: arrayOf(a), qb: arrayOf(b) },

@@ -150,7 +150,7 @@ export function rotationQuaternionBlocks(rotation: NiceRotation, name = "q"): Bl
     blocks.push({ math: String.raw`\hat{\mathbf{v}} = ${texAxis(rotation.axis)}` });
   }
   blocks.push({
-    math: String.raw`\tfrac12\theta = ${half}^\circ:\quad \cos ${half}^\circ = ${tex(cos)},\quad \sin ${half}^\circ = ${tex(sin)}`,
+    math: String.raw`\begin{gathered} \tfrac12\theta = ${half}^\circ: \\ \cos ${half}^\circ = ${tex(cos)},\quad \sin ${half}^\circ = ${tex(sin)} \end{gathered}`,
   });
   blocks.push({
     math: String.raw`\begin{aligned} ${name} &= \left[\cos\tfrac12\theta,\ \sin\tfrac12\theta\,\hat{\mathbf{v}}\right] \\ &= ${texQuat(q)} \end{aligned}`,
@@ -182,10 +182,10 @@ export function productBlocks(left: Quaternion, right: Quaternion, l: FactorName
   const cross = cross3(a, b);
   const result = left.mul(right);
   const formula = String.raw`\begin{aligned} ${l.q}${r.q} = [\,&${l.s}${r.s} - ${l.v}\cdot${r.v}, \\ &${l.s}${r.v} + ${r.s}${l.v} + ${l.v}\times${r.v}\,] \end{aligned}`;
-  const dotTex = String.raw`\begin{aligned} ${l.v}\cdot${r.v} &= ${f(a[0])}\cdot ${f(b[0])} + ${f(a[1])}\cdot ${f(b[1])} + ${f(a[2])}\cdot ${f(b[2])} \\ &= ${tex(dot)} \end{aligned}`;
+  const dotTex = String.raw`\begin{aligned} ${l.v}\cdot${r.v} &= ${f(a[0])}\cdot ${f(b[0])} + ${f(a[1])}\cdot ${f(b[1])} \\ &\quad + ${f(a[2])}\cdot ${f(b[2])} \\ &= ${tex(dot)} \end{aligned}`;
   const crossTex = String.raw`\begin{aligned} ${l.v}\times${r.v} &= (${f(a[1])}\cdot ${f(b[2])} - ${f(a[2])}\cdot ${f(b[1])})\,i \\ &\quad - (${f(a[0])}\cdot ${f(b[2])} - ${f(a[2])}\cdot ${f(b[0])})\,j \\ &\quad + (${f(a[0])}\cdot ${f(b[1])} - ${f(a[1])}\cdot ${f(b[0])})\,k \\ &= ${texTerms(cross)} \end{aligned}`;
   const sa = scale3(b, left.s);
   const sb = scale3(a, right.s);
-  const resultTex = String.raw`\begin{aligned} ${l.q}${r.q} = [\,&${f(left.s)}\cdot ${f(right.s)} - ${f(dot)}, \\ &${f(left.s)}(${texTerms(b)}) \\ &+ ${f(right.s)}(${texTerms(a)}) \\ &+ (${texTerms(cross)})\,] \\ = [\,&${tex(left.s * right.s - dot)}, \\ &(${texTerms(sa)}) + (${texTerms(sb)}) + (${texTerms(cross)})\,] \\ = \,&${texQuat(result)} \end{aligned}`;
+  const resultTex = String.raw`\begin{aligned} ${l.q}${r.q} = [\,&${f(left.s)}\cdot ${f(right.s)} - ${f(dot)}, \\ &${f(left.s)}(${texTerms(b)}) \\ &+ ${f(right.s)}(${texTerms(a)}) \\ &+ (${texTerms(cross)})\,] \\ = [\,&${tex(left.s * right.s - dot)}, \\ &(${texTerms(sa)}) \\ &+ (${texTerms(sb)}) \\ &+ (${texTerms(cross)})\,] \\ = \,&${texQuat(result)} \end{aligned}`;
   return [{ math: formula }, { math: dotTex }, { math: crossTex }, { math: resultTex }];
 }

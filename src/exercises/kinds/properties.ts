@@ -34,17 +34,23 @@ function niceLengthVector(random: Random): Vec3 {
 /** x² written for a sum of squares: negative and fractional numbers in brackets. */
 function texSquare(n: number): string {
   const t = tex(n);
-  return /^-|\\/.test(t) ? `\\left(${t}\\right)^2` : `${t}^2`;
+  return /^-|\\/.test(t) ? `(${t})^2` : `${t}^2`;
 }
 
 function texSumOfSquares(values: readonly number[]): string {
   return values.map(texSquare).join(" + ");
 }
 
-/** √n simplified where it can be: √50 → 5√2, √36 → 6. */
-function texRootOf(n: number): string {
+/** The right-hand sides of √n simplified where it can be, one per line: √50, 5√2; √36, 6. */
+function rootSteps(n: number): string {
   const simple = tex(Math.sqrt(n));
-  return simple === `\\sqrt{${n}}` ? simple : String.raw`\sqrt{${tex(n)}} = ${simple}`;
+  return simple === `\\sqrt{${n}}` ? simple : `\\sqrt{${tex(n)}} = ${simple}`;
+}
+
+/** |q| = √(s² + x² + y² + z²) on one line, the root and its simplest form on the next. */
+function normLines(name: string, components: readonly number[]): string {
+  const squared = Math.round(components.reduce((sum, c) => sum + c * c, 0) * 1e9) / 1e9;
+  return String.raw`${name} &= \sqrt{${texSumOfSquares(components)}} \\ &= ${rootSteps(squared)}`;
 }
 
 // ------------------------------------------------------------------ row 10
@@ -112,7 +118,7 @@ export const pureSplit: KindDefinition<"pure-split"> = {
       solution: (lang) => [
         { p: [PURE_TEXT[lang].how] },
         {
-          math: String.raw`\begin{aligned} v &= \sqrt{${texSumOfSquares(v)}} = ${tex(length)}, \\ \hat{\mathbf{v}} &= \frac{\mathbf{v}}{v} = ${texVec(direction)}, \\ ${texQuat(p)} &= ${texFactor(length)}\,[0, ${texTerms(direction)}] \end{aligned}`,
+          math: String.raw`\begin{aligned} ${normLines("v", v)}, \\ \hat{\mathbf{v}} &= \frac{\mathbf{v}}{v} = ${texVec(direction)}, \\ [0, \mathbf{v}] &= ${texFactor(length)}\,[0, ${texTerms(direction)}] \end{aligned}`,
         },
       ],
     };
@@ -221,7 +227,7 @@ export const pureOrUnit: KindDefinition<"pure-or-unit"> = {
         const blocks: Block[] = [
           { p: CLASSIFY_TEXT[lang].pure(isPure) },
           { p: CLASSIFY_TEXT[lang].norm(isUnit) },
-          { math: String.raw`|q| = \sqrt{${texSumOfSquares(squares)}} = ${texRootOf(norm * norm)}` },
+          { math: String.raw`\begin{aligned} ${normLines("|q|", squares)} \end{aligned}` },
         ];
         if (isUnit) blocks.push({ p: [isPure ? CLASSIFY_TEXT[lang].slides : CLASSIFY_TEXT[lang].strictly] });
         return blocks;
@@ -348,9 +354,7 @@ export const normKind: KindDefinition<"norm"> = {
       statement: (lang) => [{ p: NORM_TEXT[lang].prompt }, { math: `q = ${texQuat(q)}` }],
       solution: (lang) => [
         { p: [NORM_TEXT[lang].how] },
-        {
-          math: String.raw`|q| = \sqrt{${texSumOfSquares(q.toArray())}} = ${texRootOf(Math.round(norm * norm))}`,
-        },
+        { math: String.raw`\begin{aligned} ${normLines("|q|", q.toArray())} \end{aligned}` },
       ],
     };
   },
@@ -405,7 +409,7 @@ export const normalise: KindDefinition<"normalise"> = {
       solution: (lang) => [
         { p: [NORMALISE_TEXT[lang].how] },
         {
-          math: String.raw`\begin{aligned} |q| &= \sqrt{${texSumOfSquares(q.toArray())}} = ${texRootOf(Math.round(norm * norm))}, \\ q' &= \frac{1}{${tex(norm)}}\,${texQuat(q)} \\ &= ${texQuat(unit)} \end{aligned}`,
+          math: String.raw`\begin{aligned} ${normLines("|q|", q.toArray())}, \\ q' &= \frac{1}{${tex(norm)}}\,${texQuat(q)} \\ &= ${texQuat(unit)} \end{aligned}`,
         },
       ],
     };
@@ -467,7 +471,7 @@ export const inverse: KindDefinition<"inverse"> = {
       solution: (lang) => [
         { p: INVERSE_TEXT[lang].how },
         {
-          math: String.raw`\begin{aligned} q^* &= ${texQuat(star)}, \\ |q|^2 &= ${texSumOfSquares(q.toArray())} = ${squared}, \\ q^{-1} &= \frac{1}{${squared}}\,${texQuat(star)} \\ &= ${texQuat(result)} \end{aligned}`,
+          math: String.raw`\begin{aligned} q^* &= ${texQuat(star)}, \\ |q|^2 &= ${texSumOfSquares(q.toArray())} \\ &= ${squared}, \\ q^{-1} &= \frac{1}{${squared}}\,${texQuat(star)} \\ &= ${texQuat(result)} \end{aligned}`,
         },
       ],
     };

@@ -382,7 +382,7 @@ export const matrixEntry: KindDefinition<"matrix-entry"> = {
     const entry = ENTRIES[3 * (r - 1) + (c - 1)];
     const square = (n: number) => {
       const t = tex(components[n]);
-      return /^-|\\/.test(t) ? `\\left(${t}\\right)^2` : `${t}^2`;
+      return /^-|\\/.test(t) ? `(${t})^2` : `${t}^2`;
     };
     const rows = [0, 1, 2].map((row) =>
       matrix
