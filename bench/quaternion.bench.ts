@@ -5,12 +5,21 @@
  * Fairness:
  * - the same 1024 random unit quaternions and vectors for everyone, each library holding them
  *   in its own natural storage (ours: `[s, x, y, z]` arrays; three.js: Quaternion/Vector3
- *   objects; gl-matrix: `[x, y, z, w]` arrays; the ceiling: one flat Float64Array);
+ *   objects; gl-matrix: `[x, y, z, w]` arrays from its own quat.create/fromValues, which after
+ *   setMatrixArrayType(Array) are `new Array(n)`, i.e. holey arrays; the ceiling: one flat
+ *   Float64Array);
  * - the same number of operations per sample, warm-up first, then interleaved rounds (the
  *   order rotates each round) and the median sample per contender;
  * - results are stored into live arrays and summed after every sample (so the JIT cannot drop
  *   the work), and at the end every contender's results are checked against ours.
  * Each contender has its own loop function, so every call site stays monomorphic.
+ *
+ * What was found (Node 20): multiplyInto runs level with three.js; rotateInto runs level with
+ * the hand-inlined loops (over a flat Float64Array and over our own arrays alike) but a few
+ * per cent behind three.js's applyQuaternion. The formula is the same; the difference is
+ * storage: Vector3 keeps x, y, z in named fields, which V8 reads without the bounds checks
+ * that array elements need. Reordering reads or the arithmetic, and Float64Array storage
+ * (slower than plain arrays here), did not close it, so nothing in the module was changed for it.
  *
  * Ratios, not absolute figures, are the result: they are measured in the same run on the same
  * machine. `--quick` (or BENCH_QUICK=1) is a short smoke run for CI. A missed target is
@@ -25,9 +34,9 @@ glMatrix.setMatrixArrayType(Array);
 
 const QUICK = process.argv.includes("--quick") || process.env.BENCH_QUICK === "1";
 const N = 1024;
-const PASSES = QUICK ? 40 : 400; // passes over the pool per sample
-const WARMUP = QUICK ? 3 : 10; // untimed samples per contender
-const ROUNDS = QUICK ? 5 : 21; // timed samples per contender
+const PASSES = QUICK ? 25 : 100; // passes over the pool per sample (short samples dodge preemption)
+const WARMUP = QUICK ? 5 : 20; // untimed samples per contender
+const ROUNDS = QUICK ? 7 : 51; // timed samples per contender
 const OPS = N * PASSES;
 
 // ---------------------------------------------------------------- the shared data
@@ -349,6 +358,7 @@ for (const operation of ["multiply", "rotate"] as const) {
     `${pad("", 10)}ours / hand-inlined: ${vsCeiling.toFixed(2)}  target >= 0.80: ${ceilingMet ? "MET" : "MISSED"}\n`,
   );
 }
+console.log("gl-matrix holds its data in the arrays its own create/fromValues make (new Array(n)).");
 console.log(
   allMet ? "All targets met." : "Some targets MISSED (see above); this is a measurement, exit code 0.",
 );

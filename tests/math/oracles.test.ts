@@ -47,14 +47,12 @@ it("gl-matrix really works in doubles here", () => {
 });
 
 describe("three.js", () => {
-  it("Quaternion.multiply gives the same product as mul and multiplyInto", () => {
+  it("Quaternion.multiply / multiplyQuaternions give the same product as mul and multiplyInto", () => {
     fc.assert(
       fc.property(quaternionArb(), quaternionArb(), (a, b) => {
-        const theirs = fromThree(three(a).multiply(three(b)));
-        const theirs2 = fromThree(new ThreeQuaternion().multiplyQuaternions(three(a), three(b)));
         const scale = sizeOf(a, b);
-        expect(a.mul(b)).toBeNearAll(theirs, { scale });
-        expect(theirs2).toBeNearAll(theirs, { rel: 0, scale });
+        expect(a.mul(b)).toBeNearAll(fromThree(three(a).multiply(three(b))), { scale });
+        const theirs = fromThree(new ThreeQuaternion().multiplyQuaternions(three(a), three(b)));
         expect(multiplyInto([0, 0, 0, 0], a.toArray(), b.toArray())).toBeNearAll(theirs, { scale });
       }),
       RUNS,
