@@ -8,7 +8,8 @@
  * view with the answer field focused. "New problem" picks a new seed and writes it into the
  * address (history.replaceState, keeping `lang`), so the address always names the problem.
  *
- * The module is meant to be loaded lazily (it brings KaTeX, not three.js). Text from the
+ * The module is meant to be loaded lazily, through ./lazy.ts (it brings KaTeX and its own
+ * CSS, never three.js). Text from the
  * student is only ever read from `.value` and shown with textContent; innerHTML is used only
  * for KaTeX output of TeX built by the kinds from numbers.
  */

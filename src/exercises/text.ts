@@ -126,7 +126,7 @@ export const TEXT: Bilingual<ExerciseText> = {
       "Podano −q zamiast q. Obie odpowiedzi są dobre: (−q)p(−q)⁻¹ = qpq⁻¹, więc q i −q obracają każdy wektor tak samo (każdy obrót ma dwa kwaterniony).",
     solution: "Rozwiązanie krok po kroku",
     showSolution: "Pokaż rozwiązanie krok po kroku",
-    counts: (solved, attempted) => `rozwiązane: ${solved} z ${attempted} podjętych`,
+    counts: (solved, attempted) => `rozwiązano ${solved} z ${attempted} podjętych`,
     sectionLabel: "Ta sekcja",
     totalLabel: "Wszystkie zadania",
     wideFormula: "Szeroki wzór: przewiń w bok, aby zobaczyć całość",

@@ -297,7 +297,8 @@ describe("the numbers match the lecture's formulas", () => {
     const qa = Quaternion.parse("[2, -2i + 3j - 4k]");
     const qb = Quaternion.parse("[1, -2i + 5j - 6k]");
     const [, dot, cross, ab] = allTex(productBlocks(qa, qb, NAMES_A, NAMES_B));
-    expect(dot).toContain("(-2)\\cdot (-2) + 3\\cdot 5 + (-4)\\cdot (-6)");
+    // Split over two lines so that it fits a phone.
+    expect(dot).toContain("(-2)\\cdot (-2) + 3\\cdot 5 \\\\ &\\quad + (-4)\\cdot (-6)");
     expect(dot).toMatch(/= 43 \\end/);
     expect(cross).toContain("(3\\cdot (-6) - (-4)\\cdot 5)\\,i");
     expect(cross).toMatch(/= 2i - 4j - 4k \\end/);
