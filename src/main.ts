@@ -13,6 +13,7 @@ import "./styles/base.css";
 import "./styles/lesson.css";
 import "./scenes/controls.css";
 import { readSceneParams, writeSceneParams } from "./embed/params";
+import { type LazyExercises, mountExercisesWhenNear } from "./exercises/lazy";
 import { detectLang, isLang, type Lang } from "./i18n/lang";
 import { addFigureTools } from "./page/figure-tools";
 import { type MountedScenes, mountScenes } from "./scenes/mount";
@@ -20,6 +21,7 @@ import { isSceneId, type SceneId } from "./scenes/registry";
 
 const root = document.getElementById("lesson") as HTMLElement;
 let mounted: MountedScenes | undefined;
+let exercises: LazyExercises | undefined;
 
 function template(lang: Lang): HTMLTemplateElement {
   return document.querySelector(`template[data-lang="${lang}"]`) as HTMLTemplateElement;
@@ -53,9 +55,15 @@ function showParamErrors(scene: SceneId, errors: string[]): void {
   figure.before(box);
 }
 
-function show(lang: Lang, states: Map<SceneId, object>): void {
+function show(
+  lang: Lang,
+  states: Map<SceneId, object>,
+  exerciseParams: URLSearchParams,
+  seeds?: ReadonlyMap<string, number>,
+): void {
   const source = template(lang);
   mounted?.dispose();
+  exercises?.dispose();
   root.replaceChildren(source.content.cloneNode(true));
   document.documentElement.lang = lang;
   document.title = source.dataset.title ?? document.title;
@@ -68,6 +76,7 @@ function show(lang: Lang, states: Map<SceneId, object>): void {
     onStateChange: (id, state) => rememberState(id, state, lang),
   });
   mounted = current;
+  exercises = mountExercisesWhenNear(root, lang, exerciseParams, seeds ? { seeds } : {});
   for (const figure of root.querySelectorAll<HTMLElement>("[data-scene]")) {
     const id = figure.dataset.scene;
     if (isSceneId(id))
@@ -86,7 +95,8 @@ function switchTo(lang: Lang): void {
   const url = new URL(location.href);
   url.searchParams.set("lang", lang);
   history.replaceState(null, "", url);
-  show(lang, states);
+  // The same problems in the other language, without jumping to a linked exercise again.
+  show(lang, states, new URLSearchParams(), exercises?.seeds());
 }
 
 root.addEventListener("click", (event) => {
@@ -107,7 +117,7 @@ if (isSceneId(linked)) {
   initial.set(linked, result.patch);
   errors = result.errors;
 }
-show(lang, initial);
+show(lang, initial, params);
 if (isSceneId(linked)) showParamErrors(linked, errors);
 // The browser looked for the #fragment before the lesson existed: look again.
 if (location.hash.length > 1)

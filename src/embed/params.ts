@@ -5,7 +5,7 @@
  *   rotation, matrix:          axis=0,0,1&angle=90&p=1,0,0        (rotation also inverse=1)
  *   product, properties:       a=[2,-2i+3j-4k]&b=[1,-2i+5j-6k]    (product also lambda=2)
  *   units:                     a=i&b=j
- *   noncommutative, slerp:     q1=AXIS_X,AXIS_Y,AXIS_Z,ANGLE&q2=…  (slerp also t=0.5)
+ *   noncommutative, slerp:     q1=AXIS_X,AXIS_Y,AXIS_Z,ANGLE&q2=…  (slerp also t=0.5, negate=1)
  *   composition:               q1=…&q2=…&p=1,0,0
  *
  * Reading never throws: each parameter that cannot be read becomes a message in the page's
@@ -180,6 +180,7 @@ export const SCENE_PARAMS: Record<SceneId, readonly Param[]> = {
     p("q1", "qa", rotation(360), writeRotation),
     p("q2", "qb", rotation(360), writeRotation),
     p("t", "t", numberIn(0, 1)),
+    p("negate", "negateB", flag),
   ],
 };
 

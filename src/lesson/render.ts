@@ -6,6 +6,8 @@
  * The figures are empty placeholders, `<div class="figure" data-scene="ID" id="scene-ID">`,
  * which the page's own code mounts later; the text around each one stands without it.
  */
+
+import { KIND_SECTIONS } from "../exercises/kinds";
 import type { Bilingual, Lang } from "../i18n/lang";
 import { LANGS } from "../i18n/lang";
 import type { SceneId } from "../scenes/registry";
@@ -48,10 +50,22 @@ export function renderLessonHtml(lang: Lang): string {
     `<p class="lesson-lead">${page.inline(chrome.lead)}</p>`,
     page.contents(),
     ...SECTIONS.map((section) => page.section(section)),
+    // The exercises fill these in the browser (src/exercises/lazy.ts); the panel brings its own heading.
+    `<div class="lesson-progress" data-exercise-progress></div>`,
     `</main>`,
     `<footer class="lesson-footer"><p>${page.inline(chrome.credit)}</p></footer>`,
     `</div>`,
   ].join("\n");
+}
+
+/** Where a section's exercises go: one placeholder per exercise kind that belongs to it. */
+function exercisePlaceholders(section: string): string {
+  const kinds = [...KIND_SECTIONS].filter(([, home]) => home === section).map(([kind]) => kind);
+  if (kinds.length === 0) return "";
+  const slots = kinds.map(
+    (kind) => `<div class="lesson-exercise" data-exercise="${kind}" id="exercise-${kind}"></div>`,
+  );
+  return `<div class="lesson-exercises">${slots.join("")}</div>`;
 }
 
 /** The pieces of the page in one language. */
@@ -114,6 +128,7 @@ class PageWriter {
     }
     const paragraphs = words.paragraphs as Readonly<Record<string, string>>;
     for (const block of section.body) lines.push(this.block(block, paragraphs));
+    lines.push(exercisePlaceholders(section.id));
     lines.push(`</section>`);
     return lines.join("\n");
   }
