@@ -120,5 +120,9 @@ if (isSceneId(linked)) {
 show(lang, initial, params);
 if (isSceneId(linked)) showParamErrors(linked, errors);
 // The browser looked for the #fragment before the lesson existed: look again.
-if (location.hash.length > 1)
-  document.getElementById(decodeURIComponent(location.hash.slice(1)))?.scrollIntoView();
+// Instantly, not smoothly: a smooth scroll aims at where the target was, while figures above it
+// are still growing into their mounted height; after an instant jump, the browser's scroll
+// anchoring keeps the target in place as they do.
+if (location.hash.length > 1) {
+  document.getElementById(decodeURIComponent(location.hash.slice(1)))?.scrollIntoView({ behavior: "instant" });
+}

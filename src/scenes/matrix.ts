@@ -125,7 +125,7 @@ const TEXT: Bilingual<Text> = {
     legendAxis: "v̂, the rotation axis",
     legendP: "p",
     legendRp: "R·p = q p q⁻¹",
-    numbersHeading: "The numbers",
+    numbersHeading: "The numbers of the matrix",
     columnsHeading: "The columns of R are where i, j and k go:",
     columnNote: (basis, v) => `R·${basis} = ${v}`,
     agree: (difference) =>
@@ -151,7 +151,7 @@ const TEXT: Bilingual<Text> = {
     legendAxis: "v̂, oś obrotu",
     legendP: "p",
     legendRp: "R·p = q p q⁻¹",
-    numbersHeading: "Liczby",
+    numbersHeading: "Liczby macierzy obrotu",
     columnsHeading: "Kolumny macierzy R to obrazy wektorów i, j oraz k:",
     columnNote: (basis, v) => `R·${basis} = ${v}`,
     agree: (difference) =>

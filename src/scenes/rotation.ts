@@ -182,7 +182,7 @@ const TEXT: Bilingual<Text> = {
     legendResult: (name) => `${name}, the rotated vector`,
     legendTrail: "the arc p travels",
     legendCircle: "the circle of p about the axis",
-    numbersHeading: "The numbers",
+    numbersHeading: "The numbers of the rotation",
     notPure: (first, scalar, closing) =>
       `The scalar part of ${first} is ${scalar}, not 0: ${first} is not a pure quaternion, so it is not a vector. Multiplying by ${closing} on the right brings the scalar back to 0 and leaves the pure quaternion of the rotated vector.`,
     perpendicular: (first, half, scalarFormula, closing) =>
@@ -216,7 +216,7 @@ const TEXT: Bilingual<Text> = {
     legendResult: (name) => `${name}, wektor po obrocie`,
     legendTrail: "łuk zakreślany przez p",
     legendCircle: "okrąg, po którym p obiega oś",
-    numbersHeading: "Liczby",
+    numbersHeading: "Liczby obrotu",
     notPure: (first, scalar, closing) =>
       `Część skalarna ${first} wynosi ${scalar}, a nie 0: ${first} nie jest czystym kwaternionem, więc nie jest wektorem. Pomnożenie z prawej strony przez ${closing} sprowadza część skalarną z powrotem do 0 i zostawia czysty kwaternion obróconego wektora.`,
     perpendicular: (first, half, scalarFormula, closing) =>
