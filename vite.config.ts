@@ -1,6 +1,6 @@
 import { resolve } from "node:path";
 import { defineConfig } from "vite";
-import { lessonPages } from "./build/lesson-pages";
+import { lessonPages } from "./build/lesson-pages.ts";
 
 // base "./" makes every URL in the build relative, so the site works from any sub-path
 // (a course server's /course/quaternions/) and from a plain static file server.

@@ -5,18 +5,33 @@
  * Both languages go into index.html as <template data-lang="…"> elements: inert until
  * src/main.ts clones the reader's language into the page, so the copies share ids
  * (section anchors, figure ids) without clashing, and switching language needs no request.
+ *
+ * The renderer is loaded through Vite's module runner rather than imported by the config:
+ * the dev server then shows edits to the lesson text on reload, without a restart.
  */
-import type { Plugin } from "vite";
-import { LANGS } from "../src/i18n/lang";
-import { lessonDescription, lessonTitle, renderLessonHtml } from "../src/lesson/render";
+import { resolve } from "node:path";
+import { type Plugin, runnerImport } from "vite";
+
+type Renderer = typeof import("../src/lesson/render");
+type Langs = typeof import("../src/i18n/lang");
 
 const MARKER = "<!--lesson-->";
+const SOURCE = resolve(import.meta.dirname, "../src");
 
 function escapeAttribute(text: string): string {
   return text.replace(/&/g, "&amp;").replace(/"/g, "&quot;").replace(/</g, "&lt;");
 }
 
-export function lessonTemplates(): string {
+async function load<T>(file: string): Promise<T> {
+  const { module } = await runnerImport<T>(resolve(SOURCE, file), { configFile: false, logLevel: "error" });
+  return module;
+}
+
+export async function lessonTemplates(): Promise<string> {
+  const [{ lessonDescription, lessonTitle, renderLessonHtml }, { LANGS }] = await Promise.all([
+    load<Renderer>("lesson/render.ts"),
+    load<Langs>("i18n/lang.ts"),
+  ]);
   return LANGS.map(
     (lang) =>
       `<template data-lang="${lang}" data-title="${escapeAttribute(lessonTitle(lang))}" data-description="${escapeAttribute(lessonDescription(lang))}">${renderLessonHtml(lang)}</template>`,
@@ -28,9 +43,9 @@ export function lessonPages(): Plugin {
     name: "kwaterniony:lesson-pages",
     transformIndexHtml: {
       order: "pre",
-      handler(html) {
+      async handler(html) {
         if (!html.includes(MARKER)) return html;
-        return html.replace(MARKER, lessonTemplates());
+        return html.replace(MARKER, await lessonTemplates());
       },
     },
   };
