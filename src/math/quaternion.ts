@@ -473,3 +473,13 @@ export function normalizeInPlace(q: NumberArray): NumberArray {
   }
   return q;
 }
+
+/**
+ * out = (step·q)/|step·q|: one increment of an animation that turns an orientation q by a
+ * small rotation `step` every frame. Rounding in a million products would let |q| wander off
+ * 1 (and the rotation pick up a scale); renormalising after each product keeps it within a
+ * few ulps. `out` may be `q`.
+ */
+export function stepRotationInto(out: NumberArray, step: NumberArray, q: NumberArray): NumberArray {
+  return normalizeInPlace(multiplyInto(out, step, q));
+}
