@@ -27,6 +27,7 @@ import { button, el, vectorField } from "./controls";
 import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
 import { Arrow, Axes, Polyline, Trail } from "./three/helpers";
+import { bindAnimationKeys } from "./three/keys";
 import { Label } from "./three/labels";
 import { axisLegendItems } from "./three/legend";
 import type { AnimationHandle } from "./three/scheduler";
@@ -486,7 +487,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
         changed();
       },
     });
-    const playButton = button(text.play, () => play());
+    const playButton = button(text.play, () => play(), { "data-action": "play" });
     const controls = el(
       "div",
       { class: "rf-controls" },
@@ -716,6 +717,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
 
     update();
 
+    const unbindKeys = bindAnimationKeys(container, view, lang);
     return {
       setState(patch) {
         state = {
@@ -732,6 +734,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       describe: () => describeComposition(state, lang),
       render: () => view.requestRender(),
       dispose() {
+        unbindKeys();
         timing.abort();
         tween?.cancel();
         view.dispose();

@@ -27,6 +27,7 @@ import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
 import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./split-views";
 import { Axes, Polyline } from "./three/helpers";
+import { bindAnimationKeys } from "./three/keys";
 import { Label } from "./three/labels";
 import { axisLegendItems } from "./three/legend";
 import type { AnimationHandle } from "./three/scheduler";
@@ -338,11 +339,15 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
         changed();
       }),
     );
-    const playButton = button(text.play, () => {
-      state = { ...state, step: 2 };
-      animateTo(2, 0);
-      changed();
-    });
+    const playButton = button(
+      text.play,
+      () => {
+        state = { ...state, step: 2 };
+        animateTo(2, 0);
+        changed();
+      },
+      { "data-action": "play" },
+    );
     const steps = el(
       "div",
       { class: "rf-buttons", role: "group", "aria-label": text.stepGroup },
@@ -456,6 +461,7 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
 
     update();
 
+    const unbindKeys = bindAnimationKeys(container, view, lang);
     return {
       setState(patch) {
         const q1 = patch.q1 === undefined ? state.q1 : (readAxisAngle(patch.q1, MAX_ANGLE) ?? state.q1);
@@ -472,6 +478,7 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
       describe: () => describeNoncommutative(state, lang),
       render: () => view.requestRender(),
       dispose() {
+        unbindKeys();
         stopTween();
         view.dispose();
         container.replaceChildren();

@@ -23,6 +23,7 @@ import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
 import { enableDrag, GrabHandle } from "./three/drag";
 import type { ViewEnvironment } from "./three/environment";
 import { Arrow, Axes, circleAbout, Polyline, Trail } from "./three/helpers";
+import { bindAnimationKeys } from "./three/keys";
 import { axisLegendItems, type LegendItem } from "./three/legend";
 import type { AnimationHandle } from "./three/scheduler";
 import { ThreeView } from "./three/view";
@@ -426,9 +427,18 @@ export function createRotationScene(
     onChange: (inverse) => setState({ ...state, inverse }),
   });
 
-  const playButton = button(text.play, () => play(), { class: "rot-button rot-button-primary" });
-  const backButton = button(text.stepBack, () => stepBy(-1), { class: "rot-button" });
-  const forwardButton = button(text.stepForward, () => stepBy(1), { class: "rot-button" });
+  const playButton = button(text.play, () => play(), {
+    class: "rot-button rot-button-primary",
+    "data-action": "play",
+  });
+  const backButton = button(text.stepBack, () => stepBy(-1), {
+    class: "rot-button",
+    "data-action": "step-back",
+  });
+  const forwardButton = button(text.stepForward, () => stepBy(1), {
+    class: "rot-button",
+    "data-action": "step-forward",
+  });
   const progressText = el("p", { class: "rot-progress" });
   const animationGroup = el(
     "div",
@@ -625,6 +635,7 @@ export function createRotationScene(
   // with reduced motion the tween jumps straight to the end.
   play();
 
+  const unbindKeys = bindAnimationKeys(container, view, lang);
   return {
     setState(patch) {
       const next = mergeRotationState(state, patch);
@@ -641,6 +652,7 @@ export function createRotationScene(
     describe: () => describeRotation(state, lang),
     render: () => view.requestRender(),
     dispose() {
+      unbindKeys();
       stopTween();
       stopDrag();
       math.dispose();

@@ -30,6 +30,7 @@ import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
 import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./split-views";
 import { Axes, Polyline, Trail } from "./three/helpers";
+import { bindAnimationKeys } from "./three/keys";
 import { Label } from "./three/labels";
 import { axisLegendItems } from "./three/legend";
 import type { AnimationHandle } from "./three/scheduler";
@@ -339,24 +340,28 @@ export const slerpScene: SceneDefinition<SlerpState> = {
         changed();
       },
     });
-    const playButton = button(text.play, () => {
-      state = { ...state, t: 1 };
-      stopTween();
-      update();
-      shownT = 0;
-      showT();
-      tween = view.tween(
-        PLAY_MS,
-        (t) => {
-          shownT = t;
-          showT();
-        },
-        () => {
-          tween = undefined;
-        },
-      );
-      context.onStateChange?.(getState());
-    });
+    const playButton = button(
+      text.play,
+      () => {
+        state = { ...state, t: 1 };
+        stopTween();
+        update();
+        shownT = 0;
+        showT();
+        tween = view.tween(
+          PLAY_MS,
+          (t) => {
+            shownT = t;
+            showT();
+          },
+          () => {
+            tween = undefined;
+          },
+        );
+        context.onStateChange?.(getState());
+      },
+      { "data-action": "play" },
+    );
     const controls = el(
       "div",
       { class: "rf-controls" },
@@ -489,6 +494,7 @@ export const slerpScene: SceneDefinition<SlerpState> = {
 
     update();
 
+    const unbindKeys = bindAnimationKeys(container, view, lang);
     return {
       setState(patch) {
         state = {
@@ -508,6 +514,7 @@ export const slerpScene: SceneDefinition<SlerpState> = {
       describe: () => describeSlerp(state, lang),
       render: () => view.requestRender(),
       dispose() {
+        unbindKeys();
         stopTween();
         view.dispose();
         container.replaceChildren();

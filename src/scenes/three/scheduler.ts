@@ -51,6 +51,8 @@ export class RenderScheduler {
   /** Inside `frame`: requests made by animation steps are part of the frame being drawn. */
   private inFrame = false;
   private last: number | undefined;
+  /** The reader paused the animations: their clock stops, other redraws still happen. */
+  private paused = false;
   private readonly animations = new Set<Running>();
 
   constructor(
@@ -66,7 +68,23 @@ export class RenderScheduler {
 
   /** True while something is waiting to be drawn. */
   get pending(): boolean {
-    return this.dirty || this.animations.size > 0;
+    return this.dirty || (this.animations.size > 0 && !this.paused);
+  }
+
+  get isPaused(): boolean {
+    return this.paused;
+  }
+
+  /** Holds every running animation where it is (true) or lets it go on (false). */
+  setPaused(paused: boolean): void {
+    if (paused === this.paused) return;
+    this.paused = paused;
+    this.last = undefined;
+    if (paused) {
+      if (!this.dirty) this.unqueue();
+    } else {
+      this.queue();
+    }
   }
 
   get animating(): boolean {
@@ -89,6 +107,8 @@ export class RenderScheduler {
   }
 
   animate(step: AnimationStep, onEnd?: () => void): AnimationHandle {
+    // Starting an animation is a request to see it move.
+    this.paused = false;
     const running: Running = { step, elapsed: 0, onEnd };
     this.animations.add(running);
     this.queue();
@@ -105,6 +125,7 @@ export class RenderScheduler {
 
   /** Ends every animation at once, each with a final step far past its end. */
   finishAll(): void {
+    this.paused = false;
     for (const running of [...this.animations]) {
       this.animations.delete(running);
       running.step(Number.POSITIVE_INFINITY);
@@ -139,7 +160,7 @@ export class RenderScheduler {
     const gap = this.last === undefined ? 0 : Math.min(Math.max(now - this.last, 0), MAX_FRAME_GAP);
     this.inFrame = true;
     try {
-      for (const running of [...this.animations]) {
+      for (const running of this.paused ? [] : [...this.animations]) {
         running.elapsed += gap;
         if (!running.step(running.elapsed)) {
           this.animations.delete(running);
@@ -151,7 +172,7 @@ export class RenderScheduler {
     } finally {
       this.inFrame = false;
     }
-    this.last = this.animations.size > 0 ? now : undefined;
+    this.last = this.animations.size > 0 && !this.paused ? now : undefined;
     this.queue();
   }
 }

@@ -273,6 +273,16 @@ export class ThreeView {
     return this.scheduler.animating;
   }
 
+  get paused(): boolean {
+    return this.scheduler.isPaused;
+  }
+
+  /** Pauses the running animations, or lets paused ones go on. Returns whether they are paused now. */
+  togglePause(): boolean {
+    this.scheduler.setPaused(this.animating && !this.scheduler.isPaused);
+    return this.scheduler.isPaused;
+  }
+
   /** Frees everything and removes the view's elements from the page. Safe to call twice. */
   dispose(): void {
     if (this.state === "disposed") return;
