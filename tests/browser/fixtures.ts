@@ -18,6 +18,13 @@ function watch(page: Page): PageProblems {
   page.on("requestfailed", (request) =>
     list.push(`request failed: ${request.url()} ${request.failure()?.errorText}`),
   );
+  // The site must need no other host: no CDN, no web fonts from elsewhere, no analytics.
+  page.on("request", (request) => {
+    const url = new URL(request.url());
+    if (url.protocol.startsWith("http") && url.hostname !== "127.0.0.1" && url.hostname !== "localhost") {
+      list.push(`request to another host: ${request.url()}`);
+    }
+  });
   page.on("response", (response) => {
     if (response.status() >= 400) list.push(`HTTP ${response.status()}: ${response.url()}`);
   });
