@@ -296,7 +296,8 @@ function createWidget(container: HTMLElement, kind: KindId, initialSeed: number,
       notes.replaceChildren(el("p", { class: "exercise-error", role: "alert" }, message));
     },
     reveal() {
-      if (typeof container.scrollIntoView === "function") container.scrollIntoView({ block: "start", behavior: "instant" });
+      if (typeof container.scrollIntoView === "function")
+        container.scrollIntoView({ block: "start", behavior: "instant" });
       parts[0]?.inputs[0]?.focus({ preventScroll: true });
     },
     dispose() {
