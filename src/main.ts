@@ -124,5 +124,7 @@ if (isSceneId(linked)) showParamErrors(linked, errors);
 // are still growing into their mounted height; after an instant jump, the browser's scroll
 // anchoring keeps the target in place as they do.
 if (location.hash.length > 1) {
-  document.getElementById(decodeURIComponent(location.hash.slice(1)))?.scrollIntoView({ behavior: "instant" });
+  document
+    .getElementById(decodeURIComponent(location.hash.slice(1)))
+    ?.scrollIntoView({ behavior: "instant" });
 }
