@@ -16,10 +16,13 @@
  *   WebGL on the CPU, browser and compositor) divided by the frames drawn. Time spent waiting
  *   for a core is not counted, so this moves much less than wall time when other work shares
  *   the machine (two cores here, and the browser tests may be running). The budget compares
- *   the median over rounds of this figure. (It is not immune: SwiftShader's worker threads
- *   spin while they wait, and spin longer on a busy machine.)
- * - rAF intervals, median and 95th percentile over all rounds: wall-clock time from one drawn
- *   frame to the next, what a reader would see on an otherwise idle machine.
+ *   the median over rounds of this figure. It is not immune: SwiftShader's worker threads spin
+ *   while they wait, and spin longer on a busy machine, so the best round (the least
+ *   disturbed) is printed too.
+ * - rAF intervals over all rounds, median, 95th percentile and mean: wall-clock time from one
+ *   drawn frame to the next. They come in bursts: the page runs several quick frames ahead
+ *   while the GPU process catches up, then waits, so the median is far below a frame's real
+ *   cost and the mean (total time over frames drawn) is the wall-clock frame time.
  *
  * Rounds alternate figures and baseline in the same order every cycle, so a disturbance in
  * the middle of the run falls on all of them.
@@ -31,9 +34,13 @@ import { median } from "./report";
 export interface FrameStats {
   /** Median over rounds of CPU ms per drawn frame. */
   cpu: number;
+  /** The lowest round's CPU ms per drawn frame: the round least disturbed by other work. */
+  cpuBest: number;
   /** rAF interval median and 95th percentile, ms, over every round's drawn frames. */
   median: number;
   p95: number;
+  /** Mean rAF interval of the drawn frames: wall-clock time per frame. */
+  mean: number;
   frames: number;
   /** WebGL draw calls per drawn frame. */
   drawCalls: number;
@@ -52,6 +59,8 @@ export interface FrameResult {
 }
 
 const WARMUP_MS = 400;
+/** After a page's rest, before its round's measurement starts. */
+const WAKE_MS = 300;
 
 export function percentile(samples: number[], fraction: number): number {
   const sorted = [...samples].sort((a, b) => a - b);
@@ -73,10 +82,13 @@ interface Round extends InPage {
 function combine(rounds: Round[]): FrameStats {
   const intervals = rounds.flatMap((round) => round.intervals);
   const drawn = rounds.reduce((total, round) => total + round.drawn, 0);
+  const perFrame = rounds.filter((round) => round.drawn > 0).map((round) => round.cpuMs / round.drawn);
   return {
-    cpu: median(rounds.filter((round) => round.drawn > 0).map((round) => round.cpuMs / round.drawn)),
+    cpu: median(perFrame),
+    cpuBest: perFrame.length > 0 ? Math.min(...perFrame) : Number.NaN,
     median: percentile(intervals, 0.5),
     p95: percentile(intervals, 0.95),
+    mean: intervals.length > 0 ? intervals.reduce((a, b) => a + b, 0) / intervals.length : Number.NaN,
     frames: drawn,
     drawCalls: drawn > 0 ? rounds.reduce((total, round) => total + round.drawCalls, 0) / drawn : Number.NaN,
   };
@@ -232,6 +244,8 @@ export async function measureFrames(
     for (let n = 0; n < options.rounds; n += 1) {
       for (const contender of contenders) {
         await setResting(contender, false);
+        // Scrolling back repaints the page's text and controls: not part of a frame's cost.
+        await contender.open.page.waitForTimeout(WAKE_MS);
         const before = await cpuSeconds(cdp);
         const measured = await contender.open.page.evaluate(measureInPage, {
           sceneId: contender.id,

@@ -63,6 +63,7 @@ async function lessonLoads(
   origin: string,
   lang: string,
   idle: IdleRow[] | undefined,
+  figures = true,
 ): Promise<PageRow> {
   const loads: LoadResult[] = [];
   const name = `lesson ?lang=${lang}`;
@@ -74,7 +75,7 @@ async function lessonLoads(
         if (first)
           idle.push({ name: `${name}, top`, motion: "no-preference", result: await idleDraws(open.page) });
       };
-      loads.push(await loadLesson(open, `${origin}/index.html?lang=${lang}`, { atTop }));
+      loads.push(await loadLesson(open, `${origin}/index.html?lang=${lang}`, { atTop, figures }));
       if (first) {
         await scrollToEnd(open.page);
         idle.push({ name: `${name}, end`, motion: "no-preference", result: await idleDraws(open.page) });
@@ -175,9 +176,10 @@ const loadAtStart = loadavg()[0];
  */
 function machineNote(): string {
   const cores = availableParallelism();
-  const load = Math.max(loadAtStart, loadavg()[0]);
-  const busy = load > cores;
-  return `Machine: ${cores} cores, load average ${loadAtStart.toFixed(1)} at the start and ${loadavg()[0].toFixed(1)} at the end${busy ? " (busy: the frame times and load times above are unreliable, rerun when the machine is quiet)" : ""}.\n`;
+  // Only the load before the bench began says whether other work was running: the bench's own
+  // browsers keep both cores busy (SwiftShader draws on several threads).
+  const busy = loadAtStart > cores / 2;
+  return `Machine: ${cores} cores, load average ${loadAtStart.toFixed(1)} when the bench started${busy ? " (other work was running: timings and frame times vary more than usual, rerun on a quiet machine)" : ""}.\n`;
 }
 
 function report(
@@ -218,9 +220,9 @@ function report(
   out.push(`Bare three.js page (${BARE_PATH}): ${kB(bare.js)} kB of JS.\n`);
   out.push(
     table(
-      `Time from navigation (ms, median of ${LOADS} cold load${LOADS > 1 ? "s" : ""})`,
+      `Embeds: time from navigation (ms, median of ${LOADS} cold load${LOADS > 1 ? "s" : ""})`,
       ["page", "first text", "first formula", "figure ready"],
-      [...embeds, ...weak].map(({ name, loads }) => [
+      [...embeds, ...weak.filter((row) => row.name.startsWith("embed"))].map(({ name, loads }) => [
         name,
         ms(timing(loads, (load) => load.firstText)),
         ms(timing(loads, (load) => load.firstFormula)),
@@ -230,17 +232,17 @@ function report(
       ]),
     ),
   );
-  const figures = lessons[0].loads[0].scenes;
+  const figures = lessons[1].loads[0].scenes;
   out.push(
     table(
-      "Lesson: first text and formula from navigation, then each figure from being scrolled into view (ms)",
+      `Lesson: first text and formula from navigation, then each figure from being scrolled into view (ms, median of ${LOADS} cold load${LOADS > 1 ? "s" : ""})`,
       [
         "page",
         "first text",
         "first formula",
         ...figures.map((scene) => `${scene.id}${scene.webgl ? " (3D)" : ""}`),
       ],
-      [...lessons, ...weak.filter((row) => row.loads[0].scenes.length > 1)].map(({ name, loads }) => [
+      [...lessons, ...weak.filter((row) => !row.name.startsWith("embed"))].map(({ name, loads }) => [
         name,
         ms(timing(loads, (load) => load.firstText)),
         ms(timing(loads, (load) => load.firstFormula)),
@@ -277,9 +279,12 @@ function report(
     stats.drawCalls.toFixed(0),
     ms1(stats.cpu),
     ratio(stats.cpu / frames.bare.cpu),
+    ms1(stats.cpuBest),
+    ratio(stats.cpuBest / frames.bare.cpuBest),
     ms1(stats.median),
     ms1(stats.p95),
-    ratio(stats.median / frames.bare.median),
+    ms1(stats.mean),
+    ratio(stats.mean / frames.bare.mean),
   ];
   out.push(
     table(
@@ -288,11 +293,14 @@ function report(
         "page",
         "frames",
         "draw calls / frame",
-        "CPU ms / frame",
+        "CPU ms / frame (median round)",
         "CPU ÷ bare",
+        "best round",
+        "best ÷ bare",
         "rAF median ms",
         "rAF p95 ms",
-        "rAF median ÷ bare",
+        "rAF mean ms",
+        "mean ÷ bare",
       ],
       [
         ...Object.entries(frames.scenes).map(([id, stats]) =>
@@ -344,7 +352,7 @@ function report(
   const frameRatio = heaviest.cpu / frames.bare.cpu;
   lines.push({
     name: `heaviest figure (${frames.heaviest}): median frame time (CPU per frame) ≤ ${FRAME_RATIO}× the bare three.js page`,
-    measured: `${ms1(heaviest.cpu)} ms vs ${ms1(frames.bare.cpu)} ms = ${ratio(frameRatio)} (rAF medians ${ms1(heaviest.median)} vs ${ms1(frames.bare.median)} ms = ${ratio(heaviest.median / frames.bare.median)})`,
+    measured: `${ms1(heaviest.cpu)} ms vs ${ms1(frames.bare.cpu)} ms = ${ratio(frameRatio)} (best rounds ${ratio(heaviest.cpuBest / frames.bare.cpuBest)}, rAF medians ${ratio(heaviest.median / frames.bare.median)}, rAF means ${ratio(heaviest.mean / frames.bare.mean)})`,
     pass: frameRatio <= FRAME_RATIO,
   });
   out.push(budgets(lines));
@@ -369,9 +377,10 @@ async function main(): Promise<void> {
 
     const idle: IdleRow[] = [];
     step("lesson: cold loads, idle draw calls at the top and at the end");
-    // Both languages run the same code: a quick run counts idle draw calls in one of them.
+    // Both languages run the same code: a quick run scrolls through the figures and counts
+    // idle draw calls in one of them.
     const lessons = [
-      await lessonLoads(browser, origin, "pl", QUICK ? undefined : idle),
+      await lessonLoads(browser, origin, "pl", QUICK ? undefined : idle, !QUICK),
       await lessonLoads(browser, origin, "en", idle),
     ];
     const ids = lessons[1].loads[0].scenes.map((scene) => scene.id);

@@ -15,9 +15,13 @@ function watch(page: Page): PageProblems {
     if (message.type() === "error") list.push(`console.error: ${message.text()}`);
   });
   page.on("pageerror", (error) => list.push(`uncaught: ${error.message}`));
-  page.on("requestfailed", (request) =>
-    list.push(`request failed: ${request.url()} ${request.failure()?.errorText}`),
-  );
+  page.on("requestfailed", (request) => {
+    const reason = request.failure()?.errorText ?? "";
+    // ERR_ABORTED is the browser cancelling a request itself, as a reload does with a favicon
+    // fetch still in flight. A missing file still shows up below as an HTTP error status.
+    if (reason === "net::ERR_ABORTED") return;
+    list.push(`request failed: ${request.url()} ${reason}`);
+  });
   // The site must need no other host: no CDN, no web fonts from elsewhere, no analytics.
   page.on("request", (request) => {
     const url = new URL(request.url());
