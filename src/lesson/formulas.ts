@@ -17,6 +17,24 @@ export function renderTex(element: HTMLElement, tex: string, display = false): v
   katex.render(tex, element, { ...OPTIONS, displayMode: display });
 }
 
+/**
+ * HTML for a live formula's template (src/scenes/live-tex.ts), rendered when the site is built.
+ * `\htmlData` marks the slots, so it is the one HTML extension allowed, and only here: the
+ * templates are our own TeX. HTML output only: the page rewrites the slots' text, and a
+ * MathML copy would go stale. So the HTML is not hidden from screen readers, which read its
+ * text ("q = [0.707, 0i + 0j + 0.707k]"); the figures' readouts say the same in words.
+ */
+export function templateToHtml(tex: string, display = false): string {
+  const html = katex.renderToString(tex, {
+    ...OPTIONS,
+    output: "html",
+    displayMode: display,
+    trust: ({ command }) => command === "\\htmlData",
+    strict: (code: string) => (code === "htmlExtension" ? "ignore" : "error"),
+  });
+  return html.replace('<span class="katex-html" aria-hidden="true">', '<span class="katex-html">');
+}
+
 /** A number as TeX: rounded for reading, with a true minus sign. */
 export function texNumber(n: number, digits = 3): string {
   const rounded = Number(n.toFixed(digits));

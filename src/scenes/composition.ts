@@ -9,7 +9,6 @@
  * (./composition-timing.ts).
  */
 import type { Bilingual, Lang } from "../i18n/lang";
-import { renderTex, texNumber, texQuaternion } from "../lesson/formulas";
 import { formatRounded } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3 } from "../math/vec3";
@@ -24,6 +23,9 @@ import {
 import { type CompositionCosts, compositionCosts, type OperationCounts } from "./composition-counts";
 import { type TimingResult, timeCompositions } from "./composition-timing";
 import { button, el, vectorField } from "./controls";
+import type COMPOSITION_FORMULAS from "./formulas/composition";
+import compositionFormulas from "./formulas/composition.ts?prerendered";
+import { numberValues, type Prerendered, quaternionValues, showLiveFormula } from "./live-tex";
 import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
 import { Arrow, Axes, Polyline, Trail } from "./three/helpers";
@@ -41,6 +43,8 @@ export interface CompositionState {
 }
 
 /** As the URL parameters (src/embed/params.ts): a full turn either way. */
+const HTML = compositionFormulas as Prerendered<typeof COMPOSITION_FORMULAS>;
+
 const MAX_ANGLE = 360;
 /** The vector field's own limit, so that a URL cannot smuggle in what the field refuses. */
 const VECTOR_LIMIT = 1e6;
@@ -681,22 +685,18 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       progress = 1;
       showProgress();
 
-      const pure = (v: Vec3): string => texQuaternion({ s: 0, x: v[0], y: v[1], z: v[2] });
-      const group = (tex: string): string => `{${tex}}`;
-      renderTex(math.q1, `q_1 = ${group(texQuaternion(n.q1))}`);
-      renderTex(math.first, `q_1 p q_1^{-1} = ${group(pure(n.afterFirst))}`);
-      renderTex(math.q2, `q_2 = ${group(texQuaternion(n.q2))}`);
-      renderTex(math.second, `q_2 (q_1 p q_1^{-1}) q_2^{-1} = ${group(pure(n.stepwise))}`);
-      renderTex(
-        math.product,
-        `q_2 q_1 = ${group(texQuaternion(n.q2q1))}\\quad {(\\theta = ${texNumber(n.combined.angleDeg, 1)}^\\circ)}`,
-      );
-      renderTex(math.single, `(q_2 q_1)\\, p\\, (q_2 q_1)^{-1} = ${group(pure(n.single))}`);
-      renderTex(math.wrong, `(q_1 q_2)\\, p\\, (q_1 q_2)^{-1} = ${group(pure(n.wrongOrder))}`);
-      renderTex(
-        math.wrongVerdict,
-        `(q_1 q_2)\\, p\\, (q_1 q_2)^{-1} ${n.wrongDiffers ? "\\neq" : "="} (q_2 q_1)\\, p\\, (q_2 q_1)^{-1}`,
-      );
+      const pure = (name: string, v: Vec3) => quaternionValues(name, { s: 0, x: v[0], y: v[1], z: v[2] });
+      showLiveFormula(math.q1, HTML.q1, quaternionValues("q1", n.q1));
+      showLiveFormula(math.first, HTML.first, pure("first", n.afterFirst));
+      showLiveFormula(math.q2, HTML.q2, quaternionValues("q2", n.q2));
+      showLiveFormula(math.second, HTML.second, pure("second", n.stepwise));
+      showLiveFormula(math.product, HTML.product, {
+        ...quaternionValues("q2q1", n.q2q1),
+        ...numberValues("angle", n.combined.angleDeg, 1),
+      });
+      showLiveFormula(math.single, HTML.single, pure("single", n.single));
+      showLiveFormula(math.wrong, HTML.wrong, pure("wrong", n.wrongOrder));
+      showLiveFormula(math.wrongVerdict, n.wrongDiffers ? HTML.wrongDiffers : HTML.wrongSame, {});
       const difference = formatSmall(n.difference, lang);
       verdict.textContent = !n.agree
         ? text.disagree(difference)

@@ -9,12 +9,21 @@
  * that R·p and the sandwich q p q⁻¹, computed independently, are the same vector.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
-import { renderTex, texNumber, texQuaternion } from "../lesson/formulas";
 import { roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3, scale3, sub3 } from "../math/vec3";
 import { formatVector } from "./axis-angle";
 import { el, type Field, slider, vectorField } from "./controls";
+import type MATRIX_FORMULAS from "./formulas/matrix";
+import matrixFormulas from "./formulas/matrix.ts?prerendered";
+import {
+  matrixValues,
+  numberValues,
+  type Prerendered,
+  quaternionValues,
+  showLiveFormula,
+  vectorValues,
+} from "./live-tex";
 import { PALETTE } from "./palette";
 import { MAX_ANGLE, mathBoxes, mergeRotationState } from "./rotation";
 import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
@@ -186,22 +195,7 @@ function scientific(x: number): string {
   return `${mantissa} × 10${superscript}`;
 }
 
-const SYMBOLIC_R = [
-  "R = \\begin{bmatrix}",
-  "1 - 2(y^2 + z^2) & 2(xy - sz) & 2(xz + sy)\\\\",
-  "2(xy + sz) & 1 - 2(x^2 + z^2) & 2(yz - sx)\\\\",
-  "2(xz - sy) & 2(yz + sx) & 1 - 2(x^2 + y^2)",
-  "\\end{bmatrix}",
-].join("");
-
-function texMatrix(m: readonly number[]): string {
-  const rows = [0, 1, 2].map((r) => [0, 1, 2].map((c) => texNumber(m[3 * r + c])).join(" & "));
-  return `\\begin{bmatrix}${rows.join("\\\\")}\\end{bmatrix}`;
-}
-
-function texColumn(v: Vec3): string {
-  return `\\begin{bmatrix}${v.map((c) => texNumber(c)).join("\\\\")}\\end{bmatrix}`;
-}
+const HTML = matrixFormulas as Prerendered<typeof MATRIX_FORMULAS>;
 
 export function createMatrixScene(
   container: HTMLElement,
@@ -282,7 +276,7 @@ export function createMatrixScene(
   const columnList = el("ul", { class: "mx-columns" });
   const agreement = el("p", { class: "rot-note" });
   const readout = el("p", { class: "rot-readout", role: "status" });
-  renderTex(formulas.symbolic, SYMBOLIC_R, true);
+  showLiveFormula(formulas.symbolic, HTML.symbolic, {});
 
   const root = el(
     "div",
@@ -332,19 +326,15 @@ export function createMatrixScene(
     view.requestRender();
 
     const { s, x, y, z } = n.q;
-    const halfAngle = texNumber(state.angleDeg / 2, 1);
-    renderTex(
-      formulas.q,
-      [
-        "\\begin{aligned}",
-        `q &= [\\cos ${halfAngle}^\\circ,\\ \\sin ${halfAngle}^\\circ\\,\\hat v]\\\\`,
-        `&= ${texQuaternion(n.q)}\\\\`,
-        `s &= ${texNumber(s)},\\ x = ${texNumber(x)},\\ y = ${texNumber(y)},\\ z = ${texNumber(z)}`,
-        "\\end{aligned}",
-      ].join(""),
-      true,
-    );
-    renderTex(formulas.numeric, `R = ${texMatrix(n.matrix)}`, true);
+    showLiveFormula(formulas.q, HTML.q, {
+      ...numberValues("half", state.angleDeg / 2, 1),
+      ...quaternionValues("q", n.q),
+      ...numberValues("s", s),
+      ...numberValues("x", x),
+      ...numberValues("y", y),
+      ...numberValues("z", z),
+    });
+    showLiveFormula(formulas.numeric, HTML.numeric, matrixValues("R", n.matrix));
     columnList.replaceChildren(
       ...n.columns.map((column, c) => {
         const swatch = el("span", { class: "three-legend-swatch", "aria-hidden": "true" });
@@ -352,12 +342,12 @@ export function createMatrixScene(
         return el("li", {}, swatch, text.columnNote(BASIS[c], formatVector(column)));
       }),
     );
-    renderTex(
-      formulas.product,
-      `\\begin{aligned}R\\,p &= ${texMatrix(n.matrix)}${texColumn(state.p)}\\\\&= ${texColumn(n.matrixTimesP)}\\end{aligned}`,
-      true,
-    );
-    renderTex(formulas.sandwich, `q\\,p\\,q^{-1} = ${texQuaternion(n.sandwich)}`, true);
+    showLiveFormula(formulas.product, HTML.product, {
+      ...matrixValues("R", n.matrix),
+      ...vectorValues("p", state.p),
+      ...vectorValues("Rp", n.matrixTimesP),
+    });
+    showLiveFormula(formulas.sandwich, HTML.sandwich, quaternionValues("r", n.sandwich));
     const agree = n.difference <= AGREEMENT;
     agreement.dataset.agree = String(agree);
     agreement.textContent = !agree

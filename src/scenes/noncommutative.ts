@@ -10,7 +10,6 @@
  * 0° whose vector part is zero). The figure says which case it is in.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
-import { renderTex, texQuaternion } from "../lesson/formulas";
 import { formatRounded } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3 } from "../math/vec3";
@@ -23,6 +22,9 @@ import {
   toQuaternion,
 } from "./axis-angle";
 import { button, el } from "./controls";
+import type NONCOMMUTATIVE_FORMULAS from "./formulas/noncommutative";
+import noncommutativeFormulas from "./formulas/noncommutative.ts?prerendered";
+import { type Prerendered, quaternionValues, showLiveFormula } from "./live-tex";
 import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
 import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./split-views";
@@ -207,8 +209,7 @@ const TEXT: Bilingual<Text> = {
 };
 
 const rounded = (q: Quaternion): string => formatRounded(q.s, q.x, q.y, q.z);
-/** A quaternion as one TeX group: a narrow screen may wrap the line at "=", never inside [ ]. */
-const texQ = (q: Quaternion): string => `{${texQuaternion(q)}}`;
+const HTML = noncommutativeFormulas as Prerendered<typeof NONCOMMUTATIVE_FORMULAS>;
 
 /** The readout: the state and the result as one plain sentence per idea. */
 export function describeNoncommutative(state: NoncommutativeState, lang: Lang): string {
@@ -431,17 +432,15 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
       axisLines[0].set(state.q1.axis);
       axisLines[1].set(state.q2.axis);
       showProgress();
-      renderTex(
-        formulas.q1,
-        `q_1 = {[\\cos\\tfrac{1}{2}\\theta_1,\\ \\sin\\tfrac{1}{2}\\theta_1\\,\\hat{v}_1]} = ${texQ(n.q1)}`,
-      );
-      renderTex(formulas.q2, `q_2 = ${texQ(n.q2)}`);
-      renderTex(formulas.q2q1, `q_2 q_1 = ${texQ(n.q2q1)}`);
-      renderTex(formulas.q1q2, `q_1 q_2 = ${texQ(n.q1q2)}`);
-      const sign = n.relation === "differ" || n.relation === "opposite" ? "\\neq" : "=";
-      renderTex(
+      showLiveFormula(formulas.q1, HTML.q1, quaternionValues("q1", n.q1));
+      showLiveFormula(formulas.q2, HTML.q2, quaternionValues("q2", n.q2));
+      showLiveFormula(formulas.q2q1, HTML.q2q1, quaternionValues("q2q1", n.q2q1));
+      showLiveFormula(formulas.q1q2, HTML.q1q2, quaternionValues("q1q2", n.q1q2));
+      const differ = n.relation === "differ" || n.relation === "opposite";
+      showLiveFormula(
         formulas.relation,
-        `q_2 q_1 ${sign} q_1 q_2,\\qquad q_2 q_1 - q_1 q_2 = {[0,\\ 2(v_2 \\times v_1)]} = ${texQ(n.difference)}`,
+        differ ? HTML.differ : HTML.equal,
+        quaternionValues("d", n.difference),
       );
       relationNote.textContent = text.verdict[n.relation];
       relationNote.dataset.relation = n.relation;

@@ -12,12 +12,21 @@
  * Every number on screen comes from src/math/quaternion.ts; three.js only places meshes.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
-import { renderTex, texNumber, texQuaternion } from "../lesson/formulas";
 import { roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { add3, dot3, norm3, scale3, sub3 } from "../math/vec3";
 import { formatVector } from "./axis-angle";
 import { button, el, type Field, slider, toggle, vectorField } from "./controls";
+import type ROTATION_FORMULAS from "./formulas/rotation";
+import rotationFormulas from "./formulas/rotation.ts?prerendered";
+import {
+  numberText,
+  numberValues,
+  type Prerendered,
+  quaternionValues,
+  showLiveFormula,
+  vectorValues,
+} from "./live-tex";
 import { PALETTE } from "./palette";
 import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
 import { enableDrag, GrabHandle } from "./three/drag";
@@ -41,6 +50,8 @@ export interface RotationState {
 
 export const MAX_ANGLE = 360;
 /** The vector fields refuse larger components; state from elsewhere (URLs) is held to the same. */
+const HTML = rotationFormulas as Prerendered<typeof ROTATION_FORMULAS>;
+
 const COMPONENT_LIMIT = 1e6;
 /** Steps of the "step" buttons: the turn is shown in eighths. */
 const STEPS = 8;
@@ -268,38 +279,11 @@ export function suggestedP(state: RotationState): Vec3 {
   return [Number(v[0].toFixed(3)), Number(v[1].toFixed(3)), Number(v[2].toFixed(3))];
 }
 
-/** Unicode names of the products, for text; TeX names for formulas. */
+/** Unicode names of the products, for text. */
 function names(inverse: boolean) {
   return inverse
-    ? {
-        first: "q⁻¹ p",
-        closing: "q",
-        sandwich: "q⁻¹ p q",
-        texFirst: "q^{-1} p",
-        texSandwich: "q^{-1} p\\, q",
-      }
-    : {
-        first: "q p",
-        closing: "q⁻¹",
-        sandwich: "q p q⁻¹",
-        texFirst: "q\\, p",
-        texSandwich: "q\\, p\\, q^{-1}",
-      };
-}
-
-/** A quaternion as TeX with its scalar part boxed and coloured (the part that must vanish). */
-function texHighlightScalar(q: Quaternion): string {
-  const tex = texQuaternion(q);
-  const scalar = texNumber(q.s);
-  const prefix = `[${scalar},`;
-  if (!tex.startsWith(prefix)) return tex;
-  // Boxed either way, to point at where the scalar lives; red only when it is not 0.
-  const boxed = scalar === "0" ? `\\boxed{0}` : `\\textcolor{#b00020}{\\boxed{${scalar}}}`;
-  return `[${boxed},${tex.slice(prefix.length)}`;
-}
-
-function texVector(v: Vec3): string {
-  return `(${v.map((c) => texNumber(c)).join(",\\ ")})`;
+    ? { first: "q⁻¹ p", closing: "q", sandwich: "q⁻¹ p q" }
+    : { first: "q p", closing: "q⁻¹", sandwich: "q p q⁻¹" };
 }
 
 /**
@@ -575,26 +559,28 @@ export function createRotationScene(
   function updateNumbers(numbers: RotationNumbers): void {
     const { q, qInverse, pure, half, sandwich, unitAxis } = numbers;
     const n = names(state.inverse);
-    const halfAngle = texNumber(state.angleDeg / 2, 1);
-    renderTex(
-      formulas.q,
-      [
-        "\\begin{aligned}",
-        `\\hat v &= \\tfrac{v}{\\lVert v\\rVert} = ${texVector(unitAxis)}\\\\`,
-        `p &= [0,\\ p] = ${texQuaternion(pure)}\\\\`,
-        `q &= [\\cos\\tfrac12\\theta,\\ \\sin\\tfrac12\\theta\\,\\hat v]\\\\`,
-        `&= [\\cos ${halfAngle}^\\circ,\\ \\sin ${halfAngle}^\\circ\\,${texVector(unitAxis)}]\\\\`,
-        `&= ${texQuaternion(q)}\\\\`,
-        `q^{-1} &= \\tfrac{q^*}{|q|^2} = ${texQuaternion(qInverse)}`,
-        "\\end{aligned}",
-      ].join(""),
-      true,
-    );
-    renderTex(formulas.half, `${n.texFirst} = ${texHighlightScalar(half)}`, true);
-    renderTex(
+    showLiveFormula(formulas.q, HTML.q, {
+      ...vectorValues("v", unitAxis),
+      ...quaternionValues("p", pure),
+      ...numberValues("half", state.angleDeg / 2, 1),
+      ...quaternionValues("q", q),
+      ...quaternionValues("qi", qInverse),
+    });
+    // The scalar of the half product is boxed either way, to point at where it lives; red
+    // only when it is not 0.
+    const pureHalf = numberText(half.s) === "0";
+    const halfTemplate = state.inverse
+      ? pureHalf
+        ? HTML.halfInversePure
+        : HTML.halfInverse
+      : pureHalf
+        ? HTML.halfPure
+        : HTML.half;
+    showLiveFormula(formulas.half, halfTemplate, quaternionValues("half", half));
+    showLiveFormula(
       formulas.sandwich,
-      `${n.texSandwich} = (${n.texFirst})\\,${state.inverse ? "q" : "q^{-1}"} = ${texQuaternion(sandwich)}`,
-      true,
+      state.inverse ? HTML.sandwichInverse : HTML.sandwich,
+      quaternionValues("r", sandwich),
     );
     const kind = sandwichCase(state);
     why.dataset.case = kind;

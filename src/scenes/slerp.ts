@@ -13,7 +13,6 @@
  * long one by the path the nose tip takes along each.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
-import { renderTex, texNumber, texQuaternion } from "../lesson/formulas";
 import { formatRounded, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { Airplane, airplaneLegendItems, airplaneLights, NOSE_TIP } from "./asymmetric-object";
@@ -26,6 +25,9 @@ import {
   toQuaternion,
 } from "./axis-angle";
 import { button, el, slider, toggle } from "./controls";
+import type SLERP_FORMULAS from "./formulas/slerp";
+import slerpFormulas from "./formulas/slerp.ts?prerendered";
+import { numberValues, type Prerendered, quaternionValues, showLiveFormula } from "./live-tex";
 import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
 import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./split-views";
@@ -117,7 +119,7 @@ export function nosePath(orientationAt: (t: number) => Quaternion, count = PATH_
 }
 
 const rounded = (q: Quaternion): string => formatRounded(q.s, q.x, q.y, q.z);
-const texQ = (q: Quaternion): string => `{${texQuaternion(q)}}`;
+const HTML = slerpFormulas as Prerendered<typeof SLERP_FORMULAS>;
 const other = (name: string): string => (name === "qb" ? "−qb" : "qb");
 /** "qa·(−qb)", not "qa·−qb". */
 const dotted = (name: string): string => (name.startsWith("−") ? `(${name})` : name);
@@ -453,29 +455,31 @@ export const slerpScene: SceneDefinition<SlerpState> = {
       split.stages[0].textContent = text.towards(nearName, roundedNumber(n.shortTurnDeg, 1));
       split.stages[1].textContent = text.towards(other(nearName), roundedNumber(n.longTurnDeg, 1));
 
-      const endTex = state.negateB ? "-q_b" : "q_b";
-      const nearTex = n.dot < 0 ? (state.negateB ? "q_b" : "-q_b") : endTex;
-      const t = texNumber(state.t, 2);
-      const degrees = (x: number): string => `${texNumber(x, 1)}^\\circ`;
-      renderTex(math.qa, `q_a = ${texQ(n.qa)}`);
-      renderTex(math.end, `${endTex} = ${texQ(n.end)}`);
-      renderTex(
-        math.dot,
-        `q_a \\cdot ${state.negateB ? "(-q_b)" : "q_b"} = ${texNumber(n.dot)} ${n.dot < 0 ? "< 0" : "\\ge 0"}`,
-      );
-      const near = nearTex.startsWith("-") ? `(${nearTex})` : nearTex;
-      renderTex(
-        math.formula,
-        `q(t) = \\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}\\,q_a + \\frac{\\sin(t\\Omega)}{\\sin\\Omega}\\,${near}`,
-      );
-      renderTex(math.omega, `\\Omega = \\arccos|q_a \\cdot q_b| = ${degrees(n.omegaDeg)}`);
-      renderTex(math.q, `q(${t}) = ${texQ(n.q)}`);
-      renderTex(
-        math.angles,
-        `{\\theta(${t}) = ${degrees(n.qRotation.angleDeg)}},\\quad {2\\Omega = ${degrees(n.shortTurnDeg)}}`,
-      );
-      renderTex(math.long, `q_{\\text{long}}(${t}) = ${texQ(n.qLong)}`);
-      renderTex(math.longAngle, `360^\\circ - 2\\Omega = ${degrees(n.longTurnDeg)}`);
+      const t = numberValues("t", state.t, 2);
+      const degrees = (name: string, x: number) => numberValues(name, x, 1);
+      showLiveFormula(math.qa, HTML.qa, quaternionValues("qa", n.qa));
+      showLiveFormula(math.end, state.negateB ? HTML.endNegated : HTML.end, quaternionValues("end", n.end));
+      const dotTemplate = state.negateB
+        ? n.dot < 0
+          ? HTML.dotNegatedNegative
+          : HTML.dotNegatedPositive
+        : n.dot < 0
+          ? HTML.dotNegative
+          : HTML.dotPositive;
+      showLiveFormula(math.dot, dotTemplate, numberValues("dot", n.dot));
+      // q(t) heads for whichever of q_b and −q_b is nearer to q_a: the end shown, flipped if
+      // the dot product is negative.
+      const towardsNegated = state.negateB !== n.dot < 0;
+      showLiveFormula(math.formula, towardsNegated ? HTML.formulaNegated : HTML.formula, {});
+      showLiveFormula(math.omega, HTML.omega, degrees("omega", n.omegaDeg));
+      showLiveFormula(math.q, HTML.q, { ...t, ...quaternionValues("q", n.q) });
+      showLiveFormula(math.angles, HTML.angles, {
+        ...t,
+        ...degrees("theta", n.qRotation.angleDeg),
+        ...degrees("short", n.shortTurnDeg),
+      });
+      showLiveFormula(math.long, HTML.long, { ...t, ...quaternionValues("long", n.qLong) });
+      showLiveFormula(math.longAngle, HTML.longAngle, degrees("long", n.longTurnDeg));
       flipNote.textContent =
         n.dot < 0
           ? text.flipNote({ endName, nearName: other(endName), dot: roundedNumber(n.dot) })

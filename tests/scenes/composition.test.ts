@@ -16,6 +16,7 @@ import {
 } from "../../src/scenes/composition";
 import type { TimingOptions, TimingResult } from "../../src/scenes/composition-timing";
 import { ThreeView } from "../../src/scenes/three/view";
+import { formulaText } from "./formula-text";
 
 // The figure's measurement is replaced by a stand-in: no test here times anything.
 const timing = vi.hoisted(() => ({
@@ -234,8 +235,14 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
   it("the formulas show both ways with the same result", () => {
     const { container } = mount("en");
     const numbers = container.querySelector(".rf-numbers")?.textContent ?? "";
-    expect(container.querySelectorAll(".rf-numbers .katex").length).toBe(8);
-    expect(numbers).toContain("≠");
+    const math = formulaText(container).split("\n");
+    expect(math).toContain("q1=[0.707,0i+0j+0.707k]");
+    expect(math).toContain("q1pq1−1=[0,0i+1j+0k]");
+    expect(math).toContain("q2(q1pq1−1)q2−1=[0,0i+0j+1k]");
+    expect(math).toContain("q2q1=[0.5,0.5i−0.5j+0.5k](θ=120∘)");
+    expect(math).toContain("(q2q1)p(q2q1)−1=[0,0i+0j+1k]");
+    expect(math).toContain("(q1q2)p(q1q2)−1=[0,0i+1j+0k]");
+    expect(math).toContain("(q1q2)p(q1q2)−1≠(q2q1)p(q2q1)−1");
     expect(numbers).toContain("Exactly the same vector both ways.");
   });
 

@@ -14,6 +14,7 @@ import {
   matrixScene,
   mergeMatrixState,
 } from "../../src/scenes/matrix";
+import { formulaText, slotElement } from "./formula-text";
 import { fakeEnvironment } from "./three/fake-environment";
 
 const DEG = Math.PI / 180;
@@ -148,15 +149,20 @@ function type(input: HTMLInputElement, value: string): void {
   input.dispatchEvent(new Event("input", { bubbles: true }));
 }
 
-const tex = (): string => [...container.querySelectorAll("annotation")].map((a) => a.textContent).join("\n");
+/** The live R's entries as shown, row by row (KaTeX lays a matrix out column by column). */
+const shownR = (): (string | null | undefined)[][] =>
+  [0, 1, 2].map((r) => [0, 1, 2].map((c) => slotElement(container, `R.${3 * r + c}`)?.textContent));
 
 describe("the scene", () => {
   it("shows the slide's symbolic R, the live R, and that R·p equals q p q⁻¹", () => {
     const { readout, scene } = mount("en");
-    expect(tex()).toContain("1 - 2(y^2 + z^2) & 2(xy - sz) & 2(xz + sy)");
-    expect(tex()).toContain(
-      "R = \\begin{bmatrix}0.5 & -0.707 & 0.5\\\\0.707 & 0 & -0.707\\\\0.5 & 0.707 & 0.5\\end{bmatrix}",
-    );
+    // The slide's first column, as KaTeX lays it out.
+    expect(formulaText(container)).toContain("R=1−2(y2+z2)2(xy+sz)2(xz−sy)");
+    expect(shownR()).toEqual([
+      ["0.5", "−0.707", "0.5"],
+      ["0.707", "0", "−0.707"],
+      ["0.5", "0.707", "0.5"],
+    ]);
     const note = container.querySelector<HTMLElement>(".rot-note[data-agree]");
     expect(note?.dataset.agree).toBe("true");
     expect(note?.textContent).toMatch(/^✓ R·p and q p q⁻¹ are (exactly )?the same vector/);
@@ -170,7 +176,11 @@ describe("the scene", () => {
     const { scene, readout, changes } = mount("pl");
     const range = container.querySelector<HTMLInputElement>('input[type="range"]') as HTMLInputElement;
     type(range, "0");
-    expect(tex()).toContain("R = \\begin{bmatrix}1 & 0 & 0\\\\0 & 1 & 0\\\\0 & 0 & 1\\end{bmatrix}");
+    expect(shownR()).toEqual([
+      ["1", "0", "0"],
+      ["0", "1", "0"],
+      ["0", "0", "1"],
+    ]);
     expect(readout?.textContent).toContain("R·p = (1, 0.5, 0) dla p = (1, 0.5, 0)");
     expect(changes.at(-1)?.angleDeg).toBe(0);
     const before = scene.getState();

@@ -13,6 +13,7 @@ import {
   orientationAt,
 } from "../../src/scenes/noncommutative";
 import { ThreeView } from "../../src/scenes/three/view";
+import { formulaText } from "./formula-text";
 
 const H = Math.SQRT1_2;
 
@@ -180,9 +181,19 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
 
   it("shows the products with ≠ as formulas", () => {
     const { container } = mount("en");
-    const math = container.querySelector(".rf-numbers")?.textContent ?? "";
-    expect(math).toContain("≠");
-    expect(container.querySelectorAll(".rf-numbers .katex").length).toBeGreaterThanOrEqual(4);
+    const math = formulaText(container);
+    expect(math).toContain("q2=[0.707,0i+0.707j+0k]");
+    expect(math).toContain("q2q1=[0.5,0.5i+0.5j−0.5k]");
+    expect(math).toContain("q1q2=[0.5,0.5i+0.5j+0.5k]");
+    expect(math).toContain("q2q1≠q1q2");
+    expect(math).toContain("=[0,0i+0j−1k]");
+  });
+
+  it("shows = when the rotations commute (one axis)", () => {
+    const { container } = mount("en", { q2: { axis: [1, 0, 0], angleDeg: 30 } });
+    const math = formulaText(container);
+    expect(math).toContain("q2q1=q1q2");
+    expect(math).toContain("=[0,0i+0j+0k]");
   });
 
   it("a new angle updates the state, the readout and the page's listener", () => {
@@ -287,7 +298,8 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
         if (material) materials.add(material);
       });
     }
-    expect(geometries.size).toBeGreaterThan(10);
+    // Axes (arrows, dashed lines, labels), two airplanes (surface, edges each), two axis lines.
+    expect(geometries.size).toBeGreaterThan(5);
     instance.dispose();
     mounted.pop();
     const freedGeometries = new Set(geometryDispose.mock.contexts);

@@ -18,6 +18,7 @@ import {
   sandwichCase,
   suggestedP,
 } from "../../src/scenes/rotation";
+import { formulaText, slotElement } from "./formula-text";
 import { fakeEnvironment } from "./three/fake-environment";
 
 const DEG = Math.PI / 180;
@@ -303,13 +304,24 @@ describe("the scene without WebGL", () => {
 
   it("shows q and q p with numbers, and boxes q p's scalar part when it is not 0", () => {
     mount("en", { p: [1, 0, 1] });
-    const tex = [...container.querySelectorAll("annotation")].map((a) => a.textContent).join("\n");
-    expect(tex).toContain("[0.707,\\ 0i + 0j + 0.707k]");
+    const shown = formulaText(container);
+    expect(shown).toContain("=[0.707,0i+0j+0.707k]");
     // q p = [cos45°, sin45° k][0, i + k] = [−sin45°, cos45°(i + k) + sin45° j].
-    expect(tex).toContain("\\boxed{-0.707}");
+    expect(shown).toContain("qp=[−0.707,0.707i+0.707j+0.707k]");
+    const scalar = slotElement(container, "half.s");
+    expect(scalar?.closest(".vlist-t")?.querySelector(".fbox"), "boxed").not.toBeNull();
+    expect(scalar?.style.color, "red").toBe("#b00020");
     const why = container.querySelector<HTMLElement>('.rot-note[data-case="not-pure"]');
     expect(why?.textContent).toContain("The scalar part of q p is -0.707, not 0");
     expect(why?.textContent).toContain("Multiplying by q⁻¹ on the right brings the scalar back to 0");
+  });
+
+  it("boxes q p's scalar part in black when it is 0 (p perpendicular to the axis)", () => {
+    mount("en");
+    expect(formulaText(container)).toContain("qp=[0,0.707i+0.707j+0k]");
+    const scalar = slotElement(container, "half.s");
+    expect(scalar?.closest(".vlist-t")?.querySelector(".fbox"), "boxed").not.toBeNull();
+    expect(scalar?.style.color).toBe("");
   });
 
   it("the try button gives p a part along the axis", () => {

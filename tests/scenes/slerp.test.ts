@@ -14,6 +14,7 @@ import {
   turnTowards,
 } from "../../src/scenes/slerp";
 import { ThreeView } from "../../src/scenes/three/view";
+import { formulaText } from "./formula-text";
 
 function close(actual: Quaternion, expected: Quaternion, eps = 1e-12): void {
   actual.toArray().forEach((c, n) => {
@@ -196,8 +197,14 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     negate.dispatchEvent(new Event("change"));
     expect(instance.getState().negateB).toBe(true);
     expect(onStateChange).toHaveBeenLastCalledWith(instance.getState());
-    const numbers = container.querySelector(".rf-numbers")?.textContent ?? "";
-    expect(numbers).toContain("< 0");
+    const math = formulaText(container).split("\n");
+    expect(math.find((line) => line.startsWith("qa⋅(−qb)="))).toMatch(/^qa⋅\(−qb\)=−0\.\d+<0$/);
+    expect(math.find((line) => line.startsWith("−qb="))).toMatch(/^−qb=\[−0\.259,/);
+    // With −qb the dot product is negative, so slerp heads for −(−qb) = qb.
+    expect(math.find((line) => line.startsWith("q(t)="))).toMatch(/qb$/);
+    expect(math.filter((line) => /^(q|qlong)\(0\.25\)=\[/.test(line)).length, "t in q(t) and q_long(t)").toBe(
+      2,
+    );
     expect(container.querySelector('[role="status"]')?.textContent).toContain("−qb = [-0.259");
   });
 

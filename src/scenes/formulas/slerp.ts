@@ -1,0 +1,29 @@
+/**
+ * The slerp figure's live formulas (see ../live-tex.ts). Variants: the end quaternion is q_b
+ * or −q_b (`…Negated`), the dot product is < 0 or ≥ 0, and the formula for q(t) heads for q_b
+ * or for −q_b, whichever is nearer.
+ */
+import { type LiveTemplate, quaternionSlots, slot } from "../live-tex";
+
+const group = (name: string): string => `{${quaternionSlots(name)}}`;
+const degrees = (name: string): string => `${slot(name)}^\\circ`;
+const dot = (b: string, relation: string): string => `q_a \\cdot ${b} = ${slot("dot")} ${relation}`;
+const formula = (near: string): string =>
+  `q(t) = \\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}\\,q_a + \\frac{\\sin(t\\Omega)}{\\sin\\Omega}\\,${near}`;
+
+export default {
+  qa: { tex: `q_a = ${group("qa")}` },
+  end: { tex: `q_b = ${group("end")}` },
+  endNegated: { tex: `-q_b = ${group("end")}` },
+  dotNegative: { tex: dot("q_b", "< 0") },
+  dotPositive: { tex: dot("q_b", "\\ge 0") },
+  dotNegatedNegative: { tex: dot("(-q_b)", "< 0") },
+  dotNegatedPositive: { tex: dot("(-q_b)", "\\ge 0") },
+  formula: { tex: formula("q_b") },
+  formulaNegated: { tex: formula("(-q_b)") },
+  omega: { tex: `\\Omega = \\arccos|q_a \\cdot q_b| = ${degrees("omega")}` },
+  q: { tex: `q(${slot("t")}) = ${group("q")}` },
+  angles: { tex: `{\\theta(${slot("t")}) = ${degrees("theta")}},\\quad {2\\Omega = ${degrees("short")}}` },
+  long: { tex: `q_{\\text{long}}(${slot("t")}) = ${group("long")}` },
+  longAngle: { tex: `360^\\circ - 2\\Omega = ${degrees("long")}` },
+} satisfies Record<string, LiveTemplate>;
