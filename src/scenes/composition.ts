@@ -21,7 +21,7 @@ import {
   toQuaternion,
 } from "./axis-angle";
 import { type CompositionCosts, compositionCosts, type OperationCounts } from "./composition-counts";
-import { type TimingResult, timeCompositions } from "./composition-timing";
+import type { TimingResult } from "./composition-timing";
 import { button, el, vectorField } from "./controls";
 import type COMPOSITION_FORMULAS from "./formulas/composition";
 import compositionFormulas from "./formulas/composition.ts?prerendered";
@@ -602,6 +602,9 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       measureButton.disabled = true;
       timingOutput.textContent = text.measuring("0%");
       try {
+        // The timing code loads when a reader asks for a measurement: most never do, and an
+        // embedded figure should not carry it (see the README's Performance section).
+        const { timeCompositions } = await import("./composition-timing");
         const result = await timeCompositions({
           chunk: TIMING_CHUNK,
           rounds: TIMING_ROUNDS,

@@ -24,8 +24,9 @@ import {
   showLiveFormula,
   vectorValues,
 } from "./live-tex";
+import { mathBoxes } from "./math-boxes";
 import { PALETTE } from "./palette";
-import { MAX_ANGLE, mathBoxes, mergeRotationState } from "./rotation";
+import { MAX_ANGLE, mergeRotationState } from "./rotation-state";
 import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
 import { enableDrag, GrabHandle } from "./three/drag";
 import type { ViewEnvironment } from "./three/environment";

@@ -27,7 +27,9 @@ import {
   showLiveFormula,
   vectorValues,
 } from "./live-tex";
+import { mathBoxes } from "./math-boxes";
 import { PALETTE } from "./palette";
+import { defaultRotationState, MAX_ANGLE, mergeRotationState, type RotationState } from "./rotation-state";
 import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
 import { enableDrag, GrabHandle } from "./three/drag";
 import type { ViewEnvironment } from "./three/environment";
@@ -38,21 +40,11 @@ import type { AnimationHandle } from "./three/scheduler";
 import { ThreeView } from "./three/view";
 import "./rotation.css";
 
-export interface RotationState {
-  /** The axis as the reader typed it (any non-zero length); v̂ is its normalised form. */
-  axis: Vec3;
-  /** θ in degrees, −360..360. */
-  angleDeg: number;
-  p: Vec3;
-  /** Show q⁻¹ p q (the rotation by −θ) instead of q p q⁻¹. */
-  inverse: boolean;
-}
+export { mathBoxes } from "./math-boxes";
+export { defaultRotationState, MAX_ANGLE, mergeRotationState, type RotationState } from "./rotation-state";
 
-export const MAX_ANGLE = 360;
-/** The vector fields refuse larger components; state from elsewhere (URLs) is held to the same. */
 const HTML = rotationFormulas as Prerendered<typeof ROTATION_FORMULAS>;
 
-const COMPONENT_LIMIT = 1e6;
 /** Steps of the "step" buttons: the turn is shown in eighths. */
 const STEPS = 8;
 const PLAY_MS = 1000;
@@ -63,38 +55,6 @@ const CIRCLE_COLOUR = "#6b6b6b";
 /** The axis line runs from −AXIS_BACK·v̂ to AXIS_FRONT·v̂, past the axes' tips. */
 const AXIS_BACK = 1.5;
 const AXIS_FRONT = 1.75;
-
-export function defaultRotationState(): RotationState {
-  // The lecture's simplest case, checkable by hand: i turned by 90° about k is j.
-  return { axis: [0, 0, 1], angleDeg: 90, p: [1, 0, 0], inverse: false };
-}
-
-function isVector(value: unknown): value is Vec3 {
-  return (
-    Array.isArray(value) &&
-    value.length === 3 &&
-    value.every((c) => typeof c === "number" && Number.isFinite(c) && Math.abs(c) <= COMPONENT_LIMIT)
-  );
-}
-
-/**
- * `patch` merged over `base`, keeping each key of `base` whose new value is not valid: a
- * zero or non-finite axis, an angle outside ±360°, a non-finite p, a non-boolean flag. So a
- * bad URL parameter or a broken message never breaks the figure, it is just ignored.
- */
-export function mergeRotationState(base: RotationState, patch: unknown): RotationState {
-  if (typeof patch !== "object" || patch === null) return base;
-  const { axis, angleDeg, p, inverse } = patch as Partial<Record<keyof RotationState, unknown>>;
-  return {
-    axis: isVector(axis) && axis.some((c) => c !== 0) ? [axis[0], axis[1], axis[2]] : base.axis,
-    angleDeg:
-      typeof angleDeg === "number" && Number.isFinite(angleDeg) && Math.abs(angleDeg) <= MAX_ANGLE
-        ? angleDeg
-        : base.angleDeg,
-    p: isVector(p) ? [p[0], p[1], p[2]] : base.p,
-    inverse: typeof inverse === "boolean" ? inverse : base.inverse,
-  };
-}
 
 /** Everything the figure shows, computed by the quaternion module. */
 export interface RotationNumbers {
@@ -284,44 +244,6 @@ function names(inverse: boolean) {
   return inverse
     ? { first: "q⁻¹ p", closing: "q", sandwich: "q⁻¹ p q" }
     : { first: "q p", closing: "q⁻¹", sandwich: "q p q⁻¹" };
-}
-
-/**
- * The display formulas of a figure, each in a box that scrolls sideways only when it must (a
- * phone too narrow for the formula, KaTeX's last pixel or two do not count). A box that
- * scrolls becomes a focusable, named region so keyboard users can scroll it too; a box that
- * fits is no tab stop. `refresh()` after rendering; boxes are re-measured when they resize.
- */
-export function mathBoxes(regionLabel: string) {
-  const boxes: HTMLDivElement[] = [];
-  const refresh = (): void => {
-    for (const box of boxes) {
-      const scrolls = box.scrollWidth - box.clientWidth > 3;
-      box.classList.toggle("rot-math-scrolls", scrolls);
-      if (scrolls) {
-        box.tabIndex = 0;
-        box.setAttribute("role", "region");
-        box.setAttribute("aria-label", regionLabel);
-      } else {
-        box.removeAttribute("tabindex");
-        box.removeAttribute("role");
-        box.removeAttribute("aria-label");
-      }
-    }
-  };
-  const observer = typeof ResizeObserver === "undefined" ? undefined : new ResizeObserver(refresh);
-  return {
-    box(className = ""): HTMLDivElement {
-      const box = el("div", { class: `rot-math ${className}`.trim() });
-      boxes.push(box);
-      observer?.observe(box);
-      return box;
-    },
-    refresh,
-    dispose(): void {
-      observer?.disconnect();
-    },
-  };
 }
 
 export function createRotationScene(

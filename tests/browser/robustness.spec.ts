@@ -96,3 +96,37 @@ test("a lost WebGL context is waited out and the figure draws again when it is r
   await expect(page.locator('[data-scene="matrix"] [data-status="live"]')).toHaveCount(1);
   expect(problems.list).toEqual([]);
 });
+
+test("dragging on a figure turns the view: OrbitControls loads on that first press and takes it over", async ({
+  page,
+  problems,
+}) => {
+  const scripts: string[] = [];
+  page.on("request", (request) => {
+    if (request.resourceType() === "script") scripts.push(new URL(request.url()).pathname);
+  });
+  await page.goto("./embed.html?scene=matrix&lang=en");
+  const canvas = page.locator('[data-scene="matrix"] canvas');
+  await expect(canvas).toBeVisible();
+  await expect.poll(async () => Number(await canvas.getAttribute("data-frames"))).toBeGreaterThan(0);
+  const loadedBefore = scripts.length;
+  const before = await canvas.screenshot();
+  const drawn = Number(await canvas.getAttribute("data-frames"));
+
+  // From near the left edge, away from p's drag handle, a slow horizontal drag.
+  const box = await canvas.boundingBox();
+  if (!box) throw new Error("no canvas box");
+  const y = box.y + box.height * 0.8;
+  await page.mouse.move(box.x + 20, y);
+  await page.mouse.down();
+  for (let step = 1; step <= 10; step += 1) {
+    await page.mouse.move(box.x + 20 + step * 15, y);
+    await page.waitForTimeout(30);
+  }
+  await page.mouse.up();
+
+  expect(scripts.length, "one more script: OrbitControls").toBe(loadedBefore + 1);
+  await expect.poll(async () => Number(await canvas.getAttribute("data-frames"))).toBeGreaterThan(drawn);
+  expect((await canvas.screenshot()).equals(before), "the picture turned").toBe(false);
+  expect(problems.list).toEqual([]);
+});

@@ -285,8 +285,9 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     if (!measure) throw new Error("no Measure button");
     timing.result = { compositions: 5_000_000, quaternionNs: 5, matrixNs: 7.5, ratio: 1.5, maxDifference: 0 };
     measure.click();
-    expect(timing.calls).toHaveLength(1);
     expect(measure.disabled).toBe(true);
+    // The timing code loads on the first click.
+    await vi.waitFor(() => expect(timing.calls).toHaveLength(1));
     const output = container.querySelector(".cmp-timing-result");
     expect(output?.textContent).toBe("Measuring… 50% done.");
     timing.release();
@@ -294,9 +295,10 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     expect(output?.textContent).toContain("1.50× as long");
   });
 
-  it("dispose stops a measurement in progress and empties the container", () => {
+  it("dispose stops a measurement in progress and empties the container", async () => {
     const { container, instance } = mount("en");
     [...container.querySelectorAll("button")].find((b) => b.textContent === "Measure")?.click();
+    await vi.waitFor(() => expect(timing.calls).toHaveLength(1));
     const signal = timing.calls[0]?.signal;
     expect(signal?.aborted).toBe(false);
     instance.dispose();

@@ -4,6 +4,9 @@
  * It owns a responsive canvas (sized by CSS), a PerspectiveCamera (z up, as in the lecture's
  * pictures), a Scene and OrbitControls, and takes care of what every figure would otherwise
  * get wrong:
+ * - OrbitControls (5 kB of gzip JS) loads on the first press on the figure or ctrl + wheel
+ *   over it, and takes over that very gesture: most embedded figures are never turned, and
+ *   until then the camera needs nothing but its position and target;
  * - render on demand: `requestRender()` any number of times, one frame is drawn; nothing is
  *   drawn while nothing changes (three.js manual, "Rendering on demand");
  * - `animate(step)` / `tween(ms, update)` run a frame loop only while an animation is in
@@ -38,7 +41,7 @@
  * browser tests and benchmarks that check that an idle figure draws nothing.
  */
 import { type Object3D, PerspectiveCamera, Scene, Vector3, type WebGLRenderer } from "three";
-import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import type { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import type { Vec3 } from "../../math/vec3";
 import { el } from "../controls";
 import type { BudgetMember } from "./budget";
@@ -93,7 +96,10 @@ export class ThreeView {
   readonly element: HTMLDivElement;
   readonly scene = new Scene();
   readonly camera: PerspectiveCamera;
-  readonly controls: OrbitControls;
+  /** What the camera looks at and orbits about. */
+  readonly target: Vector3;
+  /** Loaded on the first gesture that needs it (see above); undefined until then. */
+  controls: OrbitControls | undefined;
   readonly resources = new ResourceTracker();
 
   private readonly env: ViewEnvironment;
@@ -139,22 +145,17 @@ export class ThreeView {
     const target = new Vector3(...(camera.target ?? [0, 0, 0]));
     this.camera.lookAt(target);
 
-    // No damping: damping needs a frame every tick to settle, which is what on demand avoids.
-    this.controls = new OrbitControls(this.camera, this.element);
-    this.controls.target.copy(target);
-    this.controls.enableDamping = false;
-    this.controls.enablePan = false;
-    const distance = this.camera.position.distanceTo(target);
-    this.controls.minDistance = distance * 0.4;
-    this.controls.maxDistance = distance * 2.5;
-    this.controls.update();
-    const onControlsChange = (): void => {
-      // A zoom changes how big a pixel is at the target; a turn does not, but is as cheap.
-      this.updatePixelScale();
-      this.requestRender();
+    this.target = target;
+    const onFirstGesture = (event: PointerEvent | WheelEvent): void => {
+      if (event instanceof WheelEvent && !event.ctrlKey && !event.metaKey) return;
+      void this.loadControls(event);
     };
-    this.controls.addEventListener("change", onControlsChange);
-    this.cleanups.push(() => this.controls.removeEventListener("change", onControlsChange));
+    this.element.addEventListener("pointerdown", onFirstGesture);
+    this.element.addEventListener("wheel", onFirstGesture);
+    this.cleanups.push(() => {
+      this.element.removeEventListener("pointerdown", onFirstGesture);
+      this.element.removeEventListener("wheel", onFirstGesture);
+    });
 
     // A wheel over a figure in a long lesson is the reader scrolling the page, not zooming:
     // only a pinch (ctrl + wheel on trackpads) or ctrl/cmd + wheel zooms.
@@ -290,7 +291,7 @@ export class ThreeView {
     for (const cleanup of this.cleanups.splice(0)) cleanup();
     this.releaseRenderer("disposed");
     this.env.budget.leave(this.member);
-    this.controls.dispose();
+    this.controls?.dispose();
     this.resources.dispose();
     this.scene.clear();
     this.root.remove();
@@ -402,11 +403,55 @@ export class ThreeView {
     };
   }
 
+  private controlsLoading: Promise<void> | undefined;
+
+  /**
+   * Loads OrbitControls and hands it `gesture`, the press or ctrl + wheel that asked for it,
+   * so the first drag turns the view like every later one. A press already released while
+   * the module loaded is not replayed: OrbitControls would wait for a release that never
+   * comes and turn the view on mere hovering.
+   */
+  loadControls(gesture?: PointerEvent | WheelEvent): Promise<void> {
+    if (gesture instanceof WheelEvent) gesture.preventDefault(); // no page zoom meanwhile
+    if (this.controlsLoading) return this.controlsLoading;
+    let released = false;
+    const onRelease = (): void => {
+      released = true;
+    };
+    this.element.addEventListener("pointerup", onRelease);
+    this.element.addEventListener("pointercancel", onRelease);
+    this.controlsLoading = import("three/addons/controls/OrbitControls.js").then(({ OrbitControls }) => {
+      this.element.removeEventListener("pointerup", onRelease);
+      this.element.removeEventListener("pointercancel", onRelease);
+      if (this.state === "disposed" || this.state === "unavailable") return;
+      // No damping: damping needs a frame every tick to settle, which is what on demand avoids.
+      const controls = new OrbitControls(this.camera, this.element);
+      controls.target.copy(this.target);
+      controls.enableDamping = false;
+      controls.enablePan = false;
+      const distance = this.camera.position.distanceTo(this.target);
+      controls.minDistance = distance * 0.4;
+      controls.maxDistance = distance * 2.5;
+      controls.update();
+      controls.addEventListener("change", () => {
+        // A zoom changes how big a pixel is at the target; a turn does not, but is as cheap.
+        this.updatePixelScale();
+        this.requestRender();
+      });
+      this.controls = controls;
+      if (gesture instanceof PointerEvent && !released)
+        this.element.dispatchEvent(new PointerEvent(gesture.type, gesture));
+      else if (gesture instanceof WheelEvent)
+        this.element.dispatchEvent(new WheelEvent(gesture.type, gesture));
+    });
+    return this.controlsLoading;
+  }
+
   private showFallback(): void {
     this.setStatus("unavailable");
     this.scheduler.finishAll();
     this.scheduler.stop();
-    this.controls.disconnect();
+    this.controls?.disconnect();
     this.element.classList.add("three-stage-fallback");
     this.element.replaceChildren(el("p", { class: "three-fallback" }, this.fallbackText));
     if (this.legend) this.legend.hidden = true;
@@ -426,7 +471,7 @@ export class ThreeView {
    */
   get worldPerPixel(): number {
     const height = this.height > 0 ? this.height : 450;
-    const distance = this.camera.position.distanceTo(this.controls.target);
+    const distance = this.camera.position.distanceTo(this.target);
     return (2 * Math.tan((this.camera.fov * Math.PI) / 360) * distance) / height;
   }
 

@@ -122,8 +122,8 @@ describe("ThreeView: lazy renderer and render on demand", () => {
     const up = new Vector3()
       .crossVectors(view.camera.getWorldDirection(new Vector3()), new Vector3(1, 0, 0))
       .normalize();
-    const a = view.controls.target.clone().project(view.camera);
-    const b = view.controls.target
+    const a = view.target.clone().project(view.camera);
+    const b = view.target
       .clone()
       .addScaledVector(up, view.worldPerPixel * 100)
       .project(view.camera);
@@ -143,6 +143,74 @@ describe("ThreeView: lazy renderer and render on demand", () => {
     expect(calls).toEqual([[view.renderer, 600, 300]]);
     expect(env.renderers[0].renders).toBe(0);
     expect(view.framesDrawn).toBe(1);
+  });
+});
+
+describe("ThreeView: orbiting", () => {
+  const press = (view: ThreeView, init: PointerEventInit = {}): void => {
+    view.element.dispatchEvent(
+      new PointerEvent("pointerdown", {
+        bubbles: true,
+        pointerId: 1,
+        pointerType: "mouse",
+        button: 0,
+        ...init,
+      }),
+    );
+  };
+
+  it("loads OrbitControls on the first press, about the view's target, and a turn redraws", async () => {
+    const env = fakeEnvironment();
+    const view = makeView(env, { camera: { position: [4, 3, 2], target: [0, 0, 0.5] } });
+    env.setVisible(view.element, true);
+    env.frames.runAll();
+    expect(view.controls, "nothing loaded before a gesture").toBeUndefined();
+    press(view);
+    await vi.waitFor(() => expect(view.controls).toBeDefined());
+    const controls = view.controls;
+    if (!controls) throw new Error("no controls");
+    expect(controls.target.toArray()).toEqual([0, 0, 0.5]);
+    expect(controls.enableDamping).toBe(false);
+    expect(controls.enablePan).toBe(false);
+    const drawn = view.framesDrawn;
+    controls.dispatchEvent({ type: "change" });
+    env.frames.runAll();
+    expect(view.framesDrawn).toBe(drawn + 1);
+    expect(errors).toEqual([]);
+  });
+
+  it("a plain wheel is the page scrolling and loads nothing; ctrl + wheel does", async () => {
+    const env = fakeEnvironment();
+    const view = makeView(env);
+    env.setVisible(view.element, true);
+    view.element.dispatchEvent(new WheelEvent("wheel", { bubbles: true, deltaY: 100 }));
+    await new Promise((resolve) => setTimeout(resolve, 20));
+    expect(view.controls).toBeUndefined();
+    const zoom = new WheelEvent("wheel", { bubbles: true, cancelable: true, deltaY: 100 });
+    // happy-dom's WheelEvent leaves out the modifier keys of its init.
+    Object.defineProperty(zoom, "ctrlKey", { value: true });
+    view.element.dispatchEvent(zoom);
+    expect(zoom.defaultPrevented, "the browser does not zoom the page meanwhile").toBe(true);
+    await vi.waitFor(() => expect(view.controls).toBeDefined());
+  });
+
+  it("loads once for many presses, and not at all for a view disposed meanwhile", async () => {
+    const env = fakeEnvironment();
+    const view = makeView(env);
+    env.setVisible(view.element, true);
+    const first = view.loadControls();
+    expect(view.loadControls()).toBe(first);
+    await first;
+    const controls = view.controls;
+    press(view);
+    await view.loadControls();
+    expect(view.controls).toBe(controls);
+
+    const other = makeView(env);
+    const loading = other.loadControls();
+    other.dispose();
+    await loading;
+    expect(other.controls).toBeUndefined();
   });
 });
 
