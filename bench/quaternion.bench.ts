@@ -14,17 +14,20 @@
  *   the work), and at the end every contender's results are checked against ours.
  * Each contender has its own loop function, so every call site stays monomorphic.
  *
- * What was found (Node 20): multiplyInto runs level with three.js; rotateInto runs level with
- * the hand-inlined loops (over a flat Float64Array and over our own arrays alike) but a few
- * per cent behind three.js's applyQuaternion. The formula is the same; the difference is
- * storage: Vector3 keeps x, y, z in named fields, which V8 reads without the bounds checks
- * that array elements need. Reordering reads or the arithmetic, and Float64Array storage
- * (slower than plain arrays here), did not close it, so nothing in the module was changed for it.
+ * What was found (Node 20): multiplyInto and rotateInto run level with three.js give or take
+ * the spread between processes (0.90–1.05 for both), and rotateInto level with the
+ * hand-inlined loop; the medians over five processes land a few per cent below three.js more
+ * often than above. The formulas are the same; the difference is storage: three.js keeps
+ * x, y, z, w in named fields, which V8 reads and writes without the bounds checks that array
+ * elements need. Reordering reads or the arithmetic, and Float64Array storage (slower than
+ * plain arrays here), did not close it, so nothing in the module was changed for it.
  *
  * Ratios, not absolute figures, are the result: they are measured in the same run on the same
  * machine. `--quick` (or BENCH_QUICK=1) is a short smoke run for CI. A missed target is
  * printed, not fatal: this is a measurement.
  */
+import { execFileSync } from "node:child_process";
+import { fileURLToPath } from "node:url";
 import { glMatrix, quat, vec3 } from "gl-matrix";
 import { Quaternion as ThreeQuaternion, Vector3 } from "three";
 import { multiplyInto, Quaternion, rotateInto } from "../src/math/quaternion";
@@ -33,6 +36,8 @@ import { fromXYZW, toXYZW } from "../src/math/xyzw";
 glMatrix.setMatrixArrayType(Array);
 
 const QUICK = process.argv.includes("--quick") || process.env.BENCH_QUICK === "1";
+/** Fresh Node processes measured one after the other (see "processes" below). */
+const PROCESSES = QUICK ? 1 : 5;
 const N = 1024;
 const PASSES = QUICK ? 25 : 100; // passes over the pool per sample (short samples dodge preemption)
 const WARMUP = QUICK ? 5 : 20; // untimed samples per contender
@@ -292,14 +297,32 @@ function sample(c: Contender): number {
   return ms;
 }
 
-for (let w = 0; w < WARMUP; w++) for (const c of contenders) sample(c);
+/** One process's measurement: Mops/s per contender (median sample) and its disagreement with ours. */
+interface ProcessResult {
+  mops: Record<string, number>;
+  disagreement: Record<string, number>;
+  checksum: number;
+}
 
-const times = new Map<Contender, number[]>(contenders.map((c) => [c, []]));
-for (let round = 0; round < ROUNDS; round++) {
-  for (let k = 0; k < contenders.length; k++) {
-    const c = contenders[(k + round) % contenders.length];
-    times.get(c)?.push(sample(c));
+/** Contenders are keyed by operation and name: the hand-inlined loops share a name. */
+const key = (c: Contender): string => `${c.operation}: ${c.name}`;
+
+function measure(): ProcessResult {
+  for (let w = 0; w < WARMUP; w++) for (const c of contenders) sample(c);
+  const times = new Map<Contender, number[]>(contenders.map((c) => [c, []]));
+  for (let round = 0; round < ROUNDS; round++) {
+    for (let k = 0; k < contenders.length; k++) {
+      const c = contenders[(k + round) % contenders.length];
+      times.get(c)?.push(sample(c));
+    }
   }
+  const result: ProcessResult = { mops: {}, disagreement: {}, checksum: sink };
+  for (const c of contenders) {
+    result.mops[key(c)] = OPS / median(times.get(c) ?? []) / 1000;
+    const ours = contenders.find((o) => o.operation === c.operation && o.kind === "ours");
+    result.disagreement[key(c)] = ours ? disagreement(c, ours) : Number.NaN;
+  }
+  return result;
 }
 
 function median(values: number[]): number {
@@ -307,8 +330,6 @@ function median(values: number[]): number {
   const mid = sorted.length >> 1;
   return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
 }
-
-const mops = (c: Contender) => OPS / median(times.get(c) ?? []) / 1000;
 
 /** Largest difference from ours; every contender did the same work on the same data. */
 function disagreement(c: Contender, ours: Contender): number {
@@ -319,47 +340,76 @@ function disagreement(c: Contender, ours: Contender): number {
   return worst;
 }
 
+// ---------------------------------------------------------------- processes
+// A ratio moves by a few per cent from one Node process to the next (where the JIT places
+// code and objects), more than from one round to the next inside a process. So the bench
+// runs PROCESSES fresh processes one after the other and reports, per contender, the median
+// of their figures, with the range of the ratios across processes.
+if (process.argv.includes("--child")) {
+  process.stdout.write(`${JSON.stringify(measure())}\n`);
+} else {
+  const runs: ProcessResult[] = [];
+  const script = fileURLToPath(import.meta.url);
+  for (let n = 0; n < PROCESSES; n++) {
+    const output = execFileSync(process.execPath, [script, "--child", ...process.argv.slice(2)], {
+      encoding: "utf8",
+    });
+    runs.push(JSON.parse(output) as ProcessResult);
+  }
+  report(runs);
+}
+
 // ---------------------------------------------------------------- report
-const pad = (text: string, width: number) => text.padEnd(width);
-const num = (x: number, digits = 2) => x.toFixed(digits).padStart(8);
+function report(runs: ProcessResult[]): void {
+  const pad = (text: string, width: number) => text.padEnd(width);
+  const num = (x: number, digits = 2) => x.toFixed(digits).padStart(8);
+  const mops = (c: Contender) => median(runs.map((run) => run.mops[key(c)]));
+  /** ours ÷ c in each process: median and range. */
+  const ratios = (ours: Contender, c: Contender) => {
+    const each = runs.map((run) => run.mops[key(ours)] / run.mops[key(c)]);
+    return { median: median(each), min: Math.min(...each), max: Math.max(...each) };
+  };
+  const range = (r: { min: number; max: number }) =>
+    runs.length > 1 ? ` (${r.min.toFixed(2)}–${r.max.toFixed(2)} across processes)` : "";
 
-console.log(
-  `quaternion hot path: ${N} unit quaternions, ${PASSES} passes per sample, ${WARMUP} warm-up + ${ROUNDS} rounds (median)${QUICK ? " [quick]" : ""}`,
-);
-console.log(`node ${process.version}\n`);
-console.log(
-  `${pad("operation", 10)}${pad("contender", 36)}${"Mops/s".padStart(8)}  ${"vs ours".padStart(8)}  agrees`,
-);
+  console.log(
+    `quaternion hot path: ${N} unit quaternions, ${PASSES} passes per sample, ${WARMUP} warm-up + ${ROUNDS} rounds (median), ${runs.length} process${runs.length > 1 ? "es" : ""} (median)${QUICK ? " [quick]" : ""}`,
+  );
+  console.log(`node ${process.version}\n`);
+  console.log(
+    `${pad("operation", 10)}${pad("contender", 36)}${"Mops/s".padStart(8)}  ${"vs ours".padStart(8)}  agrees`,
+  );
 
-let allMet = true;
-for (const operation of ["multiply", "rotate"] as const) {
-  const group = contenders.filter((c) => c.operation === operation);
-  const ours = group.find((c) => c.kind === "ours");
-  const ceiling = group.find((c) => c.kind === "ceiling");
-  if (!ours || !ceiling) throw new Error(`missing contenders for ${operation}`);
-  for (const c of group) {
-    const diff = disagreement(c, ours);
-    const agrees = diff <= 1e-9 ? "yes" : `NO (max diff ${diff.toExponential(1)})`;
+  let allMet = true;
+  for (const operation of ["multiply", "rotate"] as const) {
+    const group = contenders.filter((c) => c.operation === operation);
+    const ours = group.find((c) => c.kind === "ours");
+    const ceiling = group.find((c) => c.kind === "ceiling");
+    if (!ours || !ceiling) throw new Error(`missing contenders for ${operation}`);
+    for (const c of group) {
+      const diff = Math.max(...runs.map((run) => run.disagreement[key(c)]));
+      const agrees = diff <= 1e-9 ? "yes" : `NO (max diff ${diff.toExponential(1)})`;
+      console.log(
+        `${pad(operation, 10)}${pad(c.name, 36)}${num(mops(c), 1)}  ${num(mops(c) / mops(ours))}  ${agrees}`,
+      );
+    }
+    const libraries = group.filter((c) => c.kind === "library");
+    const fastest = libraries.reduce((best, c) => (mops(c) > mops(best) ? c : best));
+    const vsLibrary = ratios(ours, fastest);
+    const vsCeiling = ratios(ours, ceiling);
+    const libraryMet = vsLibrary.median >= 1.0;
+    const ceilingMet = vsCeiling.median >= 0.8;
+    allMet &&= libraryMet && ceilingMet;
     console.log(
-      `${pad(operation, 10)}${pad(c.name, 36)}${num(mops(c), 1)}  ${num(mops(c) / mops(ours))}  ${agrees}`,
+      `${pad("", 10)}ours / fastest library (${fastest.name}): ${vsLibrary.median.toFixed(2)}${range(vsLibrary)}  target >= 1.00: ${libraryMet ? "MET" : "MISSED"}`,
+    );
+    console.log(
+      `${pad("", 10)}ours / hand-inlined: ${vsCeiling.median.toFixed(2)}${range(vsCeiling)}  target >= 0.80: ${ceilingMet ? "MET" : "MISSED"}\n`,
     );
   }
-  const libraries = group.filter((c) => c.kind === "library");
-  const fastest = libraries.reduce((best, c) => (mops(c) > mops(best) ? c : best));
-  const vsLibrary = mops(ours) / mops(fastest);
-  const vsCeiling = mops(ours) / mops(ceiling);
-  const libraryMet = vsLibrary >= 1.0;
-  const ceilingMet = vsCeiling >= 0.8;
-  allMet &&= libraryMet && ceilingMet;
+  console.log("gl-matrix holds its data in the arrays its own create/fromValues make (new Array(n)).");
   console.log(
-    `${pad("", 10)}ours / fastest library (${fastest.name}): ${vsLibrary.toFixed(2)}  target >= 1.00: ${libraryMet ? "MET" : "MISSED"}`,
+    allMet ? "All targets met." : "Some targets MISSED (see above); this is a measurement, exit code 0.",
   );
-  console.log(
-    `${pad("", 10)}ours / hand-inlined: ${vsCeiling.toFixed(2)}  target >= 0.80: ${ceilingMet ? "MET" : "MISSED"}\n`,
-  );
+  console.log(`(checksums ${runs.map((run) => run.checksum.toExponential(3)).join(", ")})`);
 }
-console.log("gl-matrix holds its data in the arrays its own create/fromValues make (new Array(n)).");
-console.log(
-  allMet ? "All targets met." : "Some targets MISSED (see above); this is a measurement, exit code 0.",
-);
-console.log(`(checksum ${sink.toExponential(3)})`);
