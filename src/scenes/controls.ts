@@ -189,6 +189,9 @@ export function slider(options: {
   return {
     element,
     set(value) {
+      // Animations set the slider every frame, mostly to the value it already shows; writing
+      // the same text again would still lay out and repaint it each time.
+      if (input.value === String(value)) return;
       input.value = String(value);
       show();
     },

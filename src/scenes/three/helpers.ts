@@ -9,16 +9,17 @@
 import {
   BufferAttribute,
   BufferGeometry,
-  CatmullRomCurve3,
+  Color,
   ConeGeometry,
   CylinderGeometry,
   Group,
   Line,
   LineBasicMaterial,
   LineDashedMaterial,
+  LineSegments,
   Mesh,
   MeshBasicMaterial,
-  TubeGeometry,
+  Quaternion,
   Vector3,
 } from "three";
 import type { Vec3 } from "../../math/vec3";
@@ -57,43 +58,133 @@ export interface ArrowOptions {
 const MIN_RADIUS_PIXELS = 1.25;
 /** Gap between an arrow's tip and the edge of its label, in CSS pixels. */
 const LABEL_GAP_PIXELS = 5;
+const DEFAULT_HEAD_LENGTH = 0.16;
+
+/**
+ * An arrow's triangles at unit size: a 12-sided cylinder shaft and a 20-sided cone head, each
+ * running along local +y from 0 to 1, under one index, so that a whole arrow (or all three
+ * axes) is one mesh and one draw call. The split figures pay every draw call twice a frame.
+ */
+interface ArrowTemplate {
+  readonly positions: Float32Array;
+  /** The shaft's vertices come first; from this one on they are the head's. */
+  readonly headStart: number;
+  readonly index: Uint16Array;
+}
+
+function arrowTemplate(radius: number): ArrowTemplate {
+  const shaft = new CylinderGeometry(radius, radius, 1, 12).translate(0, 0.5, 0);
+  const head = new ConeGeometry(radius * 2.8, 1, 20).translate(0, 0.5, 0);
+  const headStart = shaft.attributes.position.count;
+  const positions = new Float32Array([...shaft.attributes.position.array, ...head.attributes.position.array]);
+  const index = Uint16Array.from([
+    ...(shaft.index?.array ?? []),
+    ...(head.index?.array ?? []).map((vertex) => vertex + headStart),
+  ]);
+  shaft.dispose();
+  head.dispose();
+  return { positions, headStart, index };
+}
+
+/** How wide (times the template) and how long a head an arrow of `length` is drawn with. */
+function arrowSize(
+  length: number,
+  radius: number,
+  headLength: number,
+  worldPerPixel: number,
+): { thickness: number; head: number } {
+  const thickness = Math.max(1, (MIN_RADIUS_PIXELS * worldPerPixel) / radius);
+  return { thickness, head: Math.min(headLength * Math.min(thickness, 2), length * 0.5) };
+}
+
+const vertex = new Vector3();
+
+/**
+ * Writes the template, shaped as an arrow from the origin `length` long along +y (or along
+ * `turn` applied to +y) with a head `head` long, into `out` from vertex `first` on.
+ */
+function shapeArrow(
+  template: ArrowTemplate,
+  out: Float32Array,
+  first: number,
+  size: { length: number; head: number; thickness: number },
+  turn?: Quaternion,
+): void {
+  const source = template.positions;
+  const shaft = size.length - size.head;
+  for (let n = 0; n < source.length / 3; n++) {
+    const y = source[3 * n + 1];
+    vertex.set(
+      source[3 * n] * size.thickness,
+      n < template.headStart ? y * shaft : shaft + y * size.head,
+      source[3 * n + 2] * size.thickness,
+    );
+    if (turn) vertex.applyQuaternion(turn);
+    vertex.toArray(out, 3 * (first + n));
+  }
+}
+
+/** The label beyond an arrow's tip: outlined for faint arrows, so it stays readable. */
+function arrowLabel(
+  text: string,
+  colour: string,
+  opacity: number,
+  pixelHeight?: number,
+  style: "solid" | "outline" = opacity < 1 ? "outline" : "solid",
+): Label {
+  return new Label(text, {
+    colour,
+    // An outlined label is the faint cue itself; its text stays at full strength.
+    opacity: style === "outline" ? 1 : opacity,
+    pixelHeight,
+    style,
+  });
+}
+
+/** How far beyond the tip a label's centre sits: half its larger side, so the pill never covers the head. */
+function labelOffset(label: Label, worldPerPixel: number): number {
+  const [width, height] = label.pixelSize;
+  return (Math.max(width, height) / 2 + LABEL_GAP_PIXELS) * worldPerPixel;
+}
 
 /**
  * A vector as an arrow: a cylinder shaft and a cone head (WebGL lines are 1 pixel wide on most
- * devices, too thin to see on a phone), with its label beyond the tip.
+ * devices, too thin to see on a phone), in one mesh, with its label beyond the tip.
  */
 export class Arrow extends Group implements PixelSized {
   readonly label: Label | undefined;
-  private readonly shaft: Mesh<CylinderGeometry, MeshBasicMaterial>;
-  private readonly head: Mesh<ConeGeometry, MeshBasicMaterial>;
+  private readonly body: Mesh<BufferGeometry, MeshBasicMaterial>;
+  private readonly template: ArrowTemplate;
   private readonly headLength: number;
   private readonly radius: number;
   private tip: Vec3 = [0, 0, 0];
   private length = 0;
   private worldPerPixel = DEFAULT_WORLD_PER_PIXEL;
+  /** The size the geometry has now: rewritten only when it changes, not when the arrow turns. */
+  private shaped = { length: 0, head: 0, thickness: 0 };
 
   constructor(options: ArrowOptions) {
     super();
     const opacity = options.opacity ?? 1;
-    const radius = options.radius ?? 0.025;
-    this.radius = radius;
-    this.headLength = options.headLength ?? 0.16;
-    const shaftGeometry = new CylinderGeometry(radius, radius, 1, 12);
-    shaftGeometry.translate(0, 0.5, 0);
-    const headGeometry = new ConeGeometry(radius * 2.8, 1, 20);
-    headGeometry.translate(0, 0.5, 0);
-    this.shaft = new Mesh(shaftGeometry, basicMaterial(options.colour, opacity));
-    this.head = new Mesh(headGeometry, basicMaterial(options.colour, opacity));
-    this.add(this.shaft, this.head);
+    this.radius = options.radius ?? 0.025;
+    this.headLength = options.headLength ?? DEFAULT_HEAD_LENGTH;
+    this.template = arrowTemplate(this.radius);
+    const geometry = new BufferGeometry();
+    geometry.setAttribute(
+      "position",
+      new BufferAttribute(new Float32Array(this.template.positions.length), 3),
+    );
+    geometry.setIndex(new BufferAttribute(this.template.index, 1));
+    this.body = new Mesh(geometry, basicMaterial(options.colour, opacity));
+    this.add(this.body);
     if (options.label !== undefined) {
-      const style = options.labelStyle ?? (opacity < 1 ? "outline" : "solid");
-      this.label = new Label(options.label, {
-        colour: options.colour,
-        // An outlined label is the faint cue itself; its text stays at full strength.
-        opacity: style === "outline" ? 1 : opacity,
-        pixelHeight: options.labelPixels,
-        style,
-      });
+      this.label = arrowLabel(
+        options.label,
+        options.colour,
+        opacity,
+        options.labelPixels,
+        options.labelStyle,
+      );
       this.add(this.label);
     }
     this.setVector([1, 0, 0]);
@@ -105,8 +196,7 @@ export class Arrow extends Group implements PixelSized {
     direction.set(v[0], v[1], v[2]);
     const length = direction.length();
     const visible = length > 1e-9;
-    this.shaft.visible = visible;
-    this.head.visible = visible;
+    this.body.visible = visible;
     this.tip = [origin[0] + v[0], origin[1] + v[1], origin[2] + v[2]];
     this.length = visible ? length : 0;
     if (visible) this.quaternion.setFromUnitVectors(UP, direction.divideScalar(length));
@@ -122,17 +212,20 @@ export class Arrow extends Group implements PixelSized {
 
   private layout(): void {
     const length = this.length;
-    const thickness = Math.max(1, (MIN_RADIUS_PIXELS * this.worldPerPixel) / this.radius);
-    const head = Math.min(this.headLength * Math.min(thickness, 2), length * 0.5);
-    this.shaft.scale.set(thickness, length - head, thickness);
-    this.head.scale.set(thickness, head, thickness);
-    this.head.position.set(0, length - head, 0);
-    if (this.label) {
-      // Beyond the tip by half the label's larger side, so the pill never covers the head.
-      const [width, height] = this.label.pixelSize;
-      const offset = (Math.max(width, height) / 2 + LABEL_GAP_PIXELS) * this.worldPerPixel;
-      this.label.position.set(0, length + offset, 0);
+    const size = { length, ...arrowSize(length, this.radius, this.headLength, this.worldPerPixel) };
+    const shaped = this.shaped;
+    if (
+      length > 0 &&
+      (size.length !== shaped.length || size.head !== shaped.head || size.thickness !== shaped.thickness)
+    ) {
+      const geometry = this.body.geometry;
+      const positions = geometry.attributes.position as BufferAttribute;
+      shapeArrow(this.template, positions.array as Float32Array, 0, size);
+      positions.needsUpdate = true;
+      geometry.computeBoundingSphere();
+      this.shaped = size;
     }
+    if (this.label) this.label.position.set(0, length + labelOffset(this.label, this.worldPerPixel), 0);
   }
 
   /** Where the tip is now, in the parent's coordinates. */
@@ -142,10 +235,8 @@ export class Arrow extends Group implements PixelSized {
 
   override dispose(): void {
     super.dispose();
-    for (const mesh of [this.shaft, this.head]) {
-      mesh.geometry.dispose();
-      mesh.material.dispose();
-    }
+    this.body.geometry.dispose();
+    this.body.material.dispose();
     this.label?.dispose();
   }
 }
@@ -164,41 +255,131 @@ export interface AxesOptions {
 /** The colours of x, y and z, in order, for figures that colour other things the same way. */
 export const AXIS_COLOURS = [PALETTE.axisX, PALETTE.axisY, PALETTE.axisZ] as const;
 
-/** Right-handed axes x, y, z as labelled arrows in the palette's axis colours. */
-export class Axes extends Group {
-  readonly arrows: readonly [Arrow, Arrow, Arrow];
-  private readonly lines: Polyline[] = [];
+/** The turn from an arrow's own +y onto each of x, y and z, as Arrow.setVector makes it. */
+const AXIS_TURNS = [
+  [1, 0, 0],
+  [0, 1, 0],
+  [0, 0, 1],
+].map(([x, y, z]) => new Quaternion().setFromUnitVectors(UP, new Vector3(x, y, z)));
+
+/** The dashes of dashed lines, in world units. */
+const DASHES = { dashSize: 0.08, gapSize: 0.06 } as const;
+
+/**
+ * Right-handed axes x, y, z as labelled arrows in the palette's axis colours. They look like
+ * three Arrows and three dashed Polylines, but never move, so the arrows are one mesh with a
+ * colour per vertex and the negative halves one set of dashed lines: two draw calls (and a
+ * label each) instead of nine, in every figure.
+ */
+export class Axes extends Group implements PixelSized {
+  /** The labels of x, y and z, in order. */
+  readonly labels: readonly [Label, Label, Label];
+  /** The tips of the positive half-axes, in the parent's coordinates. */
+  readonly tipPositions: readonly [Vec3, Vec3, Vec3];
+  private readonly body: Mesh<BufferGeometry, MeshBasicMaterial>;
+  private readonly negatives: LineSegments<BufferGeometry, LineDashedMaterial> | undefined;
+  private readonly template: ArrowTemplate;
+  private readonly length: number;
+  private readonly radius: number;
+  private shaped = { head: 0, thickness: 0 };
 
   constructor(options: AxesOptions = {}) {
     super();
     const length = options.length ?? 1.5;
-    const labels = options.labels ?? (["x", "y", "z"] as const);
+    const names = options.labels ?? (["x", "y", "z"] as const);
     const opacity = options.opacity ?? 1;
-    const arrows = AXIS_COLOURS.map((colour, n) => {
-      const arrow = new Arrow({ colour, label: labels[n], opacity, radius: options.radius ?? 0.014 });
-      const v: [number, number, number] = [0, 0, 0];
-      v[n] = length;
-      arrow.setVector(v);
-      this.add(arrow);
-      return arrow;
-    });
-    this.arrows = [arrows[0], arrows[1], arrows[2]];
+    this.length = length;
+    this.radius = options.radius ?? 0.014;
+    this.template = arrowTemplate(this.radius);
+    const perArrow = this.template.positions.length / 3;
+    const colours = AXIS_COLOURS.map((colour) => new Color(colour));
+    const geometry = new BufferGeometry();
+    geometry.setAttribute("position", new BufferAttribute(new Float32Array(3 * 3 * perArrow), 3));
+    const colour = new Float32Array(3 * 3 * perArrow);
+    for (let n = 0; n < 3 * perArrow; n++) colours[Math.floor(n / perArrow)].toArray(colour, 3 * n);
+    geometry.setAttribute("color", new BufferAttribute(colour, 3));
+    const index = this.template.index;
+    geometry.setIndex(
+      new BufferAttribute(
+        Uint16Array.from(
+          { length: 3 * index.length },
+          (_, n) => index[n % index.length] + Math.floor(n / index.length) * perArrow,
+        ),
+        1,
+      ),
+    );
+    const material = basicMaterial("#ffffff", opacity);
+    material.vertexColors = true;
+    this.body = new Mesh(geometry, material);
+    this.add(this.body);
+    const axis = (n: number, at: number): Vec3 => [n === 0 ? at : 0, n === 1 ? at : 0, n === 2 ? at : 0];
+    this.tipPositions = [axis(0, length), axis(1, length), axis(2, length)];
+    const labels = AXIS_COLOURS.map((colour, n) => arrowLabel(names[n], colour, opacity));
+    this.labels = [labels[0], labels[1], labels[2]];
+    this.add(...labels);
     if (options.negative ?? true) {
-      AXIS_COLOURS.forEach((colour, n) => {
-        const end: [number, number, number] = [0, 0, 0];
-        end[n] = -length;
-        const line = new Polyline({ colour, opacity: 0.45 * opacity, dashed: true });
-        line.setPoints([[0, 0, 0], end]);
-        this.lines.push(line);
-        this.add(line);
+      const lines = new BufferGeometry();
+      lines.setAttribute(
+        "position",
+        new BufferAttribute(new Float32Array([0, 1, 2].flatMap((n) => [0, 0, 0, ...axis(n, -length)])), 3),
+      );
+      lines.setAttribute(
+        "color",
+        new BufferAttribute(new Float32Array(colours.flatMap((c) => [c.r, c.g, c.b, c.r, c.g, c.b])), 3),
+      );
+      const dashed = new LineDashedMaterial({
+        color: "#ffffff",
+        vertexColors: true,
+        transparent: true,
+        opacity: 0.45 * opacity,
+        depthWrite: false,
+        ...DASHES,
       });
+      // Dashes counted from the origin on each half-axis, as on three separate lines (three's
+      // computeLineDistances would carry the distance on from one segment to the next).
+      lines.setAttribute(
+        "lineDistance",
+        new BufferAttribute(new Float32Array([0, length, 0, length, 0, length]), 1),
+      );
+      this.negatives = new LineSegments(lines, dashed);
+      this.add(this.negatives);
     }
+    this.setPixelScale(DEFAULT_WORLD_PER_PIXEL);
+  }
+
+  setPixelScale(worldPerPixel: number): void {
+    const size = arrowSize(this.length, this.radius, DEFAULT_HEAD_LENGTH, worldPerPixel);
+    if (size.head !== this.shaped.head || size.thickness !== this.shaped.thickness) {
+      const geometry = this.body.geometry;
+      const positions = geometry.attributes.position as BufferAttribute;
+      const perArrow = this.template.positions.length / 3;
+      AXIS_TURNS.forEach((turn, n) => {
+        shapeArrow(
+          this.template,
+          positions.array as Float32Array,
+          n * perArrow,
+          { length: this.length, ...size },
+          turn,
+        );
+      });
+      positions.needsUpdate = true;
+      geometry.computeBoundingSphere();
+      this.shaped = size;
+    }
+    this.labels.forEach((label, n) => {
+      label.setPixelScale(worldPerPixel);
+      const at = this.length + labelOffset(label, worldPerPixel);
+      label.position.set(n === 0 ? at : 0, n === 1 ? at : 0, n === 2 ? at : 0);
+    });
   }
 
   override dispose(): void {
     super.dispose();
-    for (const arrow of this.arrows) arrow.dispose();
-    for (const line of this.lines) line.dispose();
+    this.body.geometry.dispose();
+    this.body.material.dispose();
+    this.negatives?.geometry.dispose();
+    this.negatives?.material.dispose();
+    for (const label of this.labels) label.dispose();
   }
 }
 
@@ -224,7 +405,7 @@ export class Polyline extends Line<BufferGeometry, LineBasicMaterial | LineDashe
     const opacity = options.opacity ?? 1;
     const common = { color: options.colour, transparent: opacity < 1, opacity, depthWrite: opacity >= 1 };
     const material = options.dashed
-      ? new LineDashedMaterial({ ...common, dashSize: 0.08, gapSize: 0.06 })
+      ? new LineDashedMaterial({ ...common, ...DASHES })
       : new LineBasicMaterial(common);
     super(geometry, material);
     this.positions = positions;
@@ -258,35 +439,146 @@ export interface TrailOptions {
   /** Tube radius in world units: thin, but thicker than a 1-pixel line so phones show it. */
   radius?: number;
   opacity?: number;
-  /** Tube segments along the whole path; `setProgress` reveals whole segments. */
+  /**
+   * Tube segments along the whole path; `setProgress` reveals whole segments. Default: one
+   * per step between the given points (the figures' paths are dense already). With a number,
+   * the path is resampled evenly by point index, linearly between its points.
+   */
   segments?: number;
+}
+
+/** Sides of a trail's tube: round enough for a line a few pixels wide. */
+const TUBE_SIDES = 6;
+
+/** The point a fraction `t` of the way along `points`, counting by point index. */
+function pointAlong(points: readonly Vec3[], t: number): Vec3 {
+  const f = Math.min(1, Math.max(0, t)) * (points.length - 1);
+  const n = Math.min(points.length - 2, Math.floor(f));
+  const u = f - n;
+  const [a, b] = [points[n], points[n + 1]];
+  return [a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u, a[2] + (b[2] - a[2]) * u];
+}
+
+const turnAxis = new Vector3();
+const binormal = new Vector3();
+const offset = new Vector3();
+
+/**
+ * A tube of `radius` along the polyline `points`: a ring of `sides` vertices around each point,
+ * perpendicular to the path there, and `sides` × 2 triangles for each step, step after step in
+ * the index, so a draw range of the first k × sides × 6 indices shows the first k steps. No
+ * caps, normals or UVs: the trail's material is unlit and its ends are too thin to see into.
+ *
+ * The rings are oriented by parallel transport: the first ring's "normal" is any direction
+ * square to the path; each next one is the previous one turned by the turn of the tangent,
+ * so the tube never twists or collapses, whether the path is straight or runs along any
+ * fixed direction. Undefined for fewer than two points or a path that goes nowhere.
+ */
+export function tubeGeometry(
+  points: readonly Vec3[],
+  radius: number,
+  sides = TUBE_SIDES,
+): BufferGeometry | undefined {
+  const count = points.length;
+  if (count < 2) return undefined;
+  // Tangents by central differences (one-sided at the ends); a step of no length borrows its
+  // neighbour's direction.
+  const tangents: (Vector3 | undefined)[] = points.map((_, n) => {
+    const [a, b] = [points[Math.max(0, n - 1)], points[Math.min(count - 1, n + 1)]];
+    const tangent = new Vector3(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+    const length = tangent.length();
+    return length > 1e-12 ? tangent.divideScalar(length) : undefined;
+  });
+  const known = tangents.findIndex((tangent) => tangent !== undefined);
+  if (known < 0) return undefined;
+  for (let n = known - 1; n >= 0; n--) tangents[n] = tangents[n + 1];
+  for (let n = known + 1; n < count; n++) tangents[n] ??= tangents[n - 1];
+  const along = tangents as Vector3[];
+
+  // The first normal: the coordinate axis least along the tangent, made square to it.
+  const first = along[0];
+  const [ax, ay, az] = [Math.abs(first.x), Math.abs(first.y), Math.abs(first.z)];
+  const normal = new Vector3(
+    ax <= ay && ax <= az ? 1 : 0,
+    ay < ax && ay <= az ? 1 : 0,
+    az < ax && az < ay ? 1 : 0,
+  );
+  normal.addScaledVector(first, -normal.dot(first)).normalize();
+
+  const positions = new Float32Array(count * sides * 3);
+  for (let n = 0; n < count; n++) {
+    const tangent = along[n];
+    if (n > 0) {
+      const previous = along[n - 1];
+      turnAxis.crossVectors(previous, tangent);
+      const sine = turnAxis.length();
+      if (sine > 1e-12) {
+        normal.applyAxisAngle(turnAxis.divideScalar(sine), Math.atan2(sine, previous.dot(tangent)));
+      }
+      // Against rounding drift, and for a path that doubles back (no turn axis).
+      normal.addScaledVector(tangent, -normal.dot(tangent)).normalize();
+    }
+    binormal.crossVectors(tangent, normal);
+    const p = points[n];
+    for (let k = 0; k < sides; k++) {
+      const angle = (2 * Math.PI * k) / sides;
+      offset.copy(normal).multiplyScalar(Math.cos(angle)).addScaledVector(binormal, Math.sin(angle));
+      const at = 3 * (n * sides + k);
+      positions[at] = p[0] + radius * offset.x;
+      positions[at + 1] = p[1] + radius * offset.y;
+      positions[at + 2] = p[2] + radius * offset.z;
+    }
+  }
+  const index = new (count * sides > 65535 ? Uint32Array : Uint16Array)((count - 1) * sides * 6);
+  for (let n = 0; n < count - 1; n++) {
+    for (let k = 0; k < sides; k++) {
+      const a = n * sides + k;
+      const b = (n + 1) * sides + k;
+      const c = (n + 1) * sides + ((k + 1) % sides);
+      const d = n * sides + ((k + 1) % sides);
+      // Counter-clockwise seen from outside: the front faces face out.
+      index.set([a, d, b, d, c, b], 6 * (n * sides + k));
+    }
+  }
+  const geometry = new BufferGeometry();
+  geometry.setAttribute("position", new BufferAttribute(positions, 3));
+  geometry.setIndex(new BufferAttribute(index, 1));
+  return geometry;
 }
 
 /**
  * The path a moving point leaves behind: a thin tube along a fixed path, of which
  * `setProgress(t)` shows the first fraction t, so an animation costs no geometry per frame.
+ *
+ * The tube is built by `tubeGeometry` above rather than by three.js's TubeGeometry along a
+ * CatmullRomCurve3: those two and the Curve code behind them were 8 kB of minified three.js
+ * (2 kB gzip) in every 3D figure's bundle, only to smooth paths that the figures already give
+ * as dense polylines (circleAbout: 96 steps, the nose paths: 64).
  */
 export class Trail extends Mesh<BufferGeometry, MeshBasicMaterial> {
   private readonly radius: number;
-  private readonly segments: number;
-  private readonly radialSegments = 6;
+  private readonly segments: number | undefined;
+  /** Steps of the path drawn now: what `setProgress` reveals a fraction of. */
+  private steps = 0;
   private progress = 1;
 
   constructor(options: TrailOptions) {
     super(new BufferGeometry(), basicMaterial(options.colour, options.opacity ?? 1));
     this.radius = options.radius ?? 0.012;
-    this.segments = options.segments ?? 96;
+    this.segments = options.segments;
   }
 
   /** A new path (at least two points; fewer hides the trail). Keeps the current progress. */
   setPath(points: readonly Vec3[]): void {
     const old = this.geometry;
-    if (points.length < 2) {
-      this.geometry = new BufferGeometry();
-    } else {
-      const curve = new CatmullRomCurve3(points.map((p) => new Vector3(p[0], p[1], p[2])));
-      this.geometry = new TubeGeometry(curve, this.segments, this.radius, this.radialSegments, false);
-    }
+    const segments = this.segments;
+    const path =
+      segments === undefined || points.length < 2
+        ? points
+        : Array.from({ length: segments + 1 }, (_, n) => pointAlong(points, n / segments));
+    const tube = tubeGeometry(path, this.radius);
+    this.geometry = tube ?? new BufferGeometry();
+    this.steps = tube ? path.length - 1 : 0;
     old.dispose();
     this.setProgress(this.progress);
   }
@@ -294,15 +586,9 @@ export class Trail extends Mesh<BufferGeometry, MeshBasicMaterial> {
   /** Shows the first fraction `t` (0..1) of the path. */
   setProgress(t: number): void {
     this.progress = Math.min(1, Math.max(0, t));
-    const index = this.geometry.index;
-    if (!index) {
-      this.visible = false;
-      return;
-    }
-    const perSegment = this.radialSegments * 6;
-    const shown = Math.round(this.progress * this.segments);
+    const shown = Math.round(this.progress * this.steps);
     this.visible = shown > 0;
-    this.geometry.setDrawRange(0, shown * perSegment);
+    this.geometry.setDrawRange(0, shown * TUBE_SIDES * 6);
   }
 
   override dispose(): void {

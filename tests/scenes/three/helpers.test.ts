@@ -1,18 +1,45 @@
 // @vitest-environment happy-dom
-import { Mesh, MeshBasicMaterial, Texture, Vector3 } from "three";
+import {
+  type BufferAttribute,
+  Color,
+  type Material,
+  Mesh,
+  MeshBasicMaterial,
+  type Object3D,
+  Texture,
+  Vector3,
+} from "three";
 import { describe, expect, it } from "vitest";
 import { Quaternion } from "../../../src/math/quaternion";
 import { PALETTE } from "../../../src/scenes/palette";
-import { Arrow, Axes, circleAbout, Polyline, Trail } from "../../../src/scenes/three/helpers";
+import { Arrow, Axes, circleAbout, Polyline, Trail, tubeGeometry } from "../../../src/scenes/three/helpers";
 import { Label, textColourOn } from "../../../src/scenes/three/labels";
 import { axisLegendItems, createLegend } from "../../../src/scenes/three/legend";
 import { ResourceTracker } from "../../../src/scenes/three/resources";
 
-/** Where the arrow's head ends, in world coordinates: its local +y end, scaled and rotated. */
-function tip(arrow: Arrow): Vector3 {
-  arrow.updateMatrixWorld(true);
-  const head = arrow.children[1] as Mesh;
-  return new Vector3(0, 1, 0).applyMatrix4(head.matrixWorld);
+/** The meshes an object draws (not its labels), each vertex in world coordinates. */
+function drawnVertices(object: Object3D): { mesh: Mesh; points: Vector3[] }[] {
+  object.updateMatrixWorld(true);
+  const meshes: Mesh[] = [];
+  object.traverse((child) => {
+    if (child instanceof Mesh) meshes.push(child);
+  });
+  return meshes.map((mesh) => {
+    const position = mesh.geometry.attributes.position as BufferAttribute;
+    const points = Array.from({ length: position.count }, (_, n) =>
+      new Vector3().fromBufferAttribute(position, n).applyMatrix4(mesh.matrixWorld),
+    );
+    return { mesh, points };
+  });
+}
+
+/** The drawn point of the arrow furthest along `v` from its origin: where the head ends. */
+function tip(arrow: Arrow, v: readonly [number, number, number]): Vector3 {
+  const along = new Vector3(...v).normalize();
+  const points = drawnVertices(arrow).flatMap(({ points }) => points);
+  return points.reduce((best, p) =>
+    p.clone().sub(arrow.position).dot(along) > best.clone().sub(arrow.position).dot(along) ? p : best,
+  );
 }
 
 describe("Arrow", () => {
@@ -21,10 +48,11 @@ describe("Arrow", () => {
     (v) => {
       const arrow = new Arrow({ colour: PALETTE.vector, label: "p" });
       arrow.setVector(v);
-      const end = tip(arrow);
-      expect(end.x).toBeCloseTo(v[0], 9);
-      expect(end.y).toBeCloseTo(v[1], 9);
-      expect(end.z).toBeCloseTo(v[2], 9);
+      const end = tip(arrow, v);
+      // Vertices are float32: about seven significant digits.
+      expect(end.x).toBeCloseTo(v[0], 6);
+      expect(end.y).toBeCloseTo(v[1], 6);
+      expect(end.z).toBeCloseTo(v[2], 6);
       expect(arrow.tipPosition).toEqual(v);
       expect(arrow.label?.value).toBe("p");
     },
@@ -33,15 +61,16 @@ describe("Arrow", () => {
   it("starts at the origin it is given", () => {
     const arrow = new Arrow({ colour: PALETTE.vector });
     arrow.setVector([0, 1, 0], [1, 1, 1]);
-    const end = tip(arrow);
-    expect([end.x, end.y, end.z].map((c) => Number(c.toFixed(9)))).toEqual([1, 2, 1]);
+    const end = tip(arrow, [0, 1, 0]);
+    expect([end.x, end.y, end.z].map((c) => Number(c.toFixed(6)))).toEqual([1, 2, 1]);
   });
 
   it("hides its shaft and head for the zero vector, keeping the label", () => {
     const arrow = new Arrow({ colour: PALETTE.vector, label: "p" });
     arrow.setVector([0, 0, 0]);
-    expect(arrow.children[0].visible).toBe(false);
-    expect(arrow.children[1].visible).toBe(false);
+    const drawn = arrow.children.filter((child) => child !== arrow.label);
+    expect(drawn.length).toBeGreaterThan(0);
+    for (const child of drawn) expect(child.visible).toBe(false);
     expect(arrow.label?.visible).toBe(true);
   });
 });
@@ -49,16 +78,72 @@ describe("Arrow", () => {
 describe("Axes", () => {
   it("labels x, y, z in the palette's axis colours along the right-handed axes", () => {
     const axes = new Axes({ length: 2 });
-    const colours = axes.arrows.map(
-      (arrow) => ((arrow.children[0] as Mesh).material as MeshBasicMaterial).color,
-    );
-    expect(colours.map((c) => `#${c.getHexString()}`)).toEqual([PALETTE.axisX, PALETTE.axisY, PALETTE.axisZ]);
-    expect(axes.arrows.map((arrow) => arrow.label?.value)).toEqual(["x", "y", "z"]);
-    expect(axes.arrows.map((arrow) => arrow.tipPosition)).toEqual([
+    // Each axis ends in a drawn point at its tip, in its colour (material colour × vertex colour).
+    const drawn = drawnVertices(axes);
+    const colours = [0, 1, 2].map((n) => {
+      let found: Color | undefined;
+      for (const { mesh, points } of drawn) {
+        const material = mesh.material as MeshBasicMaterial;
+        points.forEach((p, k) => {
+          const tipHere = Math.abs(p.getComponent(n) - 2) < 1e-6 && p.length() < 2 + 1e-6;
+          if (!tipHere) return;
+          const colour = material.color.clone();
+          const perVertex = mesh.geometry.attributes.color as BufferAttribute | undefined;
+          if (material.vertexColors && perVertex)
+            colour.multiply(new Color().fromBufferAttribute(perVertex, k));
+          found = colour;
+        });
+      }
+      return found ? `#${found.getHexString()}` : undefined;
+    });
+    expect(colours).toEqual([PALETTE.axisX, PALETTE.axisY, PALETTE.axisZ]);
+    expect(axes.labels.map((label) => label.value)).toEqual(["x", "y", "z"]);
+    expect(axes.tipPositions).toEqual([
       [2, 0, 0],
       [0, 2, 0],
       [0, 0, 2],
     ]);
+    // Each label lies beyond its axis' tip.
+    axes.labels.forEach((label, n) => {
+      expect(label.position.getComponent(n)).toBeGreaterThan(2);
+      expect(label.position.length()).toBeCloseTo(label.position.getComponent(n), 12);
+    });
+  });
+
+  it("draws the negative halves dashed, faint, in the axis colours", () => {
+    const axes = new Axes({ length: 1.5 });
+    const lines = axes.children.filter(
+      (child): child is Object3D & { material: Material & { isLineDashedMaterial?: boolean } } =>
+        "isLine" in child && child.isLine === true,
+    );
+    expect(lines.length).toBeGreaterThan(0);
+    for (const line of lines) {
+      expect(line.material.isLineDashedMaterial).toBe(true);
+      expect(line.material.opacity).toBeLessThan(1);
+      // Each half-axis is dashed from the origin out, as a line of its own would be.
+      const geometry = (line as unknown as Mesh).geometry;
+      const position = geometry.attributes.position as BufferAttribute;
+      const distance = geometry.attributes.lineDistance as BufferAttribute;
+      for (let n = 0; n < position.count; n += 1) {
+        const fromOrigin = new Vector3().fromBufferAttribute(position, n).length();
+        expect(distance.getX(n)).toBeCloseTo(fromOrigin, 6);
+      }
+    }
+    expect(new Axes({ negative: false }).children.some((child) => "isLine" in child)).toBe(false);
+  });
+
+  it("keeps its shafts 1.25 CSS pixels in radius or more, like an arrow's", () => {
+    const axes = new Axes({ length: 1.5, radius: 0.014 });
+    /** The x shaft's radius: the thinnest ring of drawn points along +x, away from the origin. */
+    const shaftRadius = (): number => {
+      const points = drawnVertices(axes).flatMap(({ points }) => points);
+      const radii = points.filter((p) => p.x > 0.5).map((p) => Math.hypot(p.y, p.z));
+      return Math.min(...radii.filter((r) => r > 1e-9));
+    };
+    axes.setPixelScale(0.001); // a big figure: the shaft keeps its own radius
+    expect(shaftRadius()).toBeCloseTo(0.014, 6);
+    axes.setPixelScale(0.1); // a tiny one: 1.25 pixels of 0.1 world units
+    expect(shaftRadius()).toBeCloseTo(0.125, 6);
   });
 });
 
@@ -138,6 +223,138 @@ describe("Polyline and Trail", () => {
     expect(trail.geometry.drawRange.count).toBe(5 * perSegment);
     trail.setProgress(1);
     expect(trail.geometry.drawRange.count).toBe(trail.geometry.index?.count);
+  });
+
+  it("by default a trail has one segment per step of its path", () => {
+    const trail = new Trail({ colour: PALETTE.result });
+    const circle = circleAbout([0, 0, 1], [1, 0, 0]); // 96 steps
+    trail.setPath(circle);
+    expect(trail.geometry.index?.count).toBe(96 * 6 * 6);
+    trail.setProgress(0.25);
+    expect(trail.geometry.drawRange.count).toBe(24 * 6 * 6);
+    expect(trail.visible).toBe(true);
+    trail.setPath([[1, 2, 3]]);
+    expect(trail.visible).toBe(false);
+    trail.dispose();
+  });
+});
+
+/** The tube's rings: `sides` points around each path point, as offsets from it. */
+function rings(
+  points: readonly (readonly [number, number, number])[],
+  radius: number,
+  sides = 6,
+): Vector3[][] {
+  const geometry = tubeGeometry(points as [number, number, number][], radius, sides);
+  if (!geometry) throw new Error("no tube");
+  const position = geometry.attributes.position as BufferAttribute;
+  expect(position.count).toBe(points.length * sides);
+  return points.map((p, n) =>
+    Array.from({ length: sides }, (_, k) =>
+      new Vector3().fromBufferAttribute(position, n * sides + k).sub(new Vector3(...p)),
+    ),
+  );
+}
+
+describe("tubeGeometry", () => {
+  const circle = circleAbout([0.6, 0, 0.8], [0, 1, 0], 48);
+
+  it("puts a ring of the radius around every point, square to the path", () => {
+    rings(circle, 0.02).forEach((ring, n) => {
+      const a = new Vector3(...circle[Math.max(0, n - 1)]);
+      const b = new Vector3(...circle[Math.min(circle.length - 1, n + 1)]);
+      const tangent = b.sub(a).normalize();
+      for (const offset of ring) {
+        expect(offset.length()).toBeCloseTo(0.02, 6);
+        // Float32 positions: square to within a millionth of the radius or so.
+        expect(offset.dot(tangent) / 0.02).toBeCloseTo(0, 5);
+      }
+    });
+  });
+
+  it("does not twist along a circle: each ring's first vertex keeps its height above the plane", () => {
+    const axis = new Vector3(0.6, 0, 0.8);
+    const heights = rings(circle, 0.02).map((ring) => ring[0].dot(axis));
+    for (const height of heights) expect(height).toBeCloseTo(heights[0], 6);
+  });
+
+  it("turns each ring no more than the path turns there (a rotation-minimising frame)", () => {
+    const helix = Array.from(
+      { length: 60 },
+      (_, n) => [Math.cos(n / 5), Math.sin(n / 5), n / 20] as [number, number, number],
+    );
+    const tangent = (n: number): Vector3 =>
+      new Vector3(...helix[Math.min(59, n + 1)]).sub(new Vector3(...helix[Math.max(0, n - 1)])).normalize();
+    const normals = rings(helix, 0.02).map((ring) => ring[0].clone().normalize());
+    for (let n = 1; n < helix.length; n++) {
+      expect(normals[n].angleTo(normals[n - 1])).toBeLessThanOrEqual(
+        tangent(n).angleTo(tangent(n - 1)) + 1e-5,
+      );
+    }
+  });
+
+  it("faces outwards, so a front-side material draws its outside", () => {
+    const geometry = tubeGeometry(circle, 0.02);
+    const position = geometry?.attributes.position as BufferAttribute;
+    const index = geometry?.index?.array ?? [];
+    expect(index.length).toBe(48 * 6 * 6);
+    for (let t = 0; t < index.length; t += 3) {
+      const [a, b, c] = [0, 1, 2].map((k) => new Vector3().fromBufferAttribute(position, index[t + k]));
+      const normal = b.clone().sub(a).cross(c.clone().sub(a));
+      const centroid = a.clone().add(b).add(c).divideScalar(3);
+      // The nearest path point to the triangle is one of the two its ring vertices belong to.
+      const ringOf = Math.floor(index[t] / 6);
+      const near = [ringOf, Math.min(48, ringOf + 1)]
+        .map((n) => new Vector3(...circle[n]))
+        .reduce((best, p) => (p.distanceTo(centroid) < best.distanceTo(centroid) ? p : best));
+      expect(normal.dot(centroid.sub(near))).toBeGreaterThan(0);
+    }
+  });
+
+  it.each([[[0, 0, 1]], [[0, 1, 0]], [[1, 0, 0]], [[1, 1, 1]]] as const)(
+    "neither twists nor collapses along a straight line along %j",
+    (d) => {
+      const line = Array.from(
+        { length: 5 },
+        (_, n) => [n * d[0], n * d[1], n * d[2]] as [number, number, number],
+      );
+      const all = rings(line, 0.05);
+      for (const ring of all) {
+        for (let k = 0; k < ring.length; k++) {
+          expect(ring[k].length()).toBeCloseTo(0.05, 6);
+          // Neighbouring vertices apart: a ring of six at radius r has sides r.
+          expect(ring[k].distanceTo(ring[(k + 1) % ring.length])).toBeCloseTo(0.05, 6);
+          // Every ring turned like the first: no twist.
+          expect(ring[k].distanceTo(all[0][k])).toBeLessThan(1e-6);
+        }
+      }
+    },
+  );
+
+  it("keeps its rings when the path turns through the up direction or doubles back", () => {
+    const bent: [number, number, number][] = [
+      [0, 0, 0],
+      [0, 0, 1],
+      [0, 0, 1], // a step of no length
+      [1, 0, 1],
+      [0, 0, 1], // back the way it came
+      [0, 0, 2],
+    ];
+    for (const ring of rings(bent, 0.01)) {
+      for (const offset of ring) {
+        expect(Number.isFinite(offset.x + offset.y + offset.z)).toBe(true);
+        expect(offset.length()).toBeCloseTo(0.01, 6);
+      }
+    }
+    expect(
+      tubeGeometry(
+        [
+          [1, 1, 1],
+          [1, 1, 1],
+        ],
+        0.01,
+      ),
+    ).toBeUndefined();
   });
 });
 
