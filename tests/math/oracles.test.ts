@@ -115,6 +115,10 @@ describe("three.js", () => {
         unitQuaternionArb(),
         fc.double({ min: 0, max: 1, noNaN: true }),
         (a, b, t) => {
+          // three.js takes sin Ω as √(1 − cos² Ω), which loses digits for close pairs (1e-7
+          // at Ω = 2°): compare only pairs more than ~8° apart. Close pairs are checked against
+          // slerp's definition in tests/scenes/slerp.test.ts.
+          fc.pre(Math.abs(a.dot(b)) < 0.99);
           const theirs = fromThree(three(a).slerp(three(b), t));
           expect(a.slerp(b, t)).toBeNearAll(theirs, { rel: 1e-12 });
         },
@@ -186,8 +190,10 @@ describe("gl-matrix", () => {
         unitQuaternionArb(),
         fc.double({ min: 0, max: 1, noNaN: true }),
         (a, b, t) => {
+          // gl-matrix switches to an unnormalised lerp within 1e-6 of cos Ω = 1, and loses digits
+          // near it as three.js does: compare pairs more than ~8° apart.
+          fc.pre(Math.abs(a.dot(b)) < 0.99);
           const theirs = fromXYZW(quat.slerp(quat.create(), gl(a), gl(b), t));
-          // gl-matrix switches to an unnormalised lerp within 1e-6 of cos Ω = 1; random pairs are far from it.
           expect(a.slerp(b, t)).toBeNearAll(theirs, { rel: 1e-12 });
         },
       ),

@@ -30,6 +30,16 @@ function threeSlerp(a: Quaternion, b: Quaternion, t: number): Quaternion {
   return fromXYZW([out.x, out.y, out.z, out.w]);
 }
 
+/** qa (qa* qb)^t, taking qb or −qb, whichever is nearer: slerp by its definition. */
+function slerpByPower(a: Quaternion, b: Quaternion, t: number): Quaternion {
+  const d = a.conjugate().mul(a.dot(b) < 0 ? b.scale(-1) : b);
+  const length = Math.hypot(d.x, d.y, d.z);
+  if (length === 0) return a;
+  const half = t * Math.atan2(length, d.s);
+  const k = Math.sin(half) / length;
+  return a.mul(new Quaternion(Math.cos(half), k * d.x, k * d.y, k * d.z));
+}
+
 function pathLength(points: readonly Vec3[]): number {
   let sum = 0;
   for (let n = 1; n < points.length; n++) {
@@ -66,8 +76,13 @@ describe("the numbers", () => {
           const n = slerpNumbers({ qa, qb, t, negateB });
           const a = Quaternion.fromAxisAngle(qa.axis, qa.angleDeg * deg);
           const b = Quaternion.fromAxisAngle(qb.axis, qb.angleDeg * deg);
-          // three.js may return −q for the same orientation; compare as rotations.
-          expect(n.q.sameRotation(threeSlerp(a, b, t), 1e-9)).toBe(true);
+          // three.js may return −q for the same orientation; compare as rotations. The
+          // tolerance is three.js's: it takes sin ½θ as √(1 − cos² ½θ), which loses digits when
+          // the two are close (qa = 358° about (1, 0, −1), qb = 2° about (1, 1, 0), t = 0.029:
+          // three.js is 1.2e-7 off, ours 1e-16). So the exact answer is checked on its own, as
+          // qa (qa* qb)^t with the angle of qa* qb from atan2, which keeps every digit.
+          expect(n.q.sameRotation(threeSlerp(a, b, t), 1e-6)).toBe(true);
+          expect(n.q.sameRotation(slerpByPower(a, b, t), 1e-12)).toBe(true);
         },
       ),
       { numRuns: 300 },
