@@ -10,7 +10,8 @@
  * the dev server then shows edits to the lesson text on reload, without a restart.
  */
 import { resolve } from "node:path";
-import { type Plugin, runnerImport } from "vite";
+import type { Plugin } from "vite";
+import { loadModule } from "./load-module.ts";
 
 type Renderer = typeof import("../src/lesson/render");
 type Langs = typeof import("../src/i18n/lang");
@@ -22,10 +23,7 @@ function escapeAttribute(text: string): string {
   return text.replace(/&/g, "&amp;").replace(/"/g, "&quot;").replace(/</g, "&lt;");
 }
 
-async function load<T>(file: string): Promise<T> {
-  const { module } = await runnerImport<T>(resolve(SOURCE, file), { configFile: false, logLevel: "error" });
-  return module;
-}
+const load = <T>(file: string): Promise<T> => loadModule<T>(resolve(SOURCE, file));
 
 export async function lessonTemplates(): Promise<string> {
   const [{ lessonDescription, lessonTitle, renderLessonHtml }, { LANGS }] = await Promise.all([

@@ -7,24 +7,20 @@
  * dev server re-renders a template module when it changes.
  */
 import { resolve } from "node:path";
-import { type Plugin, runnerImport } from "vite";
+import type { Plugin } from "vite";
 import type { LiveTemplate } from "../src/scenes/live-tex";
+import { loadModule } from "./load-module.ts";
 
 type Formulas = typeof import("../src/lesson/formulas");
 
 const SUFFIX = "?prerendered";
 const FORMULAS = resolve(import.meta.dirname, "../src/lesson/formulas.ts");
 
-async function load<T>(file: string): Promise<T> {
-  const { module } = await runnerImport<T>(file, { configFile: false, logLevel: "error" });
-  return module;
-}
-
 /** Every template of `file`'s default export, rendered: { key: html }. */
-export async function prerender(file: string): Promise<Record<string, string>> {
+async function prerender(file: string, formulas: Promise<Formulas>): Promise<Record<string, string>> {
   const [{ default: templates }, { templateToHtml }] = await Promise.all([
-    load<{ default: Record<string, LiveTemplate> }>(file),
-    load<Formulas>(FORMULAS),
+    loadModule<{ default: Record<string, LiveTemplate> }>(file),
+    formulas,
   ]);
   return Object.fromEntries(
     Object.entries(templates).map(([key, template]) => [key, templateToHtml(template.tex, template.display)]),
@@ -32,13 +28,24 @@ export async function prerender(file: string): Promise<Record<string, string>> {
 }
 
 export function liveFormulas(): Plugin {
+  // The KaTeX wrapper is loaded once per build for all the figures' templates, and again
+  // when it changes under the dev server.
+  let formulas: Promise<Formulas> | undefined;
   return {
     name: "kwaterniony:live-formulas",
+    buildStart() {
+      formulas = undefined;
+    },
+    watchChange(id) {
+      if (id === FORMULAS) formulas = undefined;
+    },
     async load(id) {
       if (!id.endsWith(SUFFIX)) return null;
       const file = id.slice(0, -SUFFIX.length);
       this.addWatchFile(file);
-      return `export default ${JSON.stringify(await prerender(file))};`;
+      this.addWatchFile(FORMULAS);
+      formulas ??= loadModule<Formulas>(FORMULAS);
+      return `export default ${JSON.stringify(await prerender(file, formulas))};`;
     },
   };
 }
