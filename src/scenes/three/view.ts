@@ -152,10 +152,11 @@ export class ThreeView {
     };
     this.element.addEventListener("pointerdown", onFirstGesture);
     this.element.addEventListener("wheel", onFirstGesture);
-    this.cleanups.push(() => {
+    this.stopWaitingForGesture = () => {
       this.element.removeEventListener("pointerdown", onFirstGesture);
       this.element.removeEventListener("wheel", onFirstGesture);
-    });
+    };
+    this.cleanups.push(() => this.stopWaitingForGesture());
 
     // A wheel over a figure in a long lesson is the reader scrolling the page, not zooming:
     // only a pinch (ctrl + wheel on trackpads) or ctrl/cmd + wheel zooms.
@@ -404,6 +405,8 @@ export class ThreeView {
   }
 
   private controlsLoading: Promise<void> | undefined;
+  /** Removes the listeners that load OrbitControls: once it is loading, they have done their part. */
+  private stopWaitingForGesture: () => void = () => {};
 
   /**
    * Loads OrbitControls and hands it `gesture`, the press or ctrl + wheel that asked for it,
@@ -414,6 +417,7 @@ export class ThreeView {
   loadControls(gesture?: PointerEvent | WheelEvent): Promise<void> {
     if (gesture instanceof WheelEvent) gesture.preventDefault(); // no page zoom meanwhile
     if (this.controlsLoading) return this.controlsLoading;
+    this.stopWaitingForGesture();
     let released = false;
     const onRelease = (): void => {
       released = true;
@@ -426,7 +430,8 @@ export class ThreeView {
       if (this.state === "disposed" || this.state === "unavailable") return;
       // No damping: damping needs a frame every tick to settle, which is what on demand avoids.
       const controls = new OrbitControls(this.camera, this.element);
-      controls.target.copy(this.target);
+      // One target for both: what the camera orbits is what worldPerPixel measures from.
+      controls.target = this.target;
       controls.enableDamping = false;
       controls.enablePan = false;
       const distance = this.camera.position.distanceTo(this.target);
