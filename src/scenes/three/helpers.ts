@@ -439,25 +439,10 @@ export interface TrailOptions {
   /** Tube radius in world units: thin, but thicker than a 1-pixel line so phones show it. */
   radius?: number;
   opacity?: number;
-  /**
-   * Tube segments along the whole path; `setProgress` reveals whole segments. Default: one
-   * per step between the given points (the figures' paths are dense already). With a number,
-   * the path is resampled evenly by point index, linearly between its points.
-   */
-  segments?: number;
 }
 
 /** Sides of a trail's tube: round enough for a line a few pixels wide. */
 const TUBE_SIDES = 6;
-
-/** The point a fraction `t` of the way along `points`, counting by point index. */
-function pointAlong(points: readonly Vec3[], t: number): Vec3 {
-  const f = Math.min(1, Math.max(0, t)) * (points.length - 1);
-  const n = Math.min(points.length - 2, Math.floor(f));
-  const u = f - n;
-  const [a, b] = [points[n], points[n + 1]];
-  return [a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u, a[2] + (b[2] - a[2]) * u];
-}
 
 const turnAxis = new Vector3();
 const binormal = new Vector3();
@@ -557,28 +542,21 @@ export function tubeGeometry(
  */
 export class Trail extends Mesh<BufferGeometry, MeshBasicMaterial> {
   private readonly radius: number;
-  private readonly segments: number | undefined;
-  /** Steps of the path drawn now: what `setProgress` reveals a fraction of. */
+  /** Steps of the path drawn now, one tube segment each: what `setProgress` reveals a fraction of. */
   private steps = 0;
   private progress = 1;
 
   constructor(options: TrailOptions) {
     super(new BufferGeometry(), basicMaterial(options.colour, options.opacity ?? 1));
     this.radius = options.radius ?? 0.012;
-    this.segments = options.segments;
   }
 
   /** A new path (at least two points; fewer hides the trail). Keeps the current progress. */
   setPath(points: readonly Vec3[]): void {
     const old = this.geometry;
-    const segments = this.segments;
-    const path =
-      segments === undefined || points.length < 2
-        ? points
-        : Array.from({ length: segments + 1 }, (_, n) => pointAlong(points, n / segments));
-    const tube = tubeGeometry(path, this.radius);
+    const tube = tubeGeometry(points, this.radius);
     this.geometry = tube ?? new BufferGeometry();
-    this.steps = tube ? path.length - 1 : 0;
+    this.steps = tube ? points.length - 1 : 0;
     old.dispose();
     this.setProgress(this.progress);
   }

@@ -210,12 +210,8 @@ describe("Polyline and Trail", () => {
   });
 
   it("a trail shows the fraction of its path it was told to", () => {
-    const trail = new Trail({ colour: PALETTE.result, segments: 10 });
-    trail.setPath([
-      [1, 0, 0],
-      [0.7, 0.7, 0],
-      [0, 1, 0],
-    ]);
+    const trail = new Trail({ colour: PALETTE.result });
+    trail.setPath(circleAbout([0, 0, 1], [1, 0, 0], 10)); // 10 steps
     trail.setProgress(0);
     expect(trail.visible).toBe(false);
     trail.setProgress(0.5);
