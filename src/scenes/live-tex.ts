@@ -38,6 +38,11 @@ function signSlot(name: string): string {
   return `\\htmlData{slot=${name}}{+}`;
 }
 
+/** A slot showing a relation (<, ≥, …) with a relation's spacing: fill it with its character. */
+export function relationSlot(name: string): string {
+  return `\\htmlData{slot=${name}}{<}`;
+}
+
 /**
  * [s, xi + yj + zk] with slots NAME.s, NAME.x, NAME.y, NAME.z and the signs NAME.y± and NAME.z±.
  * `scalar` can dress the scalar's slot, e.g. in a box.
@@ -145,7 +150,10 @@ export function showLiveFormula(element: HTMLElement, html: string, values: Slot
   }
 }
 
-/** A slot may appear more than once in a formula (v̂ in two lines): each copy gets the value. */
+/**
+ * The template each element shows and its slots' text nodes, by name. A name may appear more
+ * than once in a formula (v̂ in two lines of the rotation figure): each copy gets the value.
+ */
 const slotsShown = new WeakMap<HTMLElement, { html: string; slots: Map<string, Text[]> }>();
 
 /** The type of `import html from "./formulas/NAME.ts?prerendered"`: one HTML string per template. */

@@ -459,14 +459,10 @@ export const slerpScene: SceneDefinition<SlerpState> = {
       const degrees = (name: string, x: number) => numberValues(name, x, 1);
       showLiveFormula(math.qa, HTML.qa, quaternionValues("qa", n.qa));
       showLiveFormula(math.end, state.negateB ? HTML.endNegated : HTML.end, quaternionValues("end", n.end));
-      const dotTemplate = state.negateB
-        ? n.dot < 0
-          ? HTML.dotNegatedNegative
-          : HTML.dotNegatedPositive
-        : n.dot < 0
-          ? HTML.dotNegative
-          : HTML.dotPositive;
-      showLiveFormula(math.dot, dotTemplate, numberValues("dot", n.dot));
+      showLiveFormula(math.dot, state.negateB ? HTML.dotNegated : HTML.dot, {
+        ...numberValues("dot", n.dot),
+        "dot.relation": n.dot < 0 ? "<" : "≥",
+      });
       // q(t) heads for whichever of q_b and −q_b is nearer to q_a: the end shown, flipped if
       // the dot product is negative.
       const towardsNegated = state.negateB !== n.dot < 0;

@@ -10,6 +10,7 @@ import {
   numberText,
   quaternionSlots,
   quaternionValues,
+  relationSlot,
   showLiveFormula,
   slot,
   vectorSlots,
@@ -59,6 +60,12 @@ describe("live formulas", () => {
     expect(minus?.textContent).toBe("−");
     expect(minus?.querySelector(".mbin")).not.toBeNull();
     expect(div.querySelector('[data-slot="q.z±"] .mbin')?.textContent).toBe("+");
+  });
+
+  it("keeps a relation slot a relation, whichever relation it shows", () => {
+    const div = filled(`d = ${slot("d")} ${relationSlot("r")} 0`, { d: "0.5", r: "≥" });
+    expect(formulaText(div)).toBe("d=0.5≥0");
+    expect(div.querySelector('[data-slot="r"] .mrel')?.textContent).toBe("≥");
   });
 
   it("fills vectors, columns, matrices and a slot used twice", () => {

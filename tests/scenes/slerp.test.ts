@@ -206,6 +206,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     t.dispatchEvent(new Event("input"));
     expect(instance.getState().t).toBe(0.25);
     expect(instance.describe()).toContain("At t = 0.25");
+    expect(formulaText(container).split("\n")).toContainEqual(expect.stringMatching(/^qa⋅qb=0\.\d+≥0$/));
     const negate = container.querySelector<HTMLInputElement>('.slerp-t input[type="checkbox"]');
     if (!negate) throw new Error("no toggle");
     negate.checked = true;

@@ -1,13 +1,13 @@
 /**
  * The slerp figure's live formulas (see ../live-tex.ts). Variants: the end quaternion is q_b
- * or −q_b (`…Negated`), the dot product is < 0 or ≥ 0, and the formula for q(t) heads for q_b
- * or for −q_b, whichever is nearer.
+ * or −q_b (`…Negated`), and the formula for q(t) heads for q_b or for −q_b, whichever is
+ * nearer. The dot product's "< 0" or "≥ 0" is a relation slot.
  */
-import { type LiveTemplate, quaternionSlots, slot } from "../live-tex";
+import { type LiveTemplate, quaternionSlots, relationSlot, slot } from "../live-tex";
 
 const group = (name: string): string => `{${quaternionSlots(name)}}`;
 const degrees = (name: string): string => `${slot(name)}^\\circ`;
-const dot = (b: string, relation: string): string => `q_a \\cdot ${b} = ${slot("dot")} ${relation}`;
+const dot = (b: string): string => `q_a \\cdot ${b} = ${slot("dot")} ${relationSlot("dot.relation")} 0`;
 const formula = (near: string): string =>
   `q(t) = \\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}\\,q_a + \\frac{\\sin(t\\Omega)}{\\sin\\Omega}\\,${near}`;
 
@@ -15,10 +15,8 @@ export default {
   qa: { tex: `q_a = ${group("qa")}` },
   end: { tex: `q_b = ${group("end")}` },
   endNegated: { tex: `-q_b = ${group("end")}` },
-  dotNegative: { tex: dot("q_b", "< 0") },
-  dotPositive: { tex: dot("q_b", "\\ge 0") },
-  dotNegatedNegative: { tex: dot("(-q_b)", "< 0") },
-  dotNegatedPositive: { tex: dot("(-q_b)", "\\ge 0") },
+  dot: { tex: dot("q_b") },
+  dotNegated: { tex: dot("(-q_b)") },
   formula: { tex: formula("q_b") },
   formulaNegated: { tex: formula("(-q_b)") },
   omega: { tex: `\\Omega = \\arccos|q_a \\cdot q_b| = ${degrees("omega")}` },
