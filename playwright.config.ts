@@ -1,18 +1,8 @@
 import { defineConfig } from "@playwright/test";
+import { CHROMIUM_ARGS, CHROMIUM_PATH } from "./tests/browser/chromium";
 
-/**
- * Browser tests run in Debian's Chromium (apt-get install chromium), never a downloaded
- * build: this machine cannot download browsers. CHROMIUM_PATH overrides the binary; the
- * /usr/bin/chromium wrapper script misbehaves under Playwright, so the real binary is the
- * default. SwiftShader gives headless Chromium a CPU WebGL.
- */
-export const CHROMIUM_PATH = process.env.CHROMIUM_PATH ?? "/usr/lib/chromium/chromium";
-export const CHROMIUM_ARGS = [
-  "--no-sandbox",
-  "--disable-quic",
-  "--use-angle=swiftshader",
-  "--enable-unsafe-swiftshader",
-];
+// Browser tests run in Debian's Chromium with CPU WebGL: see tests/browser/chromium.ts.
+
 const PORT = Number(process.env.E2E_PORT ?? 4179);
 
 export default defineConfig({

@@ -4,15 +4,9 @@
  * cached between loads) and the probe from ./probes.ts in every page.
  */
 import { type Browser, type BrowserContext, chromium, type Page } from "playwright-core";
+import { CHROMIUM_ARGS, CHROMIUM_PATH } from "../../tests/browser/chromium";
 import { installProbe } from "./probes";
 
-const CHROMIUM_PATH = process.env.CHROMIUM_PATH ?? "/usr/lib/chromium/chromium";
-const CHROMIUM_ARGS = [
-  "--no-sandbox",
-  "--disable-quic",
-  "--use-angle=swiftshader",
-  "--enable-unsafe-swiftshader",
-];
 /**
  * For frame times: without these, rAF is tied to a 60 Hz vsync and every interval reads
  * about 16.7 ms however much or little work a frame takes.
