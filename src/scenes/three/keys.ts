@@ -7,6 +7,7 @@
  * the keys press those buttons, so a key does exactly what the button does.
  */
 import type { Bilingual, Lang } from "../../i18n/lang";
+import { el } from "../controls";
 import type { ThreeView } from "./view";
 
 const HINT: Bilingual<{ steps: string; play: string }> = {
@@ -58,12 +59,8 @@ export function bindAnimationKeys(container: HTMLElement, view: ThreeView, lang:
   if (play) {
     play.setAttribute("aria-keyshortcuts", "K");
     // Said once, under the buttons, so the keys are found without a manual.
-    const hint = document.createElement("p");
-    hint.className = "key-hint";
-    hint.textContent = container.querySelector('[data-action="step-forward"]')
-      ? HINT[lang].steps
-      : HINT[lang].play;
-    play.parentElement?.after(hint);
+    const steps = container.querySelector('[data-action="step-forward"]') !== null;
+    play.parentElement?.after(el("p", { class: "key-hint" }, steps ? HINT[lang].steps : HINT[lang].play));
   }
   return () => container.removeEventListener("keydown", onKey);
 }
