@@ -32,6 +32,7 @@ import { glMatrix, quat, vec3 } from "gl-matrix";
 import { Quaternion as ThreeQuaternion, Vector3 } from "three";
 import { multiplyInto, Quaternion, rotateInto } from "../src/math/quaternion";
 import { fromXYZW, toXYZW } from "../src/math/xyzw";
+import { median } from "./page/report";
 
 glMatrix.setMatrixArrayType(Array);
 
@@ -323,12 +324,6 @@ function measure(): ProcessResult {
     result.disagreement[key(c)] = ours ? disagreement(c, ours) : Number.NaN;
   }
   return result;
-}
-
-function median(values: number[]): number {
-  const sorted = [...values].sort((a, b) => a - b);
-  const mid = sorted.length >> 1;
-  return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
 }
 
 /** Largest difference from ours; every contender did the same work on the same data. */
