@@ -169,10 +169,13 @@ export function slider(options: {
     step: String(options.step),
   });
   input.value = String(options.value);
-  const output = el("output", { for: id });
+  // One text node, rewritten in place: while a figure plays, the slider moves every frame, and
+  // replacing the node (textContent) would also make the page restyle it each time.
+  const shown = document.createTextNode("");
+  const output = el("output", { for: id }, shown);
   const show = (): void => {
-    output.textContent = `${input.value}${options.unit ?? ""}`;
-    input.setAttribute("aria-valuetext", output.textContent);
+    shown.data = `${input.value}${options.unit ?? ""}`;
+    input.setAttribute("aria-valuetext", shown.data);
   };
   show();
   input.addEventListener("input", () => {

@@ -71,8 +71,10 @@ export class SplitViews {
       this.stacked = stacked;
       this.overlay.classList.toggle("rf-stacked", stacked);
     }
-    // The captions cover the stage, not the legend under it.
-    this.overlay.style.height = `${height}px`;
+    // The captions cover the stage, not the legend under it. Written only when it changes:
+    // this runs every animation frame, and a style write makes the page recompute its style.
+    const overlayHeight = `${height}px`;
+    if (this.overlay.style.height !== overlayHeight) this.overlay.style.height = overlayHeight;
     const w = stacked ? width : width / 2;
     const h = stacked ? height / 2 : height;
     // Viewports count from the bottom left, in CSS pixels (three.js applies the pixel ratio).
@@ -95,6 +97,14 @@ export class SplitViews {
       if (isPixelSized(object)) object.setPixelScale(worldPerPixel);
     });
     const shown = this.only.map((objects) => objects.map((object) => object.visible));
+    // One clear of the whole canvas instead of one per view: the views' scissor boxes do not
+    // overlap, so each view's depth test only meets depth cleared here. A scissored clear in
+    // the middle of the frame cost SwiftShader a measurable share of the frame.
+    const autoClear = renderer.autoClear;
+    renderer.setScissorTest(false);
+    renderer.setViewport(0, 0, width, height);
+    renderer.clear();
+    renderer.autoClear = false;
     renderer.setScissorTest(true);
     corners.forEach(([x, y], n) => {
       this.only.forEach((objects, m) => {
@@ -109,6 +119,7 @@ export class SplitViews {
       renderer.render(view.scene, camera);
     });
     renderer.setScissorTest(false);
+    renderer.autoClear = autoClear;
     this.only.forEach((objects, m) => {
       objects.forEach((object, k) => {
         object.visible = shown[m][k];
