@@ -1,6 +1,6 @@
 // @vitest-environment happy-dom
 import fc from "fast-check";
-import { BufferGeometry, Material, type Object3D, Quaternion as ThreeQuaternion } from "three";
+import { BufferGeometry, Material, Quaternion as ThreeQuaternion } from "three";
 import { afterEach, describe, expect, it, vi } from "vitest";
 import type { Lang } from "../../src/i18n/lang";
 import { Quaternion, type Vec3 } from "../../src/math/quaternion";
@@ -276,10 +276,10 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
   });
 
   it("dispose frees every geometry and material and empties the container", () => {
-    const added: Object3D[] = [];
+    const views: ThreeView[] = [];
     const add = ThreeView.prototype.add;
     vi.spyOn(ThreeView.prototype, "add").mockImplementation(function (this: ThreeView, ...objects) {
-      added.push(...objects);
+      views.push(this);
       return add.apply(this, objects);
     });
     const geometryDispose = vi.spyOn(BufferGeometry.prototype, "dispose");
@@ -287,13 +287,12 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     const { container, instance } = mount("en");
     const geometries = new Set<BufferGeometry>();
     const materials = new Set<Material>();
-    for (const object of added) {
-      object.traverse((child) => {
-        const { geometry, material } = child as { geometry?: BufferGeometry; material?: Material };
-        if (geometry) geometries.add(geometry);
-        if (material) materials.add(material);
-      });
-    }
+    // The whole scene: the figure's objects and what the view adds itself (the label batch).
+    views[0].scene.traverse((child) => {
+      const { geometry, material } = child as { geometry?: BufferGeometry; material?: Material };
+      if (geometry) geometries.add(geometry);
+      if (material) materials.add(material);
+    });
     expect(geometries.size).toBeGreaterThan(10);
     instance.dispose();
     mounted.pop();

@@ -1,10 +1,14 @@
 /**
- * Text in the 3D view: a sprite that always faces the camera, drawn on a CanvasTexture.
- * Every coloured thing in a figure carries one of these, because colour must never be the
- * only cue (see palette.ts). The text sits on a pill of the object's own colour, in black or
- * white, whichever contrasts more, so even the palette's yellow stays readable.
+ * Text in the 3D view that always faces the camera. Every coloured thing in a figure carries
+ * one of these, because colour must never be the only cue (see palette.ts). The text sits on
+ * a pill of the object's own colour, in black or white, whichever contrasts more, so even the
+ * palette's yellow stays readable.
+ *
+ * A Label is an Object3D with a picture on a small canvas; it draws nothing itself. Its view's
+ * LabelBatch (./label-batch.ts) draws every label of the scene in one draw call, at the
+ * label's world position, as big as its scale (world units), always on top.
  */
-import { CanvasTexture, LinearFilter, Sprite, SpriteMaterial, SRGBColorSpace } from "three";
+import { Object3D } from "three";
 
 const FONT_PX = 64;
 const PADDING_PX = 18;
@@ -57,9 +61,13 @@ export function textColourOn(colour: string): "#000000" | "#ffffff" {
   return (l + 0.05) / 0.05 >= 1.05 / (l + 0.05) ? "#000000" : "#ffffff";
 }
 
-export class Label extends Sprite implements PixelSized {
-  private readonly canvas: HTMLCanvasElement;
-  private readonly texture: CanvasTexture;
+export class Label extends Object3D implements PixelSized {
+  /** The picture: the pill and its text, at FONT_PX. The batch copies it into its atlas. */
+  readonly canvas: HTMLCanvasElement;
+  /** 0..1, times the picture's own alpha. */
+  readonly opacity: number;
+  /** Goes up with every new picture, so the batch knows to copy it again. */
+  version = 0;
   private readonly pixelHeight: number;
   private readonly colour: string;
   private readonly outline: boolean;
@@ -67,19 +75,9 @@ export class Label extends Sprite implements PixelSized {
   private worldPerPixel = DEFAULT_WORLD_PER_PIXEL;
 
   constructor(text: string, options: LabelOptions) {
-    const canvas = document.createElement("canvas");
-    const texture = new CanvasTexture(canvas);
-    texture.colorSpace = SRGBColorSpace;
-    texture.minFilter = LinearFilter;
-    texture.generateMipmaps = false;
-    const opacity = options.opacity ?? 1;
-    // Drawn last and without depth test: a label half hidden by an arrow would be unreadable.
-    super(
-      new SpriteMaterial({ map: texture, transparent: true, opacity, depthTest: false, depthWrite: false }),
-    );
-    this.renderOrder = 10;
-    this.canvas = canvas;
-    this.texture = texture;
+    super();
+    this.canvas = document.createElement("canvas");
+    this.opacity = options.opacity ?? 1;
     this.pixelHeight = options.pixelHeight ?? 22;
     this.colour = options.colour;
     this.outline = options.style === "outline";
@@ -102,12 +100,8 @@ export class Label extends Sprite implements PixelSized {
     }
     const height = FONT_PX + 2 * PADDING_PX;
     const width = Math.max(height, Math.ceil(textWidth) + 2 * PADDING_PX);
-    if (width !== this.canvas.width || height !== this.canvas.height) {
-      // three.js allocates texture storage once; a new size needs a fresh upload.
-      this.texture.dispose();
-      this.canvas.width = width;
-      this.canvas.height = height;
-    }
+    if (width !== this.canvas.width) this.canvas.width = width;
+    if (height !== this.canvas.height) this.canvas.height = height;
     if (context) {
       context.clearRect(0, 0, width, height);
       context.font = FONT;
@@ -133,7 +127,7 @@ export class Label extends Sprite implements PixelSized {
       context.textBaseline = "middle";
       context.fillText(text, width / 2, height / 2 + FONT_PX * 0.04);
     }
-    this.texture.needsUpdate = true;
+    this.version += 1;
     this.applyScale();
   }
 
@@ -150,11 +144,5 @@ export class Label extends Sprite implements PixelSized {
   private applyScale(): void {
     const [width, height] = this.pixelSize;
     this.scale.set(width * this.worldPerPixel, height * this.worldPerPixel, 1);
-  }
-
-  override dispose(): void {
-    super.dispose();
-    this.texture.dispose();
-    this.material.dispose();
   }
 }

@@ -46,6 +46,7 @@ import type { Vec3 } from "../../math/vec3";
 import { el } from "../controls";
 import type { BudgetMember } from "./budget";
 import { pageEnvironment, type ViewEnvironment } from "./environment";
+import { LabelBatch } from "./label-batch";
 import { isPixelSized } from "./labels";
 import { createLegend, type LegendItem } from "./legend";
 import { ResourceTracker } from "./resources";
@@ -144,6 +145,10 @@ export class ThreeView {
     this.camera.position.set(...(camera.position ?? DEFAULT_CAMERA_POSITION));
     const target = new Vector3(...(camera.target ?? [0, 0, 0]));
     this.camera.lookAt(target);
+    // All the scene's labels in one draw call, laid out for whichever camera renders it.
+    const labels = this.resources.track(new LabelBatch());
+    this.scene.add(labels);
+    this.scene.onBeforeRender = (_renderer, scene, renderCamera) => labels.update(scene, renderCamera);
 
     this.target = target;
     const onFirstGesture = (event: PointerEvent | WheelEvent): void => {

@@ -1,6 +1,7 @@
 // @vitest-environment happy-dom
-import { BoxGeometry, Mesh, MeshBasicMaterial, Vector3 } from "three";
+import { BoxGeometry, Mesh, MeshBasicMaterial, Vector3, type WebGLRenderer } from "three";
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
+import { LabelBatch } from "../../../src/scenes/three/label-batch";
 import { Label } from "../../../src/scenes/three/labels";
 import { ThreeView, type ThreeViewOptions } from "../../../src/scenes/three/view";
 import { fakeEnvironment } from "./fake-environment";
@@ -132,6 +133,21 @@ describe("ThreeView: lazy renderer and render on demand", () => {
     env.resize(view.element, 200, 150);
     expect(label.scale.y).toBeCloseTo(20 * view.worldPerPixel, 12);
     expect(view.worldPerPixel).toBeGreaterThan(0);
+  });
+
+  it("draws every label of its scene through one label batch, for the camera that renders", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env);
+    view.add(new Label("p", { colour: "#e69f00" }), new Label("q", { colour: "#0072b2" }));
+    const batches = view.scene.children.filter((child) => child instanceof LabelBatch);
+    expect(batches).toHaveLength(1);
+    const batch = batches[0] as LabelBatch;
+    view.scene.updateMatrixWorld();
+    view.camera.updateMatrixWorld();
+    // What WebGLRenderer.render calls before it draws the scene.
+    const renderer = {} as WebGLRenderer;
+    view.scene.onBeforeRender(renderer, view.scene, view.camera, null as never, null as never, null as never);
+    expect(batch.labelsDrawn).toBe(2);
   });
 
   it("uses the scene's own draw function, with the CSS size, instead of rendering scene and camera", () => {
