@@ -8,10 +8,14 @@ import { CHROMIUM_ARGS, CHROMIUM_PATH } from "../../tests/browser/chromium";
 import { installProbe } from "./probes";
 
 /**
- * For frame times: without these, rAF is tied to a 60 Hz vsync and every interval reads
- * about 16.7 ms however much or little work a frame takes.
+ * For frame times: the compositor in software, drawing only the part of the window that
+ * changed, as a compositor on a real GPU effectively costs. Without it, this GPU-less
+ * machine composites on SwiftShader and redraws the whole window on the CPU every frame, so
+ * every frame pays for the static text and controls around a figure (measured: a third of the
+ * slerp page's frame), a cost the bare page, with nothing around its canvas, escapes. WebGL
+ * still draws on SwiftShader either way.
  */
-export const UNCAPPED_ARGS = ["--disable-frame-rate-limit", "--disable-gpu-vsync"];
+export const FRAME_TIME_ARGS = ["--disable-gpu-compositing"];
 
 export const VIEWPORT = { width: 1280, height: 900 };
 

@@ -2,27 +2,27 @@
  * Frame time while each animated figure plays, beside the bare three.js page at the same
  * canvas size.
  *
- * Chromium runs with the frame-rate limit and vsync off (./browser.ts UNCAPPED_ARGS), so a
- * page draws frames back to back as fast as it can. Every animated figure's embed page and
- * the bare page stay open side by side, and short rounds take turns: in its round a figure's
- * Play button is pressed (and pressed again whenever the animation has ended) while every other
- * page draws nothing: the other figures are scrolled far off screen, where the site's views
- * sleep and pause their animations (a figure's own off-screen rule, see three/view.ts), and the
- * bare page is paused (window.benchPause). Only frames the page drew count (a figure's
- * data-frames went up). Per page and round:
+ * Chromium draws at the display's rate (60 Hz, as a reader's browser does) with the
+ * compositor in software (./browser.ts FRAME_TIME_ARGS). Every animated figure's embed page
+ * and the bare page stay open side by side, and short rounds take turns: in its round a
+ * figure's Play button is pressed (and pressed again whenever the animation has ended) while
+ * every other page draws nothing: the other figures are scrolled far off screen, where the
+ * site's views sleep and pause their animations (a figure's own off-screen rule, see
+ * three/view.ts), and the bare page is paused (window.benchPause). Only frames the page drew
+ * count (a figure's data-frames went up). Per page and round:
  *
  * - CPU time per drawn frame: the CPU time all the browser's processes used in the round
  *   (CDP SystemInfo.getProcessInfo: renderer, the GPU process where SwiftShader rasterises
- *   WebGL on the CPU, browser and compositor) divided by the frames drawn. Time spent waiting
- *   for a core is not counted, so this moves much less than wall time when other work shares
- *   the machine (two cores here, and the browser tests may be running). The budget compares
- *   the median over rounds of this figure. It is not immune: SwiftShader's worker threads spin
- *   while they wait, and spin longer on a busy machine, so the best round (the least
- *   disturbed) is printed too.
- * - rAF intervals over all rounds, median, 95th percentile and mean: wall-clock time from one
- *   drawn frame to the next. They come in bursts: the page runs several quick frames ahead
- *   while the GPU process catches up, then waits, so the median is far below a frame's real
- *   cost and the mean (total time over frames drawn) is the wall-clock frame time.
+ *   WebGL on the CPU, browser and compositor) divided by the frames drawn: the work behind a
+ *   frame, whatever the display's rate. The budget compares the median over rounds; the 95th
+ *   percentile and the best round are printed too.
+ * - rAF intervals over all rounds, median and 95th percentile: wall-clock time from one drawn
+ *   frame to the next, 16.7 ms while a page keeps up with 60 Hz, more when it drops frames.
+ *
+ * Why at 60 Hz rather than with the frame-rate limit off: uncapped, both cores are saturated,
+ * SwiftShader's worker threads spin while they wait for each other, and the same page's CPU
+ * per frame moved 5 to 60 ms between identical rounds (ratios of 1.2× to 2.8× in five runs
+ * of the same build). At 60 Hz the median and best rounds agree within a few per cent.
  *
  * Rounds alternate figures and baseline in the same order every cycle, so a disturbance in
  * the middle of the run falls on all of them.
@@ -34,13 +34,13 @@ import { median } from "./report";
 export interface FrameStats {
   /** Median over rounds of CPU ms per drawn frame. */
   cpu: number;
+  /** 95th percentile over rounds of CPU ms per drawn frame. */
+  cpuP95: number;
   /** The lowest round's CPU ms per drawn frame: the round least disturbed by other work. */
   cpuBest: number;
   /** rAF interval median and 95th percentile, ms, over every round's drawn frames. */
   median: number;
   p95: number;
-  /** Mean rAF interval of the drawn frames: wall-clock time per frame. */
-  mean: number;
   frames: number;
   /** WebGL draw calls per drawn frame. */
   drawCalls: number;
@@ -85,10 +85,10 @@ function combine(rounds: Round[]): FrameStats {
   const perFrame = rounds.filter((round) => round.drawn > 0).map((round) => round.cpuMs / round.drawn);
   return {
     cpu: median(perFrame),
+    cpuP95: percentile(perFrame, 0.95),
     cpuBest: perFrame.length > 0 ? Math.min(...perFrame) : Number.NaN,
     median: percentile(intervals, 0.5),
     p95: percentile(intervals, 0.95),
-    mean: intervals.length > 0 ? intervals.reduce((a, b) => a + b, 0) / intervals.length : Number.NaN,
     frames: drawn,
     drawCalls: drawn > 0 ? rounds.reduce((total, round) => total + round.drawCalls, 0) / drawn : Number.NaN,
   };

@@ -12,7 +12,7 @@
  */
 import { availableParallelism, loadavg } from "node:os";
 import type { Browser } from "playwright-core";
-import { launch, openPage, UNCAPPED_ARGS, WEAK_NETWORK } from "./browser";
+import { FRAME_TIME_ARGS, launch, openPage, WEAK_NETWORK } from "./browser";
 import { BARE_PATH, buildAll, SITE_DIR } from "./build";
 import { type FrameResult, type FrameStats, measureFrames } from "./frames";
 import { IDLE_MS, type IdleResult, idleDraws, scrollToEnd } from "./idle";
@@ -182,6 +182,43 @@ function machineNote(): string {
   return `Machine: ${cores} cores, load average ${loadAtStart.toFixed(1)} when the bench started${busy ? " (other work was running: timings and frame times vary more than usual, rerun on a quiet machine)" : ""}.\n`;
 }
 
+/** One frame-time table: every animated figure and the bare page, CPU per frame and rAF intervals. */
+function frameTable(frames: FrameResult, compositing: string): string {
+  const row = (name: string, stats: FrameStats): string[] => [
+    name,
+    String(stats.frames),
+    stats.drawCalls.toFixed(0),
+    ms1(stats.cpu),
+    ratio(stats.cpu / frames.bare.cpu),
+    ms1(stats.cpuP95),
+    ratio(stats.cpuP95 / frames.bare.cpuP95),
+    ms1(stats.cpuBest),
+    ms1(stats.median),
+    ms1(stats.p95),
+  ];
+  return table(
+    `Frame time while animating (canvas ${frames.canvas.width}×${frames.canvas.height} CSS px, 60 Hz, ${compositing}, ${frames.rounds} alternating rounds)`,
+    [
+      "page",
+      "frames",
+      "draw calls / frame",
+      "CPU ms / frame (median round)",
+      "÷ bare",
+      "p95 round",
+      "÷ bare",
+      "best round",
+      "rAF median ms",
+      "rAF p95 ms",
+    ],
+    [
+      ...Object.entries(frames.scenes).map(([id, stats]) =>
+        row(`embed ${id}${id === frames.heaviest ? " (heaviest)" : ""}`, stats),
+      ),
+      row("bare three.js", frames.bare),
+    ],
+  );
+}
+
 function report(
   lessons: PageRow[],
   embeds: PageRow[],
@@ -189,6 +226,7 @@ function report(
   bare: Bytes,
   idle: IdleRow[],
   frames: FrameResult,
+  framesSwiftShader: FrameResult | undefined,
 ): void {
   const out: string[] = [];
   out.push(
@@ -273,43 +311,15 @@ function report(
       ]),
     ),
   );
-  const frameRow = (name: string, stats: FrameStats): string[] => [
-    name,
-    String(stats.frames),
-    stats.drawCalls.toFixed(0),
-    ms1(stats.cpu),
-    ratio(stats.cpu / frames.bare.cpu),
-    ms1(stats.cpuBest),
-    ratio(stats.cpuBest / frames.bare.cpuBest),
-    ms1(stats.median),
-    ms1(stats.p95),
-    ms1(stats.mean),
-    ratio(stats.mean / frames.bare.mean),
-  ];
-  out.push(
-    table(
-      `Frame time while animating (canvas ${frames.canvas.width}×${frames.canvas.height} CSS px, frame-rate limit and vsync off, ${frames.rounds} alternating rounds)`,
-      [
-        "page",
-        "frames",
-        "draw calls / frame",
-        "CPU ms / frame (median round)",
-        "CPU ÷ bare",
-        "best round",
-        "best ÷ bare",
-        "rAF median ms",
-        "rAF p95 ms",
-        "rAF mean ms",
-        "mean ÷ bare",
-      ],
-      [
-        ...Object.entries(frames.scenes).map(([id, stats]) =>
-          frameRow(`embed ${id}${id === frames.heaviest ? " (heaviest)" : ""}`, stats),
-        ),
-        frameRow("bare three.js", frames.bare),
-      ],
-    ),
-  );
+  out.push(frameTable(frames, "compositor in software"));
+  if (framesSwiftShader) {
+    out.push(
+      frameTable(
+        framesSwiftShader,
+        "Chromium's default here: the compositor on SwiftShader too, redrawing the whole window every frame; for reference, no budget",
+      ),
+    );
+  }
   if (frames.still.length > 0) {
     out.push(
       `Not animated (no Play button, they draw only when the reader changes something): ${frames.still.join(", ")}.\n`,
@@ -352,7 +362,7 @@ function report(
   const frameRatio = heaviest.cpu / frames.bare.cpu;
   lines.push({
     name: `heaviest figure (${frames.heaviest}): median frame time (CPU per frame) ≤ ${FRAME_RATIO}× the bare three.js page`,
-    measured: `${ms1(heaviest.cpu)} ms vs ${ms1(frames.bare.cpu)} ms = ${ratio(frameRatio)} (best rounds ${ratio(heaviest.cpuBest / frames.bare.cpuBest)}, rAF medians ${ratio(heaviest.median / frames.bare.median)}, rAF means ${ratio(heaviest.mean / frames.bare.mean)})`,
+    measured: `${ms1(heaviest.cpu)} ms vs ${ms1(frames.bare.cpu)} ms = ${ratio(frameRatio)} (95th percentiles ${ratio(heaviest.cpuP95 / frames.bare.cpuP95)}, best rounds ${ratio(heaviest.cpuBest / frames.bare.cpuBest)}; rAF medians ${ms1(heaviest.median)} and ${ms1(frames.bare.median)} ms)`,
     pass: frameRatio <= FRAME_RATIO,
   });
   out.push(budgets(lines));
@@ -410,13 +420,19 @@ async function main(): Promise<void> {
       ),
     ];
 
-    step("frame times");
-    const uncapped = await launch(UNCAPPED_ARGS);
-    browsers.push(uncapped);
-    const frames = await measureFrames(uncapped, origin, `${origin}/${BARE_PATH}`, webgl, FRAMES);
+    step("frame times, compositor in software");
+    const software = await launch(FRAME_TIME_ARGS);
+    browsers.push(software);
+    const frames = await measureFrames(software, origin, `${origin}/${BARE_PATH}`, webgl, FRAMES);
+    await software.close();
+    let framesSwiftShader: FrameResult | undefined;
+    if (!QUICK) {
+      step("frame times, compositor on SwiftShader (for reference)");
+      framesSwiftShader = await measureFrames(browser, origin, `${origin}/${BARE_PATH}`, webgl, FRAMES);
+    }
     step("done");
     console.log("");
-    report(lessons, embeds, weak, bare, idle, frames);
+    report(lessons, embeds, weak, bare, idle, frames, framesSwiftShader);
   } finally {
     for (const browser of browsers) await browser.close().catch(() => {});
     await server.close();
