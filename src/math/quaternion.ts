@@ -16,7 +16,10 @@
  * instead, so no NaN ever leaves this module silently.
  *
  * For animation loops there are allocation-free functions at the bottom of the file
- * (`multiplyInto`, `rotateInto`) that work on plain arrays or Float64Arrays.
+ * (`multiplyInto`, `rotateInto`) that work on plain arrays or Float64Arrays. Keep to one of
+ * the two in a program's hot loop: V8 compiles a function for the kinds of array it has
+ * seen, and multiplyInto fed both plain arrays and Float64Arrays ran at about half the speed
+ * it reaches on either alone (measured on Node 20).
  */
 import { QuaternionError } from "./errors";
 import { formatComponents, parseComponents } from "./notation";

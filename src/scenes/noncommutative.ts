@@ -422,8 +422,12 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
       // Even entries are the stages themselves, odd ones the turns between them.
       const whole = Math.floor(progress);
       const stage = progress === whole ? 2 * whole : 2 * whole + 1;
-      leftStage.textContent = text.captionStep.left[stage];
-      rightStage.textContent = text.captionStep.right[stage];
+      // This runs every animation frame, and the stage changes a few times a turn: rewriting
+      // the same text would make the page lay the captions out again each frame.
+      const left = text.captionStep.left[stage];
+      const right = text.captionStep.right[stage];
+      if (leftStage.textContent !== left) leftStage.textContent = left;
+      if (rightStage.textContent !== right) rightStage.textContent = right;
       view.requestRender();
     }
 
