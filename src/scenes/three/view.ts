@@ -40,7 +40,7 @@
  * `framesDrawn` (and `data-frames` on the canvas) counts the frames actually drawn, for the
  * browser tests and benchmarks that check that an idle figure draws nothing.
  */
-import { type Object3D, PerspectiveCamera, Scene, Vector3, type WebGLRenderer } from "three";
+import { type Object3D, PerspectiveCamera, Scene, Vector3, Vector4, type WebGLRenderer } from "three";
 import type { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import type { Vec3 } from "../../math/vec3";
 import { el } from "../controls";
@@ -148,7 +148,12 @@ export class ThreeView {
     // All the scene's labels in one draw call, laid out for whichever camera renders it.
     const labels = this.resources.track(new LabelBatch());
     this.scene.add(labels);
-    this.scene.onBeforeRender = (_renderer, scene, renderCamera) => labels.update(scene, renderCamera);
+    const viewport = new Vector4();
+    this.scene.onBeforeRender = (renderer, scene, renderCamera) => {
+      // This render's viewport (a split figure draws two), in CSS pixels.
+      const height = renderer.getCurrentViewport(viewport).w / renderer.getPixelRatio();
+      labels.update(scene, renderCamera, height);
+    };
 
     this.target = target;
     const onFirstGesture = (event: PointerEvent | WheelEvent): void => {

@@ -12,10 +12,10 @@ function setUp() {
   camera.position.set(0, 0, 10);
   camera.lookAt(0, 0, 0);
   /** What WebGLRenderer.render does before it calls scene.onBeforeRender. */
-  const update = (from: Camera = camera): void => {
+  const update = (from: Camera = camera, viewportHeight?: number): void => {
     scene.updateMatrixWorld();
     from.updateMatrixWorld();
-    batch.update(scene, from);
+    batch.update(scene, from, viewportHeight);
   };
   const label = (text: string, at: [number, number, number], opacity?: number): Label => {
     const made = new Label(text, { colour: "#e69f00", opacity });
@@ -149,5 +149,97 @@ describe("LabelBatch", () => {
     update();
     expect(batch.labelsDrawn).toBe(40);
     expect(attribute(batch, "labelCentre").count).toBeGreaterThanOrEqual(40);
+  });
+});
+
+/**
+ * Where each drawn label ends up on screen, in CSS pixels of a viewport `height` tall, worked
+ * out from the instance data as the vertex shader does it (shift added in view space), with
+ * three.js's own projection.
+ */
+function screenBoxes(batch: LabelBatch, camera: PerspectiveCamera, height: number) {
+  return Array.from({ length: batch.labelsDrawn }, (_, n) => {
+    const [x, y, z] = instance(batch, "labelCentre", n);
+    const [w, h] = instance(batch, "labelSize", n);
+    const [shift] = instance(batch, "labelShift", n);
+    const view = new Vector3(x, y, z).applyMatrix4(camera.matrixWorldInverse);
+    view.y += shift;
+    const corner = (dx: number, dy: number) =>
+      new Vector3(view.x + dx, view.y + dy, view.z).applyMatrix4(camera.projectionMatrix);
+    const low = corner(-w / 2, -h / 2);
+    const high = corner(w / 2, h / 2);
+    const px = (ndc: number, size: number) => (ndc * size) / 2;
+    const width = height * camera.aspect;
+    return {
+      left: px(low.x, width),
+      right: px(high.x, width),
+      bottom: px(low.y, height),
+      top: px(high.y, height),
+      z,
+    };
+  });
+}
+
+describe("LabelBatch keeps labels apart on screen", () => {
+  const overlap = (a: ReturnType<typeof screenBoxes>[number], b: typeof a) =>
+    a.left < b.right && b.left < a.right && a.bottom < b.top && b.bottom < a.top;
+
+  it("moves the later of two labels at one place off the first, by the first's height and a gap", () => {
+    const { scene, batch, camera, update, label } = setUp();
+    const first = label("x", [0, 0, 0]);
+    const second = label("q p q⁻¹", [0, 0, 0]);
+    scene.add(first, second);
+    update(camera);
+    // Without a viewport size nothing moves: both sit on top of each other.
+    expect(instance(batch, "labelShift", 0)[0]).toBe(0);
+    expect(instance(batch, "labelShift", 1)[0]).toBe(0);
+    update(camera, 300);
+    const boxes = screenBoxes(batch, camera, 300);
+    expect(overlap(boxes[0], boxes[1])).toBe(false);
+    // Both at the same depth, so the drawing order is the scene's: the first stays put.
+    const [stays, moved] = boxes;
+    expect((stays.top + stays.bottom) / 2).toBeCloseTo(0, 6);
+    expect(moved.bottom - stays.top).toBeCloseTo(3, 3);
+  });
+
+  it("leaves labels alone that do not touch", () => {
+    const { scene, batch, camera, update, label } = setUp();
+    scene.add(label("x", [-2, 0, 0]), label("y", [2, 0, 0]), label("z", [0, 2, 0]));
+    update(camera, 300);
+    for (let n = 0; n < 3; n++) expect(instance(batch, "labelShift", n)[0]).toBe(0);
+  });
+
+  it("pushes a label drifting up against another along, without a jump, until their centres pass", () => {
+    const { scene, batch, camera, update, label } = setUp();
+    const fixed = label("y", [0, 0, 0]);
+    const drifting = label("p", [0, -1, 0]);
+    scene.add(fixed, drifting);
+    let previous: number | undefined;
+    let hops = 0;
+    for (let y = -1; y <= 1; y += 0.01) {
+      drifting.position.y = y;
+      update(camera, 300);
+      const boxes = screenBoxes(batch, camera, 300);
+      expect(overlap(boxes[0], boxes[1])).toBe(false);
+      const centre = (boxes[1].top + boxes[1].bottom) / 2;
+      if (previous !== undefined && Math.abs(centre - previous) > 5) hops += 1;
+      previous = centre;
+    }
+    // One hop, from just below the fixed label to just above it, where the centres pass.
+    expect(hops).toBe(1);
+  });
+
+  it("keeps a label that would be cut by the top of the viewport inside it, below its neighbour", () => {
+    const { scene, batch, camera, update, label } = setUp();
+    // 35° of view at 10 units: the top edge of a 300-pixel viewport is 3.15 units up.
+    const atTop = label("z", [0, 3.1, 0]);
+    const pushedUp = label("q₁", [0, 3.1, 0]);
+    scene.add(atTop, pushedUp);
+    update(camera, 300);
+    const boxes = screenBoxes(batch, camera, 300);
+    for (const box of boxes) expect(box.top).toBeLessThanOrEqual(150 - 3 + 1e-6);
+    expect(overlap(boxes[0], boxes[1])).toBe(false);
+    // The second went below the first rather than off the top.
+    expect(boxes[1].top).toBeLessThan(boxes[0].bottom);
   });
 });

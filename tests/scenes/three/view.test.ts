@@ -1,5 +1,5 @@
 // @vitest-environment happy-dom
-import { BoxGeometry, Mesh, MeshBasicMaterial, Vector3, type WebGLRenderer } from "three";
+import { BoxGeometry, Mesh, MeshBasicMaterial, Vector3, type Vector4, type WebGLRenderer } from "three";
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import { LabelBatch } from "../../../src/scenes/three/label-batch";
 import { Label } from "../../../src/scenes/three/labels";
@@ -145,7 +145,10 @@ describe("ThreeView: lazy renderer and render on demand", () => {
     view.scene.updateMatrixWorld();
     view.camera.updateMatrixWorld();
     // What WebGLRenderer.render calls before it draws the scene.
-    const renderer = {} as WebGLRenderer;
+    const renderer = {
+      getCurrentViewport: (target: Vector4) => target.set(0, 0, 400, 300),
+      getPixelRatio: () => 1,
+    } as unknown as WebGLRenderer;
     view.scene.onBeforeRender(renderer, view.scene, view.camera, null as never, null as never, null as never);
     expect(batch.labelsDrawn).toBe(2);
   });
