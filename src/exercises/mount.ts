@@ -17,7 +17,7 @@ import "./exercises.css";
 import type { Lang } from "../i18n/lang";
 import { texToHtml } from "../lesson/formulas";
 import type { SectionId } from "../lesson/sections";
-import { el } from "../scenes/controls";
+import { el, markScrollable } from "../scenes/controls";
 import { describeReadProblem } from "./answer";
 import { type CheckOutcome, checkAnswers, type PartAnswer, type PartVerdict } from "./check";
 import {
@@ -285,7 +285,10 @@ function createWidget(container: HTMLElement, kind: KindId, initialSeed: number,
   // Formulas wider than a phone scroll sideways in their box; those that do get a tab stop
   // and a name, so keyboard users can scroll them too. Checked whenever the box changes size
   // (a rotated phone, the solution opening).
-  const markWide = (): void => markScrollable(container, text.wideFormula);
+  const markWide = (): void => {
+    for (const box of container.querySelectorAll<HTMLElement>(".exercise-math"))
+      markScrollable(box, text.wideFormula);
+  };
   const resize = typeof ResizeObserver === "undefined" ? undefined : new ResizeObserver(markWide);
   resize?.observe(container);
   solution.addEventListener("toggle", markWide);
@@ -312,20 +315,6 @@ function createWidget(container: HTMLElement, kind: KindId, initialSeed: number,
       for (const name of ["seed", "section", "problem", "state"]) delete container.dataset[name];
     },
   };
-}
-
-function markScrollable(container: HTMLElement, label: string): void {
-  for (const box of container.querySelectorAll<HTMLElement>(".exercise-math")) {
-    if (box.scrollWidth > box.clientWidth + 1) {
-      box.setAttribute("tabindex", "0");
-      box.setAttribute("role", "group");
-      box.setAttribute("aria-label", label);
-    } else {
-      box.removeAttribute("tabindex");
-      box.removeAttribute("role");
-      box.removeAttribute("aria-label");
-    }
-  }
 }
 
 function clearError(part: PartView): void {

@@ -150,6 +150,25 @@ export function vectorField(options: FieldOptions<Vec3> & { nonZero?: boolean; s
   };
 }
 
+/**
+ * A formula box that scrolls sideways (a phone too narrow for the formula) becomes a
+ * focusable, named group, so keyboard users can scroll it too; one that fits is no tab stop.
+ * KaTeX's last pixel or two past the edge do not count. Returns whether the box scrolls.
+ */
+export function markScrollable(box: HTMLElement, label: string): boolean {
+  const scrolls = box.scrollWidth - box.clientWidth > 3;
+  if (scrolls) {
+    box.tabIndex = 0;
+    box.setAttribute("role", "group");
+    box.setAttribute("aria-label", label);
+  } else {
+    box.removeAttribute("tabindex");
+    box.removeAttribute("role");
+    box.removeAttribute("aria-label");
+  }
+  return scrolls;
+}
+
 /** A range slider with its value shown beside it; arrow keys move it by `step`. */
 export function slider(options: {
   label: string;

@@ -409,7 +409,7 @@ describe("the scene with a (fake) renderer", () => {
 });
 
 describe("formula boxes", () => {
-  it("scroll, as a focusable named region, only when the formula is wider than the box", () => {
+  it("scroll, as a focusable named group, only when the formula is wider than the box", () => {
     const math = mathBoxes("Formula (scrolls sideways)");
     const box = math.box();
     const size = (scroll: number, client: number) => {
@@ -420,7 +420,7 @@ describe("formula boxes", () => {
     size(400, 300);
     expect(box.classList.contains("rot-math-scrolls")).toBe(true);
     expect(box.getAttribute("tabindex")).toBe("0");
-    expect(box.getAttribute("role")).toBe("region");
+    expect(box.getAttribute("role")).toBe("group");
     expect(box.getAttribute("aria-label")).toBe("Formula (scrolls sideways)");
     // KaTeX's last pixel or two past the edge is no reason to scroll.
     size(302, 300);
