@@ -262,6 +262,11 @@ const AXIS_TURNS = [
   [0, 0, 1],
 ].map(([x, y, z]) => new Quaternion().setFromUnitVectors(UP, new Vector3(x, y, z)));
 
+/** The point `at` along coordinate axis n (0: x, 1: y, 2: z). */
+function alongAxis(n: number, at: number): Vec3 {
+  return [n === 0 ? at : 0, n === 1 ? at : 0, n === 2 ? at : 0];
+}
+
 /** The dashes of dashed lines, in world units. */
 const DASHES = { dashSize: 0.08, gapSize: 0.06 } as const;
 
@@ -312,8 +317,7 @@ export class Axes extends Group implements PixelSized {
     material.vertexColors = true;
     this.body = new Mesh(geometry, material);
     this.add(this.body);
-    const axis = (n: number, at: number): Vec3 => [n === 0 ? at : 0, n === 1 ? at : 0, n === 2 ? at : 0];
-    this.tipPositions = [axis(0, length), axis(1, length), axis(2, length)];
+    this.tipPositions = [alongAxis(0, length), alongAxis(1, length), alongAxis(2, length)];
     const labels = AXIS_COLOURS.map((colour, n) => arrowLabel(names[n], colour, opacity));
     this.labels = [labels[0], labels[1], labels[2]];
     this.add(...labels);
@@ -321,7 +325,10 @@ export class Axes extends Group implements PixelSized {
       const lines = new BufferGeometry();
       lines.setAttribute(
         "position",
-        new BufferAttribute(new Float32Array([0, 1, 2].flatMap((n) => [0, 0, 0, ...axis(n, -length)])), 3),
+        new BufferAttribute(
+          new Float32Array([0, 1, 2].flatMap((n) => [0, 0, 0, ...alongAxis(n, -length)])),
+          3,
+        ),
       );
       lines.setAttribute(
         "color",
@@ -368,8 +375,7 @@ export class Axes extends Group implements PixelSized {
     }
     this.labels.forEach((label, n) => {
       label.setPixelScale(worldPerPixel);
-      const at = this.length + labelOffset(label, worldPerPixel);
-      label.position.set(n === 0 ? at : 0, n === 1 ? at : 0, n === 2 ? at : 0);
+      label.position.set(...alongAxis(n, this.length + labelOffset(label, worldPerPixel)));
     });
   }
 

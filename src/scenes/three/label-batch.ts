@@ -191,10 +191,11 @@ export class LabelBatch extends Mesh<InstancedBufferGeometry, ShaderMaterial> {
     scene.traverseVisible((object) => {
       if (!(object instanceof Label)) return;
       const m = object.matrixWorld.elements;
+      const world = new Vector3(m[12], m[13], m[14]);
       shown.push({
         label: object,
-        world: new Vector3().setFromMatrixPosition(object.matrixWorld),
-        view: new Vector3().setFromMatrixPosition(object.matrixWorld).applyMatrix4(camera.matrixWorldInverse),
+        world,
+        view: world.clone().applyMatrix4(camera.matrixWorldInverse),
         // The world scale, parents' included, as a Sprite's shader reads it off its model matrix.
         size: [axis.set(m[0], m[1], m[2]).length(), axis.set(m[4], m[5], m[6]).length()],
         shift: 0,
