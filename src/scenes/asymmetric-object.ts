@@ -16,7 +16,7 @@ import {
   AmbientLight,
   BoxGeometry,
   BufferAttribute,
-  BufferGeometry,
+  type BufferGeometry,
   Color,
   ConeGeometry,
   DirectionalLight,
@@ -27,6 +27,7 @@ import {
   Mesh,
   MeshLambertMaterial,
 } from "three";
+import { mergeGeometries } from "three/addons/utils/BufferGeometryUtils.js";
 import type { Bilingual, Lang } from "../i18n/lang";
 import type { Quaternion, Vec3 } from "../math/quaternion";
 import { toXYZW } from "../math/xyzw";
@@ -79,53 +80,24 @@ interface Part {
 
 /**
  * The parts as one geometry (positions, normals for the light, a colour per vertex) and their
- * edges (the same 20° crease angle as each part's own EdgesGeometry) as another. Frees the parts.
+ * edges (each part's own, at the 20° crease angle) as another, by three.js's own merge.
+ * Frees the parts.
  */
 function mergeParts(parts: readonly Part[]): { surface: BufferGeometry; outline: BufferGeometry } {
-  const outlines = parts.map((part) => new EdgesGeometry(part.geometry, 20));
-  const total = (counts: number[]): number => counts.reduce((a, b) => a + b, 0);
-  const vertices = total(parts.map((part) => part.geometry.attributes.position.count));
-  const indices = total(
-    parts.map((part) => part.geometry.index?.count ?? part.geometry.attributes.position.count),
-  );
-  const position = new Float32Array(3 * vertices);
-  const normal = new Float32Array(3 * vertices);
-  const colour = new Float32Array(3 * vertices);
-  const index = new Uint16Array(indices);
-  const edges = new Float32Array(3 * total(outlines.map((outline) => outline.attributes.position.count)));
-  let vertex = 0;
-  let corner = 0;
-  let edge = 0;
-  parts.forEach(({ geometry, colour: hex, at }, n) => {
-    const from = geometry.attributes.position;
-    const normals = geometry.attributes.normal;
-    const rgb = new Color(hex);
-    for (let k = 0; k < from.count; k++) {
-      const v = 3 * (vertex + k);
-      position.set([from.getX(k) + at[0], from.getY(k) + at[1], from.getZ(k) + at[2]], v);
-      normal.set([normals.getX(k), normals.getY(k), normals.getZ(k)], v);
-      rgb.toArray(colour, v);
-    }
-    const own = geometry.index;
-    const count = own?.count ?? from.count;
-    for (let k = 0; k < count; k++) index[corner + k] = vertex + (own ? own.getX(k) : k);
-    const line = outlines[n].attributes.position;
-    for (let k = 0; k < line.count; k++) {
-      edges.set([line.getX(k) + at[0], line.getY(k) + at[1], line.getZ(k) + at[2]], 3 * (edge + k));
-    }
-    vertex += from.count;
-    corner += count;
-    edge += line.count;
-    geometry.dispose();
-    outlines[n].dispose();
+  const placed = parts.map(({ geometry, colour, at }) => {
+    geometry.translate(at[0], at[1], at[2]);
+    const rgb = new Color(colour).toArray();
+    const colours = Float32Array.from(
+      { length: 3 * geometry.attributes.position.count },
+      (_, k) => rgb[k % 3],
+    );
+    geometry.setAttribute("color", new BufferAttribute(colours, 3));
+    return geometry;
   });
-  const surface = new BufferGeometry();
-  surface.setAttribute("position", new BufferAttribute(position, 3));
-  surface.setAttribute("normal", new BufferAttribute(normal, 3));
-  surface.setAttribute("color", new BufferAttribute(colour, 3));
-  surface.setIndex(new BufferAttribute(index, 1));
-  const outline = new BufferGeometry();
-  outline.setAttribute("position", new BufferAttribute(edges, 3));
+  const outlines = placed.map((geometry) => new EdgesGeometry(geometry, 20));
+  const surface = mergeGeometries(placed);
+  const outline = mergeGeometries(outlines);
+  for (const geometry of [...placed, ...outlines]) geometry.dispose();
   return { surface, outline };
 }
 
