@@ -285,7 +285,6 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
     // ------------------------------------------------------------------ the 3D view
     const figure = el("div", { class: "rf-figure nc-figure" });
     const split = new SplitViews([text.captionLeft, text.captionRight]);
-    const [leftStage, rightStage] = split.stages;
     const airplanes = [new Airplane(), new Airplane()] as const;
     const view = new ThreeView(figure, {
       label: text.canvasLabel,
@@ -422,12 +421,7 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
       // Even entries are the stages themselves, odd ones the turns between them.
       const whole = Math.floor(progress);
       const stage = progress === whole ? 2 * whole : 2 * whole + 1;
-      // This runs every animation frame, and the stage changes a few times a turn: rewriting
-      // the same text would make the page lay the captions out again each frame.
-      const left = text.captionStep.left[stage];
-      const right = text.captionStep.right[stage];
-      if (leftStage.textContent !== left) leftStage.textContent = left;
-      if (rightStage.textContent !== right) rightStage.textContent = right;
+      split.setStages(text.captionStep.left[stage], text.captionStep.right[stage]);
       view.requestRender();
     }
 

@@ -452,8 +452,10 @@ export const slerpScene: SceneDefinition<SlerpState> = {
       shownT = state.t;
       showT();
       const nearName = n.dot < 0 ? other(endName) : endName;
-      split.stages[0].textContent = text.towards(nearName, roundedNumber(n.shortTurnDeg, 1));
-      split.stages[1].textContent = text.towards(other(nearName), roundedNumber(n.longTurnDeg, 1));
+      split.setStages(
+        text.towards(nearName, roundedNumber(n.shortTurnDeg, 1)),
+        text.towards(other(nearName), roundedNumber(n.longTurnDeg, 1)),
+      );
 
       const t = numberValues("t", state.t, 2);
       const degrees = (name: string, x: number) => numberValues(name, x, 1);

@@ -23,8 +23,8 @@ export const SPLIT_NARROW_ASPECT = 5 / 8;
 const CAPTION_SHIFT = 0.08;
 
 export class SplitViews {
-  /** The captions' second lines, for what each view shows at the moment. */
-  readonly stages: readonly [HTMLElement, HTMLElement];
+  /** The captions' second lines, for what each view shows at the moment (see setStages). */
+  private readonly stages: readonly [HTMLElement, HTMLElement];
   private readonly overlay: HTMLElement;
   private view: ThreeView | undefined;
   private only: readonly [readonly Object3D[], readonly Object3D[]] = [[], []];
@@ -45,6 +45,20 @@ export class SplitViews {
     const [second, secondStage] = caption(titles[1], 1);
     this.stages = [firstStage, secondStage];
     this.overlay = el("div", { class: "rf-split-overlay" }, first, second);
+  }
+
+  /**
+   * What each view shows at the moment, in the captions' second lines. Figures call this on
+   * every animation frame; a caption is rewritten only when its text changes, since rewriting
+   * the same text would make the page lay the captions out again each frame.
+   */
+  setStages(first: string, second: string): void {
+    for (const [element, text] of [
+      [this.stages[0], first],
+      [this.stages[1], second],
+    ] as const) {
+      if (element.textContent !== text) element.textContent = text;
+    }
   }
 
   /**

@@ -120,4 +120,24 @@ describe("SplitViews.draw", () => {
     await new Promise((resolve) => setTimeout(resolve));
     expect(writes).toBe(2);
   });
+
+  it("writes the captions' stages, and leaves a caption alone when its text is unchanged", () => {
+    const split = new SplitViews(["first", "second"]);
+    const figure = document.createElement("div");
+    const view = {
+      camera: new PerspectiveCamera(),
+      scene: new Scene(),
+      worldPerPixel: 0.01,
+    } as unknown as ThreeView;
+    split.attach(view, figure, [[], []]);
+    split.setStages("start", "start");
+    const stages = [...figure.querySelectorAll(".rf-caption-stage")];
+    expect(stages.map((stage) => stage.textContent)).toEqual(["start", "start"]);
+    const nodes = stages.map((stage) => stage.firstChild);
+    split.setStages("start", "after q₂");
+    expect(stages.map((stage) => stage.textContent)).toEqual(["start", "after q₂"]);
+    // The first caption kept its very text node: nothing was rewritten there.
+    expect(stages[0].firstChild).toBe(nodes[0]);
+    expect(stages[1].firstChild).not.toBe(nodes[1]);
+  });
 });
