@@ -15,7 +15,7 @@
  * Each contender has its own loop function, so every call site stays monomorphic.
  *
  * What was found (Node 20): multiplyInto and rotateInto run level with three.js give or take
- * the spread between processes (0.90–1.05 for both), and rotateInto level with the
+ * the spread between processes (0.8–1.05 for both), and rotateInto level with the
  * hand-inlined loop; the medians over five processes land a few per cent below three.js more
  * often than above. The formulas are the same; the difference is storage: three.js keeps
  * x, y, z, w in named fields, which V8 reads and writes without the bounds checks that array

@@ -424,7 +424,6 @@ async function main(): Promise<void> {
     const software = await launch(FRAME_TIME_ARGS);
     browsers.push(software);
     const frames = await measureFrames(software, origin, `${origin}/${BARE_PATH}`, webgl, FRAMES);
-    await software.close();
     let framesSwiftShader: FrameResult | undefined;
     if (!QUICK) {
       step("frame times, compositor on SwiftShader (for reference)");
