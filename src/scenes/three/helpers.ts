@@ -54,6 +54,20 @@ export interface ArrowOptions {
   labelStyle?: "solid" | "outline";
 }
 
+/**
+ * Shafts and trails are triangular prisms, not round tubes: their material is unlit, so on
+ * screen either is a flat band a few pixels wide. A prism of circumradius R looks 1.5 R to
+ * √3 R wide, depending on how it is turned; at R = 1.24 r that is 2r within ±7 %, as wide as
+ * a cylinder of radius r (a 12-sided one: 1.93 r to 2 r).
+ *
+ * Why: a rasteriser pays for every scanline each triangle spans, and a long shaft is all long
+ * thin triangles, of which a 12-sided cylinder turns six to the camera and a prism one or
+ * two. On SwiftShader (WebGL on the CPU) the split figures' 12-sided axes, drawn twice a
+ * frame, cost 3.5 of slerp's 25.5 ms of CPU per frame; as prisms, 1.5 (bench/page).
+ */
+export const THIN_SIDES = 3;
+export const THIN_CIRCUMRADIUS = 1.24;
+
 /** The thinnest a shaft may look, in CSS pixels of radius, however small the figure. */
 const MIN_RADIUS_PIXELS = 1.25;
 /** Gap between an arrow's tip and the edge of its label, in CSS pixels. */
@@ -61,7 +75,7 @@ const LABEL_GAP_PIXELS = 5;
 const DEFAULT_HEAD_LENGTH = 0.16;
 
 /**
- * An arrow's triangles at unit size: a 12-sided cylinder shaft and a 20-sided cone head, each
+ * An arrow's triangles at unit size: a thin prism shaft (below) and a 20-sided cone head, each
  * running along local +y from 0 to 1, under one index, so that a whole arrow (or all three
  * axes) is one mesh and one draw call. The split figures pay every draw call twice a frame.
  */
@@ -73,7 +87,9 @@ interface ArrowTemplate {
 }
 
 function arrowTemplate(radius: number): ArrowTemplate {
-  const shaft = new CylinderGeometry(radius, radius, 1, 12).translate(0, 0.5, 0);
+  // Open-ended: one end is inside the head, the other too thin to see into.
+  const prism = radius * THIN_CIRCUMRADIUS;
+  const shaft = new CylinderGeometry(prism, prism, 1, THIN_SIDES, 1, true).translate(0, 0.5, 0);
   const head = new ConeGeometry(radius * 2.8, 1, 20).translate(0, 0.5, 0);
   const headStart = shaft.attributes.position.count;
   const positions = new Float32Array([...shaft.attributes.position.array, ...head.attributes.position.array]);
@@ -442,20 +458,20 @@ export class Polyline extends Line<BufferGeometry, LineBasicMaterial | LineDashe
 
 export interface TrailOptions {
   colour: string;
-  /** Tube radius in world units: thin, but thicker than a 1-pixel line so phones show it. */
+  /**
+   * As wide as a round tube of this radius, in world units: thin, but thicker than a 1-pixel
+   * line so phones show it.
+   */
   radius?: number;
   opacity?: number;
 }
-
-/** Sides of a trail's tube: round enough for a line a few pixels wide. */
-const TUBE_SIDES = 6;
 
 const turnAxis = new Vector3();
 const binormal = new Vector3();
 const offset = new Vector3();
 
 /**
- * A tube of `radius` along the polyline `points`: a ring of `sides` vertices around each point,
+ * A tube along the polyline `points`: a ring of `sides` vertices at `radius` around each point,
  * perpendicular to the path there, and `sides` × 2 triangles for each step, step after step in
  * the index, so a draw range of the first k × sides × 6 indices shows the first k steps. No
  * caps, normals or UVs: the trail's material is unlit and its ends are too thin to see into.
@@ -468,7 +484,7 @@ const offset = new Vector3();
 export function tubeGeometry(
   points: readonly Vec3[],
   radius: number,
-  sides = TUBE_SIDES,
+  sides = THIN_SIDES,
 ): BufferGeometry | undefined {
   const count = points.length;
   if (count < 2) return undefined;
@@ -560,7 +576,7 @@ export class Trail extends Mesh<BufferGeometry, MeshBasicMaterial> {
   /** A new path (at least two points; fewer hides the trail). Keeps the current progress. */
   setPath(points: readonly Vec3[]): void {
     const old = this.geometry;
-    const tube = tubeGeometry(points, this.radius);
+    const tube = tubeGeometry(points, this.radius * THIN_CIRCUMRADIUS);
     this.geometry = tube ?? new BufferGeometry();
     this.steps = tube ? points.length - 1 : 0;
     old.dispose();
@@ -572,7 +588,7 @@ export class Trail extends Mesh<BufferGeometry, MeshBasicMaterial> {
     this.progress = Math.min(1, Math.max(0, t));
     const shown = Math.round(this.progress * this.steps);
     this.visible = shown > 0;
-    this.geometry.setDrawRange(0, shown * TUBE_SIDES * 6);
+    this.geometry.setDrawRange(0, shown * THIN_SIDES * 6);
   }
 
   override dispose(): void {

@@ -12,7 +12,15 @@ import {
 import { describe, expect, it } from "vitest";
 import { Quaternion } from "../../../src/math/quaternion";
 import { PALETTE } from "../../../src/scenes/palette";
-import { Arrow, Axes, circleAbout, Polyline, Trail, tubeGeometry } from "../../../src/scenes/three/helpers";
+import {
+  Arrow,
+  Axes,
+  circleAbout,
+  Polyline,
+  THIN_SIDES,
+  Trail,
+  tubeGeometry,
+} from "../../../src/scenes/three/helpers";
 import { Label, textColourOn } from "../../../src/scenes/three/labels";
 import { axisLegendItems, createLegend } from "../../../src/scenes/three/legend";
 import { ResourceTracker } from "../../../src/scenes/three/resources";
@@ -134,16 +142,30 @@ describe("Axes", () => {
 
   it("keeps its shafts 1.25 CSS pixels in radius or more, like an arrow's", () => {
     const axes = new Axes({ length: 1.5, radius: 0.014 });
-    /** The x shaft's radius: the thinnest ring of drawn points along +x, away from the origin. */
-    const shaftRadius = (): number => {
-      const points = drawnVertices(axes).flatMap(({ points }) => points);
-      const radii = points.filter((p) => p.x > 0.5).map((p) => Math.hypot(p.y, p.z));
-      return Math.min(...radii.filter((r) => r > 1e-9));
+    /**
+     * Half the width of the x shaft seen from every side, given about what it should be: the
+     * narrowest and the widest, as one would see it turning round. The shaft's far end is
+     * the ring of points along +x nearer the axis than the head's rim (2.8 radii).
+     */
+    const halfWidths = (about: number): { narrowest: number; widest: number } => {
+      const points = drawnVertices(axes)
+        .flatMap(({ points }) => points)
+        .filter((p) => p.x > 0.5 && Math.hypot(p.y, p.z) < 2 * about);
+      const widths = Array.from({ length: 360 }, (_, degree) => {
+        const [c, s] = [Math.cos((degree * Math.PI) / 180), Math.sin((degree * Math.PI) / 180)];
+        const across = points.map((p) => c * p.y + s * p.z);
+        return (Math.max(...across) - Math.min(...across)) / 2;
+      });
+      return { narrowest: Math.min(...widths), widest: Math.max(...widths) };
     };
     axes.setPixelScale(0.001); // a big figure: the shaft keeps its own radius
-    expect(shaftRadius()).toBeCloseTo(0.014, 6);
+    let seen = halfWidths(0.014);
+    expect(seen.narrowest).toBeGreaterThan(0.92 * 0.014);
+    expect(seen.widest).toBeLessThan(1.08 * 0.014);
     axes.setPixelScale(0.1); // a tiny one: 1.25 pixels of 0.1 world units
-    expect(shaftRadius()).toBeCloseTo(0.125, 6);
+    seen = halfWidths(0.125);
+    expect(seen.narrowest).toBeGreaterThan(0.92 * 0.125);
+    expect(seen.widest).toBeLessThan(1.08 * 0.125);
   });
 });
 
@@ -215,19 +237,39 @@ describe("Polyline and Trail", () => {
     trail.setProgress(0);
     expect(trail.visible).toBe(false);
     trail.setProgress(0.5);
-    const perSegment = 6 * 6; // radial segments × two triangles × three indices
+    const perSegment = THIN_SIDES * 6; // sides × two triangles × three indices
     expect(trail.geometry.drawRange.count).toBe(5 * perSegment);
     trail.setProgress(1);
     expect(trail.geometry.drawRange.count).toBe(trail.geometry.index?.count);
+  });
+
+  it("a trail looks as wide as a round tube of its radius, from every side", () => {
+    const trail = new Trail({ colour: PALETTE.result, radius: 0.02 });
+    trail.setPath([
+      [0, 0, 0],
+      [1, 0, 0],
+    ]);
+    const position = trail.geometry.attributes.position as BufferAttribute;
+    const points = Array.from({ length: position.count }, (_, n) =>
+      new Vector3().fromBufferAttribute(position, n),
+    );
+    for (let degree = 0; degree < 360; degree += 1) {
+      const [c, s] = [Math.cos((degree * Math.PI) / 180), Math.sin((degree * Math.PI) / 180)];
+      const across = points.map((p) => c * p.y + s * p.z);
+      const halfWidth = (Math.max(...across) - Math.min(...across)) / 2;
+      expect(halfWidth).toBeGreaterThan(0.92 * 0.02);
+      expect(halfWidth).toBeLessThan(1.08 * 0.02);
+    }
+    trail.dispose();
   });
 
   it("by default a trail has one segment per step of its path", () => {
     const trail = new Trail({ colour: PALETTE.result });
     const circle = circleAbout([0, 0, 1], [1, 0, 0]); // 96 steps
     trail.setPath(circle);
-    expect(trail.geometry.index?.count).toBe(96 * 6 * 6);
+    expect(trail.geometry.index?.count).toBe(96 * THIN_SIDES * 6);
     trail.setProgress(0.25);
-    expect(trail.geometry.drawRange.count).toBe(24 * 6 * 6);
+    expect(trail.geometry.drawRange.count).toBe(24 * THIN_SIDES * 6);
     expect(trail.visible).toBe(true);
     trail.setPath([[1, 2, 3]]);
     expect(trail.visible).toBe(false);
@@ -293,13 +335,13 @@ describe("tubeGeometry", () => {
     const geometry = tubeGeometry(circle, 0.02);
     const position = geometry?.attributes.position as BufferAttribute;
     const index = geometry?.index?.array ?? [];
-    expect(index.length).toBe(48 * 6 * 6);
+    expect(index.length).toBe(48 * THIN_SIDES * 6);
     for (let t = 0; t < index.length; t += 3) {
       const [a, b, c] = [0, 1, 2].map((k) => new Vector3().fromBufferAttribute(position, index[t + k]));
       const normal = b.clone().sub(a).cross(c.clone().sub(a));
       const centroid = a.clone().add(b).add(c).divideScalar(3);
       // The nearest path point to the triangle is one of the two its ring vertices belong to.
-      const ringOf = Math.floor(index[t] / 6);
+      const ringOf = Math.floor(index[t] / THIN_SIDES);
       const near = [ringOf, Math.min(48, ringOf + 1)]
         .map((n) => new Vector3(...circle[n]))
         .reduce((best, p) => (p.distanceTo(centroid) < best.distanceTo(centroid) ? p : best));
