@@ -9,8 +9,9 @@
  * ../math/xyzw.ts (three.js stores [x, y, z, w]).
  *
  * The parts never move against each other, so they are drawn as one mesh with a colour per
- * vertex and their edges as one set of lines: two draw calls instead of ten, which the split
- * figures (two airplanes, each drawn in its own half) would pay twice every frame.
+ * vertex: one draw call instead of ten, which the split figures (two airplanes, each drawn in
+ * its own half) would pay twice every frame. The edges are drawn by the same draw call (see
+ * `outlinedLambert`), not as lines.
  */
 import {
   AmbientLight,
@@ -20,10 +21,7 @@ import {
   Color,
   ConeGeometry,
   DirectionalLight,
-  EdgesGeometry,
   Group,
-  LineBasicMaterial,
-  LineSegments,
   Mesh,
   MeshLambertMaterial,
 } from "three";
@@ -71,20 +69,54 @@ export function airplaneLegendItems(lang: Lang): LegendItem[] {
   }));
 }
 
+/** How a part's faces are outlined (see `outlinedLambert`). */
+type Outline = "box" | "cone";
+
 interface Part {
   geometry: BufferGeometry;
   colour: string;
+  outline: Outline;
   /** Where the part's own origin sits in the airplane. */
   at: Vec3;
 }
 
+/** The nose cone's sides: its outline draws an edge between every two of them. */
+const NOSE_SEGMENTS = 16;
+/** The edges' colour and how strongly they darken a face: dark grey, over half-way. */
+const EDGE_COLOUR = "#1b1f24";
+const EDGE_STRENGTH = 0.55;
+
 /**
- * The parts as one geometry (positions, normals for the light, a colour per vertex) and their
- * edges (each part's own, at the 20° crease angle) as another, by three.js's own merge.
- * Frees the parts.
+ * Every vertex's place on its face, for the outline: (u, v, kind), where kind 0 is a box's
+ * face (u, v from 0 to 1 across it, its four sides outlined), 1 the cone's side (u from 0 to
+ * 1 round it, an edge every 1/NOSE_SEGMENTS; v = 0 at the rim) and 2 its base (u, v on a
+ * disc of radius ½ about (½, ½), its rim outlined). three.js's box and cone UVs are exactly
+ * these; the cone's base is its second group of triangles.
  */
-function mergeParts(parts: readonly Part[]): { surface: BufferGeometry; outline: BufferGeometry } {
-  const placed = parts.map(({ geometry, colour, at }) => {
+function outlineFrame(geometry: BufferGeometry, outline: Outline): BufferAttribute {
+  const uv = geometry.attributes.uv;
+  const frame = new Float32Array(3 * uv.count);
+  for (let k = 0; k < uv.count; k++) {
+    frame[3 * k] = uv.getX(k);
+    frame[3 * k + 1] = uv.getY(k);
+    frame[3 * k + 2] = outline === "box" ? 0 : 1;
+  }
+  if (outline === "cone") {
+    const index = geometry.index;
+    for (const group of geometry.groups.slice(1)) {
+      for (let n = group.start; n < group.start + group.count; n++)
+        frame[3 * (index ? index.getX(n) : n) + 2] = 2;
+    }
+  }
+  return new BufferAttribute(frame, 3);
+}
+
+/**
+ * The parts as one geometry (positions, normals for the light, a colour per vertex, the
+ * outline frame), by three.js's own merge. Frees the parts.
+ */
+function mergeParts(parts: readonly Part[]): BufferGeometry {
+  const placed = parts.map(({ geometry, colour, outline, at }) => {
     geometry.translate(at[0], at[1], at[2]);
     const rgb = new Color(colour).toArray();
     const colours = Float32Array.from(
@@ -92,53 +124,113 @@ function mergeParts(parts: readonly Part[]): { surface: BufferGeometry; outline:
       (_, k) => rgb[k % 3],
     );
     geometry.setAttribute("color", new BufferAttribute(colours, 3));
+    geometry.setAttribute("outlineFrame", outlineFrame(geometry, outline));
     return geometry;
   });
-  const outlines = placed.map((geometry) => new EdgesGeometry(geometry, 20));
   const surface = mergeGeometries(placed);
-  const outline = mergeGeometries(outlines);
-  for (const geometry of [...placed, ...outlines]) geometry.dispose();
-  return { surface, outline };
+  for (const geometry of placed) geometry.dispose();
+  return surface;
+}
+
+/**
+ * A Lambert material that darkens each face along its edges, in the fragment shader, by how
+ * far the pixel is from the nearest edge on screen (the frame's derivatives give pixels per
+ * unit): about a pixel's width of EDGE_COLOUR where two faces meet, as the lines the airplane
+ * had, blended in the same (sRGB) values as those were over the face.
+ *
+ * Why not lines: a rasteriser pays for every scanline a primitive spans, and on SwiftShader
+ * (WebGL on the CPU) the two airplanes' 1-pixel edge lines cost 2.3 of slerp's 23 ms of CPU
+ * per frame, more than their lit faces (bench/page). In the shader they cost a few
+ * instructions per pixel of the faces.
+ */
+function outlinedLambert(options: { opacity: number }): MeshLambertMaterial {
+  const material = new MeshLambertMaterial({
+    color: "#ffffff",
+    vertexColors: true,
+    transparent: options.opacity < 1,
+    opacity: options.opacity,
+    depthWrite: options.opacity >= 1,
+  });
+  // The colour as written (sRGB), because it is mixed in after the conversion to sRGB.
+  const [r, g, b] = [1, 3, 5].map((at) => Number.parseInt(EDGE_COLOUR.slice(at, at + 2), 16) / 255);
+  material.onBeforeCompile = (shader) => {
+    shader.vertexShader = shader.vertexShader
+      .replace(
+        "#include <common>",
+        "#include <common>\nattribute vec3 outlineFrame;\nvarying vec3 vOutlineFrame;",
+      )
+      .replace("#include <begin_vertex>", "#include <begin_vertex>\nvOutlineFrame = outlineFrame;");
+    shader.fragmentShader = shader.fragmentShader
+      .replace(
+        "#include <common>",
+        `#include <common>
+varying vec3 vOutlineFrame;
+// Pixels from this fragment to the nearest outlined edge of its face (see outlineFrame).
+float outlineDistance() {
+  vec2 uv = vOutlineFrame.xy;
+  // Derivatives outside any branch: they are undefined in non-uniform control flow.
+  vec2 box = min(uv, 1.0 - uv) / max(fwidth(uv), vec2(1e-6));
+  float around = uv.x * ${NOSE_SEGMENTS}.0;
+  float side = min(
+    min(fract(around), 1.0 - fract(around)) / max(fwidth(around), 1e-6),
+    uv.y / max(fwidth(uv.y), 1e-6)
+  );
+  float rim = 0.5 - length(uv - 0.5);
+  float base = rim / max(fwidth(rim), 1e-6);
+  float kind = vOutlineFrame.z;
+  return kind < 0.5 ? min(box.x, box.y) : kind < 1.5 ? side : base;
+}`,
+      )
+      .replace(
+        "#include <colorspace_fragment>",
+        `#include <colorspace_fragment>
+// Full strength on the edge, nothing a pixel and a quarter away: with the face across the
+// edge doing the same, a line about as wide as a 1-pixel one, smoothed.
+gl_FragColor.rgb = mix(gl_FragColor.rgb, vec3(${r.toFixed(4)}, ${g.toFixed(4)}, ${b.toFixed(4)}), ${EDGE_STRENGTH} * clamp(1.25 - outlineDistance(), 0.0, 1.0));`,
+      );
+  };
+  return material;
 }
 
 export class Airplane extends Group {
-  private readonly geometries: BufferGeometry[] = [];
-  private readonly materials: (MeshLambertMaterial | LineBasicMaterial)[] = [];
+  private readonly geometry: BufferGeometry;
+  private readonly material: MeshLambertMaterial;
 
   /** `opacity` below 1 draws a faint "ghost", e.g. of the starting orientation. */
   constructor(options: { opacity?: number } = {}) {
     super();
-    const opacity = options.opacity ?? 1;
-    const edges = new LineBasicMaterial({
-      color: "#1b1f24",
-      transparent: true,
-      opacity: 0.55 * opacity,
-      depthWrite: opacity >= 1,
-    });
-    const material = new MeshLambertMaterial({
-      color: "#ffffff",
-      vertexColors: true,
-      transparent: opacity < 1,
-      opacity,
-      depthWrite: opacity >= 1,
-    });
+    this.material = outlinedLambert({ opacity: options.opacity ?? 1 });
     // The cone's axis is its local y; turned a quarter turn so that it points along +x.
-    const nose = new ConeGeometry(0.17, 0.45, 16);
+    const nose = new ConeGeometry(0.17, 0.45, NOSE_SEGMENTS);
     nose.rotateZ(-Math.PI / 2);
-    const { surface, outline } = mergeParts([
-      { geometry: new BoxGeometry(1.3, 0.26, 0.26), colour: AIRPLANE_COLOURS.body, at: [0, 0, 0] },
-      { geometry: nose, colour: AIRPLANE_COLOURS.nose, at: [0.875, 0, 0] },
-      { geometry: new BoxGeometry(0.42, 0.9, 0.06), colour: AIRPLANE_COLOURS.leftWing, at: [0.05, 0.58, 0] },
+    this.geometry = mergeParts([
+      {
+        geometry: new BoxGeometry(1.3, 0.26, 0.26),
+        colour: AIRPLANE_COLOURS.body,
+        outline: "box",
+        at: [0, 0, 0],
+      },
+      { geometry: nose, colour: AIRPLANE_COLOURS.nose, outline: "cone", at: [0.875, 0, 0] },
+      {
+        geometry: new BoxGeometry(0.42, 0.9, 0.06),
+        colour: AIRPLANE_COLOURS.leftWing,
+        outline: "box",
+        at: [0.05, 0.58, 0],
+      },
       {
         geometry: new BoxGeometry(0.42, 0.9, 0.06),
         colour: AIRPLANE_COLOURS.rightWing,
+        outline: "box",
         at: [0.05, -0.58, 0],
       },
-      { geometry: new BoxGeometry(0.3, 0.06, 0.5), colour: AIRPLANE_COLOURS.fin, at: [-0.5, 0, 0.38] },
+      {
+        geometry: new BoxGeometry(0.3, 0.06, 0.5),
+        colour: AIRPLANE_COLOURS.fin,
+        outline: "box",
+        at: [-0.5, 0, 0.38],
+      },
     ]);
-    this.geometries.push(surface, outline);
-    this.materials.push(material, edges);
-    this.add(new Mesh(surface, material), new LineSegments(outline, edges));
+    this.add(new Mesh(this.geometry, this.material));
   }
 
   /** Turns the airplane from its rest pose by q (any non-zero q; three.js wants it unit). */
@@ -148,8 +240,8 @@ export class Airplane extends Group {
   }
 
   override dispose(): void {
-    for (const geometry of this.geometries) geometry.dispose();
-    for (const material of this.materials) material.dispose();
+    this.geometry.dispose();
+    this.material.dispose();
   }
 }
 

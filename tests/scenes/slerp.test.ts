@@ -293,7 +293,8 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
       if (geometry) geometries.add(geometry);
       if (material) materials.add(material);
     });
-    expect(geometries.size).toBeGreaterThan(10);
+    // The axes' arrows and dashes, two airplanes, two paths, two trails and the label batch.
+    expect(geometries.size).toBeGreaterThanOrEqual(9);
     instance.dispose();
     mounted.pop();
     const freedGeometries = new Set(geometryDispose.mock.contexts);
