@@ -75,7 +75,7 @@ const LABEL_GAP_PIXELS = 5;
 const DEFAULT_HEAD_LENGTH = 0.16;
 
 /**
- * An arrow's triangles at unit size: a thin prism shaft (below) and a 20-sided cone head, each
+ * An arrow's triangles at unit size: a prism shaft (THIN_SIDES) and a 20-sided cone head, each
  * running along local +y from 0 to 1, under one index, so that a whole arrow (or all three
  * axes) is one mesh and one draw call. The split figures pay every draw call twice a frame.
  */
