@@ -51,6 +51,14 @@ export interface SlerpState {
 /** As the URL parameters (src/embed/params.ts): a full turn either way. */
 const MAX_ANGLE = 360;
 const PLAY_MS = 2400;
+/**
+ * While playing, the t slider follows at most this often (ms). Each move of a native range
+ * input makes Chromium lay out and repaint the page: 1.5 to 2.6 ms of CPU a frame here, more
+ * than a third of what this figure costs above a bare three.js page (bench:page). A thumb
+ * that shows progress needs no more than 30 moves a second: every other frame at 60 Hz, the
+ * 4 ms spare absorbing the frames' jitter. The end always lands.
+ */
+const SLIDER_FOLLOW_MS = 1000 / 30 - 4;
 const PATH_SAMPLES = 64;
 /** The labels at the ends of the nose paths: a neutral grey, apart from every part colour. */
 const END_COLOUR = "#5f6870";
@@ -261,6 +269,8 @@ export const slerpScene: SceneDefinition<SlerpState> = {
     /** The t drawn now: differs from state.t only while playing. */
     let shownT = state.t;
     let tween: AnimationHandle | undefined;
+    /** When the slider last followed the playback (performance.now()). */
+    let sliderMovedAt = Number.NEGATIVE_INFINITY;
 
     // ------------------------------------------------------------------ the 3D view
     const figure = el("div", { class: "rf-figure slerp-figure" });
@@ -349,8 +359,9 @@ export const slerpScene: SceneDefinition<SlerpState> = {
         stopTween();
         update();
         shownT = 0;
+        sliderMovedAt = Number.NEGATIVE_INFINITY;
         showT();
-        tween = view.tween(
+        const playing = view.tween(
           PLAY_MS,
           (t) => {
             shownT = t;
@@ -358,8 +369,11 @@ export const slerpScene: SceneDefinition<SlerpState> = {
           },
           () => {
             tween = undefined;
+            tField.set(state.t);
           },
         );
+        // With reduced motion (or no WebGL) the tween jumps to its end before it returns.
+        tween = playing.running ? playing : undefined;
         context.onStateChange?.(getState());
       },
       { "data-action": "play" },
@@ -429,8 +443,16 @@ export const slerpScene: SceneDefinition<SlerpState> = {
       longPlane.setOrientation(turnTowards(n.qa, n.farEnd, shownT));
       shortTrail.setProgress(shownT);
       longTrail.setProgress(shownT);
-      if (tween) tField.set(Math.round(shownT * 100) / 100);
+      if (tween) followSlider();
       view.requestRender();
+    }
+
+    /** The slider shows the playback's t, at most every SLIDER_FOLLOW_MS. */
+    function followSlider(): void {
+      const now = performance.now();
+      if (shownT < 1 && now - sliderMovedAt < SLIDER_FOLLOW_MS) return;
+      sliderMovedAt = now;
+      tField.set(Math.round(shownT * 100) / 100);
     }
 
     function update(): void {

@@ -93,3 +93,47 @@ test("the embed posts its state to the course page on every change", async ({ pa
     .not.toHaveLength(0);
   expect(problems.list).toEqual([]);
 });
+
+test("slerp's t slider follows Play at most 30 times a second and ends at 1", async ({ page, problems }) => {
+  // A fake clock: frames come at 60 Hz whatever this machine manages, and performance.now()
+  // is the frames' time.
+  await page.clock.install();
+  await page.goto("./embed.html?scene=slerp&lang=en&t=0.3");
+  const canvas = page.locator('[data-scene="slerp"] canvas');
+  await expect(async () => {
+    await page.clock.runFor(100);
+    expect(Number(await canvas.getAttribute("data-frames"))).toBeGreaterThan(0);
+  }).toPass();
+  // Every value the slider shows from the click on, and when (its aria-valuetext follows it).
+  await page.evaluate(() => {
+    const slider = document.querySelector<HTMLInputElement>('.slerp-t input[type="range"]');
+    const moves: [number, number][] = [];
+    (window as unknown as { moves: typeof moves }).moves = moves;
+    if (slider)
+      new MutationObserver(() => moves.push([Number(slider.value), performance.now()])).observe(slider, {
+        attributeFilter: ["aria-valuetext"],
+      });
+    (window as unknown as { framesBefore: number }).framesBefore = Number(
+      document.querySelector("canvas")?.dataset.frames,
+    );
+    document.querySelector<HTMLButtonElement>('[data-action="play"]')?.click();
+  });
+  await page.clock.runFor(3000); // the playback takes 2.4 s
+  const { moves, frames } = await page.evaluate(() => {
+    const w = window as unknown as { moves: [number, number][]; framesBefore: number };
+    return {
+      moves: w.moves,
+      frames: Number(document.querySelector("canvas")?.dataset.frames) - w.framesBefore,
+    };
+  });
+  const values = moves.map(([value]) => value);
+  expect(values.at(-1)).toBe(1);
+  // It moves along the whole way, never backwards...
+  expect(values.length).toBeGreaterThan(30);
+  for (let n = 1; n < values.length; n++) expect(values[n]).toBeGreaterThan(values[n - 1]);
+  // ...but at most every other frame (30 a second) while the figure draws every frame; only
+  // the last move, onto 1, may come sooner.
+  expect(frames).toBeGreaterThan(130);
+  for (let n = 1; n < moves.length - 1; n++) expect(moves[n][1] - moves[n - 1][1]).toBeGreaterThan(29);
+  expect(problems.list).toEqual([]);
+});

@@ -268,6 +268,16 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     expect(instance.describe()).toContain("At t = 1,");
   });
 
+  it("without WebGL (or with reduced motion) Play jumps to the end, and the t slider with it", () => {
+    vi.stubGlobal("IntersectionObserver", undefined);
+    const { container } = mount("en", { t: 0.3 });
+    expect(container.querySelector("canvas")).toBeNull();
+    const slider = container.querySelector<HTMLInputElement>('.slerp-t input[type="range"]');
+    expect(slider?.value).toBe("0.3");
+    container.querySelector<HTMLButtonElement>('[data-action="play"]')?.click();
+    expect(slider?.value).toBe("1");
+  });
+
   it("without WebGL there is an explanation in the page's language", () => {
     vi.stubGlobal("IntersectionObserver", undefined);
     const { container } = mount("en");
