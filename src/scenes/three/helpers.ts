@@ -61,8 +61,8 @@ export interface ArrowOptions {
  * a cylinder of radius r (a 12-sided one: 1.93 r to 2 r).
  *
  * Why: a rasteriser pays for every scanline each triangle spans, and a long shaft is all long
- * thin triangles, of which a 12-sided cylinder turns six to the camera and a prism one or
- * two. On SwiftShader (WebGL on the CPU) the split figures' 12-sided axes, drawn twice a
+ * thin triangles: a 12-sided cylinder turns about six of its sides (twelve triangles) to the
+ * camera, a prism one or two. On SwiftShader (WebGL on the CPU) the split figures' 12-sided axes, drawn twice a
  * frame, cost 3.5 of slerp's 25.5 ms of CPU per frame; as prisms, 1.5 (bench/page).
  */
 export const THIN_SIDES = 3;
