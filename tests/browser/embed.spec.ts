@@ -104,6 +104,9 @@ test("slerp's t slider follows Play at most 30 times a second and ends at 1", as
     await page.clock.runFor(100);
     expect(Number(await canvas.getAttribute("data-frames"))).toBeGreaterThan(0);
   }).toPass();
+  // From here on the clock stands still but for runFor below, so performance.now() is exactly
+  // the time of the frame that moved the slider.
+  await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 100);
   // Every value the slider shows from the click on, and when (its aria-valuetext follows it).
   await page.evaluate(() => {
     const slider = document.querySelector<HTMLInputElement>('.slerp-t input[type="range"]');
@@ -134,6 +137,7 @@ test("slerp's t slider follows Play at most 30 times a second and ends at 1", as
   // ...but at most every other frame (30 a second) while the figure draws every frame; only
   // the last move, onto 1, may come sooner.
   expect(frames).toBeGreaterThan(130);
+  // (Following every frame, the moves came 16 ms apart.)
   for (let n = 1; n < moves.length - 1; n++) expect(moves[n][1] - moves[n - 1][1]).toBeGreaterThan(29);
   expect(problems.list).toEqual([]);
 });
