@@ -41,7 +41,9 @@ const QUICK = process.argv.includes("--quick") || process.env.BENCH_QUICK === "1
 const PROCESSES = QUICK ? 1 : 5;
 const N = 1024;
 const PASSES = QUICK ? 25 : 100; // passes over the pool per sample (short samples dodge preemption)
-const WARMUP = QUICK ? 5 : 20; // untimed samples per contender
+// Untimed samples per contender, as many in the quick run: with 5, one quick process in three
+// measured ours 4–6× slower (0.17–0.28× three.js), before V8 had settled on its final code.
+const WARMUP = 20;
 const ROUNDS = QUICK ? 7 : 51; // timed samples per contender
 const OPS = N * PASSES;
 
