@@ -11,7 +11,6 @@ import {
   BufferGeometry,
   Color,
   ConeGeometry,
-  CylinderGeometry,
   Group,
   Line,
   LineBasicMaterial,
@@ -62,8 +61,9 @@ export interface ArrowOptions {
  *
  * Why: a rasteriser pays for every scanline each triangle spans, and a long shaft is all long
  * thin triangles: a 12-sided cylinder turns about six of its sides (twelve triangles) to the
- * camera, a prism one or two. On SwiftShader (WebGL on the CPU) the split figures' 12-sided axes, drawn twice a
- * frame, cost 3.5 of slerp's 25.5 ms of CPU per frame; as prisms, 1.5 (bench/page).
+ * camera, a prism one or two. On SwiftShader (WebGL on the CPU) the split figures' 12-sided
+ * axes, drawn twice a frame, cost 3.5 of slerp's 25.5 ms of CPU per frame; as prisms, 1.5
+ * (bench/page). Both are built by `tubeGeometry`.
  */
 export const THIN_SIDES = 3;
 export const THIN_CIRCUMRADIUS = 1.24;
@@ -87,9 +87,16 @@ interface ArrowTemplate {
 }
 
 function arrowTemplate(radius: number): ArrowTemplate {
-  // Open-ended: one end is inside the head, the other too thin to see into.
-  const prism = radius * THIN_CIRCUMRADIUS;
-  const shaft = new CylinderGeometry(prism, prism, 1, THIN_SIDES, 1, true).translate(0, 0.5, 0);
+  // A trail's prism from 0 to 1 along +y. Open-ended: one end is inside the head, the other
+  // too thin to see into.
+  const shaft = tubeGeometry(
+    [
+      [0, 0, 0],
+      [0, 1, 0],
+    ],
+    radius * THIN_CIRCUMRADIUS,
+  );
+  if (!shaft) throw new Error("arrowTemplate: no shaft");
   const head = new ConeGeometry(radius * 2.8, 1, 20).translate(0, 0.5, 0);
   const headStart = shaft.attributes.position.count;
   const positions = new Float32Array([...shaft.attributes.position.array, ...head.attributes.position.array]);
