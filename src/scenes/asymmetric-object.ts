@@ -24,6 +24,7 @@ import {
   Group,
   Mesh,
   MeshLambertMaterial,
+  SRGBColorSpace,
 } from "three";
 import { mergeGeometries } from "three/addons/utils/BufferGeometryUtils.js";
 import type { Bilingual, Lang } from "../i18n/lang";
@@ -151,8 +152,8 @@ function outlinedLambert(options: { opacity: number }): MeshLambertMaterial {
     opacity: options.opacity,
     depthWrite: options.opacity >= 1,
   });
-  // The colour as written (sRGB), because it is mixed in after the conversion to sRGB.
-  const [r, g, b] = [1, 3, 5].map((at) => Number.parseInt(EDGE_COLOUR.slice(at, at + 2), 16) / 255);
+  // In sRGB, because it is mixed in after the conversion to sRGB.
+  const { r, g, b } = new Color(EDGE_COLOUR).getRGB({ r: 0, g: 0, b: 0 }, SRGBColorSpace);
   material.onBeforeCompile = (shader) => {
     shader.vertexShader = shader.vertexShader
       .replace(
