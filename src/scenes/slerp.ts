@@ -52,13 +52,15 @@ export interface SlerpState {
 const MAX_ANGLE = 360;
 const PLAY_MS = 2400;
 /**
- * While playing, the t slider follows at most this often (ms). Each move of a native range
- * input makes Chromium lay out and repaint the page: 1.5 to 2.6 ms of CPU a frame here, more
- * than a third of what this figure costs above a bare three.js page (bench:page). A thumb
- * that shows progress needs no more than 30 moves a second: every other frame at 60 Hz, the
- * 4 ms spare absorbing the frames' jitter. The end always lands.
+ * While playing, the t slider follows at most every this many ms of the playback. Each move of
+ * a native range input makes Chromium lay out and repaint the page: 1.5 to 2.6 ms of CPU a
+ * frame here, more than a third of what this figure costs above a bare three.js page
+ * (bench:page). A thumb that shows progress needs no more than 30 moves a second: every other
+ * frame at 60 Hz, the 4 ms spare absorbing the frames' jitter. The end always lands.
  */
 const SLIDER_FOLLOW_MS = 1000 / 30 - 4;
+/** The same as a step of t: the playback's t runs from 0 to 1 in PLAY_MS. */
+const SLIDER_FOLLOW_T = SLIDER_FOLLOW_MS / PLAY_MS;
 const PATH_SAMPLES = 64;
 /** The labels at the ends of the nose paths: a neutral grey, apart from every part colour. */
 const END_COLOUR = "#5f6870";
@@ -269,8 +271,8 @@ export const slerpScene: SceneDefinition<SlerpState> = {
     /** The t drawn now: differs from state.t only while playing. */
     let shownT = state.t;
     let tween: AnimationHandle | undefined;
-    /** When the slider last followed the playback (performance.now()). */
-    let sliderMovedAt = Number.NEGATIVE_INFINITY;
+    /** The playback's t the slider last moved to. */
+    let sliderT = Number.NEGATIVE_INFINITY;
 
     // ------------------------------------------------------------------ the 3D view
     const figure = el("div", { class: "rf-figure slerp-figure" });
@@ -359,7 +361,7 @@ export const slerpScene: SceneDefinition<SlerpState> = {
         stopTween();
         update();
         shownT = 0;
-        sliderMovedAt = Number.NEGATIVE_INFINITY;
+        sliderT = Number.NEGATIVE_INFINITY;
         showT();
         const playing = view.tween(
           PLAY_MS,
@@ -447,11 +449,10 @@ export const slerpScene: SceneDefinition<SlerpState> = {
       view.requestRender();
     }
 
-    /** The slider shows the playback's t, at most every SLIDER_FOLLOW_MS. */
+    /** The slider shows the playback's t, at most every SLIDER_FOLLOW_MS of it. */
     function followSlider(): void {
-      const now = performance.now();
-      if (shownT < 1 && now - sliderMovedAt < SLIDER_FOLLOW_MS) return;
-      sliderMovedAt = now;
+      if (shownT < 1 && shownT - sliderT < SLIDER_FOLLOW_T) return;
+      sliderT = shownT;
       tField.set(Math.round(shownT * 100) / 100);
     }
 
