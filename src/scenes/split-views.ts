@@ -53,12 +53,9 @@ export class SplitViews {
    * the same text would make the page lay the captions out again each frame.
    */
   setStages(first: string, second: string): void {
-    for (const [element, text] of [
-      [this.stages[0], first],
-      [this.stages[1], second],
-    ] as const) {
-      if (element.textContent !== text) element.textContent = text;
-    }
+    const [one, two] = this.stages;
+    if (one.textContent !== first) one.textContent = first;
+    if (two.textContent !== second) two.textContent = second;
   }
 
   /**
