@@ -42,6 +42,19 @@ function drawnVertices(object: Object3D): { mesh: Mesh; points: Vector3[] }[] {
 }
 
 /** The drawn point of the arrow furthest along `v` from its origin: where the head ends. */
+/**
+ * Half the width, across the x axis, of points along it, seen from every side (a degree
+ * apart): the narrowest and the widest, as one would see a shaft or a tube turning round.
+ */
+function halfWidthsAcrossX(points: readonly Vector3[]): { narrowest: number; widest: number } {
+  const widths = Array.from({ length: 360 }, (_, degree) => {
+    const [c, s] = [Math.cos((degree * Math.PI) / 180), Math.sin((degree * Math.PI) / 180)];
+    const across = points.map((p) => c * p.y + s * p.z);
+    return (Math.max(...across) - Math.min(...across)) / 2;
+  });
+  return { narrowest: Math.min(...widths), widest: Math.max(...widths) };
+}
+
 function tip(arrow: Arrow, v: readonly [number, number, number]): Vector3 {
   const along = new Vector3(...v).normalize();
   const points = drawnVertices(arrow).flatMap(({ points }) => points);
@@ -142,22 +155,13 @@ describe("Axes", () => {
 
   it("keeps its shafts 1.25 CSS pixels in radius or more, like an arrow's", () => {
     const axes = new Axes({ length: 1.5, radius: 0.014 });
-    /**
-     * Half the width of the x shaft seen from every side, given about what it should be: the
-     * narrowest and the widest, as one would see it turning round. The shaft's far end is
-     * the ring of points along +x nearer the axis than the head's rim (2.8 radii).
-     */
-    const halfWidths = (about: number): { narrowest: number; widest: number } => {
-      const points = drawnVertices(axes)
-        .flatMap(({ points }) => points)
-        .filter((p) => p.x > 0.5 && Math.hypot(p.y, p.z) < 2 * about);
-      const widths = Array.from({ length: 360 }, (_, degree) => {
-        const [c, s] = [Math.cos((degree * Math.PI) / 180), Math.sin((degree * Math.PI) / 180)];
-        const across = points.map((p) => c * p.y + s * p.z);
-        return (Math.max(...across) - Math.min(...across)) / 2;
-      });
-      return { narrowest: Math.min(...widths), widest: Math.max(...widths) };
-    };
+    /** The x shaft's far end: the points along +x nearer the axis than the head's rim (2.8 radii). */
+    const halfWidths = (about: number) =>
+      halfWidthsAcrossX(
+        drawnVertices(axes)
+          .flatMap(({ points }) => points)
+          .filter((p) => p.x > 0.5 && Math.hypot(p.y, p.z) < 2 * about),
+      );
     axes.setPixelScale(0.001); // a big figure: the shaft keeps its own radius
     let seen = halfWidths(0.014);
     expect(seen.narrowest).toBeGreaterThan(0.92 * 0.014);
@@ -253,13 +257,9 @@ describe("Polyline and Trail", () => {
     const points = Array.from({ length: position.count }, (_, n) =>
       new Vector3().fromBufferAttribute(position, n),
     );
-    for (let degree = 0; degree < 360; degree += 1) {
-      const [c, s] = [Math.cos((degree * Math.PI) / 180), Math.sin((degree * Math.PI) / 180)];
-      const across = points.map((p) => c * p.y + s * p.z);
-      const halfWidth = (Math.max(...across) - Math.min(...across)) / 2;
-      expect(halfWidth).toBeGreaterThan(0.92 * 0.02);
-      expect(halfWidth).toBeLessThan(1.08 * 0.02);
-    }
+    const seen = halfWidthsAcrossX(points);
+    expect(seen.narrowest).toBeGreaterThan(0.92 * 0.02);
+    expect(seen.widest).toBeLessThan(1.08 * 0.02);
     trail.dispose();
   });
 
