@@ -14,13 +14,16 @@
  *   the work), and at the end every contender's results are checked against ours.
  * Each contender has its own loop function, so every call site stays monomorphic.
  *
- * What was found (Node 20): multiplyInto and rotateInto run level with three.js give or take
- * the spread between processes (0.8–1.05 for both), and rotateInto level with the
- * hand-inlined loop; the medians over five processes land a few per cent below three.js more
- * often than above. The formulas are the same; the difference is storage: three.js keeps
- * x, y, z, w in named fields, which V8 reads and writes without the bounds checks that array
- * elements need. Reordering reads or the arithmetic, and Float64Array storage (slower than
- * plain arrays here), did not close it, so nothing in the module was changed for it.
+ * What was found (Node 20): ours runs level with the hand-inlined loop and a few per cent
+ * below three.js (0.89–1.05 across processes, lower when the machine is busy), and so does the
+ * hand-inlined loop itself. The machine code of the rotate loop says why: ours and three.js do
+ * the same 15 multiplications, 15 additions, 7 loads and 3 stores of doubles, but ours needs
+ * 100 instructions with 18 compare-and-branch pairs, three.js 83 with 10. The 8 extra are one
+ * bounds check per array element read (V8 checks each constant index against the array's
+ * length; an object's field needs none) and one check that the imported function is still the
+ * one inlined.
+ * Reordering reads or the arithmetic, an early length check, and Float64Array storage did not
+ * change that, so the module was not changed for it.
  *
  * Ratios, not absolute figures, are the result: they are measured in the same run on the same
  * machine. `--quick` (or BENCH_QUICK=1) is a short smoke run for CI. A missed target is
@@ -361,9 +364,9 @@ function report(runs: ProcessResult[]): void {
   const pad = (text: string, width: number) => text.padEnd(width);
   const num = (x: number, digits = 2) => x.toFixed(digits).padStart(8);
   const mops = (c: Contender) => median(runs.map((run) => run.mops[key(c)]));
-  /** ours ÷ c in each process: median and range. */
-  const ratios = (ours: Contender, c: Contender) => {
-    const each = runs.map((run) => run.mops[key(ours)] / run.mops[key(c)]);
+  /** a ÷ b in each process: median and range. */
+  const ratios = (a: Contender, b: Contender) => {
+    const each = runs.map((run) => run.mops[key(a)] / run.mops[key(b)]);
     return { median: median(each), min: Math.min(...each), max: Math.max(...each) };
   };
   const range = (r: { min: number; max: number }) =>
@@ -401,7 +404,13 @@ function report(runs: ProcessResult[]): void {
       `${pad("", 10)}ours / fastest library (${fastest.name}): ${vsLibrary.median.toFixed(2)}${range(vsLibrary)}  target >= 1.00: ${libraryMet ? "MET" : "MISSED"}`,
     );
     console.log(
-      `${pad("", 10)}ours / hand-inlined: ${vsCeiling.median.toFixed(2)}${range(vsCeiling)}  target >= 0.80: ${ceilingMet ? "MET" : "MISSED"}\n`,
+      `${pad("", 10)}ours / hand-inlined: ${vsCeiling.median.toFixed(2)}${range(vsCeiling)}  target >= 0.80: ${ceilingMet ? "MET" : "MISSED"}`,
+    );
+    // Whether any array-stored code could reach the library: the flat loop has no call and no
+    // per-quaternion array, so what it lacks against the library is storage, not our code.
+    const ceilingVsLibrary = ratios(ceiling, fastest);
+    console.log(
+      `${pad("", 10)}hand-inlined / fastest library: ${ceilingVsLibrary.median.toFixed(2)}${range(ceilingVsLibrary)}\n`,
     );
   }
   console.log("gl-matrix holds its data in the arrays its own create/fromValues make (new Array(n)).");
