@@ -1,7 +1,7 @@
 import { defineConfig } from "@playwright/test";
-import { CHROMIUM_ARGS, CHROMIUM_PATH } from "./tests/browser/chromium";
+import { CHROMIUM_ARGS, CHROMIUM_PATH } from "./tests/browser/chromium.mjs";
 
-// Browser tests run in Debian's Chromium with CPU WebGL: see tests/browser/chromium.ts.
+// Browser tests run in Debian's Chromium with CPU WebGL: see tests/browser/chromium.mjs.
 
 const PORT = Number(process.env.E2E_PORT ?? 4179);
 

@@ -4,6 +4,7 @@
 import { spawn } from "node:child_process";
 import { setTimeout as sleep } from "node:timers/promises";
 import { chromium } from "playwright-core";
+import { CHROMIUM_ARGS, CHROMIUM_PATH } from "../tests/browser/chromium.mjs";
 
 const PORT = 4321;
 const server = spawn(
@@ -22,10 +23,7 @@ try {
     if (up) break;
     await sleep(200);
   }
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM_PATH ?? "/usr/lib/chromium/chromium",
-    args: ["--no-sandbox", "--disable-quic", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"],
-  });
+  const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
   const page = await browser.newPage({ viewport: { width: 1280, height: 1000 }, reducedMotion: "reduce" });
   await page.goto(
     `http://127.0.0.1:${PORT}/?lang=en&scene=rotation&axis=1,1,1&angle=120&p=1,0,0#scene-rotation`,

@@ -4,7 +4,7 @@
  * cached between loads) and the probe from ./probes.ts in every page.
  */
 import { type Browser, type BrowserContext, chromium, type Page } from "playwright-core";
-import { CHROMIUM_ARGS, CHROMIUM_PATH } from "../../tests/browser/chromium";
+import { CHROMIUM_ARGS, CHROMIUM_PATH } from "../../tests/browser/chromium.mjs";
 import { installProbe } from "./probes";
 
 /**
