@@ -55,8 +55,12 @@ function readNumberList(text: string, count: number, lang: Lang): number[] {
   if (parts.length !== count || !values.every((v) => Number.isFinite(v) && Math.abs(v) <= LIMIT)) {
     message(
       lang,
-      `oczekiwano ${count} liczb rozdzielonych przecinkami (każda co najwyżej ${LIMIT} co do wartości bezwzględnej)`,
-      `expected ${count} numbers separated by commas (each at most ${LIMIT} in absolute value)`,
+      count === 1
+        ? `oczekiwano jednej liczby (co najwyżej ${LIMIT} co do wartości bezwzględnej)`
+        : `oczekiwano ${count} liczb rozdzielonych przecinkami (każda co najwyżej ${LIMIT} co do wartości bezwzględnej)`,
+      count === 1
+        ? `expected one number (at most ${LIMIT} in absolute value)`
+        : `expected ${count} numbers separated by commas (each at most ${LIMIT} in absolute value)`,
     );
   }
   return values;

@@ -1,21 +1,23 @@
 /**
  * The registry of exercise kinds. Each kind's id is public: the lesson places an exercise with
  * `<div data-exercise="KIND">`, and `?exercise=KIND&seed=N` links to one problem of it.
+ * A kind sits in the section of the latest OUTLINE row it needs, so that a reader has met
+ * everything it asks for: the definition (row 2) and the unit quaternion (row 11) have none of
+ * their own, since checking Hamilton's rules takes the products of units (row 3) and telling a
+ * unit quaternion takes the norm (row 13).
  *
  * | OUTLINE row | idea                      | kind(s)                        | lesson section     |
  * |-------------|---------------------------|--------------------------------|--------------------|
- * | 2           | definition, i²=j²=k²=ijk=−1 | `unit-chain`                 | `definition`       |
- * | 3           | products of units         | `unit-product`                 | `units`            |
+ * | 2, 3        | i²=j²=k²=ijk=−1 and the products of units | `unit-product`, `unit-chain` | `units` |
  * | 4           | scalar–vector form        | `vector-part`                  | `scalar-vector`    |
  * | 5           | product                   | `product`                      | `product`          |
  * | 6           | not commutative           | `product-reversed`             | `not-commutative`  |
  * | 7           | product as a matrix       | `product-matrix`               | `product-matrix`   |
  * | 8           | sum, difference           | `sum-difference`               | `addition`         |
  * | 9           | scalar multiple           | `scalar-multiple`              | `addition`         |
- * | 10          | pure quaternion           | `pure-split` (and `pure-or-unit`) | `pure-quaternion` |
- * | 11          | "unit quaternion"         | `pure-or-unit`                 | `unit-quaternion`  |
+ * | 10          | pure quaternion           | `pure-split`                   | `pure-quaternion`  |
  * | 12          | conjugate                 | `conjugate`                    | `conjugate`        |
- * | 13          | norm                      | `norm`                         | `norm`             |
+ * | 10, 11, 13  | norm; pure? "unit"?       | `norm`, `pure-or-unit`         | `norm`             |
  * | 14          | normalised                | `normalise`                    | `normalised`       |
  * | 15          | inverse                   | `inverse`                      | `inverse`          |
  * | 16          | rotation                  | `rotation-q`, `rotate-vector`  | `rotation`         |
@@ -40,10 +42,10 @@ import { composition, inverseRotation, matrixEntry, rotateVector, rotationQ } fr
 import { Random } from "./random";
 import type { ProblemContent } from "./types";
 
-/** In the lecture's order. */
+/** In the lecture's order: by the latest row each kind needs, the simpler kind first. */
 const DEFINITIONS = [
-  unitChain,
   unitProductKind,
+  unitChain,
   vectorPart,
   product,
   productReversed,
@@ -51,9 +53,9 @@ const DEFINITIONS = [
   sumDifference,
   scalarMultiple,
   pureSplit,
-  pureOrUnit,
   conjugate,
   normKind,
+  pureOrUnit,
   normalise,
   inverse,
   rotationQ,

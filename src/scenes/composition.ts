@@ -266,16 +266,16 @@ const TEXT: Bilingual<Text> = {
     timingIntro: (n) =>
       `Pomiar składa ${n} losowych obrotów na dwa sposoby: jako kwaterniony funkcją multiplyInto z modułu i jako macierze 3×3 zwykłym iloczynem macierzy, w małych przeplatanych rundach, żeby strona nie przestała odpowiadać. Czas tylko z grubsza odpowiada liczbie działań: procesor wykonuje niezależne działania równocześnie, a odczyty, zapisy i sama pętla też zajmują czas.`,
     measure: "Zmierz",
-    measuring: (percent) => `Mierzenie… ${percent} gotowe.`,
+    measuring: (percent) => `Trwa pomiar… ukończono ${percent}.`,
     timingResult: (r) =>
       `Kwaterniony: ${r.quaternion} ns na złożenie. Macierze 3×3: ${r.matrix} ns na złożenie. Macierze zajęły ${r.ratio} raza więcej czasu. ${r.compositions} złożeń każdym sposobem w ${r.rounds} przeplatanych rundach, mediany z rund; ${r.agree ? `oba łańcuchy doszły do tego samego obrotu (największa różnica ${r.difference}).` : `łańcuchy różnią się o ${r.difference}, więc wyników nie da się porównać.`} Wyniki zmieniają się między pomiarami i komputerami; liczy się stosunek.`,
     tooFast: "Zegar przeglądarki był zbyt mało dokładny, by to zmierzyć; spróbuj ponownie.",
     legend: {
       p: "p",
       afterFirst: "p₁ = q₁ p q₁⁻¹",
-      first: "obrót o q₁",
-      second: "potem o q₂, do p₂",
-      single: "jeden obrót o q₂q₁, do p′ (blady, szeroki)",
+      first: "obrót kwaternionem q₁",
+      second: "potem kwaternionem q₂, do p₂",
+      single: "jeden obrót kwaternionem q₂q₁, do p′ (blady, szeroki)",
       wrong: "p″ = (q₁q₂) p (q₁q₂)⁻¹, odwrotna kolejność (szary)",
       axes: "osie obrotów (przerywane)",
     },

@@ -68,6 +68,13 @@ describe("bad parameters: a message in the page's language, the parameter left o
     }
   });
 
+  test("the message asks for one number or for a list, as the parameter takes", () => {
+    expect(read("rotation", "angle=1,2").errors[0]).toContain("expected one number (");
+    expect(read("rotation", "angle=1,2", "pl").errors[0]).toContain("oczekiwano jednej liczby (");
+    expect(read("rotation", "p=1,2").errors[0]).toContain("expected 3 numbers separated by commas");
+    expect(read("rotation", "p=1,2", "pl").errors[0]).toContain("oczekiwano 3 liczb rozdzielonych");
+  });
+
   test("one bad parameter does not spoil the good ones", () => {
     const { patch, errors } = read("rotation", "axis=0,0,0&angle=45");
     expect(patch).toEqual({ angleDeg: 45 });

@@ -88,16 +88,20 @@ describe("the registry", () => {
     }
   });
 
-  it("puts each kind in a lesson section that teaches one of its rows", () => {
+  it("puts each kind in the lesson section that teaches the latest of its rows", () => {
     for (const id of KIND_IDS) {
       const info = kindInfo(id);
       const section = SECTIONS.find((s) => s.id === info.section);
       expect(section, id).toBeDefined();
-      expect(
-        section?.rows.some((row) => info.rows.includes(row)),
-        `${id} in ${info.section}`,
-      ).toBe(true);
+      expect(section?.rows, `${id} in ${info.section}`).toContain(Math.max(...info.rows));
     }
+  });
+
+  it("lists the kinds in the lesson's order", () => {
+    const position = (id: (typeof KIND_IDS)[number]) =>
+      SECTIONS.findIndex((s) => s.id === kindInfo(id).section);
+    const positions = KIND_IDS.map(position);
+    expect(positions).toEqual([...positions].sort((a, b) => a - b));
   });
 
   it("has unique ids that are safe in URLs and attributes", () => {

@@ -31,7 +31,7 @@ function signedUnitTex(c: number, unit: number): string {
   return `${coefficientTex(c)}${UNIT_NAMES[unit]}`;
 }
 
-// ------------------------------------------------------------------ row 2
+// ------------------------------------------------------------------ rows 2 and 3
 
 const CHAIN_TEXT = {
   en: {
@@ -48,8 +48,8 @@ const CHAIN_TEXT = {
 
 export const unitChain: KindDefinition<"unit-chain"> = {
   id: "unit-chain",
-  section: "definition",
-  rows: [2],
+  section: "units",
+  rows: [2, 3],
   title: { en: "Hamilton's rules", pl: "Reguły Hamiltona" },
   generate(random) {
     const templates = [

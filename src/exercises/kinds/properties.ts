@@ -125,7 +125,7 @@ export const pureSplit: KindDefinition<"pure-split"> = {
   },
 };
 
-// ------------------------------------------------------------------ row 11
+// ------------------------------------------------------------------ rows 10, 11 and 13
 
 const CLASSIFY_TEXT = {
   en: {
@@ -193,8 +193,8 @@ function classifyCandidate(random: Random): Quaternion {
 
 export const pureOrUnit: KindDefinition<"pure-or-unit"> = {
   id: "pure-or-unit",
-  section: "unit-quaternion",
-  rows: [10, 11],
+  section: "norm",
+  rows: [10, 11, 13],
   title: { en: "Pure? Unit?", pl: "Czysty? Jednostkowy?" },
   generate(random) {
     const q = classifyCandidate(random);

@@ -215,7 +215,7 @@ export const en = {
           "Dividing a non-zero quaternion by its norm gives a quaternion of norm one, the **normalised quaternion**:",
         example: "For the worked example:",
         practice:
-          "In practice this is the quaternion a program stores as an orientation. After many multiplications, rounding errors slowly push $|q|$ away from one, and normalising again costs one square root and four divisions, much less than repairing a rotation matrix. The zero quaternion has no normalised form.",
+          "In practice this is the quaternion a program stores as an orientation. After many multiplications, rounding errors slowly push $|q|$ away from one, and normalising again costs 4 multiplications, 3 additions, one square root and 4 divisions, much less than repairing a rotation matrix. The zero quaternion has no normalised form.",
       },
     },
     inverse: {
@@ -307,7 +307,7 @@ export const en = {
           "This section and the next go beyond the lecture. Every rotation has exactly two unit quaternions, $q$ and $-q$. The signs cancel in the sandwich, because $(-q)^{-1} = -q^{-1}$:",
         angle:
           "In terms of axis and angle, $-q$ is the rotation by $\\theta + 360^\\circ$, the same turn, because the half angle changes by $180^\\circ$:",
-        turn: "In particular, a full turn is not the quaternion $1$ but $-1$:",
+        turn: "In particular, for a full turn the formula gives not $1$ but $-1$, though both quaternions describe the same rotation, none at all:",
         meaning:
           "Mathematicians say that the unit quaternions cover the rotations twice. In practice: never compare two orientations component by component (check whether $q_a = \\pm q_b$), and when interpolating, pick the sign that gives the shorter way, as in the next section. A curious consequence is the belt trick: a belt twisted by 720°, but not one twisted by 360°, can be untangled without turning its ends. It is the same $-1 \\ne 1$, seen in the physical world.",
       },

@@ -166,7 +166,7 @@ export const pl = {
           "Dzieląc niezerowy kwaternion przez jego normę, dostajemy kwaternion o normie jeden. Kwaternion $q'$ nazywamy znormalizowanym, gdy",
         example: "Dla przykładu z wykładu:",
         practice:
-          "W praktyce to właśnie kwaternion znormalizowany program przechowuje jako orientację. Po wielu mnożeniach błędy zaokrągleń powoli oddalają $|q|$ od jedynki, a ponowna normalizacja kosztuje jeden pierwiastek i cztery dzielenia — dużo mniej niż naprawianie macierzy obrotu. Kwaternion zerowy nie ma postaci znormalizowanej.",
+          "W praktyce to właśnie kwaternion znormalizowany program przechowuje jako orientację. Po wielu mnożeniach błędy zaokrągleń powoli oddalają $|q|$ od jedynki, a ponowna normalizacja kosztuje 4 mnożenia, 3 dodawania, jeden pierwiastek i 4 dzielenia — dużo mniej niż naprawianie macierzy obrotu. Kwaternion zerowy nie ma postaci znormalizowanej.",
       },
     },
     inverse: {
@@ -259,7 +259,7 @@ export const pl = {
           "Ta i następna sekcja wykraczają poza wykład. Każdemu obrotowi odpowiadają dokładnie dwa kwaterniony jednostkowe: $q$ i $-q$. Znaki znoszą się w kanapce, bo $(-q)^{-1} = -q^{-1}$:",
         angle:
           "W języku osi i kąta $-q$ to obrót o $\\theta + 360^\\circ$, czyli ten sam obrót, bo połowa kąta zmienia się o $180^\\circ$:",
-        turn: "W szczególności pełny obrót to nie kwaternion $1$, lecz $-1$:",
+        turn: "W szczególności dla pełnego obrotu wzór daje nie $1$, lecz $-1$, choć oba kwaterniony opisują ten sam obrót, czyli brak obrotu:",
         meaning:
           "Matematycy mówią, że kwaterniony jednostkowe pokrywają obroty dwukrotnie. W praktyce: nie porównuj dwóch orientacji składowa po składowej (sprawdzaj, czy $q_a = \\pm q_b$), a przy interpolacji wybieraj znak dający krótszą drogę, jak w następnej sekcji. Ciekawą konsekwencją jest sztuczka z paskiem: pasek skręcony o 720°, ale nie o 360°, da się rozplątać bez obracania jego końców. To ta sama różnica między $-1$ a $1$, widoczna w świecie fizycznym.",
       },
