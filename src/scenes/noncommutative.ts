@@ -131,7 +131,7 @@ const TEXT: Bilingual<Text> = {
     products: (q2q1, q1q2) => `q₁ then q₂ gives q₂q₁ = ${q2q1}; q₂ then q₁ gives q₁q₂ = ${q1q2}.`,
     relation: {
       differ: (d) =>
-        `q₂q₁ ≠ q₁q₂: they differ by q₂q₁ − q₁q₂ = [0, 2(v₂ × v₁)] = ${d}, so the two airplanes end up turned differently.`,
+        `q₂q₁ ≠ q₁q₂, because multiplication is not commutative: they differ by q₂q₁ − q₁q₂ = [0, 2(v₂ × v₁)] = ${d}, so the two airplanes end up turned differently.`,
       opposite: (d) =>
         `q₂q₁ ≠ q₁q₂ (the difference is ${d}), but q₂q₁ = −q₁q₂: q and −q are the same rotation, so both airplanes end up turned alike.`,
       "shared-axis": () =>

@@ -142,7 +142,7 @@ export const pl = {
         definition:
           "**Kwaternion sprzężony** do kwaternionu $q = [s, \\mathbf{v}]$ ma ten sam skalar i wektor o przeciwnym znaku:",
         example: "Dla przykładu z wykładu:",
-        properties: "Sprzężenie kwaternionu ma następujące własności:",
+        properties: "Sprzężenie kwaternionu ma dwie własności:",
         why: "Pierwsza wynika stąd, że w iloczynie $q$ i kwaternionu sprzężonego nie zostaje część wektorowa: dwie przeskalowane kopie $\\mathbf{v}$ się znoszą, a $\\mathbf{v}\\times\\mathbf{v} = \\mathbf{0}$. W odwrotnej kolejności dzieje się to samo.",
         order:
           "Druga odwraca kolejność czynników, tak jak transpozycja dla macierzy, $(AB)^T = B^T A^T$. To cena nieprzemiennego mnożenia; ta sama reguła wróci przy kwaternionie odwrotnym.",
@@ -163,7 +163,7 @@ export const pl = {
       title: "Kwaternion znormalizowany",
       paragraphs: {
         definition:
-          "Dzieląc niezerowy kwaternion przez jego normę, dostajemy kwaternion o normie jeden. Kwaternion $q'$ nazywamy znormalizowanym, gdy",
+          "Dzieląc niezerowy kwaternion przez jego normę, dostajemy kwaternion o normie jeden. Kwaternion $q'$ nazywamy **znormalizowanym**, gdy",
         example: "Dla przykładu z wykładu:",
         practice:
           "W praktyce to właśnie kwaternion znormalizowany program przechowuje jako orientację. Po wielu mnożeniach błędy zaokrągleń powoli oddalają $|q|$ od jedynki, a ponowna normalizacja kosztuje 4 mnożenia, 3 dodawania, jeden pierwiastek i 4 dzielenia — dużo mniej niż naprawianie macierzy obrotu. Kwaternion zerowy nie ma postaci znormalizowanej.",
