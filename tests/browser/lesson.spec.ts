@@ -162,3 +162,28 @@ test("the language switch changes the text and <html lang>, keeping the figures'
   await expect(again.locator('input[type="text"]').first()).toHaveValue(/^\[3, 1i/);
   expect(problems.list).toEqual([]);
 });
+
+test("a link in Contents lands on its section, though figures and exercises grow the page on the way", async ({
+  page,
+  problems,
+}) => {
+  test.setTimeout(120_000);
+  // Smooth scrolling allowed: the reader's default, and the case that went wrong.
+  await page.emulateMedia({ reducedMotion: "no-preference" });
+  await page.goto("./?lang=en");
+  for (const id of ["rotation", "slerp"]) {
+    await page.locator(`.lesson-toc a[href="#${id}"]`).click();
+    // Until the page has stopped growing and scrolling: what was passed has mounted by then.
+    let last = "";
+    for (;;) {
+      await page.waitForTimeout(700);
+      const now = await page.evaluate(() => `${document.body.scrollHeight} ${window.scrollY}`);
+      if (now === last) break;
+      last = now;
+    }
+    const top = await page.locator(`#${id}`).evaluate((section) => section.getBoundingClientRect().top);
+    expect(top, `#${id} from the top of the window`).toBeGreaterThanOrEqual(0);
+    expect(top, `#${id} from the top of the window`).toBeLessThan(40);
+  }
+  expect(problems.list).toEqual([]);
+});
