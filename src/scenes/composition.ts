@@ -22,7 +22,7 @@ import {
 } from "./axis-angle";
 import { type CompositionCosts, compositionCosts, type OperationCounts } from "./composition-counts";
 import type { TimingResult } from "./composition-timing";
-import { button, el, vectorField } from "./controls";
+import { button, el, setAvailable, vectorField } from "./controls";
 import type COMPOSITION_FORMULAS from "./formulas/composition";
 import compositionFormulas from "./formulas/composition.ts?prerendered";
 import { numberValues, type Prerendered, quaternionValues, showLiveFormula } from "./live-tex";
@@ -599,7 +599,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
 
     // ------------------------------------------------------------------ behaviour
     async function measure(): Promise<void> {
-      measureButton.disabled = true;
+      setAvailable(measureButton, false);
       timingOutput.textContent = text.measuring("0%");
       try {
         // The timing code loads when a reader asks for a measurement: most never do, and an
@@ -615,7 +615,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
         });
         if (result) timingOutput.textContent = describeTiming(result, lang);
       } finally {
-        measureButton.disabled = false;
+        setAvailable(measureButton, true);
       }
     }
 

@@ -245,6 +245,37 @@ export function button(
   attributes: Record<string, string> = {},
 ): HTMLButtonElement {
   const b = el("button", { type: "button", ...attributes }, label);
-  b.addEventListener("click", onClick);
+  b.addEventListener("click", () => {
+    if (isAvailable(b)) onClick();
+  });
   return b;
+}
+
+/**
+ * Makes a button unavailable with `aria-disabled`, not `disabled`: a disabled button that has
+ * the keyboard focus drops it to <body>, and a keyboard user must Tab again from the top of the
+ * page (as when Step forward reaches the end). This one keeps the focus, is announced as
+ * unavailable, looks dimmed (the CSS matches `[aria-disabled="true"]`) and `button` ignores
+ * its clicks.
+ */
+export function setAvailable(control: HTMLButtonElement, available: boolean): void {
+  if (available) control.removeAttribute("aria-disabled");
+  else control.setAttribute("aria-disabled", "true");
+}
+
+export function isAvailable(control: HTMLButtonElement): boolean {
+  return !control.disabled && control.getAttribute("aria-disabled") !== "true";
+}
+
+/**
+ * Hides `element`; if it has the keyboard focus, the focus moves to `next` first, so that it
+ * does not drop to <body>.
+ */
+export function hideKeepingFocus(
+  element: HTMLElement,
+  hidden: boolean,
+  next: () => HTMLElement | null,
+): void {
+  if (hidden && element.ownerDocument.activeElement === element) next()?.focus();
+  element.hidden = hidden;
 }

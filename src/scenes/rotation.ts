@@ -16,7 +16,16 @@ import { roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { add3, dot3, norm3, scale3, sub3 } from "../math/vec3";
 import { formatVector } from "./axis-angle";
-import { button, el, type Field, slider, toggle, vectorField } from "./controls";
+import {
+  button,
+  el,
+  type Field,
+  hideKeepingFocus,
+  setAvailable,
+  slider,
+  toggle,
+  vectorField,
+} from "./controls";
 import type ROTATION_FORMULAS from "./formulas/rotation";
 import rotationFormulas from "./formulas/rotation.ts?prerendered";
 import {
@@ -468,8 +477,8 @@ export function createRotationScene(
     trail.setProgress(progress);
     ghost.visible = progress < 1;
     showProgressText();
-    backButton.disabled = progress <= 0;
-    forwardButton.disabled = progress >= 1;
+    setAvailable(backButton, progress > 0);
+    setAvailable(forwardButton, progress < 1);
     view.requestRender();
   }
 
@@ -516,7 +525,8 @@ export function createRotationScene(
           : kind === "whole-turn"
             ? text.wholeTurn(roundedNumber(state.angleDeg, 1), n.first, n.sandwich)
             : text.zeroVector;
-    tryButton.hidden = kind !== "perpendicular";
+    // After "Try p", p is no longer perpendicular and the button goes: the focus goes to p's field.
+    hideKeepingFocus(tryButton, kind !== "perpendicular", () => pField.element.querySelector("input"));
     if (kind === "perpendicular") tryButton.textContent = text.tryP(formatVector(suggestedP(state)));
     resultNote.textContent = text.result(n.sandwich, formatVector(numbers.rotated));
     math.refresh();

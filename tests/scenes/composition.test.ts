@@ -284,14 +284,19 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     const measure = [...container.querySelectorAll("button")].find((b) => b.textContent === "Measure");
     if (!measure) throw new Error("no Measure button");
     timing.result = { compositions: 5_000_000, quaternionNs: 5, matrixNs: 7.5, ratio: 1.5, maxDifference: 0 };
+    measure.focus();
     measure.click();
-    expect(measure.disabled).toBe(true);
-    // The timing code loads on the first click.
+    // Unavailable while it runs, but still focused: a disabled button would drop the focus.
+    expect(measure.getAttribute("aria-disabled")).toBe("true");
+    expect(document.activeElement).toBe(measure);
+    measure.click();
+    // The timing code loads on the first click; the second click, during the run, is ignored.
     await vi.waitFor(() => expect(timing.calls).toHaveLength(1));
     const output = container.querySelector(".cmp-timing-result");
     expect(output?.textContent).toBe("Measuring… 50% done.");
     timing.release();
-    await vi.waitFor(() => expect(measure.disabled).toBe(false));
+    await vi.waitFor(() => expect(measure.hasAttribute("aria-disabled")).toBe(false));
+    expect(timing.calls).toHaveLength(1);
     expect(output?.textContent).toContain("1.50× as long");
   });
 

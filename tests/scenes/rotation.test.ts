@@ -330,9 +330,14 @@ describe("the scene without WebGL", () => {
       b.textContent?.startsWith("Try p"),
     );
     expect(tryButton?.textContent).toBe("Try p = (1, 0, 1)");
+    tryButton?.focus();
     tryButton?.click();
     expect(readout?.textContent).toBe("p = (1, 0, 1) rotated by 90° about (0, 0, 1) gives (0, 1, 1)");
     expect(tryButton?.hidden).toBe(true);
+    // The focus went with it to p's field, not to <body>.
+    const focused = document.activeElement;
+    expect(focused?.tagName).toBe("INPUT");
+    expect(focused?.closest(".field")?.textContent).toContain("Vector p");
   });
 
   it("dispose empties the container", () => {
@@ -368,17 +373,23 @@ describe("the scene with a (fake) renderer", () => {
     expect(env.frames.runAll()).toBe(1);
   });
 
-  it("steps through the turn in eighths, with the buttons disabled at the ends", () => {
+  it("steps through the turn in eighths, the buttons unavailable at the ends but keeping the focus", () => {
     const env = fakeEnvironment({ reducedMotion: true });
     mount("en", { angleDeg: 80 }, env);
     const back = buttonNamed("Step back");
     const forward = buttonNamed("Step forward");
-    expect(forward.disabled).toBe(true);
+    const unavailable = (b: HTMLButtonElement) => b.getAttribute("aria-disabled") === "true";
+    expect(unavailable(forward)).toBe(true);
+    forward.click();
+    expect(progress()).toBe("Shown: 80° of 80°");
+    back.focus();
     back.click();
     expect(progress()).toBe("Shown: 70° of 80°");
+    expect(unavailable(forward)).toBe(false);
     for (let n = 0; n < 10; n++) back.click();
     expect(progress()).toBe("Shown: 0° of 80°");
-    expect(back.disabled).toBe(true);
+    expect(unavailable(back)).toBe(true);
+    expect(document.activeElement).toBe(back);
     forward.click();
     forward.click();
     expect(progress()).toBe("Shown: 20° of 80°");

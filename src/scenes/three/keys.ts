@@ -7,7 +7,7 @@
  * the keys press those buttons, so a key does exactly what the button does.
  */
 import type { Bilingual, Lang } from "../../i18n/lang";
-import { el } from "../controls";
+import { el, isAvailable } from "../controls";
 import type { ThreeView } from "./view";
 
 const HINT: Bilingual<{ steps: string; play: string }> = {
@@ -32,7 +32,7 @@ function isTyping(target: EventTarget | null): boolean {
 export function bindAnimationKeys(container: HTMLElement, view: ThreeView, lang: Lang): () => void {
   const press = (action: string): boolean => {
     const button = container.querySelector<HTMLButtonElement>(`button[data-action="${action}"]`);
-    if (!button || button.disabled) return false;
+    if (!button || !isAvailable(button)) return false;
     button.click();
     return true;
   };
