@@ -216,18 +216,23 @@ class Reader {
   }
 }
 
+/** The longest fragment a message quotes: a 5000-digit number would otherwise fill the page. */
+const MAX_FRAGMENT = 24;
+
 /**
  * The fragment named in the message: the unreadable part when the reader knows where it ends
- * (a number, a word, a term), otherwise the next word-ish run from where reading stopped.
+ * (a number, a word, a term), otherwise the next word-ish run from where reading stopped; cut
+ * to MAX_FRAGMENT characters.
  */
 function parseError(text: string, position: number, reason: string, end?: number): QuaternionError {
   const tail = text.slice(position);
-  const fragment =
+  const whole =
     end !== undefined
       ? text.slice(position, end).trim()
       : tail === ""
         ? ""
         : (/^\S{1,12}/.exec(tail.trimStart())?.[0] ?? tail.slice(0, 12));
+  const fragment = whole.length > MAX_FRAGMENT ? `${whole.slice(0, MAX_FRAGMENT)}…` : whole;
   const where = fragment === "" ? "at the end" : `at "${fragment}" (position ${position + 1})`;
   const shown = text.length > 40 ? `${text.slice(0, 40)}…` : text;
   return new QuaternionError(

@@ -138,6 +138,16 @@ describe("parse refuses everything else, naming the unreadable part", () => {
     expect(error.message).toContain("position 5");
   });
 
+  it("quotes a long unreadable part shortened too", () => {
+    // A number too long to be a double's exact digits, so the reader names all of it.
+    const digits = "1".repeat(5000);
+    for (const text of [`[2, ${digits}i`, `[2, 3i + ${digits}]`]) {
+      const error = expectQuaternionError(() => Quaternion.parse(text), "parse", /^1+…$/);
+      expect(error.message.length, text.slice(0, 12)).toBeLessThan(160);
+      expect(error.detail.length).toBeLessThanOrEqual(25);
+    }
+  });
+
   it("never treats the input as anything but text", () => {
     const error = expectQuaternionError(
       () => Quaternion.parse("<img src=x onerror=alert(1)>"),
