@@ -13,7 +13,7 @@
  */
 import { describeError } from "../i18n/errors";
 import type { Lang } from "../i18n/lang";
-import { roundedNumber } from "../math/notation";
+import { MAX_COMPONENT, roundedNumber, showsAsZeroVector } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import type { SceneId } from "../scenes/registry";
 
@@ -35,8 +35,8 @@ interface Param {
   readonly write: Writer;
 }
 
-/** Largest magnitude accepted for a vector component or a number: beyond it, the figures' own fields refuse. */
-const LIMIT = 1e6;
+/** Largest magnitude accepted for a vector component or a number, as the figures' own fields. */
+const LIMIT = MAX_COMPONENT;
 
 class ParamError extends Error {}
 
@@ -55,12 +55,8 @@ function readNumberList(text: string, count: number, lang: Lang): number[] {
   if (parts.length !== count || !values.every((v) => Number.isFinite(v) && Math.abs(v) <= LIMIT)) {
     message(
       lang,
-      count === 1
-        ? `oczekiwano jednej liczby (co najwyżej ${LIMIT} co do wartości bezwzględnej)`
-        : `oczekiwano ${count} liczb rozdzielonych przecinkami (każda co najwyżej ${LIMIT} co do wartości bezwzględnej)`,
-      count === 1
-        ? `expected one number (at most ${LIMIT} in absolute value)`
-        : `expected ${count} numbers separated by commas (each at most ${LIMIT} in absolute value)`,
+      `oczekiwano ${count} liczb rozdzielonych przecinkami (każda co najwyżej ${LIMIT} co do wartości bezwzględnej)`,
+      `expected ${count} numbers separated by commas (each at most ${LIMIT} in absolute value)`,
     );
   }
   return values;
@@ -68,34 +64,59 @@ function readNumberList(text: string, count: number, lang: Lang): number[] {
 
 const vector: Reader = (text, lang) => readNumberList(text, 3, lang) as unknown as Vec3;
 
+/** As the figures' axis fields: not zero, nor so short that it prints as (0, 0, 0). */
+function refuseZeroAxis(v: readonly number[], lang: Lang): void {
+  if (showsAsZeroVector(v))
+    message(
+      lang,
+      "oś obrotu nie może być wektorem zerowym (choć jedna składowa co najmniej 0,001 co do wartości bezwzględnej)",
+      "the axis cannot be the zero vector (at least one component of 0.001 or more in absolute value)",
+    );
+}
+
 const axis: Reader = (text, lang) => {
   const v = readNumberList(text, 3, lang);
-  if (v.every((c) => c === 0))
-    message(lang, "oś obrotu nie może być wektorem zerowym", "the axis cannot be the zero vector");
+  refuseZeroAxis(v, lang);
   return v;
 };
 
+/**
+ * One number that `within` accepts. Unreadable text gets the same message as a number out of
+ * range, the one that says what the parameter takes.
+ */
+function readNumber(
+  text: string,
+  lang: Lang,
+  within: (n: number) => boolean,
+  pl: string,
+  en: string,
+): number {
+  let n = Number.NaN;
+  try {
+    [n] = readNumberList(text, 1, lang);
+  } catch {
+    // Said below, with the range.
+  }
+  if (!within(n)) message(lang, pl, en);
+  return n;
+}
+
 function degrees(maxDeg: number): Reader {
-  return (text, lang) => {
-    const [angle] = readNumberList(text, 1, lang);
-    if (Math.abs(angle) > maxDeg) {
-      message(
-        lang,
-        `kąt w stopniach od −${maxDeg} do ${maxDeg}`,
-        `an angle in degrees from −${maxDeg} to ${maxDeg}`,
-      );
-    }
-    return angle;
-  };
+  return (text, lang) =>
+    readNumber(
+      text,
+      lang,
+      (angle) => Math.abs(angle) <= maxDeg,
+      `kąt w stopniach od −${maxDeg} do ${maxDeg}`,
+      `an angle in degrees from −${maxDeg} to ${maxDeg}`,
+    );
 }
 
 function rotation(maxDeg: number): Reader {
   return (text, lang) => {
     const values = readNumberList(text, 4, lang);
     const [x, y, z, angle] = values;
-    if (x === 0 && y === 0 && z === 0) {
-      message(lang, "oś obrotu nie może być wektorem zerowym", "the axis cannot be the zero vector");
-    }
+    refuseZeroAxis([x, y, z], lang);
     if (Math.abs(angle) > maxDeg) {
       message(
         lang,
@@ -125,11 +146,14 @@ const quaternionText: Reader = (text, lang) => {
 };
 
 function numberIn(min: number, max: number): Reader {
-  return (text, lang) => {
-    const [n] = readNumberList(text, 1, lang);
-    if (n < min || n > max) message(lang, `liczba od ${min} do ${max}`, `a number from ${min} to ${max}`);
-    return n;
-  };
+  return (text, lang) =>
+    readNumber(
+      text,
+      lang,
+      (n) => n >= min && n <= max,
+      `liczba od ${min} do ${max}`,
+      `a number from ${min} to ${max}`,
+    );
 }
 
 const flag: Reader = (text, lang) => {

@@ -19,9 +19,13 @@ export function describeError(error: unknown, lang: Lang): string {
       case "zero-quaternion":
         return "Kwaternion zerowy nie ma odwrotności ani kierunku: podaj kwaternion niezerowy.";
       case "zero-axis":
-        return "Oś obrotu nie może być wektorem zerowym.";
+        return "Oś obrotu nie może być wektorem zerowym: podaj choć jedną składową równą co najmniej 0,001 co do wartości bezwzględnej.";
       case "non-finite":
-        return "Liczby muszą być skończone (bez NaN i nieskończoności) i nie za duże.";
+        return d === "empty"
+          ? "Wpisz liczbę w każde pole."
+          : d === "too-large"
+            ? "Każda liczba może mieć co najwyżej 1 000 000 co do wartości bezwzględnej."
+            : "Liczby muszą być skończone (bez NaN i nieskończoności) i nie za duże.";
     }
   }
   switch (error.code) {
@@ -32,8 +36,12 @@ export function describeError(error: unknown, lang: Lang): string {
     case "zero-quaternion":
       return "The zero quaternion has no inverse and no direction: enter a non-zero quaternion.";
     case "zero-axis":
-      return "The rotation axis cannot be the zero vector.";
+      return "The rotation axis cannot be the zero vector: give at least one component of 0.001 or more in absolute value.";
     case "non-finite":
-      return "Numbers must be finite (no NaN or infinity) and not too large.";
+      return d === "empty"
+        ? "Enter a number in every field."
+        : d === "too-large"
+          ? "Each number can be at most 1,000,000 in absolute value."
+          : "Numbers must be finite (no NaN or infinity) and not too large.";
   }
 }

@@ -45,6 +45,18 @@ export function roundedNumber(n: number, digits = 3): string {
   return text === "-0" || Object.is(Number(text), -0) ? "0" : text;
 }
 
+/** The largest magnitude a figure's number field or URL parameter takes for one number. */
+export const MAX_COMPONENT = 1e6;
+
+/**
+ * Whether every component of `v` shows as 0 at `digits` decimals, as the figures print vectors.
+ * Such an axis is refused as if it were zero: its direction is real, but a reader would see
+ * "about (0, 0, 0)".
+ */
+export function showsAsZeroVector(v: readonly number[], digits = 3): boolean {
+  return v.every((c) => roundedNumber(c, digits) === "0");
+}
+
 function roundedSigned(n: number, digits: number): string {
   const text = roundedNumber(n, digits);
   return text.startsWith("-") ? `- ${text.slice(1)}` : `+ ${text}`;

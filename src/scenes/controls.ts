@@ -8,6 +8,7 @@
  */
 import { describeError } from "../i18n/errors";
 import type { Lang } from "../i18n/lang";
+import { MAX_COMPONENT, showsAsZeroVector } from "../math/notation";
 import { Quaternion, QuaternionError, type Vec3 } from "../math/quaternion";
 
 let nextId = 0;
@@ -100,8 +101,9 @@ export function quaternionField(options: FieldOptions<Quaternion>): Field<Quater
 }
 
 /**
- * Three number inputs x, y, z in a fieldset. `nonZero` refuses the zero vector (an axis).
- * Components are read with Number(), so "1e3" works and "abc" or "" is refused.
+ * Three number inputs x, y, z in a fieldset. `nonZero` refuses the zero vector (an axis), and
+ * an axis so short that it prints as (0, 0, 0). Components are read with Number(), so "1e3"
+ * works and "abc" or "" is refused, each with its own message.
  */
 export function vectorField(options: FieldOptions<Vec3> & { nonZero?: boolean; step?: number }): Field<Vec3> {
   const id = uniqueId("v");
@@ -119,12 +121,16 @@ export function vectorField(options: FieldOptions<Vec3> & { nonZero?: boolean; s
     return input;
   });
   const read = (): Vec3 => {
-    const values = inputs.map((input) => (input.value.trim() === "" ? Number.NaN : Number(input.value)));
-    if (!values.every(Number.isFinite) || values.some((v) => Math.abs(v) > 1e6)) {
-      throw new QuaternionError("non-finite", "vector", "Vector components must be finite numbers");
+    // A number input's value is "" for an empty field and for text the browser cannot read.
+    if (inputs.some((input) => input.value.trim() === "")) {
+      throw new QuaternionError("non-finite", "empty", "Every vector component needs a number");
+    }
+    const values = inputs.map((input) => Number(input.value));
+    if (!values.every(Number.isFinite) || values.some((v) => Math.abs(v) > MAX_COMPONENT)) {
+      throw new QuaternionError("non-finite", "too-large", "Vector components must be finite numbers");
     }
     const v: Vec3 = [values[0], values[1], values[2]];
-    if (options.nonZero && v.every((c) => c === 0)) {
+    if (options.nonZero && showsAsZeroVector(v)) {
       throw new QuaternionError("zero-axis", "axis", "The axis must not be the zero vector");
     }
     return v;

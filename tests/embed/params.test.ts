@@ -68,11 +68,27 @@ describe("bad parameters: a message in the page's language, the parameter left o
     }
   });
 
-  test("the message asks for one number or for a list, as the parameter takes", () => {
-    expect(read("rotation", "angle=1,2").errors[0]).toContain("expected one number (");
-    expect(read("rotation", "angle=1,2", "pl").errors[0]).toContain("oczekiwano jednej liczby (");
+  test("the message says what the parameter takes, whether it is unreadable or out of range", () => {
+    for (const query of ["angle=abc", "angle=1,2", "angle=1000"]) {
+      expect(read("rotation", query).errors[0], query).toContain("an angle in degrees from −360 to 360");
+      expect(read("rotation", query, "pl").errors[0], query).toContain("kąt w stopniach od −360 do 360");
+    }
+    for (const query of ["t=abc", "t=5"])
+      expect(read("slerp", query).errors[0], query).toContain("a number from 0 to 1");
     expect(read("rotation", "p=1,2").errors[0]).toContain("expected 3 numbers separated by commas");
     expect(read("rotation", "p=1,2", "pl").errors[0]).toContain("oczekiwano 3 liczb rozdzielonych");
+  });
+
+  test("an axis that would print as (0, 0, 0) is refused like the zero vector", () => {
+    for (const query of ["axis=1e-300,0,0", "axis=0.0004,0,-0.0004"]) {
+      const { patch, errors } = read("rotation", query);
+      expect(patch, query).toEqual({});
+      expect(errors[0]).toContain("the axis cannot be the zero vector");
+    }
+    expect(read("noncommutative", "q1=1e-300,0,0,90").errors[0]).toContain(
+      "the axis cannot be the zero vector",
+    );
+    expect(read("rotation", "axis=0.001,0,0")).toEqual({ patch: { axis: [0.001, 0, 0] }, errors: [] });
   });
 
   test("one bad parameter does not spoil the good ones", () => {

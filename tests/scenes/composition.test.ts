@@ -255,8 +255,9 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     expect(instance.describe()).toContain("p = (1, 2, 0)");
     type(inputs[2], "abc");
     expect(inputs[2].getAttribute("aria-invalid")).toBe("true");
-    expect(container.querySelector(".cmp-vector [role='alert']")?.textContent).toContain(
-      "Liczby muszą być skończone",
+    // A number input holds "" for text it cannot read: the message asks for a number.
+    expect(container.querySelector(".cmp-vector [role='alert']")?.textContent).toBe(
+      "Wpisz liczbę w każde pole.",
     );
     expect(instance.getState().p).toEqual([1, 2, 0]);
   });

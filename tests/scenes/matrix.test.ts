@@ -188,7 +188,11 @@ describe("the scene", () => {
     type(axisInputs[0], "");
     const alert = container.querySelectorAll("fieldset")[0].querySelector<HTMLElement>('[role="alert"]');
     expect(alert?.hidden).toBe(false);
-    expect(alert?.textContent).toBe("Liczby muszą być skończone (bez NaN i nieskończoności) i nie za duże.");
+    expect(alert?.textContent).toBe("Wpisz liczbę w każde pole.");
+    type(axisInputs[0], "2e6");
+    expect(alert?.textContent).toBe(
+      "Każda liczba może mieć co najwyżej 1 000 000 co do wartości bezwzględnej.",
+    );
     expect(scene.getState()).toEqual(before);
   });
 

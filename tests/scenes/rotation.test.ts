@@ -278,8 +278,14 @@ describe("the scene without WebGL", () => {
     for (const input of axisInputs) type(input, "0");
     const alert = fieldset("Oś obrotu v̂").querySelector<HTMLElement>('[role="alert"]');
     expect(alert?.hidden).toBe(false);
-    expect(alert?.textContent).toBe("Oś obrotu nie może być wektorem zerowym.");
+    expect(alert?.textContent).toBe(
+      "Oś obrotu nie może być wektorem zerowym: podaj choć jedną składową równą co najmniej 0,001 co do wartości bezwzględnej.",
+    );
     expect(axisInputs[2].getAttribute("aria-invalid")).toBe("true");
+    // Nor one so short that the readout would print it as (0, 0, 0).
+    type(axisInputs[0], "1e-300");
+    expect(alert?.hidden).toBe(false);
+    expect(axisInputs[0].getAttribute("aria-invalid")).toBe("true");
     const pInput = fieldset("Wektor p").querySelector("input") as HTMLInputElement;
     for (const bad of ["", "abc", "<script>alert(1)</script>", "1e400", "NaN"]) {
       type(pInput, bad);
