@@ -101,14 +101,24 @@ function readNumber(
   return n;
 }
 
+/**
+ * `n` to `digits` decimals: a parameter holds no more digits than the figure prints, so that
+ * what it computes with is what a reader sees (angles to 0.1°, as the readouts; t to the
+ * slider's 0.01).
+ */
+const toDigits = (n: number, digits: number): number => Number(n.toFixed(digits));
+
 function degrees(maxDeg: number): Reader {
   return (text, lang) =>
-    readNumber(
-      text,
-      lang,
-      (angle) => Math.abs(angle) <= maxDeg,
-      `kąt w stopniach od −${maxDeg} do ${maxDeg}`,
-      `an angle in degrees from −${maxDeg} to ${maxDeg}`,
+    toDigits(
+      readNumber(
+        text,
+        lang,
+        (angle) => Math.abs(angle) <= maxDeg,
+        `kąt w stopniach od −${maxDeg} do ${maxDeg}`,
+        `an angle in degrees from −${maxDeg} to ${maxDeg}`,
+      ),
+      1,
     );
 }
 
@@ -124,7 +134,7 @@ function rotation(maxDeg: number): Reader {
         `the fourth number is an angle in degrees from −${maxDeg} to ${maxDeg}`,
       );
     }
-    return { axis: [x, y, z], angleDeg: angle };
+    return { axis: [x, y, z], angleDeg: toDigits(angle, 1) };
   };
 }
 
@@ -145,15 +155,17 @@ const quaternionText: Reader = (text, lang) => {
   }
 };
 
-function numberIn(min: number, max: number): Reader {
-  return (text, lang) =>
-    readNumber(
+function numberIn(min: number, max: number, digits?: number): Reader {
+  return (text, lang) => {
+    const n = readNumber(
       text,
       lang,
-      (n) => n >= min && n <= max,
+      (v) => v >= min && v <= max,
       `liczba od ${min} do ${max}`,
       `a number from ${min} to ${max}`,
     );
+    return digits === undefined ? n : toDigits(n, digits);
+  };
 }
 
 const flag: Reader = (text, lang) => {
@@ -207,7 +219,7 @@ export const SCENE_PARAMS: Record<SceneId, readonly Param[]> = {
   slerp: [
     p("q1", "qa", rotation(360), writeRotation),
     p("q2", "qb", rotation(360), writeRotation),
-    p("t", "t", numberIn(0, 1)),
+    p("t", "t", numberIn(0, 1, 2)),
     p("negate", "negateB", flag),
   ],
 };

@@ -91,6 +91,7 @@ export function axisAngleControls(options: {
     step: 1,
     value: current.angleDeg,
     unit: "°",
+    digits: 1, // as the readouts print angles
     onInput: (angleDeg) => {
       current = { axis: current.axis, angleDeg };
       options.onChange(current);

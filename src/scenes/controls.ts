@@ -8,7 +8,7 @@
  */
 import { describeError } from "../i18n/errors";
 import type { Lang } from "../i18n/lang";
-import { MAX_COMPONENT, showsAsZeroVector } from "../math/notation";
+import { MAX_COMPONENT, roundedNumber, showsAsZeroVector } from "../math/notation";
 import { Quaternion, QuaternionError, type Vec3 } from "../math/quaternion";
 
 let nextId = 0;
@@ -176,6 +176,11 @@ export function markScrollable(box: HTMLElement, label: string): boolean {
 }
 
 /** A range slider with its value shown beside it; arrow keys move it by `step`. */
+/**
+ * A range input with its value beside it. The value shown is the one set, not the range's own,
+ * which snaps to `step`: a URL's angle=12.3 shows "12.3°" as the readouts do, not "12°".
+ * `digits` decimals are shown (default: as many as `step` has).
+ */
 export function slider(options: {
   label: string;
   min: number;
@@ -183,8 +188,10 @@ export function slider(options: {
   step: number;
   value: number;
   unit?: string;
+  digits?: number;
   onInput: (value: number) => void;
 }): Field<number> {
+  const digits = options.digits ?? String(options.step).split(".")[1]?.length ?? 0;
   const id = uniqueId("s");
   const input = el("input", {
     id,
@@ -193,19 +200,23 @@ export function slider(options: {
     max: String(options.max),
     step: String(options.step),
   });
-  input.value = String(options.value);
+  let current = options.value;
+  input.value = String(current);
   // One text node, rewritten in place: while a figure plays, the slider moves every frame, and
   // replacing the node (textContent) would also make the page restyle it each time.
   const shown = document.createTextNode("");
   const output = el("output", { for: id }, shown);
   const show = (): void => {
-    shown.data = `${input.value}${options.unit ?? ""}`;
-    input.setAttribute("aria-valuetext", shown.data);
+    const text = `${roundedNumber(current, digits)}${options.unit ?? ""}`;
+    if (text === shown.data) return;
+    shown.data = text;
+    input.setAttribute("aria-valuetext", text);
   };
   show();
   input.addEventListener("input", () => {
+    current = Number(input.value);
     show();
-    options.onInput(Number(input.value));
+    options.onInput(current);
   });
   const element = el(
     "div",
@@ -219,7 +230,8 @@ export function slider(options: {
     set(value) {
       // Animations set the slider every frame, mostly to the value it already shows; writing
       // the same text again would still lay out and repaint it each time.
-      if (input.value === String(value)) return;
+      if (value === current) return;
+      current = value;
       input.value = String(value);
       show();
     },

@@ -256,6 +256,7 @@ export function createMatrixScene(
     step: 1,
     value: state.angleDeg,
     unit: "°",
+    digits: 1, // as the readouts print angles
     onInput: (angleDeg) => setState({ ...state, angleDeg }),
   });
   const pField: Field<Vec3> = vectorField({

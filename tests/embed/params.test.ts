@@ -35,6 +35,13 @@ describe("reading the documented examples", () => {
     });
   });
 
+  test("numbers keep the digits the figures print: angles to 0.1°, t to 0.01", () => {
+    expect(read("rotation", "angle=12.345").patch).toEqual({ angleDeg: 12.3 });
+    expect(read("composition", "q1=1,0,0,-44.96").patch).toEqual({ q1: { axis: [1, 0, 0], angleDeg: -45 } });
+    expect(read("slerp", "t=0.123456").patch).toEqual({ t: 0.12 });
+    expect(read("product", "lambda=0.123456").patch).toEqual({ lambda: 0.123456 });
+  });
+
   test("absent parameters are simply left out", () => {
     expect(read("rotation", "")).toEqual({ patch: {}, errors: [] });
   });

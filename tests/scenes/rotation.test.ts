@@ -249,6 +249,16 @@ describe("the scene without WebGL", () => {
     expect(readout?.textContent).toBe("p = (1, 0, 0) obrócony o 90° wokół osi (0, 0, 1) daje (0, 1, 0)");
   });
 
+  it("the slider shows the angle the readout states, also one between its steps", () => {
+    const { scene, readout } = mount("en", { angleDeg: 12.3 });
+    const output = container.querySelector(".slider-field output");
+    expect(output?.textContent).toBe("12.3°");
+    expect(container.querySelector('input[type="range"]')?.getAttribute("aria-valuetext")).toBe("12.3°");
+    expect(readout?.textContent).toContain("rotated by 12.3°");
+    scene.setState({ angleDeg: 45 });
+    expect(output?.textContent).toBe("45°");
+  });
+
   it("the angle slider, the fields and the toggle change state, numbers and readout", () => {
     const { scene, readout, changes } = mount("en");
     const range = container.querySelector<HTMLInputElement>('input[type="range"]');
