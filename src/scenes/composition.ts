@@ -432,6 +432,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
     const figure = el("div", { class: "rf-figure cmp-figure" });
     const view = new ThreeView(figure, {
       label: text.canvasLabel,
+      lang,
       fallbackText: text.noWebGL,
       // Looking a little down on the upper half, where p travels by default.
       camera: { position: [4.6, 3.0, 3.1], target: [0, 0, 0.35] },

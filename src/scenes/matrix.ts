@@ -219,6 +219,7 @@ export function createMatrixScene(
   ];
   const view = new ThreeView(figure, {
     label: text.canvasLabel,
+    lang,
     fallbackText: text.noWebGL,
     camera: { position: [3.7, 2.4, 2.1], target: [0, 0, 0.15] },
     narrowAspect: 1,

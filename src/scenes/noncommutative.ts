@@ -288,6 +288,7 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
     const airplanes = [new Airplane(), new Airplane()] as const;
     const view = new ThreeView(figure, {
       label: text.canvasLabel,
+      lang,
       fallbackText: text.noWebGL,
       aspect: SPLIT_ASPECT,
       narrowAspect: SPLIT_NARROW_ASPECT,

@@ -283,6 +283,7 @@ export function createRotationScene(
   }
   const view = new ThreeView(figure, {
     label: text.canvasLabel,
+    lang,
     fallbackText: text.noWebGL,
     camera: { position: [4.8, 3, 3], target: [0, 0, 0.25] },
     narrowAspect: 1,

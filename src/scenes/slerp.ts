@@ -279,6 +279,7 @@ export const slerpScene: SceneDefinition<SlerpState> = {
     const split = new SplitViews(text.captions);
     const view = new ThreeView(figure, {
       label: text.canvasLabel,
+      lang,
       fallbackText: text.noWebGL,
       aspect: SPLIT_ASPECT,
       narrowAspect: SPLIT_NARROW_ASPECT,

@@ -141,3 +141,27 @@ test("slerp's t slider follows Play at most 30 times a second and ends at 1", as
   for (let n = 1; n < moves.length - 1; n++) expect(moves[n][1] - moves[n - 1][1]).toBeGreaterThan(29);
   expect(problems.list).toEqual([]);
 });
+
+test("a keyboard user reaches the 3D view with Tab and turns it with the arrow keys", async ({
+  page,
+  problems,
+}) => {
+  await page.emulateMedia({ reducedMotion: "reduce" });
+  await page.goto("./embed.html?scene=rotation&lang=en");
+  const canvas = page.locator('[data-scene="rotation"] canvas');
+  await expect.poll(async () => Number(await canvas.getAttribute("data-frames"))).toBeGreaterThan(0);
+  // Tab from the top of the page until the view has the focus.
+  for (let n = 0; n < 10; n++) {
+    await page.keyboard.press("Tab");
+    if (await page.locator(".three-stage").evaluate((stage) => stage === document.activeElement)) break;
+  }
+  await expect(page.locator(".three-stage")).toBeFocused();
+  const before = await canvas.screenshot();
+  const frames = Number(await canvas.getAttribute("data-frames"));
+  const scrolled = await page.evaluate(() => window.scrollY);
+  for (let n = 0; n < 3; n++) await page.keyboard.press("ArrowRight");
+  await expect.poll(async () => Number(await canvas.getAttribute("data-frames"))).toBeGreaterThan(frames);
+  expect(Buffer.compare(before, await canvas.screenshot()), "the picture turned").not.toBe(0);
+  expect(await page.evaluate(() => window.scrollY), "the arrows did not scroll the page").toBe(scrolled);
+  expect(problems.list).toEqual([]);
+});

@@ -25,6 +25,7 @@
  *
  *   const view = new ThreeView(container, {
  *     label: TEXT[lang].canvasLabel,          // what the picture shows, for screen readers
+ *     lang,                                   // for the view's own words (its keys)
  *     fallbackText: TEXT[lang].noWebGL,       // "This 3D figure needs WebGL, which …"
  *     legend: [...axisLegendItems(lang), { colour: PALETTE.vector, label: "p" }],
  *   });
@@ -42,10 +43,12 @@
  */
 import { type Object3D, PerspectiveCamera, Scene, Vector3, Vector4, type WebGLRenderer } from "three";
 import type { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import type { Lang } from "../../i18n/lang";
 import type { Vec3 } from "../../math/vec3";
 import { el } from "../controls";
 import type { BudgetMember } from "./budget";
 import { pageEnvironment, type ViewEnvironment } from "./environment";
+import { KEYS_HINT, type OrbitLimits, orbitByKey } from "./keyboard-orbit";
 import { LabelBatch } from "./label-batch";
 import { isPixelSized } from "./labels";
 import { createLegend, type LegendItem } from "./legend";
@@ -56,6 +59,8 @@ import "./view.css";
 export interface ThreeViewOptions {
   /** What the picture shows, read by screen readers (the canvas is role="img"). */
   label: string;
+  /** The page's language, for the view's own words (how to turn it from the keyboard). */
+  lang: Lang;
   /** Shown instead of the canvas when WebGL is unavailable, in the page's language. */
   fallbackText: string;
   /** Width / height of the drawing; CSS clamps the height for phones and tall screens. */
@@ -85,6 +90,9 @@ export interface ThreeViewOptions {
 export type ViewStatus = "waiting" | "live" | "lost" | "unavailable" | "disposed";
 
 const DEFAULT_CAMERA_POSITION: Vec3 = [5.4, 3.2, 2.9];
+/** How near and far the camera may get, as multiples of its first distance (mouse and keys). */
+const MIN_DISTANCE = 0.4;
+const MAX_DISTANCE = 2.5;
 const MAX_PIXEL_RATIO = 2;
 
 /** Like `animate`, but the step gets Infinity: the state an animation must jump to. */
@@ -131,6 +139,11 @@ export class ThreeView {
     if (options.narrowAspect !== undefined) {
       this.element.style.setProperty("--three-aspect-narrow", String(options.narrowAspect));
     }
+    // Focusable, so that a reader without a mouse can turn it too (./keyboard-orbit.ts).
+    this.element.tabIndex = 0;
+    this.element.setAttribute("role", "group");
+    this.element.setAttribute("aria-label", KEYS_HINT[options.lang]);
+    this.element.setAttribute("aria-keyshortcuts", "ArrowLeft ArrowRight ArrowUp ArrowDown + - Home");
     this.root = el("div", { class: "three-view" }, this.element);
     if (options.legend && options.legend.length > 0) {
       this.legend = createLegend(options.legend);
@@ -156,6 +169,23 @@ export class ThreeView {
     };
 
     this.target = target;
+    const distance = this.camera.position.distanceTo(target);
+    const limits: OrbitLimits = {
+      minDistance: distance * MIN_DISTANCE,
+      maxDistance: distance * MAX_DISTANCE,
+      home: this.camera.position.clone(),
+    };
+    const onKey = (event: KeyboardEvent): void => {
+      if (event.target !== this.element || event.altKey || event.ctrlKey || event.metaKey) return;
+      if (this.state === "unavailable" || this.state === "disposed") return;
+      if (!orbitByKey(event.key, this.camera, this.target, limits)) return;
+      event.preventDefault(); // the arrows would scroll the page
+      this.controls?.update();
+      this.updatePixelScale();
+      this.requestRender();
+    };
+    this.element.addEventListener("keydown", onKey);
+    this.cleanups.push(() => this.element.removeEventListener("keydown", onKey));
     const onFirstGesture = (event: PointerEvent | WheelEvent): void => {
       if (event instanceof WheelEvent && !event.ctrlKey && !event.metaKey) return;
       void this.loadControls(event);
@@ -445,8 +475,8 @@ export class ThreeView {
       controls.enableDamping = false;
       controls.enablePan = false;
       const distance = this.camera.position.distanceTo(this.target);
-      controls.minDistance = distance * 0.4;
-      controls.maxDistance = distance * 2.5;
+      controls.minDistance = distance * MIN_DISTANCE;
+      controls.maxDistance = distance * MAX_DISTANCE;
       controls.update();
       controls.addEventListener("change", () => {
         // A zoom changes how big a pixel is at the target; a turn does not, but is as cheap.
@@ -468,6 +498,9 @@ export class ThreeView {
     this.scheduler.stop();
     this.controls?.disconnect();
     this.element.classList.add("three-stage-fallback");
+    // Nothing to turn: the explanation is plain text.
+    for (const name of ["tabindex", "role", "aria-label", "aria-keyshortcuts"])
+      this.element.removeAttribute(name);
     this.element.replaceChildren(el("p", { class: "three-fallback" }, this.fallbackText));
     if (this.legend) this.legend.hidden = true;
   }

@@ -1,6 +1,7 @@
 // @vitest-environment happy-dom
 import { BoxGeometry, Mesh, MeshBasicMaterial, Vector3, type Vector4, type WebGLRenderer } from "three";
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
+import { KEYS_HINT, TILT_STEP, TURN_STEP, ZOOM_FACTOR } from "../../../src/scenes/three/keyboard-orbit";
 import { LabelBatch } from "../../../src/scenes/three/label-batch";
 import { Label } from "../../../src/scenes/three/labels";
 import { ThreeView, type ThreeViewOptions } from "../../../src/scenes/three/view";
@@ -31,6 +32,7 @@ function makeView(
 ): ThreeView {
   return new ThreeView(container, {
     label: "A test figure",
+    lang: "en",
     fallbackText: FALLBACK,
     legend: [{ colour: "#d55e00", label: "x axis" }],
     environment: env.environment,
@@ -230,6 +232,101 @@ describe("ThreeView: orbiting", () => {
     other.dispose();
     await loading;
     expect(other.controls).toBeUndefined();
+  });
+});
+
+describe("ThreeView: turning from the keyboard", () => {
+  const key = (view: ThreeView, name: string): KeyboardEvent => {
+    const event = new KeyboardEvent("keydown", { key: name, bubbles: true, cancelable: true });
+    view.element.dispatchEvent(event);
+    return event;
+  };
+  const offset = (view: ThreeView) => view.camera.position.clone().sub(view.target);
+
+  it("is focusable and says which keys turn it, in the page's language", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env, { lang: "pl" });
+    expect(view.element.tabIndex).toBe(0);
+    expect(view.element.getAttribute("role")).toBe("group");
+    expect(view.element.getAttribute("aria-label")).toBe(KEYS_HINT.pl);
+    expect(view.element.getAttribute("aria-keyshortcuts")).toContain("ArrowLeft");
+  });
+
+  it("← and → turn the camera about the up axis by a step, keeping its distance and height", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env, { camera: { position: [4, 3, 2], target: [0, 0, 0.5] } });
+    env.setVisible(view.element, true);
+    env.frames.runAll();
+    const drawn = view.framesDrawn;
+    const before = offset(view);
+    const event = key(view, "ArrowRight");
+    expect(event.defaultPrevented, "the page does not scroll").toBe(true);
+    const after = offset(view);
+    expect(after.length()).toBeCloseTo(before.length(), 12);
+    expect(after.z).toBeCloseTo(before.z, 12);
+    const turned = Math.atan2(after.y, after.x) - Math.atan2(before.y, before.x);
+    expect(turned).toBeCloseTo(TURN_STEP, 12);
+    key(view, "ArrowLeft");
+    expect(offset(view).distanceTo(before)).toBeLessThan(1e-12);
+    env.frames.runAll();
+    expect(view.framesDrawn).toBe(drawn + 1);
+    // The camera looks at the target after every move.
+    const looking = new Vector3();
+    view.camera.getWorldDirection(looking);
+    expect(looking.angleTo(offset(view).negate())).toBeLessThan(1e-9);
+  });
+
+  it("↑ and ↓ tilt over and under the target, never past the poles", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env, { camera: { position: [4, 0, 0], target: [0, 0, 0] } });
+    const up = new Vector3(0, 0, 1);
+    key(view, "ArrowUp");
+    expect(offset(view).angleTo(up)).toBeCloseTo(Math.PI / 2 - TILT_STEP, 12);
+    for (let n = 0; n < 30; n++) key(view, "ArrowUp");
+    expect(offset(view).angleTo(up)).toBeCloseTo((5 * Math.PI) / 180, 12);
+    for (let n = 0; n < 40; n++) key(view, "ArrowDown");
+    expect(offset(view).angleTo(up)).toBeCloseTo(Math.PI - (5 * Math.PI) / 180, 12);
+    expect(offset(view).length()).toBeCloseTo(4, 12);
+  });
+
+  it("+ and − zoom within the mouse's limits, and Home puts the camera back", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env, { camera: { position: [4, 0, 0], target: [0, 0, 0] } });
+    key(view, "+");
+    expect(offset(view).length()).toBeCloseTo(4 * ZOOM_FACTOR, 12);
+    for (let n = 0; n < 20; n++) key(view, "+");
+    expect(offset(view).length()).toBeCloseTo(4 * 0.4, 12);
+    for (let n = 0; n < 20; n++) key(view, "-");
+    expect(offset(view).length()).toBeCloseTo(4 * 2.5, 12);
+    key(view, "ArrowLeft");
+    key(view, "Home");
+    expect(view.camera.position.toArray()).toEqual([4, 0, 0]);
+  });
+
+  it("leaves other keys, modified keys and keys from inside to the page", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env, { camera: { position: [4, 0, 0], target: [0, 0, 0] } });
+    expect(key(view, "k").defaultPrevented).toBe(false);
+    const withCtrl = new KeyboardEvent("keydown", {
+      key: "ArrowLeft",
+      ctrlKey: true,
+      bubbles: true,
+      cancelable: true,
+    });
+    view.element.dispatchEvent(withCtrl);
+    expect(withCtrl.defaultPrevented).toBe(false);
+    const inner = document.createElement("button");
+    view.element.append(inner);
+    inner.dispatchEvent(new KeyboardEvent("keydown", { key: "ArrowLeft", bubbles: true, cancelable: true }));
+    expect(view.camera.position.toArray()).toEqual([4, 0, 0]);
+  });
+
+  it("without WebGL it is plain text, not a focusable view", () => {
+    const env = fakeEnvironment({ webgl: false });
+    const view = makeView(env);
+    env.setVisible(view.element, true);
+    expect(view.element.hasAttribute("tabindex")).toBe(false);
+    expect(view.element.hasAttribute("role")).toBe(false);
   });
 });
 
