@@ -74,7 +74,13 @@ export function mountExercises(
   let linkedWidget: Widget | undefined;
 
   const placeholders = [...root.querySelectorAll<HTMLElement>("[data-exercise]")];
-  for (const container of placeholders) {
+  // A section's progress line goes under its last exercise only: two kinds in one section
+  // would otherwise show the same counts and reset button twice.
+  const sectionOf = (element: HTMLElement | undefined) => {
+    const kind = element?.dataset.exercise;
+    return isKindId(kind) ? kindInfo(kind).section : undefined;
+  };
+  placeholders.forEach((container, n) => {
     const kind = container.dataset.exercise;
     if (!isKindId(kind)) {
       const message = el(
@@ -84,18 +90,19 @@ export function mountExercises(
       );
       container.replaceChildren(message);
       cleanups.push(() => container.replaceChildren());
-      continue;
+      return;
     }
     const linked = kind === linkedKind && !widgets.has(kind);
     const linkedSeed = linked ? parseSeed(linkedSeedText) : undefined;
     const seed = linkedSeed ?? (widgets.has(kind) ? undefined : options.seeds?.get(kind)) ?? newSeed();
-    const widget = createWidget(container, kind, seed, { lang, text, progress, newSeed });
+    const showsProgress = sectionOf(placeholders[n + 1]) !== kindInfo(kind).section;
+    const widget = createWidget(container, kind, seed, { lang, text, progress, newSeed }, showsProgress);
     if (linked && linkedSeedText !== null && linkedSeed === undefined)
       widget.note(text.badSeed(linkedSeedText));
     if (linked) linkedWidget = widget;
     if (!widgets.has(kind)) widgets.set(kind, widget);
     cleanups.push(() => widget.dispose());
-  }
+  });
 
   for (const panel of root.querySelectorAll<HTMLElement>("[data-exercise-progress]")) {
     const dispose = createProgressPanel(panel, text, progress);
@@ -151,7 +158,13 @@ interface PartView {
   read(): PartAnswer;
 }
 
-function createWidget(container: HTMLElement, kind: KindId, initialSeed: number, context: Context): Widget {
+function createWidget(
+  container: HTMLElement,
+  kind: KindId,
+  initialSeed: number,
+  context: Context,
+  showsProgress: boolean,
+): Widget {
   const { lang, text, progress } = context;
   const info = kindInfo(kind);
   const titleId = uid("exercise-title");
@@ -174,10 +187,11 @@ function createWidget(container: HTMLElement, kind: KindId, initialSeed: number,
   const solutionSummary = el("summary", {}, text.showSolution);
   const solution = el("details", { class: "exercise-solution" }, solutionSummary, solutionBody);
   solution.hidden = true;
-  const footer = createProgressLine(text, progress, info.section);
+  const footer = showsProgress ? createProgressLine(text, progress, info.section) : undefined;
 
   container.classList.add("exercise");
-  container.replaceChildren(title, notes, statement, form, feedback, solution, footer.element);
+  container.replaceChildren(title, notes, statement, form, feedback, solution);
+  if (footer) container.append(footer.element);
 
   let problem: Problem;
   let parts: PartView[] = [];
@@ -309,7 +323,7 @@ function createWidget(container: HTMLElement, kind: KindId, initialSeed: number,
       form.removeEventListener("submit", onSubmit);
       form.removeEventListener("keydown", onKeydown);
       newButton.removeEventListener("click", onNew);
-      footer.dispose();
+      footer?.dispose();
       container.replaceChildren();
       container.classList.remove("exercise");
       for (const name of ["seed", "section", "problem", "state"]) delete container.dataset[name];

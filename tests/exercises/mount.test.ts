@@ -354,6 +354,17 @@ describe("progress", () => {
     pressEnter(firstField(box));
   }
 
+  it("shows a section's progress line once, under its last exercise", () => {
+    // sum-difference and scalar-multiple are both in "addition"; norm is a section of its own.
+    const root = page(["sum-difference", "scalar-multiple", "norm"]);
+    mount(root);
+    const lines = (kind: string) => exercise(root, kind).querySelectorAll(".exercise-progress").length;
+    expect([lines("sum-difference"), lines("scalar-multiple"), lines("norm")]).toEqual([0, 1, 1]);
+    expect(root.querySelectorAll(".exercise-progress button").length).toBe(2);
+    solve(root, "sum-difference");
+    expect(sectionCounts(exercise(root, "scalar-multiple"))).toBe("This section: 1 solved of 1 attempted.");
+  });
+
   it("is stored under one versioned key and survives a re-mount", () => {
     const root = page(["norm", "product", "rotation-q"], true);
     const first = mount(root, "en", "exercise=norm&seed=5");

@@ -19,7 +19,7 @@ const POLE_MARGIN = (5 * Math.PI) / 180;
 /** The view's accessible name for the keys, and the hint shown while it has the focus. */
 export const KEYS_HINT: Bilingual<string> = {
   en: "3D view: arrow keys turn it, + and − zoom, Home resets",
-  pl: "Widok 3D: strzałki obracają, + i − przybliżają i oddalają, Home przywraca",
+  pl: "Widok 3D: strzałki go obracają, + i − przybliżają i oddalają, Home przywraca widok początkowy",
 };
 
 export interface OrbitLimits {
