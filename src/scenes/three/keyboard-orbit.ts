@@ -5,7 +5,7 @@
  * with plain arrow keys, and loads on the first drag; this needs neither.
  */
 import { type PerspectiveCamera, Vector3 } from "three";
-import type { Bilingual } from "../../i18n/lang";
+import type { Bilingual, Lang } from "../../i18n/lang";
 
 /** One press of ← or →. */
 export const TURN_STEP = (15 * Math.PI) / 180;
@@ -21,6 +21,16 @@ export const KEYS_HINT: Bilingual<string> = {
   en: "3D view: arrow keys turn it, + and − zoom, Home resets",
   pl: "Widok 3D: strzałki go obracają, + i − przybliżają i oddalają, Home przywraca widok początkowy",
 };
+
+/** What makes a view's stage reachable and named for the keys above. */
+export function turnableAttributes(lang: Lang): Record<string, string> {
+  return {
+    tabindex: "0",
+    role: "group",
+    "aria-label": KEYS_HINT[lang],
+    "aria-keyshortcuts": "ArrowLeft ArrowRight ArrowUp ArrowDown + - Home",
+  };
+}
 
 export interface OrbitLimits {
   /** Nearest and farthest the camera may be from the target (as OrbitControls' limits). */

@@ -48,7 +48,7 @@ import type { Vec3 } from "../../math/vec3";
 import { el } from "../controls";
 import type { BudgetMember } from "./budget";
 import { pageEnvironment, type ViewEnvironment } from "./environment";
-import { KEYS_HINT, type OrbitLimits, orbitByKey } from "./keyboard-orbit";
+import { type OrbitLimits, orbitByKey, turnableAttributes } from "./keyboard-orbit";
 import { LabelBatch } from "./label-batch";
 import { isPixelSized } from "./labels";
 import { createLegend, type LegendItem } from "./legend";
@@ -107,6 +107,8 @@ export class ThreeView {
   readonly camera: PerspectiveCamera;
   /** What the camera looks at and orbits about. */
   readonly target: Vector3;
+  /** How near and far the camera may get, by mouse or keys, and where Home puts it. */
+  private readonly limits: OrbitLimits;
   /** Loaded on the first gesture that needs it (see above); undefined until then. */
   controls: OrbitControls | undefined;
   readonly resources = new ResourceTracker();
@@ -140,10 +142,8 @@ export class ThreeView {
       this.element.style.setProperty("--three-aspect-narrow", String(options.narrowAspect));
     }
     // Focusable, so that a reader without a mouse can turn it too (./keyboard-orbit.ts).
-    this.element.tabIndex = 0;
-    this.element.setAttribute("role", "group");
-    this.element.setAttribute("aria-label", KEYS_HINT[options.lang]);
-    this.element.setAttribute("aria-keyshortcuts", "ArrowLeft ArrowRight ArrowUp ArrowDown + - Home");
+    for (const [name, value] of Object.entries(turnableAttributes(options.lang)))
+      this.element.setAttribute(name, value);
     this.root = el("div", { class: "three-view" }, this.element);
     if (options.legend && options.legend.length > 0) {
       this.legend = createLegend(options.legend);
@@ -170,7 +170,7 @@ export class ThreeView {
 
     this.target = target;
     const distance = this.camera.position.distanceTo(target);
-    const limits: OrbitLimits = {
+    this.limits = {
       minDistance: distance * MIN_DISTANCE,
       maxDistance: distance * MAX_DISTANCE,
       home: this.camera.position.clone(),
@@ -178,7 +178,7 @@ export class ThreeView {
     const onKey = (event: KeyboardEvent): void => {
       if (event.target !== this.element || event.altKey || event.ctrlKey || event.metaKey) return;
       if (this.state === "unavailable" || this.state === "disposed") return;
-      if (!orbitByKey(event.key, this.camera, this.target, limits)) return;
+      if (!orbitByKey(event.key, this.camera, this.target, this.limits)) return;
       event.preventDefault(); // the arrows would scroll the page
       this.controls?.update();
       this.updatePixelScale();
@@ -474,9 +474,9 @@ export class ThreeView {
       controls.target = this.target;
       controls.enableDamping = false;
       controls.enablePan = false;
-      const distance = this.camera.position.distanceTo(this.target);
-      controls.minDistance = distance * MIN_DISTANCE;
-      controls.maxDistance = distance * MAX_DISTANCE;
+      // The keys' limits, from the first distance: the keys may have zoomed since.
+      controls.minDistance = this.limits.minDistance;
+      controls.maxDistance = this.limits.maxDistance;
       controls.update();
       controls.addEventListener("change", () => {
         // A zoom changes how big a pixel is at the target; a turn does not, but is as cheap.
@@ -499,8 +499,7 @@ export class ThreeView {
     this.controls?.disconnect();
     this.element.classList.add("three-stage-fallback");
     // Nothing to turn: the explanation is plain text.
-    for (const name of ["tabindex", "role", "aria-label", "aria-keyshortcuts"])
-      this.element.removeAttribute(name);
+    for (const name of Object.keys(turnableAttributes("en"))) this.element.removeAttribute(name);
     this.element.replaceChildren(el("p", { class: "three-fallback" }, this.fallbackText));
     if (this.legend) this.legend.hidden = true;
   }

@@ -303,6 +303,16 @@ describe("ThreeView: turning from the keyboard", () => {
     expect(view.camera.position.toArray()).toEqual([4, 0, 0]);
   });
 
+  it("a drag after zooming by keys keeps the same limits as the keys", async () => {
+    const env = fakeEnvironment();
+    const view = makeView(env, { camera: { position: [4, 0, 0], target: [0, 0, 0] } });
+    env.setVisible(view.element, true);
+    for (let n = 0; n < 3; n++) key(view, "+");
+    await view.loadControls();
+    expect(view.controls?.minDistance).toBeCloseTo(4 * 0.4, 12);
+    expect(view.controls?.maxDistance).toBeCloseTo(4 * 2.5, 12);
+  });
+
   it("leaves other keys, modified keys and keys from inside to the page", () => {
     const env = fakeEnvironment();
     const view = makeView(env, { camera: { position: [4, 0, 0], target: [0, 0, 0] } });
