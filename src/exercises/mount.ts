@@ -80,7 +80,7 @@ export function mountExercises(
     const kind = element?.dataset.exercise;
     return isKindId(kind) ? kindInfo(kind).section : undefined;
   };
-  placeholders.forEach((container, n) => {
+  for (const [n, container] of placeholders.entries()) {
     const kind = container.dataset.exercise;
     if (!isKindId(kind)) {
       const message = el(
@@ -90,7 +90,7 @@ export function mountExercises(
       );
       container.replaceChildren(message);
       cleanups.push(() => container.replaceChildren());
-      return;
+      continue;
     }
     const linked = kind === linkedKind && !widgets.has(kind);
     const linkedSeed = linked ? parseSeed(linkedSeedText) : undefined;
@@ -102,7 +102,7 @@ export function mountExercises(
     if (linked) linkedWidget = widget;
     if (!widgets.has(kind)) widgets.set(kind, widget);
     cleanups.push(() => widget.dispose());
-  });
+  }
 
   for (const panel of root.querySelectorAll<HTMLElement>("[data-exercise-progress]")) {
     const dispose = createProgressPanel(panel, text, progress);
