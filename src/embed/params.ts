@@ -13,8 +13,8 @@
  */
 import { describeError } from "../i18n/errors";
 import type { Lang } from "../i18n/lang";
-import { MAX_COMPONENT, roundedNumber, showsAsZeroVector } from "../math/notation";
-import { Quaternion, type Vec3 } from "../math/quaternion";
+import { ANGLE_DIGITS, MAX_COMPONENT, roundedNumber, showsAsZeroVector } from "../math/notation";
+import { Quaternion, QuaternionError, type Vec3 } from "../math/quaternion";
 import type { SceneId } from "../scenes/registry";
 
 export interface ParamsResult {
@@ -35,9 +35,6 @@ interface Param {
   readonly write: Writer;
 }
 
-/** Largest magnitude accepted for a vector component or a number, as the figures' own fields. */
-const LIMIT = MAX_COMPONENT;
-
 class ParamError extends Error {}
 
 function message(lang: Lang, pl: string, en: string): never {
@@ -52,11 +49,11 @@ function readNumberList(text: string, count: number, lang: Lang): number[] {
   const values = parts.map((part) =>
     /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(part) ? Number(part) : Number.NaN,
   );
-  if (parts.length !== count || !values.every((v) => Number.isFinite(v) && Math.abs(v) <= LIMIT)) {
+  if (parts.length !== count || !values.every((v) => Number.isFinite(v) && Math.abs(v) <= MAX_COMPONENT)) {
     message(
       lang,
-      `oczekiwano ${count} liczb rozdzielonych przecinkami (każda co najwyżej ${LIMIT} co do wartości bezwzględnej)`,
-      `expected ${count} numbers separated by commas (each at most ${LIMIT} in absolute value)`,
+      `oczekiwano ${count} liczb rozdzielonych przecinkami (każda co najwyżej ${MAX_COMPONENT} co do wartości bezwzględnej)`,
+      `expected ${count} numbers separated by commas (each at most ${MAX_COMPONENT} in absolute value)`,
     );
   }
   return values;
@@ -64,14 +61,10 @@ function readNumberList(text: string, count: number, lang: Lang): number[] {
 
 const vector: Reader = (text, lang) => readNumberList(text, 3, lang) as unknown as Vec3;
 
-/** As the figures' axis fields: not zero, nor so short that it prints as (0, 0, 0). */
+/** As the figures' axis fields, in their words: not zero, nor so short that it prints as (0, 0, 0). */
 function refuseZeroAxis(v: readonly number[], lang: Lang): void {
   if (showsAsZeroVector(v))
-    message(
-      lang,
-      "oś obrotu nie może być wektorem zerowym (choć jedna składowa co najmniej 0,001 co do wartości bezwzględnej)",
-      "the axis cannot be the zero vector (at least one component of 0.001 or more in absolute value)",
-    );
+    throw new ParamError(describeError(new QuaternionError("zero-axis", "axis", "zero axis"), lang));
 }
 
 const axis: Reader = (text, lang) => {
@@ -118,7 +111,7 @@ function degrees(maxDeg: number): Reader {
         `kąt w stopniach od −${maxDeg} do ${maxDeg}`,
         `an angle in degrees from −${maxDeg} to ${maxDeg}`,
       ),
-      1,
+      ANGLE_DIGITS,
     );
 }
 
@@ -134,7 +127,7 @@ function rotation(maxDeg: number): Reader {
         `the fourth number is an angle in degrees from −${maxDeg} to ${maxDeg}`,
       );
     }
-    return { axis: [x, y, z], angleDeg: toDigits(angle, 1) };
+    return { axis: [x, y, z], angleDeg: toDigits(angle, ANGLE_DIGITS) };
   };
 }
 
@@ -205,7 +198,7 @@ export const SCENE_PARAMS: Record<SceneId, readonly Param[]> = {
   product: [
     p("a", "a", quaternionText),
     p("b", "b", quaternionText),
-    p("lambda", "lambda", numberIn(-LIMIT, LIMIT)),
+    p("lambda", "lambda", numberIn(-MAX_COMPONENT, MAX_COMPONENT)),
   ],
   properties: [p("a", "a", quaternionText), p("b", "b", quaternionText)],
   rotation: [...AXIS_ANGLE_P, p("inverse", "inverse", flag)],

@@ -3,7 +3,11 @@
  * English for developers; readers see these, built from the error's code and detail.
  */
 import { QuaternionError } from "../math/errors";
+import { MAX_COMPONENT, MIN_AXIS_COMPONENT } from "../math/notation";
 import type { Lang } from "./lang";
+
+/** A number written as the page's language writes it: 1 000 000 and 0,001 in Polish. */
+const local = (n: number, lang: Lang): string => n.toLocaleString(lang === "pl" ? "pl-PL" : "en-GB");
 
 export function describeError(error: unknown, lang: Lang): string {
   if (!(error instanceof QuaternionError)) {
@@ -19,12 +23,12 @@ export function describeError(error: unknown, lang: Lang): string {
       case "zero-quaternion":
         return "Kwaternion zerowy nie ma odwrotności ani kierunku: podaj kwaternion niezerowy.";
       case "zero-axis":
-        return "Oś obrotu nie może być wektorem zerowym: podaj choć jedną składową równą co najmniej 0,001 co do wartości bezwzględnej.";
+        return `Oś obrotu nie może być wektorem zerowym: podaj choć jedną składową równą co najmniej ${local(MIN_AXIS_COMPONENT, lang)} co do wartości bezwzględnej.`;
       case "non-finite":
         return d === "empty"
           ? "Wpisz liczbę w każde pole."
           : d === "too-large"
-            ? "Każda liczba może mieć co najwyżej 1 000 000 co do wartości bezwzględnej."
+            ? `Każda liczba może mieć co najwyżej ${local(MAX_COMPONENT, lang)} co do wartości bezwzględnej.`
             : "Liczby muszą być skończone (bez NaN i nieskończoności) i nie za duże.";
     }
   }
@@ -36,12 +40,12 @@ export function describeError(error: unknown, lang: Lang): string {
     case "zero-quaternion":
       return "The zero quaternion has no inverse and no direction: enter a non-zero quaternion.";
     case "zero-axis":
-      return "The rotation axis cannot be the zero vector: give at least one component of 0.001 or more in absolute value.";
+      return `The rotation axis cannot be the zero vector: give at least one component of ${local(MIN_AXIS_COMPONENT, lang)} or more in absolute value.`;
     case "non-finite":
       return d === "empty"
         ? "Enter a number in every field."
         : d === "too-large"
-          ? "Each number can be at most 1,000,000 in absolute value."
+          ? `Each number can be at most ${local(MAX_COMPONENT, lang)} in absolute value.`
           : "Numbers must be finite (no NaN or infinity) and not too large.";
   }
 }

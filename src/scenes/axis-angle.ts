@@ -7,7 +7,7 @@
  * [cos ½θ, sin ½θ v̂] is made from it by the quaternion module whenever a number is shown.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
-import { roundedNumber } from "../math/notation";
+import { ANGLE_DIGITS, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { el, type Field, slider, vectorField } from "./controls";
 
@@ -91,7 +91,7 @@ export function axisAngleControls(options: {
     step: 1,
     value: current.angleDeg,
     unit: "°",
-    digits: 1, // as the readouts print angles
+    digits: ANGLE_DIGITS,
     onInput: (angleDeg) => {
       current = { axis: current.axis, angleDeg };
       options.onChange(current);

@@ -175,11 +175,10 @@ export function markScrollable(box: HTMLElement, label: string): boolean {
   return scrolls;
 }
 
-/** A range slider with its value shown beside it; arrow keys move it by `step`. */
 /**
  * A range input with its value beside it. The value shown is the one set, not the range's own,
  * which snaps to `step`: a URL's angle=12.3 shows "12.3°" as the readouts do, not "12°".
- * `digits` decimals are shown (default: as many as `step` has).
+ * `digits` decimals are shown (default: as many as `step` has). Arrow keys move it by `step`.
  */
 export function slider(options: {
   label: string;

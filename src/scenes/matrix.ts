@@ -9,7 +9,7 @@
  * that R·p and the sandwich q p q⁻¹, computed independently, are the same vector.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
-import { roundedNumber } from "../math/notation";
+import { ANGLE_DIGITS, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3, scale3, sub3 } from "../math/vec3";
 import { formatVector } from "./axis-angle";
@@ -257,7 +257,7 @@ export function createMatrixScene(
     step: 1,
     value: state.angleDeg,
     unit: "°",
-    digits: 1, // as the readouts print angles
+    digits: ANGLE_DIGITS,
     onInput: (angleDeg) => setState({ ...state, angleDeg }),
   });
   const pField: Field<Vec3> = vectorField({

@@ -12,7 +12,7 @@
  * Every number on screen comes from src/math/quaternion.ts; three.js only places meshes.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
-import { roundedNumber } from "../math/notation";
+import { ANGLE_DIGITS, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { add3, dot3, norm3, scale3, sub3 } from "../math/vec3";
 import { formatVector } from "./axis-angle";
@@ -329,7 +329,7 @@ export function createRotationScene(
     step: 1,
     value: state.angleDeg,
     unit: "°",
-    digits: 1, // as the readouts print angles
+    digits: ANGLE_DIGITS,
     onInput: (angleDeg) => setState({ ...state, angleDeg }),
   });
   const pField: Field<Vec3> = vectorField({

@@ -90,11 +90,14 @@ describe("bad parameters: a message in the page's language, the parameter left o
     for (const query of ["axis=1e-300,0,0", "axis=0.0004,0,-0.0004"]) {
       const { patch, errors } = read("rotation", query);
       expect(patch, query).toEqual({});
-      expect(errors[0]).toContain("the axis cannot be the zero vector");
+      expect(errors[0]).toContain(
+        "The rotation axis cannot be the zero vector: give at least one component of 0.001",
+      );
     }
     expect(read("noncommutative", "q1=1e-300,0,0,90").errors[0]).toContain(
-      "the axis cannot be the zero vector",
+      "The rotation axis cannot be the zero vector",
     );
+    expect(read("rotation", "axis=0,0,0", "pl").errors[0]).toContain("co najmniej 0,001");
     expect(read("rotation", "axis=0.001,0,0")).toEqual({ patch: { axis: [0.001, 0, 0] }, errors: [] });
   });
 

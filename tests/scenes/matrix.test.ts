@@ -191,7 +191,7 @@ describe("the scene", () => {
     expect(alert?.textContent).toBe("Wpisz liczbę w każde pole.");
     type(axisInputs[0], "2e6");
     expect(alert?.textContent).toBe(
-      "Każda liczba może mieć co najwyżej 1 000 000 co do wartości bezwzględnej.",
+      "Każda liczba może mieć co najwyżej 1\u00a0000\u00a0000 co do wartości bezwzględnej.",
     );
     expect(scene.getState()).toEqual(before);
   });
