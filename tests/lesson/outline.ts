@@ -1,4 +1,7 @@
-/** The lecture's OUTLINE.md table, read for the tests (the lesson must follow it). */
+/**
+ * The project's record of the lecture, `docs/lecture.md`, read for the tests: the lesson must
+ * follow its rows, use its Polish terms and quote its numbers.
+ */
 import { readFileSync } from "node:fs";
 
 export interface OutlineRow {
@@ -9,20 +12,28 @@ export interface OutlineRow {
   readonly terms: readonly string[];
 }
 
-const OUTLINE_URL = new URL("../../../shared/lecture/OUTLINE.md", import.meta.url);
+const LECTURE_RECORD = new URL("../../docs/lecture.md", import.meta.url);
+
+/** Markdown table cells; a `\|` inside a cell (a norm) is a literal bar, not a border. */
+function cells(line: string): string[] {
+  return line
+    .trim()
+    .slice(1, -1)
+    .split(/(?<!\\)\|/)
+    .map((cell) => cell.replaceAll("\\|", "|").trim());
+}
 
 export function readOutline(): OutlineRow[] {
   const rows: OutlineRow[] = [];
-  for (const line of readFileSync(OUTLINE_URL, "utf8").split("\n")) {
-    const match = /^\|\s*(\d+)\s*\|/.exec(line);
-    if (!match) continue;
-    // Formulas contain "|" (norms), so only the first and the last two cells are reliable.
-    const cells = line.trim().slice(1, -1).split("|");
-    const term = cells[cells.length - 1].trim();
+  for (const line of readFileSync(LECTURE_RECORD, "utf8").split("\n")) {
+    if (!/^\|\s*\d+\s*\|/.test(line)) continue;
+    const row = cells(line);
+    if (row.length !== 4) throw new Error(`docs/lecture.md: a row needs 4 cells, not ${row.length}: ${line}`);
+    const [number, idea, formula, term] = row;
     rows.push({
-      number: Number(match[1]),
-      idea: cells[1].trim(),
-      formula: cells.slice(2, -1).join("|").trim(),
+      number: Number(number),
+      idea,
+      formula,
       terms: term === "" ? [] : term.split(";").map((t) => t.trim()),
     });
   }
