@@ -4,6 +4,7 @@
  */
 import { QuaternionError } from "../math/errors";
 import { MAX_COMPONENT, MIN_AXIS_COMPONENT } from "../math/notation";
+import { EULER_ORDERS, ORTHONORMAL_TOLERANCE } from "../math/quaternion";
 import type { Lang } from "./lang";
 
 /** A number written as the page's language writes it: 1 000 000 and 0,001 in Polish. */
@@ -30,6 +31,20 @@ export function describeError(error: unknown, lang: Lang): string {
           : d === "too-large"
             ? `Każda liczba może mieć co najwyżej ${local(MAX_COMPONENT, lang)} co do wartości bezwzględnej.`
             : "Liczby muszą być skończone (bez NaN i nieskończoności) i nie za duże.";
+      case "zero-vector":
+        return "Wektor zerowy nie wyznacza żadnego kierunku: podaj wektor niezerowy.";
+      case "wrong-length":
+        return d === "matrix"
+          ? "Macierz obrotu 3×3 ma dziewięć liczb, po trzy w wierszu."
+          : d === "points"
+            ? "Punkty podaje się trójkami współrzędnych x, y, z."
+            : "Tablica wyników musi mieć tyle liczb co tablica punktów.";
+      case "not-orthonormal":
+        return `To nie jest macierz obrotu: jej kolumny nie są wektorami jednostkowymi prostopadłymi do siebie (z dokładnością do ${local(ORTHONORMAL_TOLERANCE, lang)}).`;
+      case "reflection":
+        return "To jest odbicie lustrzane (wyznacznik −1), a nie obrót: żaden kwaternion go nie daje.";
+      case "unknown-order":
+        return `Nieznana kolejność kątów Eulera: wybierz jedną z ${EULER_ORDERS.join(", ")}.`;
     }
   }
   switch (error.code) {
@@ -47,5 +62,19 @@ export function describeError(error: unknown, lang: Lang): string {
         : d === "too-large"
           ? `Each number can be at most ${local(MAX_COMPONENT, lang)} in absolute value.`
           : "Numbers must be finite (no NaN or infinity) and not too large.";
+    case "zero-vector":
+      return "The zero vector has no direction: enter a non-zero vector.";
+    case "wrong-length":
+      return d === "matrix"
+        ? "A 3×3 rotation matrix has nine numbers, three in each row."
+        : d === "points"
+          ? "Points are given as triples of coordinates x, y, z."
+          : "The output array must hold as many numbers as the points.";
+    case "not-orthonormal":
+      return `This is not a rotation matrix: its columns are not perpendicular unit vectors (to within ${local(ORTHONORMAL_TOLERANCE, lang)}).`;
+    case "reflection":
+      return "This is a mirror image (determinant −1), not a rotation: no quaternion gives it.";
+    case "unknown-order":
+      return `Unknown order of Euler angles: choose one of ${EULER_ORDERS.join(", ")}.`;
   }
 }

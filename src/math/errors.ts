@@ -13,7 +13,17 @@ export type QuaternionErrorCode =
   /** An axis of length zero has no direction. */
   | "zero-axis"
   /** Text that `Quaternion.parse` could not read. `detail` is the unreadable part. */
-  | "parse";
+  | "parse"
+  /** A direction given as the zero vector (`fromUnitVectors`). `detail` is "from" or "to". */
+  | "zero-vector"
+  /** An array of the wrong length: a matrix not of 9 entries, points not in triples. `detail` names it. */
+  | "wrong-length"
+  /** A 3×3 matrix whose rows are not orthonormal within the stated tolerance. */
+  | "not-orthonormal"
+  /** An orthonormal 3×3 matrix with determinant −1: a mirror image, not a rotation. */
+  | "reflection"
+  /** An Euler order other than the six of `EulerOrder`. `detail` is the order given. */
+  | "unknown-order";
 
 export class QuaternionError extends Error {
   override readonly name = "QuaternionError";

@@ -15,21 +15,33 @@
  * non-finite input, the inverse of zero, an overflowing result) throws a QuaternionError
  * instead, so no NaN ever leaves this module silently.
  *
- * For animation loops there are allocation-free functions at the bottom of the file
- * (`multiplyInto`, `rotateInto`) that work on plain arrays or Float64Arrays. Keep to one of
- * the two in a program's hot loop: V8 compiles a function for the kinds of array it has
- * seen, and multiplyInto fed both plain arrays and Float64Arrays ran at about half the speed
- * it reaches on either alone (measured on Node 20).
+ * Euler angles follow three.js's `Euler` for all six orders, with the angles in the order of
+ * the letters: see `./euler.ts`. Matrices are row-major 3×3 arrays with R·p = q p q⁻¹.
+ *
+ * For animation loops and batches of points there are allocation-free functions on plain
+ * arrays or Float64Arrays (`multiplyInto`, `rotateInto`, `slerpInto`, `rotateManyInto`, …),
+ * in `./arrays.ts` and re-exported here.
  */
+import { type NumberArray, rotateInto, slerpInto } from "./arrays";
 import { QuaternionError } from "./errors";
+import { EULER_ORDERS, type EulerOrder, fromEulerAngles, toEulerAngles } from "./euler";
 import { formatComponents, parseComponents } from "./notation";
-import { scaledHypot, type Vec3 } from "./vec3";
+import { quaternionOfMatrix3 } from "./rotation-matrix";
+import { cross3, dot3, scaledHypot, type Vec3 } from "./vec3";
 
+export {
+  multiplyInto,
+  type NumberArray,
+  normalizeInPlace,
+  rotateInto,
+  rotateManyInto,
+  slerpInto,
+  stepRotationInto,
+} from "./arrays";
 export { QuaternionError, type QuaternionErrorCode } from "./errors";
+export { EULER_ORDERS, type EulerOrder, GIMBAL_LOCK_COS } from "./euler";
+export { ORTHONORMAL_TOLERANCE } from "./rotation-matrix";
 export type { Vec3 } from "./vec3";
-
-/** Anything indexable as `[s, x, y, z]` or `[x, y, z]`: a plain array or a Float64Array. */
-export type NumberArray = { [index: number]: number; readonly length: number };
 
 const COMPONENT_NAMES = ["s", "x", "y", "z"] as const;
 
@@ -100,6 +112,54 @@ export class Quaternion {
   static pure(v: Vec3): Quaternion {
     checkVector(v, "vector");
     return new Quaternion(0, v[0], v[1], v[2]);
+  }
+
+  /**
+   * The orientation reached by three turns about coordinate axes, `angles[n]` radians about
+   * the axis named by the n-th letter of `order` (see `./euler.ts`): "XYZ" is Rx·Ry·Rz, the
+   * product qx(α) qy(β) qz(γ), the same rotation as three.js's
+   * `setFromEuler(new Euler(α, β, γ, "XYZ"))`. Throws for a non-finite angle or an unknown order.
+   */
+  static fromEuler(angles: Vec3, order: EulerOrder = "XYZ"): Quaternion {
+    checkVector(angles, "angles");
+    checkOrder(order);
+    return Quaternion.fromArray(fromEulerAngles(angles, order));
+  }
+
+  /**
+   * The unit quaternion (s ≥ 0) of a row-major 3×3 rotation matrix, as `toMatrix3` gives it,
+   * robust at every angle including 180° (Shepperd's method, see `./rotation-matrix.ts`).
+   * Throws QuaternionError "wrong-length" for other than 9 entries, "non-finite",
+   * "not-orthonormal" when MᵀM is more than ORTHONORMAL_TOLERANCE from the identity in any
+   * entry, and "reflection" for determinant −1.
+   */
+  static fromMatrix3(m: readonly number[]): Quaternion {
+    return Quaternion.fromArray(quaternionOfMatrix3(m));
+  }
+
+  /**
+   * The shortest rotation that turns the direction of `from` into the direction of `to`
+   * (three.js's `setFromUnitVectors`, but the vectors may have any non-zero length). Its axis
+   * is from × to and its angle the one between them, from atan2, so it keeps its digits near
+   * 0° and 180°. For opposite directions, where every axis perpendicular to them gives a
+   * shortest rotation (180°), it takes from × e for the coordinate axis e least aligned with
+   * `from`. Throws "zero-vector" (detail "from" or "to") for a zero vector.
+   */
+  static fromUnitVectors(from: Vec3, to: Vec3): Quaternion {
+    checkVector(from, "from");
+    checkVector(to, "to");
+    const u = nonZeroDirection(from, "from");
+    const v = nonZeroDirection(to, "to");
+    const cross = cross3(u, v);
+    const sin = scaledHypot(cross[0], cross[1], cross[2], 0);
+    const angle = Math.atan2(sin, dot3(u, v));
+    // The axis from the cross product, made exactly perpendicular to u again: near 180° the
+    // cross product is tiny, and its rounding would tilt the axis out of the plane ⊥ u.
+    let axis: Vec3 = sin > 0 ? [cross[0] / sin, cross[1] / sin, cross[2] / sin] : leastAlignedCross(u);
+    const along = dot3(axis, u);
+    axis = direction(axis[0] - along * u[0], axis[1] - along * u[1], axis[2] - along * u[2]);
+    const half = Math.sin(angle / 2);
+    return new Quaternion(Math.cos(angle / 2), axis[0] * half, axis[1] * half, axis[2] * half);
   }
 
   /**
@@ -287,44 +347,117 @@ export class Quaternion {
   }
 
   /**
+   * The angles of q/|q| in the given order (see `fromEuler`): the first and third in
+   * [−π, π], the middle one in [−π/2, π/2]. `Quaternion.fromEuler(q.toEuler(o), o)` is
+   * q/|q| or its negative. At gimbal lock (the middle angle within about 1e-12 rad of ±90°,
+   * GIMBAL_LOCK_COS) only the sum or the difference of the other two is determined: the third
+   * is then 0, as in three.js, and the angles still give the same rotation. Never NaN.
+   */
+  toEuler(order: EulerOrder = "XYZ"): Vec3 {
+    checkOrder(order);
+    return toEulerAngles(this.unit("toEuler").toArray(), order);
+  }
+
+  /**
+   * e^q = e^s [cos ‖v‖, sin ‖v‖ v̂] for q = [s, v] (e^s for a real q). For a pure q = [0, ½θ v̂]
+   * it is the rotation by θ about v̂. Throws when the result overflows (s above about 709).
+   */
+  exp(): Quaternion {
+    const length = scaledHypot(this.x, this.y, this.z, 0);
+    const scale = Math.exp(this.s);
+    const factor = length === 0 ? scale : (scale * Math.sin(length)) / length;
+    return result(scale * Math.cos(length), this.x * factor, this.y * factor, this.z * factor, "exp");
+  }
+
+  /**
+   * ln q = [ln |q|, φ v̂] with φ = atan2(‖v‖, s) in [0, π]: the inverse of `exp`, so
+   * exp(log q) = q. For a unit rotation quaternion that is [0, ½θ v̂]. A real q has no v̂: for
+   * q > 0 the vector part is 0, and for q < 0 (q = −1 among them) it is π i, one of the many
+   * logarithms. Throws for the zero quaternion.
+   */
+  log(): Quaternion {
+    const n = this.nonZeroNorm("log");
+    const length = scaledHypot(this.x, this.y, this.z, 0);
+    const angle = Math.atan2(length, this.s);
+    // v̂ by `direction`, not v/‖v‖: ‖v‖ may be subnormal, and angle/‖v‖ would overflow.
+    const [ax, ay, az] = length === 0 ? [1, 0, 0] : direction(this.x, this.y, this.z);
+    return new Quaternion(Math.log(n), ax * angle, ay * angle, az * angle);
+  }
+
+  /**
+   * q^t = exp(t ln q) = |q|^t [cos tφ, sin tφ v̂], φ = atan2(‖v‖, s). For a unit
+   * q = [cos ½θ, sin ½θ v̂] it is the rotation by tθ about v̂. q = 1 gives 1 for every t, and
+   * q = −1 turns about i (see `log`). Throws for the zero quaternion, a non-finite t and on
+   * overflow.
+   */
+  pow(t: number): Quaternion {
+    checkNumber(t, "exponent", "The exponent");
+    const n = this.nonZeroNorm("pow");
+    const length = scaledHypot(this.x, this.y, this.z, 0);
+    const angle = Math.atan2(length, this.s);
+    const scale = n ** t;
+    const [ax, ay, az] = length === 0 ? [1, 0, 0] : direction(this.x, this.y, this.z);
+    const sin = scale * Math.sin(t * angle);
+    return result(scale * Math.cos(t * angle), ax * sin, ay * sin, az * sin, "pow");
+  }
+
+  /**
+   * The angle in [0, π] of the rotation that takes the orientation q to the orientation b:
+   * q and −q are 0 apart, a turn by θ about any axis is θ away from 1 (θ ≤ π). It is twice
+   * the angle Ω between q and the nearer of ±b on the 3-sphere, Ω = 2 atan2(|u − v|, |u + v|)
+   * for the unit u, v: digits kept near 0 and π (where acos of the dot product loses them),
+   * and exactly 0 for b = ±q. The lengths of q and b do not matter.
+   */
+  angleTo(b: Quaternion): number {
+    const u = this.unit("angleTo");
+    let v = b.unit("angleTo");
+    if (u.dot(v) < 0) v = v.negate();
+    const apart = u.sub(v).norm();
+    const together = u.add(v).norm();
+    return 4 * Math.atan2(apart, together);
+  }
+
+  /**
+   * Normalised linear interpolation: ((1 − t) q + t b)/|…| on the shorter arc (b is replaced
+   * by −b when they are more than 90° apart in 4D). Cheaper than slerp, the same path, but not
+   * at constant speed. Both ends are normalised first.
+   */
+  nlerp(b: Quaternion, t: number): Quaternion {
+    checkNumber(t, "t", "The nlerp parameter");
+    const u = this.unit("nlerp");
+    let v = b.unit("nlerp");
+    if (u.dot(v) < 0) v = v.negate();
+    return u
+      .scale(1 - t)
+      .add(v.scale(t))
+      .normalize();
+  }
+
+  /**
    * Spherical linear interpolation from this (t = 0) to b (t = 1) along the shorter arc, at
    * constant angular speed. Both ends are normalised first; if they are more than 90° apart
    * in 4D, b is replaced by −b (the same rotation) so the path is the short one. The result
-   * has unit norm.
+   * has unit norm. At t = 0 it is this end exactly, and at t = 1 the short arc's end exactly,
+   * b or −b (normalised if its norm is not 1), as three.js and gl-matrix end.
+   * It equals q (q⁻¹b)^t with b on the short side; `slerpInto` is the same on arrays.
    */
   slerp(b: Quaternion, t: number): Quaternion {
-    if (!Number.isFinite(t)) {
-      throw new QuaternionError(
-        "non-finite",
-        "t",
-        `The slerp parameter must be a finite number, got ${describeValue(t)}`,
-      );
-    }
+    checkNumber(t, "t", "The slerp parameter");
     const u = this.unit("slerp");
-    let v = b.unit("slerp");
-    let cos = u.dot(v);
-    if (cos < 0) {
-      v = v.negate();
-      cos = -cos;
-    }
-    let wu: number;
-    let wv: number;
-    if (cos > 1 - 1e-9) {
-      // Nearly the same rotation: sin Ω ≈ 0, so the slerp weights degenerate into lerp ones.
-      wu = 1 - t;
-      wv = t;
-    } else {
-      const omega = Math.acos(cos);
-      const sinOmega = Math.sin(omega);
-      wu = Math.sin((1 - t) * omega) / sinOmega;
-      wv = Math.sin(t * omega) / sinOmega;
-    }
-    return u.scale(wu).add(v.scale(wv)).normalize();
+    const v = b.unit("slerp");
+    if (t === 0) return this.asUnit("slerp");
+    if (t === 1) return u.dot(v) < 0 ? b.asUnit("slerp").negate() : b.asUnit("slerp");
+    return Quaternion.fromArray(slerpInto([0, 0, 0, 0], u.toArray(), v.toArray(), t)).normalize();
   }
 
   /** The lecture's notation, `[2, -2i + 3j - 4k]`, exact enough that `parse` gives back q. */
   toString(): string {
     return formatComponents(this.s, this.x, this.y, this.z);
+  }
+
+  /** This quaternion when its norm is 1 to the last bits, else q/|q|. */
+  private asUnit(operation: ZeroOperation): Quaternion {
+    return Math.abs(this.norm() - 1) <= 4 * Number.EPSILON ? this : this.unit(operation);
   }
 
   /** q/|q|; for the zero quaternion an error that names the operation the caller asked for. */
@@ -352,6 +485,11 @@ const ZERO_MESSAGES = {
   toAxisAngle: "the zero quaternion has no axis and angle",
   slerp: "cannot interpolate to or from the zero quaternion",
   sameRotation: "the zero quaternion is not a rotation",
+  toEuler: "the zero quaternion has no Euler angles",
+  log: "the zero quaternion has no logarithm (ln 0)",
+  pow: "the zero quaternion has no powers here (they need ln q)",
+  angleTo: "the zero quaternion is not an orientation",
+  nlerp: "cannot interpolate to or from the zero quaternion",
 } as const;
 type ZeroOperation = keyof typeof ZERO_MESSAGES;
 
@@ -398,6 +536,41 @@ function direction(x: number, y: number, z: number): Vec3 {
   return [a / n, b / n, c / n];
 }
 
+function checkNumber(value: number, detail: string, what: string): void {
+  if (!Number.isFinite(value)) {
+    throw new QuaternionError(
+      "non-finite",
+      detail,
+      `${what} must be a finite number, got ${describeValue(value)}`,
+    );
+  }
+}
+
+function checkOrder(order: EulerOrder): void {
+  if (!EULER_ORDERS.includes(order)) {
+    throw new QuaternionError(
+      "unknown-order",
+      String(order),
+      `Unknown Euler order ${describeValue(order)}: expected one of ${EULER_ORDERS.join(", ")}`,
+    );
+  }
+}
+
+/** v/‖v‖, or "zero-vector" naming which vector was zero. */
+function nonZeroDirection(v: Vec3, what: "from" | "to"): Vec3 {
+  if (scaledHypot(v[0], v[1], v[2], 0) === 0) {
+    throw new QuaternionError("zero-vector", what, `The direction "${what}" must not be the zero vector`);
+  }
+  return direction(v[0], v[1], v[2]);
+}
+
+/** u × e for the coordinate axis e least aligned with u: a vector perpendicular to u. */
+function leastAlignedCross(u: Vec3): Vec3 {
+  const a = u.map(Math.abs);
+  const e: Vec3 = a[0] <= a[1] && a[0] <= a[2] ? [1, 0, 0] : a[1] <= a[2] ? [0, 1, 0] : [0, 0, 1];
+  return cross3(u, e);
+}
+
 function checkVector(v: Vec3, what: string): void {
   if (v?.length !== 3) {
     throw new QuaternionError("non-finite", what, `The ${what} must have three components`);
@@ -416,73 +589,4 @@ function checkVector(v: Vec3, what: string): void {
 function checkResult(v: [number, number, number]): Vec3 {
   checkVector(v, "rotated vector");
   return v;
-}
-
-/**
- * out = a·b on `[s, x, y, z]` arrays, without allocating. `out` may be `a` or `b`: every
- * input is read before anything is written. No validation: this is the animation-loop path.
- */
-export function multiplyInto(out: NumberArray, a: NumberArray, b: NumberArray): NumberArray {
-  const as = a[0];
-  const ax = a[1];
-  const ay = a[2];
-  const az = a[3];
-  const bs = b[0];
-  const bx = b[1];
-  const by = b[2];
-  const bz = b[3];
-  out[0] = as * bs - ax * bx - ay * by - az * bz;
-  out[1] = as * bx + ax * bs + ay * bz - az * by;
-  out[2] = as * by - ax * bz + ay * bs + az * bx;
-  out[3] = as * bz + ax * by - ay * bx + az * bs;
-  return out;
-}
-
-/**
- * out = q p q⁻¹ for a unit quaternion q `[s, x, y, z]` and a vector p `[x, y, z]`, without
- * allocating. Assumes |q| = 1 (q⁻¹ = q*). `out` may be `p`.
- *
- * Derivation: q p q* = p + 2s (v × p) + 2 v × (v × p) for q = [s, v] with |q| = 1. Let
- * t = 2 (v × p); then q p q* = p + s t + v × t: 18 multiplications, 12 additions.
- */
-export function rotateInto(out: NumberArray, q: NumberArray, p: NumberArray): NumberArray {
-  const s = q[0];
-  const x = q[1];
-  const y = q[2];
-  const z = q[3];
-  const px = p[0];
-  const py = p[1];
-  const pz = p[2];
-  const tx = 2 * (y * pz - z * py);
-  const ty = 2 * (z * px - x * pz);
-  const tz = 2 * (x * py - y * px);
-  out[0] = px + s * tx + (y * tz - z * ty);
-  out[1] = py + s * ty + (z * tx - x * tz);
-  out[2] = pz + s * tz + (x * ty - y * tx);
-  return out;
-}
-
-/**
- * q ← q/|q| in place: the step that keeps a long chain of small incremental rotations on the
- * unit sphere, where rounding would otherwise let |q| drift. Leaves a zero array untouched.
- */
-export function normalizeInPlace(q: NumberArray): NumberArray {
-  const n = scaledHypot(q[0], q[1], q[2], q[3]);
-  if (n > 0) {
-    q[0] /= n;
-    q[1] /= n;
-    q[2] /= n;
-    q[3] /= n;
-  }
-  return q;
-}
-
-/**
- * out = (step·q)/|step·q|: one increment of an animation that turns an orientation q by a
- * small rotation `step` every frame. Rounding in a million products would let |q| wander off
- * 1 (and the rotation pick up a scale); renormalising after each product keeps it within a
- * few ulps. `out` may be `q`.
- */
-export function stepRotationInto(out: NumberArray, step: NumberArray, q: NumberArray): NumberArray {
-  return normalizeInPlace(multiplyInto(out, step, q));
 }

@@ -3,7 +3,7 @@ import { describe, expect, it } from "vitest";
 import { describeError } from "../../src/i18n/errors";
 import { LANGS } from "../../src/i18n/lang";
 import { QuaternionError, type QuaternionErrorCode } from "../../src/math/errors";
-import { Quaternion } from "../../src/math/quaternion";
+import { type EulerOrder, Quaternion } from "../../src/math/quaternion";
 
 /** Every code, checked by the compiler: adding a code to errors.ts without one here is a type error. */
 const EXAMPLES = {
@@ -11,6 +11,11 @@ const EXAMPLES = {
   "zero-quaternion": () => new Quaternion(0, 0, 0, 0).inverse(),
   "zero-axis": () => Quaternion.fromAxisAngle([0, 0, 0], 1),
   "non-finite": () => new Quaternion(Number.NaN, 0, 0, 0),
+  "zero-vector": () => Quaternion.fromUnitVectors([0, 0, 0], [1, 0, 0]),
+  "wrong-length": () => Quaternion.fromMatrix3([1, 0, 0, 0, 1, 0, 0, 0]),
+  "not-orthonormal": () => Quaternion.fromMatrix3([2, 0, 0, 0, 1, 0, 0, 0, 1]),
+  reflection: () => Quaternion.fromMatrix3([-1, 0, 0, 0, 1, 0, 0, 0, 1]),
+  "unknown-order": () => Quaternion.fromEuler([0, 0, 0], "XXY" as EulerOrder),
 } satisfies Record<QuaternionErrorCode, () => unknown>;
 
 function thrown(action: () => unknown): QuaternionError {

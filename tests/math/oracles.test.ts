@@ -5,11 +5,10 @@
  * precision, so it is switched to plain arrays (doubles) first. Its matrices are column-major.
  */
 import fc from "fast-check";
-import { glMatrix, mat3, quat, vec3 } from "gl-matrix";
+import { mat3, quat, vec3 } from "gl-matrix";
 import { Matrix3, Matrix4, Quaternion as ThreeQuaternion, Vector3 } from "three";
 import { beforeAll, describe, expect, it } from "vitest";
 import { multiplyInto, Quaternion, rotateInto, type Vec3 } from "../../src/math/quaternion";
-import { fromXYZW, toXYZW } from "../../src/math/xyzw";
 import {
   angleArb,
   axisArb,
@@ -20,14 +19,10 @@ import {
   unitQuaternionArb,
   vectorArb,
 } from "../test-utils";
+import { fromGl, fromThree, gl, rowMajor, three, useDoubles } from "./libraries";
 
-beforeAll(() => {
-  glMatrix.setMatrixArrayType(Array);
-});
+beforeAll(useDoubles);
 
-const three = (q: Quaternion) => new ThreeQuaternion(...toXYZW(q));
-const fromThree = (q: ThreeQuaternion) => fromXYZW(q.toArray());
-const gl = (q: Quaternion) => quat.fromValues(...toXYZW(q));
 const unitAxis = (v: Vec3): Vec3 => {
   const n = refNorm(v);
   return [v[0] / n, v[1] / n, v[2] / n];
@@ -37,9 +32,6 @@ const sizeOf = (...qs: Quaternion[]) =>
     1,
     qs.reduce((p, q) => p * refNorm(q.toArray()), 1),
   );
-/** The row-major entry (row r, column c) of a column-major 3×3 array. */
-const rowMajor = (columnMajor: ArrayLike<number>) =>
-  Array.from({ length: 9 }, (_, n) => columnMajor[(n % 3) * 3 + Math.floor(n / 3)]);
 
 it("gl-matrix really works in doubles here", () => {
   expect(Array.isArray(quat.create())).toBe(true);
@@ -142,7 +134,7 @@ describe("gl-matrix", () => {
   it("quat.multiply gives the same product as mul and multiplyInto", () => {
     fc.assert(
       fc.property(quaternionArb(), quaternionArb(), (a, b) => {
-        const theirs = fromXYZW(quat.multiply(quat.create(), gl(a), gl(b)));
+        const theirs = fromGl(quat.multiply(quat.create(), gl(a), gl(b)));
         const scale = sizeOf(a, b);
         expect(a.mul(b)).toBeNearAll(theirs, { scale });
         expect(multiplyInto([0, 0, 0, 0], a.toArray(), b.toArray())).toBeNearAll(theirs, { scale });
@@ -176,7 +168,7 @@ describe("gl-matrix", () => {
   it("quat.setAxisAngle matches fromAxisAngle", () => {
     fc.assert(
       fc.property(axisArb(), angleArb(), (axis, angle) => {
-        const theirs = fromXYZW(quat.setAxisAngle(quat.create(), unitAxis(axis), angle));
+        const theirs = fromGl(quat.setAxisAngle(quat.create(), unitAxis(axis), angle));
         expect(Quaternion.fromAxisAngle(axis, angle)).toBeNearAll(theirs, { rel: 1e-14 });
       }),
       RUNS,
@@ -193,7 +185,7 @@ describe("gl-matrix", () => {
           // gl-matrix switches to an unnormalised lerp within 1e-6 of cos Ω = 1, and loses digits
           // near it as three.js does: compare pairs more than ~8° apart.
           fc.pre(Math.abs(a.dot(b)) < 0.99);
-          const theirs = fromXYZW(quat.slerp(quat.create(), gl(a), gl(b), t));
+          const theirs = fromGl(quat.slerp(quat.create(), gl(a), gl(b), t));
           expect(a.slerp(b, t)).toBeNearAll(theirs, { rel: 1e-12 });
         },
       ),
@@ -204,9 +196,9 @@ describe("gl-matrix", () => {
   it("quat.invert and quat.conjugate match inverse and conjugate for any non-zero q", () => {
     fc.assert(
       fc.property(nonZeroQuaternionArb(), (a) => {
-        const inverse = fromXYZW(quat.invert(quat.create(), gl(a)));
+        const inverse = fromGl(quat.invert(quat.create(), gl(a)));
         expect(a.inverse()).toBeNearAll(inverse, { rel: 1e-14, scale: Math.max(1, 1 / a.norm()) });
-        expect(a.conjugate().toArray()).toEqual(fromXYZW(quat.conjugate(quat.create(), gl(a))).toArray());
+        expect(a.conjugate().toArray()).toEqual(fromGl(quat.conjugate(quat.create(), gl(a))).toArray());
       }),
       RUNS,
     );
@@ -218,7 +210,7 @@ describe("the two libraries agree with each other on the lecture's example", () 
     const qa = new Quaternion(2, -2, 3, -4);
     const qb = new Quaternion(1, -2, 5, -6);
     expect(fromThree(three(qa).multiply(three(qb))).toArray()).toEqual([-41, -4, 9, -20]);
-    expect(fromXYZW(quat.multiply(quat.create(), gl(qa), gl(qb))).toArray()).toEqual([-41, -4, 9, -20]);
+    expect(fromGl(quat.multiply(quat.create(), gl(qa), gl(qb))).toArray()).toEqual([-41, -4, 9, -20]);
     expect(qa.mul(qb).toArray()).toEqual([-41, -4, 9, -20]);
   });
 });

@@ -1,7 +1,8 @@
 /**
- * The allocation-free functions of quaternion.ts (multiplyInto, rotateInto, normalizeInPlace):
- * plain arrays and Float64Arrays, outputs that alias inputs, and agreement with the direct
- * q·[0, p]·q̄ of two Hamilton products (the comparison Quaternion.js's tests make).
+ * The allocation-free functions of arrays.ts (multiplyInto, rotateInto, slerpInto,
+ * rotateManyInto, normalizeInPlace): plain arrays and Float64Arrays, outputs that alias
+ * inputs, and agreement with the direct q·[0, p]·q̄ of two Hamilton products (the comparison
+ * Quaternion.js's tests make) and with the Quaternion class.
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
@@ -11,9 +12,19 @@ import {
   normalizeInPlace,
   Quaternion,
   rotateInto,
+  rotateManyInto,
+  slerpInto,
   type Vec3,
 } from "../../src/math/quaternion";
-import { quaternionArb, RUNS, refNorm, refProduct, unitQuaternionArb, vectorArb } from "../test-utils";
+import {
+  expectQuaternionError,
+  quaternionArb,
+  RUNS,
+  refNorm,
+  refProduct,
+  unitQuaternionArb,
+  vectorArb,
+} from "../test-utils";
 
 type Storage = { name: string; make: (values: readonly number[]) => NumberArray };
 const STORAGES: Storage[] = [
@@ -176,5 +187,141 @@ describe("both storages agree", () => {
       }),
       RUNS,
     );
+  });
+});
+
+describe.each(STORAGES)("slerpInto on a $name", ({ make }) => {
+  const tArb = fc.double({ min: 0, max: 1, noNaN: true });
+
+  it("writes slerp's result into out and returns out", () => {
+    fc.assert(
+      fc.property(unitQuaternionArb(), unitQuaternionArb(), tArb, (a, b, t) => {
+        const out = make([9, 9, 9, 9]);
+        expect(slerpInto(out, make(a.toArray()), make(b.toArray()), t)).toBe(out);
+        expect(out).toBeNearAll(a.slerp(b, t), { rel: 1e-14 });
+      }),
+      RUNS,
+    );
+  });
+
+  it("copies a at t = 0 and the short end at t = 1, exactly", () => {
+    fc.assert(
+      fc.property(unitQuaternionArb(), unitQuaternionArb(), (a, b) => {
+        expect(Array.from(slerpInto(make([0, 0, 0, 0]), make(a.toArray()), make(b.toArray()), 0))).toEqual(
+          a.toArray(),
+        );
+        const end = a.dot(b) < 0 ? b.negate() : b;
+        expect(Array.from(slerpInto(make([0, 0, 0, 0]), make(a.toArray()), make(b.toArray()), 1))).toEqual(
+          end.toArray(),
+        );
+      }),
+      RUNS,
+    );
+  });
+
+  it("is right when out is a or b", () => {
+    fc.assert(
+      fc.property(unitQuaternionArb(), unitQuaternionArb(), tArb, (a, b, t) => {
+        const expected = Array.from(slerpInto(make([0, 0, 0, 0]), make(a.toArray()), make(b.toArray()), t));
+        const intoA = make(a.toArray());
+        slerpInto(intoA, intoA, make(b.toArray()), t);
+        expect(Array.from(intoA)).toEqual(expected);
+        const intoB = make(b.toArray());
+        slerpInto(intoB, make(a.toArray()), intoB, t);
+        expect(Array.from(intoB)).toEqual(expected);
+      }),
+      RUNS,
+    );
+  });
+
+  it("interpolates nearly equal rotations linearly, still of unit length", () => {
+    const a = Quaternion.fromAxisAngle([1, 2, 3], 0.5);
+    const b = Quaternion.fromAxisAngle([1, 2, 3], 0.5 + 1e-10);
+    const out = slerpInto(make([0, 0, 0, 0]), make(a.toArray()), make(b.toArray()), 0.5);
+    expect(out).toBeNearAll(Quaternion.fromAxisAngle([1, 2, 3], 0.5 + 5e-11), { rel: 1e-14 });
+    expect(refNorm(Array.from(out))).toBeNear(1, { rel: 1e-15 });
+  });
+});
+
+describe("rotateManyInto", () => {
+  const pointsArb = fc.array(vectorArb(), { minLength: 0, maxLength: 20 });
+  const packed = (points: readonly Vec3[]) => Float64Array.from(points.flat());
+
+  it("rotates every packed triple as rotate() does, for unit and non-unit q", () => {
+    fc.assert(
+      fc.property(
+        fc.oneof(
+          unitQuaternionArb(),
+          quaternionArb().filter((q) => q.norm() > 1e-3),
+        ),
+        pointsArb,
+        (q, points) => {
+          const out = new Float64Array(3 * points.length);
+          expect(rotateManyInto(out, q.toArray(), packed(points))).toBe(out);
+          points.forEach((p, n) => {
+            expect(out.subarray(3 * n, 3 * n + 3)).toBeNearAll(q.rotate(p), {
+              rel: 1e-13,
+              scale: Math.max(1, refNorm(p)),
+            });
+          });
+        },
+      ),
+      RUNS,
+    );
+  });
+
+  it("rotates in place when out is points, with the same numbers", () => {
+    fc.assert(
+      fc.property(unitQuaternionArb(), pointsArb, (q, points) => {
+        const expected = rotateManyInto(new Float64Array(3 * points.length), q.toArray(), packed(points));
+        const inPlace = packed(points);
+        rotateManyInto(inPlace, q.toArray(), inPlace);
+        expect(Array.from(inPlace)).toEqual(Array.from(expected));
+      }),
+      RUNS,
+    );
+  });
+
+  it("takes q as a plain array or a Float64Array, and leaves points unchanged when out differs", () => {
+    const q = Quaternion.fromAxisAngle([0, 0, 1], Math.PI / 2);
+    const points = Float64Array.from([1, 0, 0, 0, 2, 0, 0, 0, 3]);
+    const a = rotateManyInto(new Float64Array(9), q.toArray(), points);
+    const b = rotateManyInto(new Float64Array(9), Float64Array.from(q.toArray()), points);
+    expect(Array.from(a)).toEqual(Array.from(b));
+    expect(a).toBeNearAll([0, 1, 0, -2, 0, 0, 0, 0, 3], { rel: 1e-15 });
+    expect(Array.from(points)).toEqual([1, 0, 0, 0, 2, 0, 0, 0, 3]);
+  });
+
+  it("refuses points not in triples, an output of another length, a zero or non-finite q", () => {
+    const q = Quaternion.ONE.toArray();
+    for (const length of [1, 2, 4, 10]) {
+      expectQuaternionError(
+        () => rotateManyInto(new Float64Array(length), q, new Float64Array(length)),
+        "wrong-length",
+        "points",
+        [`${length}`, "multiple of 3"],
+      );
+    }
+    expectQuaternionError(
+      () => rotateManyInto(new Float64Array(3), q, new Float64Array(6)),
+      "wrong-length",
+      "out",
+      ["6"],
+    );
+    expectQuaternionError(
+      () => rotateManyInto(new Float64Array(3), [0, 0, 0, 0], new Float64Array(3)),
+      "zero-quaternion",
+      "rotateManyInto",
+    );
+    expectQuaternionError(
+      () => rotateManyInto(new Float64Array(3), [1, Number.NaN, 0, 0], new Float64Array(3)),
+      "non-finite",
+      "rotateManyInto",
+    );
+  });
+
+  it("handles no points at all", () => {
+    const empty = new Float64Array(0);
+    expect(rotateManyInto(empty, Quaternion.I.toArray(), empty)).toHaveLength(0);
   });
 });

@@ -1,0 +1,88 @@
+/**
+ * From a 3×3 rotation matrix back to a quaternion (`Quaternion.fromMatrix3`). The matrix is
+ * row-major, as `toMatrix3` gives it, so that R·p = q p q⁻¹.
+ */
+import { QuaternionError } from "./errors";
+import { scaledHypot } from "./vec3";
+
+/**
+ * How far MᵀM may be from the identity, entry by entry, for M to count as a rotation: loose
+ * enough for a matrix typed with six decimals or chained in single precision, tight enough
+ * that a scaled or sheared matrix is refused.
+ */
+export const ORTHONORMAL_TOLERANCE = 1e-6;
+
+/**
+ * The unit quaternion [s, x, y, z] of a rotation matrix, with s ≥ 0.
+ *
+ * Shepperd's method: of 4s², 4x², 4y², 4z² (each 1 plus a signed sum of the diagonal), it
+ * takes the square root of the largest, which is at least 1, and divides the other three
+ * sums of off-diagonal pairs by it. Using only the trace (4s² = 1 + tr R) loses every digit
+ * near 180°, where s → 0. The result is normalised, so a matrix that is orthonormal only to
+ * within the tolerance still gives a unit quaternion.
+ */
+export function quaternionOfMatrix3(m: readonly number[]): [number, number, number, number] {
+  checkRotation(m);
+  const [m00, m01, m02, m10, m11, m12, m20, m21, m22] = m;
+  const candidates = [1 + m00 + m11 + m22, 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22];
+  let largest = 0;
+  for (let n = 1; n < 4; n++) if (candidates[n] > candidates[largest]) largest = n;
+  const r = Math.sqrt(candidates[largest]); // 2|component|
+  const f = 0.5 / r;
+  let q: [number, number, number, number];
+  if (largest === 0) q = [0.5 * r, (m21 - m12) * f, (m02 - m20) * f, (m10 - m01) * f];
+  else if (largest === 1) q = [(m21 - m12) * f, 0.5 * r, (m01 + m10) * f, (m02 + m20) * f];
+  else if (largest === 2) q = [(m02 - m20) * f, (m01 + m10) * f, 0.5 * r, (m12 + m21) * f];
+  else q = [(m10 - m01) * f, (m02 + m20) * f, (m12 + m21) * f, 0.5 * r];
+  const sign = q[0] < 0 ? -1 : 1;
+  const n = scaledHypot(q[0], q[1], q[2], q[3]);
+  return [(sign * q[0]) / n, (sign * q[1]) / n, (sign * q[2]) / n, (sign * q[3]) / n];
+}
+
+function checkRotation(m: readonly number[]): void {
+  if (m?.length !== 9) {
+    throw new QuaternionError(
+      "wrong-length",
+      "matrix",
+      `A 3×3 matrix has 9 entries (row-major), got ${describeLength(m)}`,
+    );
+  }
+  for (let n = 0; n < 9; n++) {
+    if (!Number.isFinite(m[n])) {
+      throw new QuaternionError(
+        "non-finite",
+        "matrix",
+        `The matrix entries must be finite numbers, got ${String(m[n])} at row ${Math.floor(n / 3) + 1}, column ${(n % 3) + 1}`,
+      );
+    }
+  }
+  let worst = 0;
+  for (let a = 0; a < 3; a++) {
+    for (let b = a; b < 3; b++) {
+      const dot = m[a] * m[b] + m[3 + a] * m[3 + b] + m[6 + a] * m[6 + b];
+      worst = Math.max(worst, Math.abs(dot - (a === b ? 1 : 0)));
+    }
+  }
+  if (!(worst <= ORTHONORMAL_TOLERANCE)) {
+    throw new QuaternionError(
+      "not-orthonormal",
+      "matrix",
+      `The matrix is not a rotation: its columns are not orthonormal (MᵀM differs from the identity by ${worst.toExponential(2)}, more than ${ORTHONORMAL_TOLERANCE})`,
+    );
+  }
+  const det =
+    m[0] * (m[4] * m[8] - m[5] * m[7]) -
+    m[1] * (m[3] * m[8] - m[5] * m[6]) +
+    m[2] * (m[3] * m[7] - m[4] * m[6]);
+  if (det < 0) {
+    throw new QuaternionError(
+      "reflection",
+      "matrix",
+      "The matrix is a reflection (determinant −1), not a rotation: no quaternion mirrors space",
+    );
+  }
+}
+
+function describeLength(m: unknown): string {
+  return Array.isArray(m) || ArrayBuffer.isView(m) ? `${(m as ArrayLike<unknown>).length}` : typeof m;
+}

@@ -1,0 +1,220 @@
+/**
+ * Euler angles (src/math/euler.ts through Quaternion.fromEuler / toEuler): the convention in
+ * every order, round trips over random rotations, and the gimbal lock, on it and near it.
+ */
+import fc from "fast-check";
+import { describe, expect, it } from "vitest";
+import {
+  EULER_ORDERS,
+  type EulerOrder,
+  GIMBAL_LOCK_COS,
+  Quaternion,
+  type Vec3,
+} from "../../src/math/quaternion";
+import { expectQuaternionError, isCloseAll, matVec, RUNS, unitQuaternionArb } from "../test-utils";
+
+const AXES: Record<string, Vec3> = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };
+
+/** The rotation matrix of a turn about a coordinate axis, written out (not from quaternions). */
+function axisMatrix(letter: string, angle: number): number[] {
+  const c = Math.cos(angle);
+  const s = Math.sin(angle);
+  if (letter === "X") return [1, 0, 0, 0, c, -s, 0, s, c];
+  if (letter === "Y") return [c, 0, s, 0, 1, 0, -s, 0, c];
+  return [c, -s, 0, s, c, 0, 0, 0, 1];
+}
+
+function matMul(a: readonly number[], b: readonly number[]): number[] {
+  return Array.from({ length: 9 }, (_, n) => {
+    const r = Math.floor(n / 3);
+    const c = n % 3;
+    return a[3 * r] * b[c] + a[3 * r + 1] * b[3 + c] + a[3 * r + 2] * b[6 + c];
+  });
+}
+
+/** R_A(a₀)·R_B(a₁)·R_C(a₂) for the order ABC: the documented convention, by matrices. */
+const eulerMatrix = (angles: Vec3, order: EulerOrder) =>
+  matMul(
+    matMul(axisMatrix(order[0], angles[0]), axisMatrix(order[1], angles[1])),
+    axisMatrix(order[2], angles[2]),
+  );
+
+/** q or −q, to a tolerance. */
+const sameSign = (a: Quaternion, b: Quaternion, rel: number) =>
+  isCloseAll(a, b, { rel }) || isCloseAll(a, b.negate(), { rel });
+
+const angle = fc.double({ min: -Math.PI, max: Math.PI, noNaN: true });
+const orderArb = fc.constantFrom(...EULER_ORDERS);
+
+describe("fromEuler", () => {
+  it("is the matrix product R_A(a₀)·R_B(a₁)·R_C(a₂) of the order's letters, in all six orders", () => {
+    fc.assert(
+      fc.property(angle, angle, angle, orderArb, (a, b, c, order) => {
+        const angles: Vec3 = [a, b, c];
+        expect(Quaternion.fromEuler(angles, order).toMatrix3()).toBeNearAll(eulerMatrix(angles, order), {
+          rel: 1e-14,
+        });
+      }),
+      RUNS,
+    );
+  });
+
+  it("is the product of the three axis quaternions q_A q_B q_C", () => {
+    const q = Quaternion.fromEuler([0.3, -1.1, 2.5], "ZYX");
+    const product = Quaternion.fromAxisAngle(AXES.Z, 0.3)
+      .mul(Quaternion.fromAxisAngle(AXES.Y, -1.1))
+      .mul(Quaternion.fromAxisAngle(AXES.X, 2.5));
+    expect(q).toBeNearAll(product, { rel: 1e-15 });
+  });
+
+  it("reads intrinsic turns: XYZ is x, then y about the body's new y, then z about its newest z", () => {
+    // Extrinsically the same rotation is z first, then y, then x about the fixed axes.
+    const [a, b, c] = [0.4, 0.9, -0.7];
+    const q = Quaternion.fromEuler([a, b, c], "XYZ");
+    const p: Vec3 = [0.2, -1.3, 0.8];
+    const extrinsic = matVec(axisMatrix("X", a), matVec(axisMatrix("Y", b), matVec(axisMatrix("Z", c), p)));
+    expect(q.rotate(p)).toBeNearAll(extrinsic, { rel: 1e-14 });
+  });
+
+  it("takes XYZ by default, and one axis alone is fromAxisAngle", () => {
+    expect(Quaternion.fromEuler([0.1, 0.2, 0.3])).toEqual(Quaternion.fromEuler([0.1, 0.2, 0.3], "XYZ"));
+    for (const order of EULER_ORDERS) {
+      expect(Quaternion.fromEuler([0, 0.8, 0], order)).toBeNearAll(
+        Quaternion.fromAxisAngle(AXES[order[1]], 0.8),
+        {
+          rel: 1e-15,
+        },
+      );
+    }
+  });
+
+  it("refuses non-finite angles, a wrong number of angles and an unknown order", () => {
+    expectQuaternionError(() => Quaternion.fromEuler([0, Number.NaN, 0]), "non-finite", "angles", [
+      "position 2",
+    ]);
+    expectQuaternionError(() => Quaternion.fromEuler([0, 0] as unknown as Vec3), "non-finite", "angles", [
+      "three",
+    ]);
+    expectQuaternionError(
+      () => Quaternion.fromEuler([0, 0, 0], "XYX" as EulerOrder),
+      "unknown-order",
+      "XYX",
+      ["ZYX"],
+    );
+    expectQuaternionError(() => Quaternion.ONE.toEuler("xyz" as EulerOrder), "unknown-order", "xyz");
+  });
+});
+
+describe("toEuler", () => {
+  it("round trip over random rotations: fromEuler(q.toEuler(o), o) is q or −q, in every order", () => {
+    fc.assert(
+      fc.property(unitQuaternionArb(), orderArb, (q, order) => {
+        const back = Quaternion.fromEuler(q.toEuler(order), order);
+        expect(sameSign(back, q, 1e-12), `${q} ${order} → ${back}`).toBe(true);
+      }),
+      RUNS,
+    );
+  });
+
+  it("gives back the angles themselves within the ranges, away from the lock", () => {
+    fc.assert(
+      fc.property(
+        angle,
+        fc.double({ min: -Math.PI / 2 + 1e-3, max: Math.PI / 2 - 1e-3, noNaN: true }),
+        angle,
+        orderArb,
+        (a, b, c, order) => {
+          // ±π are one angle; keep away from the seam so the comparison is plain.
+          fc.pre(Math.abs(a) < Math.PI - 1e-9 && Math.abs(c) < Math.PI - 1e-9);
+          expect(Quaternion.fromEuler([a, b, c], order).toEuler(order)).toBeNearAll([a, b, c], {
+            rel: 1e-11,
+          });
+        },
+      ),
+      RUNS,
+    );
+  });
+
+  it("keeps the first and third angles in [−π, π] and the middle one in [−π/2, π/2]", () => {
+    fc.assert(
+      fc.property(unitQuaternionArb(), orderArb, (q, order) => {
+        const [a, b, c] = q.toEuler(order);
+        expect(Math.abs(a)).toBeLessThanOrEqual(Math.PI);
+        expect(Math.abs(b)).toBeLessThanOrEqual(Math.PI / 2);
+        expect(Math.abs(c)).toBeLessThanOrEqual(Math.PI);
+      }),
+      RUNS,
+    );
+  });
+
+  it("works for |q| ≠ 1 as for q/|q|, and never gives NaN", () => {
+    fc.assert(
+      fc.property(unitQuaternionArb(), fc.constantFrom(1e-150, 1e-5, 3, 1e150), orderArb, (q, k, order) => {
+        const angles = q.scale(k).toEuler(order);
+        expect(angles.every(Number.isFinite)).toBe(true);
+        // Compared as rotations: near ±π an angle may come out as π once and −π the next time.
+        expect(sameSign(Quaternion.fromEuler(angles, order), q, 1e-12)).toBe(true);
+      }),
+      RUNS,
+    );
+  });
+
+  describe.each(EULER_ORDERS)("at and near gimbal lock, order %s", (order) => {
+    const firsts = [-3, -1.2, 0, 0.7, 2.9];
+    const thirds = [-2.5, 0, 0.4, 3.1];
+    const offsets = [0, 1e-15, 1e-12, 1e-9, -1e-9, 1e-6];
+
+    it("gives the same rotation back, with no NaN", () => {
+      for (const sign of [1, -1]) {
+        for (const offset of offsets) {
+          for (const a of firsts) {
+            for (const c of thirds) {
+              const q = Quaternion.fromEuler([a, sign * (Math.PI / 2 - offset), c], order);
+              const angles = q.toEuler(order);
+              expect(angles.every(Number.isFinite)).toBe(true);
+              const back = Quaternion.fromEuler(angles, order);
+              expect(sameSign(back, q, 1e-12), `${angles} from ${[a, sign, offset, c]}`).toBe(true);
+            }
+          }
+        }
+      }
+    });
+
+    it("on the lock, sets the third angle to 0 and reports the middle one as ±90°", () => {
+      for (const sign of [1, -1]) {
+        for (const a of firsts) {
+          for (const c of thirds) {
+            const [first, middle, third] = Quaternion.fromEuler([a, (sign * Math.PI) / 2, c], order).toEuler(
+              order,
+            );
+            expect(third).toBe(0);
+            expect(middle).toBeNear((sign * Math.PI) / 2, { rel: 1e-15 });
+            expect(Number.isFinite(first)).toBe(true);
+          }
+        }
+      }
+    });
+
+    it("turns the outer and the inner ring about one axis there: only their sum or difference counts", () => {
+      // With the middle turn at ±90°, the first and third axes coincide, so (a + d, c − d) or
+      // (a + d, c + d) is the same rotation: the lost degree of freedom.
+      const middle = Math.PI / 2;
+      const q = Quaternion.fromEuler([0.5, middle, 0.3], order);
+      const cyclic = ["XYZ", "YZX", "ZXY"].includes(order);
+      const shifted = Quaternion.fromEuler([0.5 + 0.2, middle, cyclic ? 0.3 + 0.2 : 0.3 - 0.2], order);
+      const other = Quaternion.fromEuler([0.5 + 0.2, middle, cyclic ? 0.3 - 0.2 : 0.3 + 0.2], order);
+      // One of the two combinations is the same rotation, the other is not.
+      expect([q.sameRotation(shifted, 1e-12), q.sameRotation(other, 1e-12)].sort()).toEqual([false, true]);
+    });
+  });
+
+  it("locks below GIMBAL_LOCK_COS and not above it", () => {
+    const near = Quaternion.fromEuler([0.4, Math.PI / 2 - 1e-9, 0.3], "ZYX").toEuler("ZYX");
+    expect(near[2]).not.toBe(0);
+    expect(Math.cos(Math.PI / 2 - 1e-9)).toBeGreaterThan(GIMBAL_LOCK_COS);
+  });
+
+  it("refuses the zero quaternion", () => {
+    expectQuaternionError(() => new Quaternion(0, 0, 0, 0).toEuler("ZYX"), "zero-quaternion", "toEuler");
+  });
+});
