@@ -13,7 +13,8 @@
  */
 import { describeError } from "../i18n/errors";
 import type { Lang } from "../i18n/lang";
-import { ANGLE_DIGITS, MAX_COMPONENT, roundedNumber, showsAsZeroVector } from "../math/notation";
+import { ANGLE_DIGITS, MAX_ANGLE_DEG, MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
+import { roundedNumber } from "../math/notation";
 import { Quaternion, QuaternionError, type Vec3 } from "../math/quaternion";
 import type { SceneId } from "../scenes/registry";
 
@@ -189,7 +190,7 @@ const p = (name: string, key: string, read: Reader, write: Writer = plain): Para
 
 const AXIS_ANGLE_P = [
   p("axis", "axis", axis, list),
-  p("angle", "angleDeg", degrees(360)),
+  p("angle", "angleDeg", degrees(MAX_ANGLE_DEG)),
   p("p", "p", vector, list),
 ];
 
@@ -203,15 +204,18 @@ export const SCENE_PARAMS: Record<SceneId, readonly Param[]> = {
   properties: [p("a", "a", quaternionText), p("b", "b", quaternionText)],
   rotation: [...AXIS_ANGLE_P, p("inverse", "inverse", flag)],
   matrix: AXIS_ANGLE_P,
-  noncommutative: [p("q1", "q1", rotation(360), writeRotation), p("q2", "q2", rotation(360), writeRotation)],
+  noncommutative: [
+    p("q1", "q1", rotation(MAX_ANGLE_DEG), writeRotation),
+    p("q2", "q2", rotation(MAX_ANGLE_DEG), writeRotation),
+  ],
   composition: [
-    p("q1", "q1", rotation(360), writeRotation),
-    p("q2", "q2", rotation(360), writeRotation),
+    p("q1", "q1", rotation(MAX_ANGLE_DEG), writeRotation),
+    p("q2", "q2", rotation(MAX_ANGLE_DEG), writeRotation),
     p("p", "p", vector, list),
   ],
   slerp: [
-    p("q1", "qa", rotation(360), writeRotation),
-    p("q2", "qb", rotation(360), writeRotation),
+    p("q1", "qa", rotation(MAX_ANGLE_DEG), writeRotation),
+    p("q2", "qb", rotation(MAX_ANGLE_DEG), writeRotation),
     p("t", "t", numberIn(0, 1, 2)),
     p("negate", "negateB", flag),
   ],

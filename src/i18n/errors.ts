@@ -2,8 +2,9 @@
  * QuaternionError → a sentence in the page's language. The module's own messages are
  * English for developers; readers see these, built from the error's code and detail.
  */
+
+import { MAX_COMPONENT, MIN_AXIS_COMPONENT } from "../input/domain";
 import { QuaternionError } from "../math/errors";
-import { MAX_COMPONENT, MIN_AXIS_COMPONENT } from "../math/notation";
 import { EULER_ORDERS, ORTHONORMAL_TOLERANCE } from "../math/quaternion";
 import type { Lang } from "./lang";
 

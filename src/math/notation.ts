@@ -45,23 +45,6 @@ export function roundedNumber(n: number, digits = 3): string {
   return text === "-0" || Object.is(Number(text), -0) ? "0" : text;
 }
 
-/** The largest magnitude a figure's number field or URL parameter takes for one number. */
-export const MAX_COMPONENT = 1e6;
-/** Decimals of an angle in degrees, as the figures' readouts and sliders print it. */
-export const ANGLE_DIGITS = 1;
-/** Decimals of a vector's components, as the figures print them (roundedNumber's default). */
-export const VECTOR_DIGITS = 3;
-/** The smallest component an axis needs: anything less prints as 0. */
-export const MIN_AXIS_COMPONENT = 10 ** -VECTOR_DIGITS;
-
-/**
- * Whether every component of `v` shows as 0, as the figures print vectors. Such an axis is
- * refused as if it were zero: its direction is real, but a reader would see "about (0, 0, 0)".
- */
-export function showsAsZeroVector(v: readonly number[]): boolean {
-  return v.every((c) => roundedNumber(c, VECTOR_DIGITS) === "0");
-}
-
 function roundedSigned(n: number, digits: number): string {
   const text = roundedNumber(n, digits);
   return text.startsWith("-") ? `- ${text.slice(1)}` : `+ ${text}`;

@@ -9,17 +9,19 @@
  * (./composition-timing.ts).
  */
 import type { Bilingual, Lang } from "../i18n/lang";
+import {
+  type AxisAngle,
+  degToRad,
+  MAX_ANGLE_DEG,
+  radToDeg,
+  readAxisAngle,
+  readVector,
+  toQuaternion,
+} from "../input/domain";
 import { formatRounded } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3 } from "../math/vec3";
-import {
-  type AxisAngle,
-  axisAngleControls,
-  formatAxisAngle,
-  formatVector,
-  readAxisAngle,
-  toQuaternion,
-} from "./axis-angle";
+import { axisAngleControls, formatAxisAngle, formatVector } from "./axis-angle";
 import { type CompositionCosts, compositionCosts, type OperationCounts } from "./composition-counts";
 import type { TimingResult } from "./composition-timing";
 import { button, el, setAvailable, vectorField } from "./controls";
@@ -42,12 +44,8 @@ export interface CompositionState {
   p: Vec3;
 }
 
-/** As the URL parameters (src/embed/params.ts): a full turn either way. */
 const HTML = compositionFormulas as Prerendered<typeof COMPOSITION_FORMULAS>;
 
-const MAX_ANGLE = 360;
-/** The vector field's own limit, so that a URL cannot smuggle in what the field refuses. */
-const VECTOR_LIMIT = 1e6;
 const PLAY_MS = 2600;
 /**
  * Compositions per side per round, and timed rounds: 5 000 000 each way. A chunk takes a few
@@ -85,9 +83,9 @@ export function asRotation(q: Quaternion): { axis: Vec3; angleDeg: number } {
   const { axis, angle } = q.toAxisAngle();
   // toAxisAngle gives θ in [0, 2π]; θ > π about v̂ is the same rotation as 2π − θ about −v̂.
   if (angle > Math.PI) {
-    return { axis: [-axis[0], -axis[1], -axis[2]], angleDeg: ((2 * Math.PI - angle) * 180) / Math.PI };
+    return { axis: [-axis[0], -axis[1], -axis[2]], angleDeg: radToDeg(2 * Math.PI - angle) };
   }
-  return { axis, angleDeg: (angle * 180) / Math.PI };
+  return { axis, angleDeg: radToDeg(angle) };
 }
 
 export function compositionNumbers(state: CompositionState): CompositionNumbers {
@@ -124,7 +122,7 @@ export function arcPoints(
 ): Vec3[] {
   const points: Vec3[] = [];
   for (let n = 0; n <= count; n++) {
-    const angle = ((n / count) * rotation.angleDeg * Math.PI) / 180;
+    const angle = degToRad((n / count) * rotation.angleDeg);
     points.push(Quaternion.fromAxisAngle(rotation.axis, angle).rotate(p));
   }
   return points;
@@ -311,14 +309,6 @@ export function describeComposition(state: CompositionState, lang: Lang): string
   return norm3(state.p) === 0 ? `${sentence} ${text.zeroVector}` : sentence;
 }
 
-function readVector(value: unknown): Vec3 | undefined {
-  if (!Array.isArray(value) || value.length !== 3) return undefined;
-  if (!value.every((c) => typeof c === "number" && Number.isFinite(c) && Math.abs(c) <= VECTOR_LIMIT)) {
-    return undefined;
-  }
-  return [value[0], value[1], value[2]];
-}
-
 /** A whole number with the language's grouping (1 000 000 / 1,000,000). */
 function formatCount(n: number, lang: Lang): string {
   return new Intl.NumberFormat(lang === "pl" ? "pl-PL" : "en-GB").format(n);
@@ -419,8 +409,8 @@ export const compositionScene: SceneDefinition<CompositionState> = {
     const text = TEXT[lang];
     const defaults = compositionScene.defaultState();
     let state: CompositionState = {
-      q1: readAxisAngle(initial.q1, MAX_ANGLE) ?? defaults.q1,
-      q2: readAxisAngle(initial.q2, MAX_ANGLE) ?? defaults.q2,
+      q1: readAxisAngle(initial.q1, MAX_ANGLE_DEG) ?? defaults.q1,
+      q2: readAxisAngle(initial.q2, MAX_ANGLE_DEG) ?? defaults.q2,
       p: readVector(initial.p) ?? defaults.p,
     };
     let tween: AnimationHandle | undefined;
@@ -476,7 +466,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
         name: key === "q1" ? "q₁" : "q₂",
         lang,
         value: state[key],
-        maxDeg: MAX_ANGLE,
+        maxDeg: MAX_ANGLE_DEG,
         onChange: (rotation) => {
           state = { ...state, [key]: rotation };
           changed();
@@ -725,8 +715,8 @@ export const compositionScene: SceneDefinition<CompositionState> = {
     return {
       setState(patch) {
         state = {
-          q1: patch.q1 === undefined ? state.q1 : (readAxisAngle(patch.q1, MAX_ANGLE) ?? state.q1),
-          q2: patch.q2 === undefined ? state.q2 : (readAxisAngle(patch.q2, MAX_ANGLE) ?? state.q2),
+          q1: patch.q1 === undefined ? state.q1 : (readAxisAngle(patch.q1, MAX_ANGLE_DEG) ?? state.q1),
+          q2: patch.q2 === undefined ? state.q2 : (readAxisAngle(patch.q2, MAX_ANGLE_DEG) ?? state.q2),
           p: patch.p === undefined ? state.p : (readVector(patch.p) ?? state.p),
         };
         rotationFields[0].set(state.q1);

@@ -8,7 +8,8 @@
  */
 import { describeError } from "../i18n/errors";
 import type { Lang } from "../i18n/lang";
-import { MAX_COMPONENT, roundedNumber, showsAsZeroVector } from "../math/notation";
+import { MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
+import { roundedNumber } from "../math/notation";
 import { Quaternion, QuaternionError, type Vec3 } from "../math/quaternion";
 
 let nextId = 0;

@@ -9,7 +9,8 @@
  * that R·p and the sandwich q p q⁻¹, computed independently, are the same vector.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
-import { ANGLE_DIGITS, roundedNumber } from "../math/notation";
+import { ANGLE_DIGITS, degToRad, MAX_ANGLE_DEG } from "../input/domain";
+import { roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3, scale3, sub3 } from "../math/vec3";
 import { formatVector } from "./axis-angle";
@@ -26,7 +27,7 @@ import {
 } from "./live-tex";
 import { mathBoxes } from "./math-boxes";
 import { PALETTE } from "./palette";
-import { MAX_ANGLE, mergeRotationState } from "./rotation-state";
+import { mergeRotationState } from "./rotation-state";
 import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
 import { enableDrag, GrabHandle } from "./three/drag";
 import type { ViewEnvironment } from "./three/environment";
@@ -76,7 +77,7 @@ export interface MatrixNumbers {
 }
 
 export function matrixNumbers(state: MatrixState): MatrixNumbers {
-  const q = Quaternion.fromAxisAngle(state.axis, (state.angleDeg * Math.PI) / 180);
+  const q = Quaternion.fromAxisAngle(state.axis, degToRad(state.angleDeg));
   const m = q.toMatrix3();
   const column = (c: number): Vec3 => [m[c], m[3 + c], m[6 + c]];
   const [px, py, pz] = state.p;
@@ -252,8 +253,8 @@ export function createMatrixScene(
   });
   const angleField = slider({
     label: text.angle,
-    min: -MAX_ANGLE,
-    max: MAX_ANGLE,
+    min: -MAX_ANGLE_DEG,
+    max: MAX_ANGLE_DEG,
     step: 1,
     value: state.angleDeg,
     unit: "°",

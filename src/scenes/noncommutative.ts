@@ -10,17 +10,12 @@
  * 0° whose vector part is zero). The figure says which case it is in.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
+import { type AxisAngle, degToRad, MAX_ANGLE_DEG, readAxisAngle, toQuaternion } from "../input/domain";
 import { formatRounded } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3 } from "../math/vec3";
 import { Airplane, airplaneLegendItems, airplaneLights } from "./asymmetric-object";
-import {
-  type AxisAngle,
-  axisAngleControls,
-  formatAxisAngle,
-  readAxisAngle,
-  toQuaternion,
-} from "./axis-angle";
+import { axisAngleControls, formatAxisAngle } from "./axis-angle";
 import { button, el } from "./controls";
 import type NONCOMMUTATIVE_FORMULAS from "./formulas/noncommutative";
 import noncommutativeFormulas from "./formulas/noncommutative.ts?prerendered";
@@ -45,8 +40,6 @@ export interface NoncommutativeState {
   step: Step;
 }
 
-/** As the URL parameters (src/embed/params.ts) and the other rotation figures: a full turn either way. */
-const MAX_ANGLE = 360;
 /** Milliseconds per rotation step when animated. */
 const STEP_MS = 1100;
 
@@ -96,7 +89,7 @@ export function noncommutativeNumbers(state: NoncommutativeState): Noncommutativ
  */
 export function orientationAt(first: AxisAngle, second: AxisAngle, progress: number): Quaternion {
   const turn = (r: AxisAngle, fraction: number): Quaternion =>
-    Quaternion.fromAxisAngle(r.axis, (fraction * r.angleDeg * Math.PI) / 180);
+    Quaternion.fromAxisAngle(r.axis, degToRad(fraction * r.angleDeg));
   if (progress <= 0) return Quaternion.ONE;
   if (progress <= 1) return turn(first, progress);
   return turn(second, Math.min(progress, 2) - 1).mul(toQuaternion(first));
@@ -274,8 +267,8 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
     const text = TEXT[lang];
     const defaults = noncommutativeScene.defaultState();
     let state: NoncommutativeState = {
-      q1: readAxisAngle(initial.q1, MAX_ANGLE) ?? defaults.q1,
-      q2: readAxisAngle(initial.q2, MAX_ANGLE) ?? defaults.q2,
+      q1: readAxisAngle(initial.q1, MAX_ANGLE_DEG) ?? defaults.q1,
+      q2: readAxisAngle(initial.q2, MAX_ANGLE_DEG) ?? defaults.q2,
       step: isStep(initial.step) ? initial.step : defaults.step,
     };
     /** The stage drawn now, 0..2; differs from state.step only while animating. */
@@ -315,7 +308,7 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
         name: key === "q1" ? "q₁" : "q₂",
         lang,
         value: state[key],
-        maxDeg: MAX_ANGLE,
+        maxDeg: MAX_ANGLE_DEG,
         onChange: (rotation) => {
           state = { ...state, [key]: rotation };
           stopTween();
@@ -462,8 +455,8 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
     const unbindKeys = bindAnimationKeys(container, view, lang);
     return {
       setState(patch) {
-        const q1 = patch.q1 === undefined ? state.q1 : (readAxisAngle(patch.q1, MAX_ANGLE) ?? state.q1);
-        const q2 = patch.q2 === undefined ? state.q2 : (readAxisAngle(patch.q2, MAX_ANGLE) ?? state.q2);
+        const q1 = patch.q1 === undefined ? state.q1 : (readAxisAngle(patch.q1, MAX_ANGLE_DEG) ?? state.q1);
+        const q2 = patch.q2 === undefined ? state.q2 : (readAxisAngle(patch.q2, MAX_ANGLE_DEG) ?? state.q2);
         const step = isStep(patch.step) ? patch.step : state.step;
         state = { q1, q2, step };
         rotationFields[0].set(q1);

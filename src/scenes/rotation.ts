@@ -12,7 +12,8 @@
  * Every number on screen comes from src/math/quaternion.ts; three.js only places meshes.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
-import { ANGLE_DIGITS, roundedNumber } from "../math/notation";
+import { ANGLE_DIGITS, degToRad, MAX_ANGLE_DEG } from "../input/domain";
+import { roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { add3, dot3, norm3, scale3, sub3 } from "../math/vec3";
 import { formatVector } from "./axis-angle";
@@ -38,7 +39,7 @@ import {
 } from "./live-tex";
 import { mathBoxes } from "./math-boxes";
 import { PALETTE } from "./palette";
-import { defaultRotationState, MAX_ANGLE, mergeRotationState, type RotationState } from "./rotation-state";
+import { defaultRotationState, mergeRotationState, type RotationState } from "./rotation-state";
 import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
 import { enableDrag, GrabHandle } from "./three/drag";
 import type { ViewEnvironment } from "./three/environment";
@@ -50,7 +51,7 @@ import { ThreeView } from "./three/view";
 import "./rotation.css";
 
 export { mathBoxes } from "./math-boxes";
-export { defaultRotationState, MAX_ANGLE, mergeRotationState, type RotationState } from "./rotation-state";
+export { defaultRotationState, mergeRotationState, type RotationState } from "./rotation-state";
 
 const HTML = rotationFormulas as Prerendered<typeof ROTATION_FORMULAS>;
 
@@ -86,7 +87,7 @@ export interface RotationNumbers {
 }
 
 export function rotationNumbers(state: RotationState): RotationNumbers {
-  const theta = (state.angleDeg * Math.PI) / 180;
+  const theta = degToRad(state.angleDeg);
   const q = Quaternion.fromAxisAngle(state.axis, theta);
   const qInverse = q.inverse();
   const pure = Quaternion.pure(state.p);
@@ -107,7 +108,7 @@ export function rotationNumbers(state: RotationState): RotationNumbers {
 
 /** p turned by the fraction `t` of the figure's rotation (0: p itself, 1: the result). */
 export function partialRotation(state: RotationState, t: number): Vec3 {
-  const turn = ((state.inverse ? -state.angleDeg : state.angleDeg) * t * Math.PI) / 180;
+  const turn = degToRad((state.inverse ? -state.angleDeg : state.angleDeg) * t);
   return Quaternion.fromAxisAngle(state.axis, turn).rotate(state.p);
 }
 
@@ -324,8 +325,8 @@ export function createRotationScene(
   });
   const angleField = slider({
     label: text.angle,
-    min: -MAX_ANGLE,
-    max: MAX_ANGLE,
+    min: -MAX_ANGLE_DEG,
+    max: MAX_ANGLE_DEG,
     step: 1,
     value: state.angleDeg,
     unit: "°",

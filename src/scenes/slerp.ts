@@ -13,17 +13,11 @@
  * long one by the path the nose tip takes along each.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
+import { type AxisAngle, MAX_ANGLE_DEG, radToDeg, readAxisAngle, toQuaternion } from "../input/domain";
 import { formatRounded, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { Airplane, airplaneLegendItems, airplaneLights, NOSE_TIP } from "./asymmetric-object";
-import {
-  type AxisAngle,
-  axisAngleControls,
-  formatAxisAngle,
-  formatVector,
-  readAxisAngle,
-  toQuaternion,
-} from "./axis-angle";
+import { axisAngleControls, formatAxisAngle, formatVector } from "./axis-angle";
 import { button, el, slider, toggle } from "./controls";
 import type SLERP_FORMULAS from "./formulas/slerp";
 import slerpFormulas from "./formulas/slerp.ts?prerendered";
@@ -48,8 +42,6 @@ export interface SlerpState {
   negateB: boolean;
 }
 
-/** As the URL parameters (src/embed/params.ts): a full turn either way. */
-const MAX_ANGLE = 360;
 const PLAY_MS = 2400;
 /**
  * While playing, the t slider follows at most every this many ms of the playback. Each move of
@@ -105,7 +97,7 @@ export function slerpNumbers(state: SlerpState): SlerpNumbers {
   const nearEnd = dot < 0 ? end.negate() : end;
   const farEnd = nearEnd.negate();
   const omega = Math.acos(Math.min(1, Math.abs(dot)));
-  const omegaDeg = (omega * 180) / Math.PI;
+  const omegaDeg = radToDeg(omega);
   const q = qa.slerp(end, state.t);
   const { axis, angle } = q.toAxisAngle();
   return {
@@ -118,7 +110,7 @@ export function slerpNumbers(state: SlerpState): SlerpNumbers {
     shortTurnDeg: 2 * omegaDeg,
     longTurnDeg: 360 - 2 * omegaDeg,
     q,
-    qRotation: { axis, angleDeg: (angle * 180) / Math.PI },
+    qRotation: { axis, angleDeg: radToDeg(angle) },
     qLong: turnTowards(qa, farEnd, state.t),
   };
 }
@@ -263,8 +255,8 @@ export const slerpScene: SceneDefinition<SlerpState> = {
     const text = TEXT[lang];
     const defaults = slerpScene.defaultState();
     let state: SlerpState = {
-      qa: readAxisAngle(initial.qa, MAX_ANGLE) ?? defaults.qa,
-      qb: readAxisAngle(initial.qb, MAX_ANGLE) ?? defaults.qb,
+      qa: readAxisAngle(initial.qa, MAX_ANGLE_DEG) ?? defaults.qa,
+      qb: readAxisAngle(initial.qb, MAX_ANGLE_DEG) ?? defaults.qb,
       t: readT(initial.t) ?? defaults.t,
       negateB: readFlag(initial.negateB) ?? defaults.negateB,
     };
@@ -328,7 +320,7 @@ export const slerpScene: SceneDefinition<SlerpState> = {
         name: key,
         lang,
         value: state[key],
-        maxDeg: MAX_ANGLE,
+        maxDeg: MAX_ANGLE_DEG,
         onChange: (rotation) => {
           state = { ...state, [key]: rotation };
           changed();
@@ -524,8 +516,8 @@ export const slerpScene: SceneDefinition<SlerpState> = {
     return {
       setState(patch) {
         state = {
-          qa: patch.qa === undefined ? state.qa : (readAxisAngle(patch.qa, MAX_ANGLE) ?? state.qa),
-          qb: patch.qb === undefined ? state.qb : (readAxisAngle(patch.qb, MAX_ANGLE) ?? state.qb),
+          qa: patch.qa === undefined ? state.qa : (readAxisAngle(patch.qa, MAX_ANGLE_DEG) ?? state.qa),
+          qb: patch.qb === undefined ? state.qb : (readAxisAngle(patch.qb, MAX_ANGLE_DEG) ?? state.qb),
           t: readT(patch.t) ?? state.t,
           negateB: readFlag(patch.negateB) ?? state.negateB,
         };

@@ -4,6 +4,7 @@
  * i → j → k → i: along it +, against it −) are shown, and i² = j² = k² = ijk = −1 is worked
  * out step by step. Every entry comes from Quaternion.mul, not from a table typed in here.
  */
+import { degToRad } from "../input/domain";
 import "./controls.css";
 import "./calculators.css";
 import type { Bilingual, Lang } from "../i18n/lang";
@@ -184,7 +185,7 @@ const NODE_RADIUS = 17;
 const ANGLE: Record<Imaginary, number> = { i: -90, j: 30, k: 150 };
 
 function pointAt(degrees: number, radius: number): string {
-  const r = (degrees * Math.PI) / 180;
+  const r = degToRad(degrees);
   return `${(CENTRE.x + radius * Math.cos(r)).toFixed(1)} ${(CENTRE.y + radius * Math.sin(r)).toFixed(1)}`;
 }
 

@@ -2,7 +2,9 @@
  * Pieces the exercise kinds share: small-integer quaternions, the rotations with "nice"
  * numbers, and the slide-style worked product [s_a s_b − a·b, s_a b + s_b a + a × b].
  */
+
 import type { Bilingual } from "../../i18n/lang";
+import { type AxisAngle, degToRad, toQuaternion } from "../../input/domain";
 import { Quaternion } from "../../math/quaternion";
 import { cross3, dot3, scale3, type Vec3 } from "../../math/vec3";
 import { tex, texFactor, texQuat, texTerms } from "../notation";
@@ -42,12 +44,6 @@ export function arrayOf(q: Quaternion): number[] {
 
 // ------------------------------------------------------------------ rotations
 
-/** A rotation by a whole number of degrees about an integer axis (any length). */
-export interface NiceRotation {
-  readonly axis: Vec3;
-  readonly degrees: number;
-}
-
 export const COORDINATE_AXES: readonly Vec3[] = [
   [1, 0, 0],
   [0, 1, 0],
@@ -73,22 +69,22 @@ export const EDGE_AXES: readonly Vec3[] = [
   [1, -1, 0],
 ];
 
-export function quaternionOf(rotation: NiceRotation): Quaternion {
-  return Quaternion.fromAxisAngle(rotation.axis, (rotation.degrees * Math.PI) / 180);
+export function quaternionOf(rotation: AxisAngle): Quaternion {
+  return toQuaternion(rotation);
 }
 
 /**
  * Rotations whose quaternion has nice components: about a coordinate axis by 60°, 90°, 120°,
  * 180° or 270°; about a cube diagonal by 120°, 180° or 240°; about an edge axis by 90° or 180°.
  */
-export function niceRotation(random: Random): NiceRotation {
+export function niceRotation(random: Random): AxisAngle {
   const family = random.int(0, 9);
   if (family < 6) {
     const axis = random.chance(0.8) ? random.pick(COORDINATE_AXES) : random.pick(NEGATIVE_AXES);
-    return { axis, degrees: random.pick([60, 90, 90, 120, 180, 270]) };
+    return { axis, angleDeg: random.pick([60, 90, 90, 120, 180, 270]) };
   }
-  if (family < 8) return { axis: random.pick(DIAGONALS), degrees: random.pick([120, 120, 240, 180]) };
-  return { axis: random.pick(EDGE_AXES), degrees: random.pick([90, 180]) };
+  if (family < 8) return { axis: random.pick(DIAGONALS), angleDeg: random.pick([120, 120, 240, 180]) };
+  return { axis: random.pick(EDGE_AXES), angleDeg: random.pick([90, 180]) };
 }
 
 /**
@@ -97,21 +93,21 @@ export function niceRotation(random: Random): NiceRotation {
  * most one root). About a coordinate axis by 60° or 120° that needs p to have only one
  * component across the axis; every other case here works for any integer p.
  */
-export function niceRotationAndVector(random: Random): { rotation: NiceRotation; p: Vec3 } {
+export function niceRotationAndVector(random: Random): { rotation: AxisAngle; p: Vec3 } {
   const family = random.int(0, 9);
-  let rotation: NiceRotation;
+  let rotation: AxisAngle;
   if (family < 5) {
-    rotation = { axis: random.pick(COORDINATE_AXES), degrees: random.pick([90, 90, 180, 270]) };
+    rotation = { axis: random.pick(COORDINATE_AXES), angleDeg: random.pick([90, 90, 180, 270]) };
   } else if (family < 7) {
-    rotation = { axis: random.pick(COORDINATE_AXES), degrees: random.pick([60, 120]) };
+    rotation = { axis: random.pick(COORDINATE_AXES), angleDeg: random.pick([60, 120]) };
   } else if (family < 9) {
-    rotation = { axis: random.pick(DIAGONALS), degrees: random.pick([120, 240]) };
+    rotation = { axis: random.pick(DIAGONALS), angleDeg: random.pick([120, 240]) };
   } else {
-    rotation = { axis: random.pick(EDGE_AXES), degrees: 180 };
+    rotation = { axis: random.pick(EDGE_AXES), angleDeg: 180 };
   }
   for (;;) {
     const p: [number, number, number] = [random.int(-3, 3), random.int(-3, 3), random.int(-3, 3)];
-    if (rotation.degrees === 60 || rotation.degrees === 120) {
+    if (rotation.angleDeg === 60 || rotation.angleDeg === 120) {
       const along = rotation.axis.findIndex((c) => c !== 0);
       if (rotation.axis.filter((c) => c !== 0).length === 1) {
         // Keep one of the two components across the axis.
@@ -134,13 +130,13 @@ export function texAxis(axis: Vec3): string {
  * The steps from axis and angle to q = [cos ½θ, sin ½θ v̂], numbers filled in: the unit
  * axis (when the given one is not unit), the half angle's cosine and sine, and q.
  */
-export function rotationQuaternionBlocks(rotation: NiceRotation, name = "q"): Block[] {
+export function rotationQuaternionBlocks(rotation: AxisAngle, name = "q"): Block[] {
   const q = quaternionOf(rotation);
   const length = Math.hypot(...rotation.axis);
   const unit = scale3(rotation.axis, 1 / length);
-  const half = rotation.degrees / 2;
-  const cos = Math.cos((half * Math.PI) / 180);
-  const sin = Math.sin((half * Math.PI) / 180);
+  const half = rotation.angleDeg / 2;
+  const cos = Math.cos(degToRad(half));
+  const sin = Math.sin(degToRad(half));
   const blocks: Block[] = [];
   if (Math.abs(length - 1) > 1e-12) {
     blocks.push({

@@ -5,7 +5,9 @@
  * degrees chosen so that every number is nice (90°, 180°, 120° about (1, 1, 1), …); the
  * expected answers come from the Quaternion module.
  */
+
 import type { Lang } from "../../i18n/lang";
+import type { AxisAngle } from "../../input/domain";
 import { Quaternion } from "../../math/quaternion";
 import type { Vec3 } from "../../math/vec3";
 import { tex, texFactor, texQuat, texVec } from "../notation";
@@ -13,7 +15,6 @@ import type { Block, Inline, KindDefinition } from "../types";
 import {
   COORDINATE_AXES,
   type FactorNames,
-  type NiceRotation,
   niceRotation,
   niceRotationAndVector,
   productBlocks,
@@ -24,17 +25,17 @@ import {
 } from "./common";
 
 /** "by 90° about (0, 0, 1)" as inline pieces. */
-function rotationWords(rotation: NiceRotation, lang: Lang): Inline[] {
+function rotationWords(rotation: AxisAngle, lang: Lang): Inline[] {
   return lang === "pl"
     ? [
         "o kąt ",
-        { tex: `\\theta = ${rotation.degrees}^\\circ` },
+        { tex: `\\theta = ${rotation.angleDeg}^\\circ` },
         " wokół osi ",
         { tex: texAxis(rotation.axis) },
       ]
     : [
         "by ",
-        { tex: `\\theta = ${rotation.degrees}^\\circ` },
+        { tex: `\\theta = ${rotation.angleDeg}^\\circ` },
         " about the axis ",
         { tex: texAxis(rotation.axis) },
       ];
@@ -42,11 +43,11 @@ function rotationWords(rotation: NiceRotation, lang: Lang): Inline[] {
 
 /** The rotation as the page publishes it in data-problem: axis (integers) and angle in degrees. */
 function rotationData(
-  rotation: NiceRotation,
+  rotation: AxisAngle,
   axis = "axis",
   angle = "angle",
 ): Record<string, number | readonly number[]> {
-  return { [axis]: [...rotation.axis], [angle]: rotation.degrees };
+  return { [axis]: [...rotation.axis], [angle]: rotation.angleDeg };
 }
 
 /** The two products of the sandwich, each with its result: first·p, then ·last. */
@@ -511,13 +512,13 @@ export const composition: KindDefinition<"composition"> = {
   rows: [19],
   title: { en: "Composing two rotations", pl: "Złożenie obrotów" },
   generate(random) {
-    const first: NiceRotation = { axis: random.pick(COORDINATE_AXES), degrees: random.pick([90, 90, 180]) };
+    const first: AxisAngle = { axis: random.pick(COORDINATE_AXES), angleDeg: random.pick([90, 90, 180]) };
     // Mostly perpendicular axes (the order matters, except for two half turns); sometimes the
     // same axis (it never does). Two half turns about one axis would be the identity: avoided.
     const sameAxis = random.chance(0.2);
-    const second: NiceRotation = {
+    const second: AxisAngle = {
       axis: sameAxis ? first.axis : random.pick(COORDINATE_AXES.filter((a) => a !== first.axis)),
-      degrees: sameAxis && first.degrees === 180 ? 90 : random.pick([90, 90, 180]),
+      angleDeg: sameAxis && first.angleDeg === 180 ? 90 : random.pick([90, 90, 180]),
     };
     const q1 = quaternionOf(first);
     const q2 = quaternionOf(second);

@@ -4,17 +4,19 @@
  * over it), + and − move it nearer and farther, and Home puts it back. OrbitControls only pans
  * with plain arrow keys, and loads on the first drag; this needs neither.
  */
+
 import { type PerspectiveCamera, Vector3 } from "three";
 import type { Bilingual, Lang } from "../../i18n/lang";
+import { degToRad } from "../../input/domain";
 
 /** One press of ← or →. */
-export const TURN_STEP = (15 * Math.PI) / 180;
+export const TURN_STEP = degToRad(15);
 /** One press of ↑ or ↓. */
-export const TILT_STEP = (10 * Math.PI) / 180;
+export const TILT_STEP = degToRad(10);
 /** One press of + (its inverse for −). */
 export const ZOOM_FACTOR = 0.85;
 /** The camera keeps this far from straight over or under the target, where "up" turns over. */
-const POLE_MARGIN = (5 * Math.PI) / 180;
+const POLE_MARGIN = degToRad(5);
 
 /** The view's accessible name for the keys, and the hint shown while it has the focus. */
 export const KEYS_HINT: Bilingual<string> = {

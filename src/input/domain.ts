@@ -1,0 +1,86 @@
+/**
+ * The input domain: what the site accepts from a reader, wherever it comes from (a number
+ * field, a slider, a URL parameter, a message to an embed, an exercise), and the units it
+ * speaks. One home, so that a field, a link and a figure never disagree about what is valid.
+ *
+ * - Numbers: finite, at most MAX_COMPONENT in absolute value.
+ * - Angles: degrees on screen and in URLs, within ±MAX_ANGLE_DEG; radians inside the
+ *   quaternion module (degToRad / radToDeg at the seam).
+ * - An axis is usable when some component shows as non-zero: a direction that prints as
+ *   (0, 0, 0) would read as "about (0, 0, 0)", so it is refused like the zero vector.
+ */
+import { roundedNumber } from "../math/notation";
+import { Quaternion, type Vec3 } from "../math/quaternion";
+
+/** The largest magnitude a number field, URL parameter or state patch takes for one number. */
+export const MAX_COMPONENT = 1e6;
+/** The sliders' and URLs' range of an angle, ± this many degrees. */
+export const MAX_ANGLE_DEG = 360;
+/** Decimals of an angle in degrees, as the figures' readouts and sliders print it. */
+export const ANGLE_DIGITS = 1;
+/** Decimals of a vector's components, as the figures print them (roundedNumber's default). */
+export const VECTOR_DIGITS = 3;
+/** The smallest component an axis needs: anything less prints as 0. */
+export const MIN_AXIS_COMPONENT = 10 ** -VECTOR_DIGITS;
+
+export const degToRad = (degrees: number): number => (degrees * Math.PI) / 180;
+export const radToDeg = (radians: number): number => (radians * 180) / Math.PI;
+
+/**
+ * One rotation as the reader gives it: an axis (any usable length) and an angle in degrees.
+ * Figures keep this form rather than a quaternion so that what the reader typed survives
+ * unchanged (an axis of (0, 0, 2) stays (0, 0, 2)); URLs carry it as `q1=x,y,z,angle`.
+ */
+export interface AxisAngle {
+  readonly axis: Vec3;
+  readonly angleDeg: number;
+}
+
+/** The rotation quaternion [cos ½θ, sin ½θ v̂]. */
+export function toQuaternion(rotation: AxisAngle): Quaternion {
+  return Quaternion.fromAxisAngle(rotation.axis, degToRad(rotation.angleDeg));
+}
+
+/** A finite number no larger than MAX_COMPONENT in absolute value. */
+export function isComponent(value: unknown): value is number {
+  return typeof value === "number" && Number.isFinite(value) && Math.abs(value) <= MAX_COMPONENT;
+}
+
+/** Three components, each within the domain. */
+export function isVector(value: unknown): value is Vec3 {
+  return Array.isArray(value) && value.length === 3 && value.every(isComponent);
+}
+
+/**
+ * Whether every component of `v` shows as 0, as the figures print vectors. Such an axis is
+ * refused as if it were zero: its direction is real, but a reader would see "about (0, 0, 0)".
+ */
+export function showsAsZeroVector(v: readonly number[]): boolean {
+  return v.every((c) => roundedNumber(c, VECTOR_DIGITS) === "0");
+}
+
+/** A vector within the domain that can serve as a rotation axis. */
+export function isUsableAxis(value: unknown): value is Vec3 {
+  return isVector(value) && !showsAsZeroVector(value);
+}
+
+/** A finite angle in degrees within ±maxDeg. */
+export function isAngle(value: unknown, maxDeg = MAX_ANGLE_DEG): value is number {
+  return typeof value === "number" && Number.isFinite(value) && Math.abs(value) <= maxDeg;
+}
+
+/** `value` as a vector of the domain (a fresh copy), or undefined. */
+export function readVector(value: unknown): Vec3 | undefined {
+  return isVector(value) ? [value[0], value[1], value[2]] : undefined;
+}
+
+/**
+ * `value` as a rotation if it is a valid one for a slider of ±`maxDeg`, otherwise undefined,
+ * so that a bad URL parameter or patch leaves the figure's last valid state alone.
+ */
+export function readAxisAngle(value: unknown, maxDeg = MAX_ANGLE_DEG): AxisAngle | undefined {
+  if (typeof value !== "object" || value === null) return undefined;
+  const { axis, angleDeg } = value as { axis?: unknown; angleDeg?: unknown };
+  if (!isUsableAxis(axis) || !isAngle(angleDeg, maxDeg)) return undefined;
+  return { axis: [axis[0], axis[1], axis[2]], angleDeg };
+}
