@@ -11,7 +11,7 @@
 import "katex/dist/katex.min.css";
 import "./styles/base.css";
 import "./styles/lesson.css";
-import "./scenes/controls.css";
+import "./ui/controls.css";
 import { readSceneParams, writeSceneParams } from "./embed/params";
 import { type LazyExercises, mountExercisesWhenNear } from "./exercises/lazy";
 import { detectLang, isLang, type Lang } from "./i18n/lang";

@@ -5,7 +5,7 @@
  */
 import "katex/dist/katex.min.css";
 import "../styles/base.css";
-import "../scenes/controls.css";
+import "../ui/controls.css";
 import "./embed.css";
 import { detectLang } from "../i18n/lang";
 import { mountScenes } from "../scenes/mount";

@@ -17,7 +17,7 @@ import "./exercises.css";
 import type { Lang } from "../i18n/lang";
 import { texToHtml } from "../lesson/formulas";
 import type { SectionId } from "../lesson/sections";
-import { el, markScrollable } from "../scenes/controls";
+import { el, markScrollable, uniqueId } from "../ui/controls";
 import { describeReadProblem } from "./answer";
 import { type CheckOutcome, checkAnswers, type PartAnswer, type PartVerdict } from "./check";
 import {
@@ -49,12 +49,6 @@ export interface MountedExercises {
   seeds(): ReadonlyMap<KindId, number>;
   /** Removes every listener and timer and empties the placeholders. */
   dispose(): void;
-}
-
-let nextId = 0;
-function uid(prefix: string): string {
-  nextId += 1;
-  return `${prefix}-${nextId}`;
 }
 
 export function mountExercises(
@@ -167,7 +161,7 @@ function createWidget(
 ): Widget {
   const { lang, text, progress } = context;
   const info = kindInfo(kind);
-  const titleId = uid("exercise-title");
+  const titleId = uniqueId("exercise-title");
   const title = el("h3", { class: "exercise-title", id: titleId }, `${text.exercise}: ${info.title[lang]}`);
   const notes = el("div", { class: "exercise-notes" });
   const statement = el("div", { class: "exercise-statement" });
@@ -357,7 +351,7 @@ function rememberInAddress(kind: KindId, seed: number): void {
 
 function createPart(spec: PartSpec, context: Context): PartView {
   const { lang, text } = context;
-  const id = uid("exercise-answer");
+  const id = uniqueId("exercise-answer");
   const error = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
   error.hidden = true;
   const verdict = el("p", { class: "exercise-part-verdict" });

@@ -6,9 +6,9 @@
  */
 import { embedUrl, iframeSnippet, lessonUrl } from "../embed/links";
 import type { Bilingual, Lang } from "../i18n/lang";
-import { button, el } from "../scenes/controls";
 import type { SceneId } from "../scenes/registry";
 import { SCENE_TITLES } from "../scenes/titles";
+import { button, el } from "../ui/controls";
 import "./figure-tools.css";
 
 const TEXT: Bilingual<{ embed: string; link: string; copied: string; copyByHand: string; label: string }> = {

@@ -21,10 +21,10 @@ import {
 import { formatRounded } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3 } from "../math/vec3";
+import { button, el, setAvailable, vectorField } from "../ui/controls";
 import { axisAngleControls, formatAxisAngle, formatVector } from "./axis-angle";
 import { type CompositionCosts, compositionCosts, type OperationCounts } from "./composition-counts";
 import type { TimingResult } from "./composition-timing";
-import { button, el, setAvailable, vectorField } from "./controls";
 import type COMPOSITION_FORMULAS from "./formulas/composition";
 import compositionFormulas from "./formulas/composition.ts?prerendered";
 import { numberValues, type Prerendered, quaternionValues, showLiveFormula } from "./live-tex";

@@ -13,8 +13,9 @@ import { ANGLE_DIGITS, degToRad, MAX_ANGLE_DEG } from "../input/domain";
 import { roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3, scale3, sub3 } from "../math/vec3";
+import { el, type Field, slider, vectorField } from "../ui/controls";
+import { mathBoxes } from "../ui/math-boxes";
 import { formatVector } from "./axis-angle";
-import { el, type Field, slider, vectorField } from "./controls";
 import type MATRIX_FORMULAS from "./formulas/matrix";
 import matrixFormulas from "./formulas/matrix.ts?prerendered";
 import {
@@ -25,7 +26,6 @@ import {
   showLiveFormula,
   vectorValues,
 } from "./live-tex";
-import { mathBoxes } from "./math-boxes";
 import { PALETTE } from "./palette";
 import { mergeRotationState } from "./rotation-state";
 import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";

@@ -14,9 +14,9 @@ import { type AxisAngle, degToRad, MAX_ANGLE_DEG, readAxisAngle, toQuaternion } 
 import { formatRounded } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3 } from "../math/vec3";
+import { button, el } from "../ui/controls";
 import { Airplane, airplaneLegendItems, airplaneLights } from "./asymmetric-object";
 import { axisAngleControls, formatAxisAngle } from "./axis-angle";
-import { button, el } from "./controls";
 import type NONCOMMUTATIVE_FORMULAS from "./formulas/noncommutative";
 import noncommutativeFormulas from "./formulas/noncommutative.ts?prerendered";
 import { type Prerendered, quaternionValues, showLiveFormula } from "./live-tex";

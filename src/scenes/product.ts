@@ -8,7 +8,7 @@
  * vector pieces (dot3, cross3, scale3). A value that would overflow keeps the last valid result
  * on screen and says why next to the field that caused it.
  */
-import "./controls.css";
+import "../ui/controls.css";
 import "./calculators.css";
 import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
@@ -19,25 +19,19 @@ import {
   formulaSlot,
   mathBox,
   numberField,
-  plainNum,
   plainOf,
-  plainQ,
   type Rich,
   readoutElement,
   relabel,
-  requireFinite,
   richText,
   section,
   setTex,
   type TextField,
-  texFactor,
-  texNum,
-  texQ,
   textQuaternionField,
-  texVec,
   verdictElement,
-} from "./calculator";
-import { el } from "./controls";
+} from "../ui/calculator";
+import { el } from "../ui/controls";
+import { plainNum, plainQ, requireFinite, texFactor, texNum, texQ, texVec } from "./calculator";
 import type { SceneDefinition, SceneInstance } from "./scene";
 
 export interface ProductState {

@@ -7,7 +7,7 @@
  * The zero quaternion is valid input: its norm is 0, and its normalised form and inverse are
  * shown as not defined, with the reason. All values come from the quaternion module.
  */
-import "./controls.css";
+import "../ui/controls.css";
 import "./calculators.css";
 import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
@@ -16,28 +16,30 @@ import { dot3, norm3, scale3, type Vec3 } from "../math/vec3";
 import {
   formulaSlot,
   inlineTex,
-  isRounded,
-  isRoundedTo,
   mathBox,
-  plainNum,
   plainOf,
-  plainQ,
   type Rich,
   readoutElement,
   relabel,
-  requireFinite,
   richText,
   section,
   setTex,
   type TextField,
+  textQuaternionField,
+  verdictElement,
+} from "../ui/calculator";
+import { el } from "../ui/controls";
+import {
+  isRounded,
+  isRoundedTo,
+  plainNum,
+  plainQ,
+  requireFinite,
   texFactor,
   texNum,
   texQ,
-  textQuaternionField,
   texVec,
-  verdictElement,
 } from "./calculator";
-import { el } from "./controls";
 import type { SceneDefinition, SceneInstance } from "./scene";
 
 export interface PropertiesState {

@@ -16,7 +16,6 @@ import { ANGLE_DIGITS, degToRad, MAX_ANGLE_DEG } from "../input/domain";
 import { roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { add3, dot3, norm3, scale3, sub3 } from "../math/vec3";
-import { formatVector } from "./axis-angle";
 import {
   button,
   el,
@@ -26,7 +25,9 @@ import {
   slider,
   toggle,
   vectorField,
-} from "./controls";
+} from "../ui/controls";
+import { mathBoxes } from "../ui/math-boxes";
+import { formatVector } from "./axis-angle";
 import type ROTATION_FORMULAS from "./formulas/rotation";
 import rotationFormulas from "./formulas/rotation.ts?prerendered";
 import {
@@ -37,7 +38,6 @@ import {
   showLiveFormula,
   vectorValues,
 } from "./live-tex";
-import { mathBoxes } from "./math-boxes";
 import { PALETTE } from "./palette";
 import { defaultRotationState, mergeRotationState, type RotationState } from "./rotation-state";
 import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
@@ -50,7 +50,6 @@ import type { AnimationHandle } from "./three/scheduler";
 import { ThreeView } from "./three/view";
 import "./rotation.css";
 
-export { mathBoxes } from "./math-boxes";
 export { defaultRotationState, mergeRotationState, type RotationState } from "./rotation-state";
 
 const HTML = rotationFormulas as Prerendered<typeof ROTATION_FORMULAS>;

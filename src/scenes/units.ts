@@ -5,13 +5,14 @@
  * out step by step. Every entry comes from Quaternion.mul, not from a table typed in here.
  */
 import { degToRad } from "../input/domain";
-import "./controls.css";
+import "../ui/controls.css";
 import "./calculators.css";
 import type { Bilingual, Lang } from "../i18n/lang";
 import { renderTex } from "../lesson/formulas";
 import { Quaternion } from "../math/quaternion";
-import { formulaSlot, mathBox, readoutElement, setTex, texQ } from "./calculator";
-import { el, uniqueId } from "./controls";
+import { formulaSlot, mathBox, readoutElement, setTex } from "../ui/calculator";
+import { el, uniqueId } from "../ui/controls";
+import { texQ } from "./calculator";
 import type { SceneDefinition, SceneInstance } from "./scene";
 
 export type Unit = "1" | "i" | "j" | "k";

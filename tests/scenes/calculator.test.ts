@@ -5,16 +5,14 @@ import { QuaternionError } from "../../src/math/errors";
 import { Quaternion } from "../../src/math/quaternion";
 import {
   isRounded,
-  mathBox,
-  numberField,
   plainNum,
   plainQ,
   requireFinite,
   texFactor,
   texNum,
   texQ,
-  textQuaternionField,
 } from "../../src/scenes/calculator";
+import { mathBox, numberField, textQuaternionField } from "../../src/ui/calculator";
 import { type } from "./calculator-helpers";
 
 afterEach(() => {

@@ -9,7 +9,6 @@ import {
   createRotationScene,
   defaultRotationState,
   describeRotation,
-  mathBoxes,
   mergeRotationState,
   partialRotation,
   type RotationState,
@@ -18,6 +17,7 @@ import {
   sandwichCase,
   suggestedP,
 } from "../../src/scenes/rotation";
+import { mathBoxes } from "../../src/ui/math-boxes";
 import { formulaText, slotElement } from "./formula-text";
 import { fakeEnvironment } from "./three/fake-environment";
 
