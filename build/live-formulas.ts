@@ -11,10 +11,10 @@ import type { Plugin } from "vite";
 import type { LiveTemplate } from "../src/scenes/live-tex";
 import { loadModule } from "./load-module.ts";
 
-type Formulas = typeof import("../src/lesson/formulas");
+type Formulas = typeof import("../src/ui/tex");
 
 const SUFFIX = "?prerendered";
-const FORMULAS = resolve(import.meta.dirname, "../src/lesson/formulas.ts");
+const FORMULAS = resolve(import.meta.dirname, "../src/ui/tex.ts");
 
 /** Every template of `file`'s default export, rendered: { key: html }. */
 async function prerender(file: string, formulas: Promise<Formulas>): Promise<Record<string, string>> {

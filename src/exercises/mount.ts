@@ -15,20 +15,11 @@
  */
 import "./exercises.css";
 import type { Lang } from "../i18n/lang";
-import { texToHtml } from "../lesson/formulas";
-import type { SectionId } from "../lesson/sections";
 import { el, markScrollable, uniqueId } from "../ui/controls";
+import { texToHtml } from "../ui/tex";
 import { describeReadProblem } from "./answer";
 import { type CheckOutcome, checkAnswers, type PartAnswer, type PartVerdict } from "./check";
-import {
-  generateProblem,
-  isKindId,
-  KIND_IDS,
-  KIND_SECTIONS,
-  type KindId,
-  kindInfo,
-  type Problem,
-} from "./kinds";
+import { generateProblem, isKindId, KIND_IDS, type KindId, kindInfo, type Problem } from "./kinds";
 import { textList, textQuat } from "./notation";
 import { availableStorage, openProgress, type Progress } from "./progress";
 import { freshSeed, parseSeed } from "./random";
@@ -70,10 +61,7 @@ export function mountExercises(
   const placeholders = [...root.querySelectorAll<HTMLElement>("[data-exercise]")];
   // A section's progress line goes under its last exercise only: two kinds in one section
   // would otherwise show the same counts and reset button twice.
-  const sectionOf = (element: HTMLElement | undefined) => {
-    const kind = element?.dataset.exercise;
-    return isKindId(kind) ? kindInfo(kind).section : undefined;
-  };
+  const sectionOf = (element: HTMLElement | undefined) => element && sectionOfPlaceholder(element);
   for (const [n, container] of placeholders.entries()) {
     const kind = container.dataset.exercise;
     if (!isKindId(kind)) {
@@ -89,7 +77,7 @@ export function mountExercises(
     const linked = kind === linkedKind && !widgets.has(kind);
     const linkedSeed = linked ? parseSeed(linkedSeedText) : undefined;
     const seed = linkedSeed ?? (widgets.has(kind) ? undefined : options.seeds?.get(kind)) ?? newSeed();
-    const showsProgress = sectionOf(placeholders[n + 1]) !== kindInfo(kind).section;
+    const showsProgress = sectionOf(placeholders[n + 1]) !== sectionOf(container);
     const widget = createWidget(container, kind, seed, { lang, text, progress, newSeed }, showsProgress);
     if (linked && linkedSeedText !== null && linkedSeed === undefined)
       widget.note(text.badSeed(linkedSeedText));
@@ -99,7 +87,8 @@ export function mountExercises(
   }
 
   for (const panel of root.querySelectorAll<HTMLElement>("[data-exercise-progress]")) {
-    const dispose = createProgressPanel(panel, text, progress);
+    const sections = [...new Set(placeholders.map(sectionOfPlaceholder))];
+    const dispose = createProgressPanel(panel, text, progress, sections);
     cleanups.push(dispose);
   }
 
@@ -125,6 +114,16 @@ export function mountExercises(
 }
 
 // ---------------------------------------------------------------- one exercise
+
+/**
+ * The section a placeholder's exercise counts towards: the page says, in `data-section` (the
+ * lesson's LAYOUT places each kind); an exercise placed without one counts on its own.
+ */
+function sectionOfPlaceholder(container: HTMLElement): string {
+  return container.dataset.section || UNPLACED;
+}
+
+const UNPLACED = "exercises";
 
 interface Context {
   readonly lang: Lang;
@@ -161,6 +160,7 @@ function createWidget(
 ): Widget {
   const { lang, text, progress } = context;
   const info = kindInfo(kind);
+  const section = sectionOfPlaceholder(container);
   const titleId = uniqueId("exercise-title");
   const title = el("h3", { class: "exercise-title", id: titleId }, `${text.exercise}: ${info.title[lang]}`);
   const notes = el("div", { class: "exercise-notes" });
@@ -181,7 +181,7 @@ function createWidget(
   const solutionSummary = el("summary", {}, text.showSolution);
   const solution = el("details", { class: "exercise-solution" }, solutionSummary, solutionBody);
   solution.hidden = true;
-  const footer = showsProgress ? createProgressLine(text, progress, info.section) : undefined;
+  const footer = showsProgress ? createProgressLine(text, progress, section) : undefined;
 
   container.classList.add("exercise");
   container.replaceChildren(title, notes, statement, form, feedback, solution);
@@ -194,7 +194,6 @@ function createWidget(
   const show = (seed: number): void => {
     problem = generateProblem(kind, seed);
     container.dataset.seed = String(seed);
-    container.dataset.section = problem.section;
     container.dataset.problem = JSON.stringify(problem.data);
     delete container.dataset.state;
     statement.replaceChildren(...renderBlocks(problem.statement(lang)));
@@ -232,7 +231,7 @@ function createWidget(
       first?.inputs[0]?.focus();
       return;
     }
-    progress.record(`${kind}:${problem.seed}`, problem.section, outcome.verdict.correct);
+    progress.record(`${kind}:${problem.seed}`, section, outcome.verdict.correct);
     showVerdict(outcome);
   };
 
@@ -320,7 +319,7 @@ function createWidget(
       footer?.dispose();
       container.replaceChildren();
       container.classList.remove("exercise");
-      for (const name of ["seed", "section", "problem", "state"]) delete container.dataset[name];
+      for (const name of ["seed", "problem", "state"]) delete container.dataset[name];
     },
   };
 }
@@ -505,7 +504,7 @@ function renderBlocks(blocks: readonly Block[]): HTMLElement[] {
 
 // ---------------------------------------------------------------- progress
 
-function counts(progress: Progress, section: SectionId | undefined) {
+function counts(progress: Progress, section: string | undefined) {
   return section ? progress.section(section) : progress.total();
 }
 
@@ -513,7 +512,7 @@ function counts(progress: Progress, section: SectionId | undefined) {
 function createProgressLine(
   text: ExerciseText,
   progress: Progress,
-  section: SectionId,
+  section: string,
 ): { element: HTMLElement; dispose(): void } {
   const sectionLine = el("span", { class: "exercise-progress-section" });
   const totalLine = el("span", { class: "exercise-progress-total" });
@@ -584,15 +583,19 @@ function createResetButton(
   };
 }
 
-/** A summary of all sections with exercises, with the total and a reset button. */
-function createProgressPanel(panel: HTMLElement, text: ExerciseText, progress: Progress): () => void {
+/** A summary of the page's sections with exercises, with the total and a reset button. */
+function createProgressPanel(
+  panel: HTMLElement,
+  text: ExerciseText,
+  progress: Progress,
+  sections: readonly string[],
+): () => void {
   const list = el("ul", { class: "exercise-summary-list" });
   const total = el("p", { class: "exercise-summary-total" });
   const note = el("p", { class: "exercise-progress-note" });
   const reset = createResetButton(text, progress);
   panel.classList.add("exercise-summary");
   panel.replaceChildren(el("h2", {}, text.progressHeading), total, list, note, reset.element);
-  const sections = [...new Set(KIND_SECTIONS.values())];
   const update = (): void => {
     const all = progress.total();
     total.textContent = `${text.totalLabel}: ${text.counts(all.solved, all.attempted)}.`;

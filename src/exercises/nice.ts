@@ -5,7 +5,7 @@
  * the Quaternion module; this file recognises which exact form a double stands for, and
  * writes it as text (for the answer field) or as TeX (for the worked solutions).
  */
-import { texNumber } from "../lesson/formulas";
+import { texNumber } from "../ui/tex";
 
 /** value = (num / den)·√root, with den > 0, gcd(num, den) = 1 and root square-free. */
 export interface NiceNumber {

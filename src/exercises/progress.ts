@@ -10,7 +10,6 @@
  * mode, a sandboxed iframe, a full quota: any access or setItem that throws) the counts live
  * in memory for this page only, and `persistent` says so, so the page can tell the student.
  */
-import { SECTION_IDS, type SectionId } from "../lesson/sections";
 
 export const STORAGE_KEY = "kwaterniony:exercises";
 export const STORAGE_VERSION = 1;
@@ -22,12 +21,15 @@ export interface Counts {
   readonly solved: number;
 }
 
+/** A section's id as pages name them (the lesson's are its anchors, `rotation-matrix`). */
+const SECTION_PATTERN = /^[a-z0-9-]{1,40}$/;
+
 /** 1: attempted, 2: solved. */
 type ProblemState = 1 | 2;
 
 interface Saved {
   version: typeof STORAGE_VERSION;
-  sections: Partial<Record<SectionId, Counts>>;
+  sections: Record<string, Counts>;
   /** "kind:seed" → state, oldest first. */
   problems: Partial<Record<string, ProblemState>>;
 }
@@ -35,12 +37,12 @@ interface Saved {
 export interface Progress {
   /** False when nothing is saved across reloads (storage unavailable or failing). */
   readonly persistent: boolean;
-  section(id: SectionId): Counts;
+  section(id: string): Counts;
   total(): Counts;
   /** 0 not yet attempted, 1 attempted, 2 solved. */
   state(problem: string): 0 | ProblemState;
   /** A readable answer to `problem` was checked; `solved` when it was right. */
-  record(problem: string, section: SectionId, solved: boolean): void;
+  record(problem: string, section: string, solved: boolean): void;
   reset(): void;
   /** Called after every change (and when storage stops working). Returns an unsubscribe. */
   subscribe(listener: () => void): () => void;
@@ -73,11 +75,11 @@ export function parseSaved(text: string | null): Saved | undefined {
   if (typeof problems !== "object" || problems === null || Array.isArray(problems)) return undefined;
   const saved = empty();
   for (const [id, counts] of Object.entries(sections as Record<string, unknown>)) {
-    if (!(SECTION_IDS as readonly string[]).includes(id)) continue;
+    if (!SECTION_PATTERN.test(id)) continue;
     if (typeof counts !== "object" || counts === null) return undefined;
     const { attempted, solved } = counts as Record<string, unknown>;
     if (!isCount(attempted) || !isCount(solved) || solved > attempted) return undefined;
-    saved.sections[id as SectionId] = { attempted, solved };
+    saved.sections[id] = { attempted, solved };
   }
   for (const [key, state] of Object.entries(problems as Record<string, unknown>)) {
     if (!/^[a-z-]{1,40}:\d{1,10}$/.test(key) || (state !== 1 && state !== 2)) return undefined;

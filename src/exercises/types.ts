@@ -5,7 +5,6 @@
  * kinds from numbers only, never from anything a student typed.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
-import type { SectionId } from "../lesson/sections";
 import type { AnswerShape } from "./answer";
 import type { Random } from "./random";
 
@@ -52,9 +51,7 @@ export interface ProblemContent {
 
 export interface KindDefinition<Id extends string = string> {
   readonly id: Id;
-  /** The lesson section (src/lesson/sections.ts) whose exercises this kind belongs to. */
-  readonly section: SectionId;
-  /** OUTLINE.md rows the kind practises. */
+  /** Rows of the lecture's record (docs/lecture.md) the kind practises. The page places it. */
   readonly rows: readonly number[];
   readonly title: Bilingual<string>;
   generate(random: Random): ProblemContent;

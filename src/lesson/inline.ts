@@ -1,7 +1,7 @@
 /**
  * The lesson's tiny inline markup, turned into HTML without a DOM (so the page can be
  * prerendered in Node):
- *   $tex$       inline math (KaTeX, through ./formulas.ts)
+ *   $tex$       inline math (KaTeX, through src/ui/tex.ts)
  *   **bold**    <strong>
  *   *italic*    <em>
  * Everything else is text and is escaped. The strings are the site's own, so malformed
@@ -9,7 +9,7 @@
  * does not parse, it should fail the tests rather than reach a student.
  */
 import type { Lang } from "../i18n/lang";
-import { texToHtml } from "./formulas";
+import { texToHtml } from "../ui/tex";
 
 const ESCAPES: Record<string, string> = {
   "&": "&amp;",

@@ -7,11 +7,10 @@
  * which the page's own code mounts later; the text around each one stands without it.
  */
 
-import { KIND_SECTIONS } from "../exercises/kinds";
 import type { Bilingual, Lang } from "../i18n/lang";
 import { LANGS } from "../i18n/lang";
 import type { SceneId } from "../scenes/registry";
-import { texToHtml } from "./formulas";
+import { texToHtml } from "../ui/tex";
 import { escapeHtml, inlineToHtml, typeset } from "./inline";
 import { type Block, FORMULAS, type LessonSection, SECTIONS, WIDE_FORMULAS } from "./sections";
 import { en, type LessonText } from "./text/en";
@@ -58,12 +57,12 @@ export function renderLessonHtml(lang: Lang): string {
   ].join("\n");
 }
 
-/** Where a section's exercises go: one placeholder per exercise kind that belongs to it. */
-function exercisePlaceholders(section: string): string {
-  const kinds = [...KIND_SECTIONS].filter(([, home]) => home === section).map(([kind]) => kind);
-  if (kinds.length === 0) return "";
-  const slots = kinds.map(
-    (kind) => `<div class="lesson-exercise" data-exercise="${kind}" id="exercise-${kind}"></div>`,
+/** Where a section's exercises go: one placeholder per kind the layout places there. */
+function exercisePlaceholders(section: LessonSection): string {
+  if (section.exercises.length === 0) return "";
+  const slots = section.exercises.map(
+    (kind) =>
+      `<div class="lesson-exercise" data-exercise="${kind}" data-section="${section.id}" id="exercise-${kind}"></div>`,
   );
   return `<div class="lesson-exercises">${slots.join("")}</div>`;
 }
@@ -128,7 +127,7 @@ class PageWriter {
     }
     const paragraphs = words.paragraphs as Readonly<Record<string, string>>;
     for (const block of section.body) lines.push(this.block(block, paragraphs));
-    lines.push(exercisePlaceholders(section.id));
+    lines.push(exercisePlaceholders(section));
     lines.push(`</section>`);
     return lines.join("\n");
   }

@@ -1,6 +1,7 @@
 /**
- * The shape of the lesson: its sections in the lecture's order, the OUTLINE.md rows each one
- * covers, and the order of paragraphs, formulas and figures inside it. Formulas are TeX and
+ * The shape of the lesson: its sections in the lecture's order, the rows of the lecture's record
+ * (docs/lecture.md) each one covers, and the order of paragraphs, formulas and figures inside
+ * it, and the exercises at its end. Formulas are TeX and
  * language-neutral, so they live here once; the words live in ./text/{pl,en}.ts, whose type is
  * derived from this file (a paragraph named here and missing from a language is a compile
  * error).
@@ -145,9 +146,14 @@ const figure = <S extends SceneId>(scene: S) => ({ kind: "figure", scene }) as c
 interface SectionLayout {
   /** Stable anchor (`index.html#product`), the same in both languages. */
   readonly id: string;
-  /** OUTLINE.md rows this section teaches; empty for material beyond the lecture. */
+  /** Rows of the lecture's record (docs/lecture.md) this section teaches; none beyond the lecture. */
   readonly rows: readonly number[];
   readonly body: readonly Block[];
+  /**
+   * The exercise kinds placed at the end of the section, in order (ids of src/exercises/kinds.ts;
+   * tests/lesson/placement.test.ts checks them): each where the reader has met all it needs.
+   */
+  readonly exercises?: readonly string[];
 }
 
 const LAYOUT = [
@@ -164,21 +170,25 @@ const LAYOUT = [
   {
     id: "units",
     rows: [3],
+    exercises: ["unit-product", "unit-chain"],
     body: [p("rules"), f("units-table"), p("derive"), f("units-derive"), p("cycle"), figure("units")],
   },
   {
     id: "scalar-vector",
     rows: [4],
+    exercises: ["vector-part"],
     body: [p("form"), f("sv-form"), p("basis"), f("sv-basis"), p("example"), f("sv-example"), p("notation")],
   },
   {
     id: "product",
     rows: [5],
+    exercises: ["product"],
     body: [p("formula"), f("product"), p("reading"), p("origin"), f("product-pure"), p("check")],
   },
   {
     id: "not-commutative",
     rows: [6],
+    exercises: ["product-reversed"],
     body: [
       p("claim"),
       f("worked-given"),
@@ -196,11 +206,13 @@ const LAYOUT = [
   {
     id: "product-matrix",
     rows: [7],
+    exercises: ["product-matrix"],
     body: [p("intro"), f("matrix-L"), p("check"), f("matrix-L-example"), p("cost")],
   },
   {
     id: "addition",
     rows: [8, 9],
+    exercises: ["sum-difference", "scalar-multiple"],
     body: [
       p("sum"),
       f("addition"),
@@ -215,6 +227,7 @@ const LAYOUT = [
   {
     id: "pure-quaternion",
     rows: [10],
+    exercises: ["pure-split"],
     body: [p("definition"), p("split"), f("pure"), p("example"), f("pure-example"), p("role")],
   },
   {
@@ -233,6 +246,7 @@ const LAYOUT = [
   {
     id: "conjugate",
     rows: [12],
+    exercises: ["conjugate"],
     body: [
       p("definition"),
       f("conjugate"),
@@ -248,6 +262,7 @@ const LAYOUT = [
   {
     id: "norm",
     rows: [13],
+    exercises: ["norm", "pure-or-unit"],
     body: [
       p("definition"),
       f("norm"),
@@ -261,11 +276,13 @@ const LAYOUT = [
   {
     id: "normalised",
     rows: [14],
+    exercises: ["normalise"],
     body: [p("definition"), f("normalised"), p("example"), f("normalised-example"), p("practice")],
   },
   {
     id: "inverse",
     rows: [15],
+    exercises: ["inverse"],
     body: [
       p("definition"),
       f("inverse"),
@@ -283,6 +300,7 @@ const LAYOUT = [
   {
     id: "rotation",
     rows: [16],
+    exercises: ["rotation-q", "rotate-vector"],
     body: [
       p("setup"),
       f("rotation-q"),
@@ -306,11 +324,13 @@ const LAYOUT = [
   {
     id: "inverse-rotation",
     rows: [17],
+    exercises: ["inverse-rotation"],
     body: [p("claim"), f("inverse-rotation-q"), p("undo"), f("inverse-rotation-undo"), p("transpose")],
   },
   {
     id: "rotation-matrix",
     rows: [18],
+    exercises: ["matrix-entry"],
     body: [
       p("setup"),
       f("rm-block"),
@@ -325,6 +345,7 @@ const LAYOUT = [
   {
     id: "composition",
     rows: [19],
+    exercises: ["composition"],
     body: [
       p("setup"),
       f("comp-first"),
@@ -387,6 +408,8 @@ export interface LessonSection {
   readonly rows: readonly number[];
   /** The figures in this section, in order (derived from `body`). */
   readonly scenes: readonly SceneId[];
+  /** The exercise kinds at its end, in order. */
+  readonly exercises: readonly string[];
   readonly body: readonly Block[];
   /** True for material the lecture does not cover (no OUTLINE row). */
   readonly beyondLecture: boolean;
@@ -397,6 +420,7 @@ export const SECTIONS: readonly LessonSection[] = LAYOUT.map((section) => ({
   rows: section.rows,
   body: section.body,
   scenes: section.body.flatMap((block) => (block.kind === "figure" ? [block.scene] : [])),
+  exercises: "exercises" in section ? section.exercises : [],
   beyondLecture: section.rows.length === 0,
 }));
 
@@ -404,6 +428,11 @@ export const SECTION_IDS: readonly SectionId[] = SECTIONS.map((section) => secti
 
 export function isSectionId(value: unknown): value is SectionId {
   return typeof value === "string" && (SECTION_IDS as readonly string[]).includes(value);
+}
+
+/** The section an exercise kind is placed in, if any. */
+export function sectionOfExercise(kind: string): SectionId | undefined {
+  return SECTIONS.find((section) => section.exercises.includes(kind))?.id;
 }
 
 /** The section a figure appears in, so an embed can link back to "the lesson at that figure". */

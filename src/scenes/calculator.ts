@@ -2,10 +2,11 @@
  * Numbers and quaternions written for the calculator figures (units, product, properties): at
  * any size, as TeX or plain text. The boxes and fields these go into are in src/ui/calculator.ts.
  */
-import { texNumber } from "../lesson/formulas";
+
 import { roundedNumber } from "../math/notation";
 import { type Quaternion, QuaternionError } from "../math/quaternion";
 import type { Vec3 } from "../math/vec3";
+import { texNumber } from "../ui/tex";
 
 /** From a million on, a power of ten: 21 digits of 1e20 help nobody, and 1e200 has 201. */
 const SCIENTIFIC_FROM = 1e6;

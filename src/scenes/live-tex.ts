@@ -6,7 +6,7 @@
  * than half of what a three.js page weighs, so a course page with a few embedded figures would
  * pay for it several times over. Instead each formula is written once as TeX with named
  * slots, rendered to HTML by KaTeX when the site is built (build/live-formulas.ts, through
- * src/lesson/formulas.ts), and the page only writes numbers into the slots' text nodes.
+ * src/ui/tex.ts), and the page only writes numbers into the slots' text nodes.
  *
  * A slot is `\htmlData{slot=NAME}{0}`: KaTeX wraps it in an "enclosing" span that keeps the
  * spacing of what it holds, so a number slot stays an ordinary atom and a sign slot stays a

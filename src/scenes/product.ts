@@ -12,7 +12,6 @@ import "../ui/controls.css";
 import "./calculators.css";
 import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
-import { renderTex } from "../lesson/formulas";
 import { Quaternion, QuaternionError } from "../math/quaternion";
 import { cross3, dot3, scale3, type Vec3 } from "../math/vec3";
 import {
@@ -31,6 +30,7 @@ import {
   verdictElement,
 } from "../ui/calculator";
 import { el } from "../ui/controls";
+import { renderTex } from "../ui/tex";
 import { plainNum, plainQ, requireFinite, texFactor, texNum, texQ, texVec } from "./calculator";
 import type { SceneDefinition, SceneInstance } from "./scene";
 

@@ -17,6 +17,22 @@ const LOADERS = {
 } satisfies Record<string, () => Promise<AnySceneDefinition>>;
 
 export type SceneId = keyof typeof LOADERS;
+
+/**
+ * The rows of the lecture's record (docs/lecture.md) each figure teaches, known without
+ * loading it; none for the figures beyond the lecture. tests/lesson/placement.test.ts checks
+ * that the lesson places each figure in a section that teaches one of its rows.
+ */
+export const SCENE_ROWS: Record<SceneId, readonly number[]> = {
+  units: [2, 3],
+  product: [5, 6, 7, 8, 9],
+  properties: [12, 13, 14, 15],
+  rotation: [16, 17],
+  matrix: [18],
+  noncommutative: [6, 19],
+  composition: [19, 20],
+  slerp: [],
+};
 export const SCENE_IDS = Object.keys(LOADERS) as SceneId[];
 
 export function isSceneId(value: unknown): value is SceneId {

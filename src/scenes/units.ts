@@ -8,10 +8,10 @@ import { degToRad } from "../input/domain";
 import "../ui/controls.css";
 import "./calculators.css";
 import type { Bilingual, Lang } from "../i18n/lang";
-import { renderTex } from "../lesson/formulas";
 import { Quaternion } from "../math/quaternion";
 import { formulaSlot, mathBox, readoutElement, setTex } from "../ui/calculator";
 import { el, uniqueId } from "../ui/controls";
+import { renderTex } from "../ui/tex";
 import { texQ } from "./calculator";
 import type { SceneDefinition, SceneInstance } from "./scene";
 

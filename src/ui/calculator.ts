@@ -6,9 +6,9 @@
  */
 import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
-import { renderTex, texToHtml } from "../lesson/formulas";
 import { Quaternion, QuaternionError } from "../math/quaternion";
 import { el, quaternionField, uniqueId } from "./controls";
+import { renderTex, texToHtml } from "./tex";
 
 /**
  * A box for wide formulas: it scrolls sideways itself so the page never does. Focusable and

@@ -20,9 +20,9 @@ import { NAMES_A, NAMES_B, productBlocks } from "../../src/exercises/kinds/commo
 import { answerText } from "../../src/exercises/notation";
 import { MAX_SEED } from "../../src/exercises/random";
 import type { Block } from "../../src/exercises/types";
-import { texToHtml } from "../../src/lesson/formulas";
-import { SECTIONS } from "../../src/lesson/sections";
+import { SECTIONS, sectionOfExercise } from "../../src/lesson/sections";
 import { Quaternion } from "../../src/math/quaternion";
+import { texToHtml } from "../../src/ui/tex";
 import { refProduct, rodrigues } from "../test-utils";
 import { expectedAnswers, type ProblemData, typedAnswer } from "./expected";
 
@@ -88,18 +88,20 @@ describe("the registry", () => {
     }
   });
 
-  it("puts each kind in the lesson section that teaches the latest of its rows", () => {
+  it("the lesson puts each kind once, in the section that teaches the latest of its rows", () => {
+    const placed = SECTIONS.flatMap((s) => s.exercises);
+    expect([...placed].sort()).toEqual([...KIND_IDS].sort());
     for (const id of KIND_IDS) {
       const info = kindInfo(id);
-      const section = SECTIONS.find((s) => s.id === info.section);
+      const section = SECTIONS.find((s) => s.id === sectionOfExercise(id));
       expect(section, id).toBeDefined();
-      expect(section?.rows, `${id} in ${info.section}`).toContain(Math.max(...info.rows));
+      expect(section?.rows, `${id} in ${section?.id}`).toContain(Math.max(...info.rows));
     }
   });
 
   it("lists the kinds in the lesson's order", () => {
     const position = (id: (typeof KIND_IDS)[number]) =>
-      SECTIONS.findIndex((s) => s.id === kindInfo(id).section);
+      SECTIONS.findIndex((s) => s.id === sectionOfExercise(id));
     const positions = KIND_IDS.map(position);
     expect(positions).toEqual([...positions].sort((a, b) => a - b));
   });

@@ -6,11 +6,13 @@
  * re-mount, reset in two clicks), storage that throws, "new problem" and the address.
  * Answers are computed from the page's data-problem with the Quaternion module (./expected.ts).
  */
+
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import { generateProblem, KIND_IDS, type KindId, kindInfo } from "../../src/exercises/kinds";
 import { type MountExercisesOptions, type MountedExercises, mountExercises } from "../../src/exercises/mount";
 import { STORAGE_KEY } from "../../src/exercises/progress";
 import type { Lang } from "../../src/i18n/lang";
+import { sectionOfExercise } from "../../src/lesson/sections";
 import { expectedAnswers, type ProblemData, typedAnswer } from "./expected";
 
 let consoleErrors: ReturnType<typeof vi.spyOn>;
@@ -30,12 +32,14 @@ afterEach(() => {
   vi.restoreAllMocks();
 });
 
-/** A page with one placeholder per kind and, optionally, a progress panel. */
+/** A page with one placeholder per kind, placed as the lesson places it, and optionally a progress panel. */
 function page(kinds: readonly string[], panel = false): HTMLElement {
   const root = document.createElement("main");
   for (const kind of kinds) {
     const placeholder = document.createElement("div");
     placeholder.dataset.exercise = kind;
+    const section = sectionOfExercise(kind);
+    if (section) placeholder.dataset.section = section;
     root.append(placeholder);
   }
   if (panel) {
@@ -126,7 +130,7 @@ describe("placeholders", () => {
         const title = box.querySelector("h3")?.textContent ?? "";
         expect(title).toBe(`${lang === "pl" ? "Zadanie" : "Exercise"}: ${kindInfo(kind).title[lang]}`);
         expect(box.querySelector(".exercise-check")?.textContent).toBe(lang === "pl" ? "Sprawdź" : "Check");
-        expect(box.dataset.section).toBe(kindInfo(kind).section);
+        expect(box.dataset.section).toBe(sectionOfExercise(kind));
         const seed = Number(box.dataset.seed);
         expect(JSON.parse(box.dataset.problem as string)).toEqual(
           JSON.parse(JSON.stringify(generateProblem(kind, seed).data)),

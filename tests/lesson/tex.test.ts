@@ -1,10 +1,10 @@
 /** Every formula on the page parses with KaTeX in strict mode (texToHtml throws otherwise). */
 import { describe, expect, it } from "vitest";
-import { texToHtml } from "../../src/lesson/formulas";
 import { inlineMath } from "../../src/lesson/inline";
 import { FORMULAS, type FormulaId, SECTIONS, WIDE_FORMULAS } from "../../src/lesson/sections";
 import { en } from "../../src/lesson/text/en";
 import { pl } from "../../src/lesson/text/pl";
+import { texToHtml } from "../../src/ui/tex";
 
 function strings(value: unknown): string[] {
   if (typeof value === "string") return [value];

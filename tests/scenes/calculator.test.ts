@@ -1,6 +1,5 @@
 // @vitest-environment happy-dom
 import { afterEach, describe, expect, it, vi } from "vitest";
-import { texToHtml } from "../../src/lesson/formulas";
 import { QuaternionError } from "../../src/math/errors";
 import { Quaternion } from "../../src/math/quaternion";
 import {
@@ -13,6 +12,7 @@ import {
   texQ,
 } from "../../src/scenes/calculator";
 import { mathBox, numberField, textQuaternionField } from "../../src/ui/calculator";
+import { texToHtml } from "../../src/ui/tex";
 import { type } from "./calculator-helpers";
 
 afterEach(() => {

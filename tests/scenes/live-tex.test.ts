@@ -2,7 +2,6 @@
 import fc from "fast-check";
 import katex from "katex";
 import { describe, expect, it } from "vitest";
-import { templateToHtml, texToHtml } from "../../src/lesson/formulas";
 import { Quaternion } from "../../src/math/quaternion";
 import {
   columnSlots,
@@ -16,6 +15,7 @@ import {
   vectorSlots,
   vectorValues,
 } from "../../src/scenes/live-tex";
+import { templateToHtml, texToHtml } from "../../src/ui/tex";
 import { formulaText } from "./formula-text";
 
 /** What KaTeX itself draws for `tex`, in formulaText's form: the oracle for filled templates. */

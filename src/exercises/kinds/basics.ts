@@ -48,7 +48,6 @@ const CHAIN_TEXT = {
 
 export const unitChain: KindDefinition<"unit-chain"> = {
   id: "unit-chain",
-  section: "units",
   rows: [2, 3],
   title: { en: "Hamilton's rules", pl: "Reguły Hamiltona" },
   generate(random) {
@@ -133,7 +132,6 @@ const UNITS_TEXT = {
 
 export const unitProductKind: KindDefinition<"unit-product"> = {
   id: "unit-product",
-  section: "units",
   rows: [3],
   title: { en: "Products of the units", pl: "Iloczyny jednostek" },
   generate(random) {
@@ -196,7 +194,6 @@ const FORM_TEXT = {
 
 export const vectorPart: KindDefinition<"vector-part"> = {
   id: "vector-part",
-  section: "scalar-vector",
   rows: [4],
   title: { en: "Scalar part and vector part", pl: "Część skalarna i część wektorowa" },
   generate(random) {
@@ -276,7 +273,6 @@ const PRODUCT_TEXT = {
 
 export const product: KindDefinition<"product"> = {
   id: "product",
-  section: "product",
   rows: [5],
   title: { en: "The product of two quaternions", pl: "Iloczyn dwóch kwaternionów" },
   generate(random) {
@@ -327,7 +323,6 @@ const REVERSED_TEXT = {
 
 export const productReversed: KindDefinition<"product-reversed"> = {
   id: "product-reversed",
-  section: "not-commutative",
   rows: [6],
   title: { en: "Multiplication is not commutative", pl: "Mnożenie nie jest przemienne" },
   generate(random) {
@@ -423,7 +418,6 @@ function texMatrix(entries: readonly number[], columns: number): string {
 
 export const productMatrix: KindDefinition<"product-matrix"> = {
   id: "product-matrix",
-  section: "product-matrix",
   rows: [7],
   title: { en: "The product as a matrix", pl: "Mnożenie w postaci macierzowej" },
   generate(random) {
@@ -503,7 +497,6 @@ const SUM_TEXT = {
 
 export const sumDifference: KindDefinition<"sum-difference"> = {
   id: "sum-difference",
-  section: "addition",
   rows: [8],
   title: { en: "Sum and difference", pl: "Dodawanie i odejmowanie" },
   generate(random) {
@@ -573,7 +566,6 @@ const SCALAR_TEXT = {
 
 export const scalarMultiple: KindDefinition<"scalar-multiple"> = {
   id: "scalar-multiple",
-  section: "addition",
   rows: [9],
   title: { en: "Multiplying by a scalar", pl: "Mnożenie przez skalar" },
   generate(random) {

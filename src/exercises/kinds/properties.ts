@@ -88,7 +88,6 @@ const PURE_TEXT = {
 
 export const pureSplit: KindDefinition<"pure-split"> = {
   id: "pure-split",
-  section: "pure-quaternion",
   rows: [10],
   title: { en: "A pure quaternion: length times direction", pl: "Czysty kwaternion: długość razy kierunek" },
   generate(random) {
@@ -193,7 +192,6 @@ function classifyCandidate(random: Random): Quaternion {
 
 export const pureOrUnit: KindDefinition<"pure-or-unit"> = {
   id: "pure-or-unit",
-  section: "norm",
   rows: [10, 11, 13],
   title: { en: "Pure? Unit?", pl: "Czysty? Jednostkowy?" },
   generate(random) {
@@ -275,7 +273,6 @@ const CONJUGATE_TEXT = {
 
 export const conjugate: KindDefinition<"conjugate"> = {
   id: "conjugate",
-  section: "conjugate",
   rows: [12],
   title: { en: "The conjugate", pl: "Kwaternion sprzężony" },
   generate(random) {
@@ -334,7 +331,6 @@ const NORM_TEXT = {
 
 export const normKind: KindDefinition<"norm"> = {
   id: "norm",
-  section: "norm",
   rows: [13],
   title: { en: "The norm", pl: "Norma" },
   generate(random) {
@@ -382,7 +378,6 @@ const NORMALISE_TEXT = {
 
 export const normalise: KindDefinition<"normalise"> = {
   id: "normalise",
-  section: "normalised",
   rows: [14],
   title: { en: "The normalised quaternion", pl: "Kwaternion znormalizowany" },
   generate(random) {
@@ -447,7 +442,6 @@ const INVERSE_TEXT = {
 
 export const inverse: KindDefinition<"inverse"> = {
   id: "inverse",
-  section: "inverse",
   rows: [15],
   title: { en: "The inverse", pl: "Kwaternion odwrotny" },
   generate(random) {

@@ -104,7 +104,6 @@ const ROTATION_Q_TEXT = {
 
 export const rotationQ: KindDefinition<"rotation-q"> = {
   id: "rotation-q",
-  section: "rotation",
   rows: [16],
   title: { en: "A rotation as a quaternion", pl: "Obrót jako kwaternion" },
   generate(random) {
@@ -178,7 +177,6 @@ const ROTATE_TEXT = {
 
 export const rotateVector: KindDefinition<"rotate-vector"> = {
   id: "rotate-vector",
-  section: "rotation",
   rows: [16],
   title: { en: "Rotating a vector", pl: "Obrót wektora" },
   generate(random) {
@@ -270,7 +268,6 @@ const INVERSE_ROTATION_TEXT = {
 
 export const inverseRotation: KindDefinition<"inverse-rotation"> = {
   id: "inverse-rotation",
-  section: "inverse-rotation",
   rows: [17],
   title: { en: "The inverse rotation", pl: "Obrót odwrotny" },
   generate(random) {
@@ -369,7 +366,6 @@ const MATRIX_ENTRY_TEXT = {
 
 export const matrixEntry: KindDefinition<"matrix-entry"> = {
   id: "matrix-entry",
-  section: "rotation-matrix",
   rows: [18],
   title: { en: "An entry of the rotation matrix", pl: "Element macierzy obrotu" },
   generate(random) {
@@ -508,7 +504,6 @@ const COMPOSITION_TEXT = {
 
 export const composition: KindDefinition<"composition"> = {
   id: "composition",
-  section: "composition",
   rows: [19],
   title: { en: "Composing two rotations", pl: "Złożenie obrotów" },
   generate(random) {
