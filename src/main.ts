@@ -4,7 +4,7 @@
  * the figures as they come near the viewport. It is kept small on purpose: KaTeX and three.js
  * arrive with the figures, not before the first text.
  *
- * URL: `?lang=pl|en`, and `scene=ID` with that figure's parameters (see src/embed/params.ts)
+ * URL: `?lang=pl|en`, and `scene=ID` with that figure's parameters (see src/url/scene-params.ts)
  * for the figure the reader changed last, so a copied address restores the view. The address
  * is replaced, not pushed: changing a slider does not flood the history.
  */
@@ -12,12 +12,13 @@ import "katex/dist/katex.min.css";
 import "./styles/base.css";
 import "./styles/lesson.css";
 import "./ui/controls.css";
-import { readSceneParams, writeSceneParams } from "./embed/params";
 import { type LazyExercises, mountExercisesWhenNear } from "./exercises/lazy";
 import { detectLang, isLang, type Lang } from "./i18n/lang";
 import { addFigureTools } from "./page/figure-tools";
 import { type MountedScenes, mountScenes } from "./scenes/mount";
 import { isSceneId, type SceneId } from "./scenes/registry";
+import { sceneQuery } from "./url/links";
+import { readSceneParams } from "./url/scene-params";
 
 const root = document.getElementById("lesson") as HTMLElement;
 let mounted: MountedScenes | undefined;
@@ -30,12 +31,7 @@ function template(lang: Lang): HTMLTemplateElement {
 /** The address for "this figure in this state", replacing the current history entry. */
 function rememberState(scene: SceneId, state: object, lang: Lang): void {
   const url = new URL(location.href);
-  url.search = "";
-  url.searchParams.set("lang", lang);
-  url.searchParams.set("scene", scene);
-  for (const [name, value] of writeSceneParams(scene, state as Record<string, unknown>)) {
-    url.searchParams.set(name, value);
-  }
+  url.search = sceneQuery(scene, state, lang).toString();
   url.hash = `scene-${scene}`;
   history.replaceState(null, "", url);
 }

@@ -11,8 +11,8 @@ import { detectLang } from "../i18n/lang";
 import { mountScenes } from "../scenes/mount";
 import { isSceneId } from "../scenes/registry";
 import { SCENE_TITLES } from "../scenes/titles";
-import { lessonUrl } from "./links";
-import { readSceneParams } from "./params";
+import { lessonUrl } from "../url/links";
+import { readSceneParams } from "../url/scene-params";
 
 const params = new URLSearchParams(location.search);
 const lang = detectLang(location.search, navigator.languages);

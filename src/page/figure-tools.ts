@@ -4,11 +4,12 @@
  * lesson. Where the clipboard is refused (no permission, an insecure origin) the text is shown
  * selected in a read-only box instead, so it can be copied by hand.
  */
-import { embedUrl, iframeSnippet, lessonUrl } from "../embed/links";
+
 import type { Bilingual, Lang } from "../i18n/lang";
 import type { SceneId } from "../scenes/registry";
 import { SCENE_TITLES } from "../scenes/titles";
 import { button, el } from "../ui/controls";
+import { embedUrl, iframeSnippet, lessonUrl } from "../url/links";
 import "./figure-tools.css";
 
 const TEXT: Bilingual<{ embed: string; link: string; copied: string; copyByHand: string; label: string }> = {

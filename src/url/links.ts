@@ -4,11 +4,15 @@
  */
 import type { Lang } from "../i18n/lang";
 import type { SceneId } from "../scenes/registry";
-import { writeSceneParams } from "./params";
+import { type SceneStates, writeSceneParams } from "./scene-params";
 
-function query(scene: SceneId, state: object | undefined, lang: Lang): URLSearchParams {
+/**
+ * `scene=ID&…&lang=…`: a scene's state as a query. The state arrives untyped from a mounted
+ * scene (the registry holds scenes of every state type); the scene's id says which it is.
+ */
+export function sceneQuery(scene: SceneId, state: object | undefined, lang: Lang): URLSearchParams {
   const params = new URLSearchParams({ scene });
-  for (const [name, value] of writeSceneParams(scene, (state ?? {}) as Record<string, unknown>)) {
+  for (const [name, value] of writeSceneParams(scene, (state ?? {}) as Partial<SceneStates[SceneId]>)) {
     params.set(name, value);
   }
   params.set("lang", lang);
@@ -18,14 +22,14 @@ function query(scene: SceneId, state: object | undefined, lang: Lang): URLSearch
 /** The embed page for one scene in this state. */
 export function embedUrl(base: string, scene: SceneId, state: object | undefined, lang: Lang): string {
   const url = new URL("embed.html", base);
-  url.search = query(scene, state, lang).toString();
+  url.search = sceneQuery(scene, state, lang).toString();
   return url.toString();
 }
 
 /** The full lesson, scrolled to the scene's figure, in the same state. */
 export function lessonUrl(base: string, scene: SceneId, state: object | undefined, lang: Lang): string {
   const url = new URL("index.html", base);
-  url.search = query(scene, state, lang).toString();
+  url.search = sceneQuery(scene, state, lang).toString();
   url.hash = `scene-${scene}`;
   return url.toString();
 }

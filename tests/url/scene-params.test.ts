@@ -1,11 +1,12 @@
 import fc from "fast-check";
 import { describe, expect, test } from "vitest";
-import { readSceneParams, SCENE_PARAMS, writeSceneParams } from "../../src/embed/params";
 import { LANGS } from "../../src/i18n/lang";
 import { Quaternion } from "../../src/math/quaternion";
-import { SCENE_IDS } from "../../src/scenes/registry";
+import { SCENE_IDS, type SceneId } from "../../src/scenes/registry";
+import type { SlerpState } from "../../src/scenes/slerp";
+import { paramsOf, readSceneParams, SCENE_PARAMS, writeSceneParams } from "../../src/url/scene-params";
 
-const read = (scene: Parameters<typeof readSceneParams>[0], query: string, lang: "pl" | "en" = "en") =>
+const read = <Id extends SceneId>(scene: Id, query: string, lang: "pl" | "en" = "en") =>
   readSceneParams(scene, new URLSearchParams(query), lang);
 
 describe("reading the documented examples", () => {
@@ -199,4 +200,16 @@ test("fuzz: thousands of random strings through every parameter of every scene n
     { numRuns: 1500 },
   );
   expect(runs).toBeGreaterThanOrEqual(1500);
+});
+
+describe("typed by each scene's state", () => {
+  test("a parameter's key must be a key of the scene's state, and its reader of that key's type", () => {
+    const slerp = paramsOf<SlerpState>();
+    const t = slerp("t", "t", (text) => Number(text), String);
+    expect(t.read("0.25", "en")).toBe(0.25);
+    // @ts-expect-error: SlerpState has no key "negate" (the URL's name is not the state's key).
+    slerp("negate", "negate", () => true, String);
+    // @ts-expect-error: negateB is a boolean, not a number.
+    slerp("negate", "negateB", () => 1, String);
+  });
 });

@@ -10,31 +10,58 @@
  *
  * Reading never throws: each parameter that cannot be read becomes a message in the page's
  * language and is left out of the patch, so the scene keeps its default (or last valid) value.
+ *
+ * Typed by each scene's state: a `Param<S, K>` names a key K of the state S, reads text into
+ * an S[K] within the input domain (src/input/domain.ts) and writes an S[K] back. So a patch
+ * read from a URL is a `Partial<S>`, and a key the state does not have is a compile error.
  */
 import { describeError } from "../i18n/errors";
 import type { Lang } from "../i18n/lang";
+import type { AxisAngle } from "../input/domain";
 import { ANGLE_DIGITS, MAX_ANGLE_DEG, MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
 import { roundedNumber } from "../math/notation";
 import { Quaternion, QuaternionError, type Vec3 } from "../math/quaternion";
+import type { CompositionState } from "../scenes/composition";
+import type { MatrixState } from "../scenes/matrix";
+import type { NoncommutativeState } from "../scenes/noncommutative";
+import type { ProductState } from "../scenes/product";
+import type { PropertiesState } from "../scenes/properties";
 import type { SceneId } from "../scenes/registry";
+import type { RotationState } from "../scenes/rotation-state";
+import type { SlerpState } from "../scenes/slerp";
+import type { Unit, UnitsState } from "../scenes/units";
 
-export interface ParamsResult {
-  readonly patch: Record<string, unknown>;
+/** Each scene's state type, by id (a scene missing here is a compile error below). */
+export interface SceneStates {
+  units: UnitsState;
+  product: ProductState;
+  properties: PropertiesState;
+  rotation: RotationState;
+  matrix: MatrixState;
+  noncommutative: NoncommutativeState;
+  composition: CompositionState;
+  slerp: SlerpState;
+}
+
+export interface ParamsResult<S> {
+  readonly patch: Partial<S>;
   /** One sentence per unreadable parameter, in the page's language. */
   readonly errors: string[];
 }
 
-type Reader = (text: string, lang: Lang) => unknown;
-type Writer = (value: unknown) => string;
+type Reader<T> = (text: string, lang: Lang) => T;
+type Writer<T> = (value: T) => string;
 
-interface Param {
-  /** Name in the URL. */
+/** One URL parameter of a scene whose state is S: `name` in the URL, `key` in the state. */
+export interface Param<S, K extends keyof S = keyof S> {
   readonly name: string;
-  /** Key in the scene's state. */
-  readonly key: string;
-  readonly read: Reader;
-  readonly write: Writer;
+  readonly key: K;
+  readonly read: Reader<S[K]>;
+  readonly write: Writer<S[K]>;
 }
+
+/** Any one parameter of S, each typed by its own key. */
+type AnyParam<S> = { [K in keyof S]: Param<S, K> }[keyof S];
 
 class ParamError extends Error {}
 
@@ -60,7 +87,10 @@ function readNumberList(text: string, count: number, lang: Lang): number[] {
   return values;
 }
 
-const vector: Reader = (text, lang) => readNumberList(text, 3, lang) as unknown as Vec3;
+const vector: Reader<Vec3> = (text, lang) => {
+  const [x, y, z] = readNumberList(text, 3, lang);
+  return [x, y, z];
+};
 
 /** As the figures' axis fields, in their words: not zero, nor so short that it prints as (0, 0, 0). */
 function refuseZeroAxis(v: readonly number[], lang: Lang): void {
@@ -68,8 +98,8 @@ function refuseZeroAxis(v: readonly number[], lang: Lang): void {
     throw new ParamError(describeError(new QuaternionError("zero-axis", "axis", "zero axis"), lang));
 }
 
-const axis: Reader = (text, lang) => {
-  const v = readNumberList(text, 3, lang);
+const axis: Reader<Vec3> = (text, lang) => {
+  const v = vector(text, lang);
   refuseZeroAxis(v, lang);
   return v;
 };
@@ -102,7 +132,7 @@ function readNumber(
  */
 const toDigits = (n: number, digits: number): number => Number(n.toFixed(digits));
 
-function degrees(maxDeg: number): Reader {
+function degrees(maxDeg: number): Reader<number> {
   return (text, lang) =>
     toDigits(
       readNumber(
@@ -116,7 +146,7 @@ function degrees(maxDeg: number): Reader {
     );
 }
 
-function rotation(maxDeg: number): Reader {
+function rotation(maxDeg: number): Reader<AxisAngle> {
   return (text, lang) => {
     const values = readNumberList(text, 4, lang);
     const [x, y, z, angle] = values;
@@ -137,7 +167,7 @@ function rotation(maxDeg: number): Reader {
  * arrives as `[2,-2i 3j-4k]`, because a bare "+" in a query means a space: so when the text
  * does not read as it is, a space in front of a term is read as the "+" it was.
  */
-const quaternionText: Reader = (text, lang) => {
+const quaternionText: Reader<string> = (text, lang) => {
   try {
     return Quaternion.parse(text).toString();
   } catch (error) {
@@ -149,7 +179,7 @@ const quaternionText: Reader = (text, lang) => {
   }
 };
 
-function numberIn(min: number, max: number, digits?: number): Reader {
+function numberIn(min: number, max: number, digits?: number): Reader<number> {
   return (text, lang) => {
     const n = readNumber(
       text,
@@ -162,75 +192,93 @@ function numberIn(min: number, max: number, digits?: number): Reader {
   };
 }
 
-const flag: Reader = (text, lang) => {
+const flag: Reader<boolean> = (text, lang) => {
   if (text === "1" || text === "true") return true;
   if (text === "0" || text === "false") return false;
   return message(lang, "oczekiwano 1 (tak) lub 0 (nie)", "expected 1 (yes) or 0 (no)");
 };
 
-const unit: Reader = (text, lang) => {
+const unit: Reader<Unit> = (text, lang) => {
   const u = text.trim().toLowerCase();
   if (u === "1" || u === "i" || u === "j" || u === "k") return u;
   return message(lang, "oczekiwano jednej z jednostek 1, i, j, k", "expected one of the units 1, i, j, k");
 };
 
-const list: Writer = (value) => (value as number[]).map((n) => roundedNumber(n, 6)).join(",");
-const plain: Writer = (value) => (typeof value === "boolean" ? (value ? "1" : "0") : String(value));
-const writeRotation: Writer = (value) => {
-  const r = value as { axis: number[]; angleDeg: number };
-  return list([...r.axis, r.angleDeg]);
-};
+const list: Writer<readonly number[]> = (value) => value.map((n) => roundedNumber(n, 6)).join(",");
+const plain: Writer<string | number | boolean> = (value) =>
+  typeof value === "boolean" ? (value ? "1" : "0") : String(value);
+const writeRotation: Writer<AxisAngle> = (r) => list([...r.axis, r.angleDeg]);
 
-const p = (name: string, key: string, read: Reader, write: Writer = plain): Param => ({
-  name,
-  key,
-  read,
-  write,
-});
+/** The parameter builder for a scene whose state is S: `param(name, key, read, write)`. */
+export function paramsOf<S>() {
+  return <K extends keyof S>(name: string, key: K, read: Reader<S[K]>, write: Writer<S[K]>): Param<S, K> => ({
+    name,
+    key,
+    read,
+    write,
+  });
+}
 
-const AXIS_ANGLE_P = [
-  p("axis", "axis", axis, list),
-  p("angle", "angleDeg", degrees(MAX_ANGLE_DEG)),
-  p("p", "p", vector, list),
-];
+const units = paramsOf<UnitsState>();
+const product = paramsOf<ProductState>();
+const properties = paramsOf<PropertiesState>();
+const rotationParam = paramsOf<RotationState>();
+const matrix = paramsOf<MatrixState>();
+const noncommutative = paramsOf<NoncommutativeState>();
+const composition = paramsOf<CompositionState>();
+const slerp = paramsOf<SlerpState>();
 
-export const SCENE_PARAMS: Record<SceneId, readonly Param[]> = {
-  units: [p("a", "a", unit), p("b", "b", unit)],
+export const SCENE_PARAMS: { readonly [Id in SceneId]: readonly AnyParam<SceneStates[Id]>[] } = {
+  units: [units("a", "a", unit, plain), units("b", "b", unit, plain)],
   product: [
-    p("a", "a", quaternionText),
-    p("b", "b", quaternionText),
-    p("lambda", "lambda", numberIn(-MAX_COMPONENT, MAX_COMPONENT)),
+    product("a", "a", quaternionText, plain),
+    product("b", "b", quaternionText, plain),
+    product("lambda", "lambda", numberIn(-MAX_COMPONENT, MAX_COMPONENT), plain),
   ],
-  properties: [p("a", "a", quaternionText), p("b", "b", quaternionText)],
-  rotation: [...AXIS_ANGLE_P, p("inverse", "inverse", flag)],
-  matrix: AXIS_ANGLE_P,
+  properties: [properties("a", "a", quaternionText, plain), properties("b", "b", quaternionText, plain)],
+  // The rotation and matrix figures share axis, angle and p (src/scenes/rotation-state.ts).
+  rotation: [
+    rotationParam("axis", "axis", axis, list),
+    rotationParam("angle", "angleDeg", degrees(MAX_ANGLE_DEG), plain),
+    rotationParam("p", "p", vector, list),
+    rotationParam("inverse", "inverse", flag, plain),
+  ],
+  matrix: [
+    matrix("axis", "axis", axis, list),
+    matrix("angle", "angleDeg", degrees(MAX_ANGLE_DEG), plain),
+    matrix("p", "p", vector, list),
+  ],
   noncommutative: [
-    p("q1", "q1", rotation(MAX_ANGLE_DEG), writeRotation),
-    p("q2", "q2", rotation(MAX_ANGLE_DEG), writeRotation),
+    noncommutative("q1", "q1", rotation(MAX_ANGLE_DEG), writeRotation),
+    noncommutative("q2", "q2", rotation(MAX_ANGLE_DEG), writeRotation),
   ],
   composition: [
-    p("q1", "q1", rotation(MAX_ANGLE_DEG), writeRotation),
-    p("q2", "q2", rotation(MAX_ANGLE_DEG), writeRotation),
-    p("p", "p", vector, list),
+    composition("q1", "q1", rotation(MAX_ANGLE_DEG), writeRotation),
+    composition("q2", "q2", rotation(MAX_ANGLE_DEG), writeRotation),
+    composition("p", "p", vector, list),
   ],
   slerp: [
-    p("q1", "qa", rotation(MAX_ANGLE_DEG), writeRotation),
-    p("q2", "qb", rotation(MAX_ANGLE_DEG), writeRotation),
-    p("t", "t", numberIn(0, 1, 2)),
-    p("negate", "negateB", flag),
+    slerp("q1", "qa", rotation(MAX_ANGLE_DEG), writeRotation),
+    slerp("q2", "qb", rotation(MAX_ANGLE_DEG), writeRotation),
+    slerp("t", "t", numberIn(0, 1, 2), plain),
+    slerp("negate", "negateB", flag, plain),
   ],
 };
 
-/** The names a scene reads from a URL, for documentation and the embed snippet. */
-export function paramNames(scene: SceneId): string[] {
-  return SCENE_PARAMS[scene].map((param) => param.name);
+/** The parameters of one scene, each seen through the state's keys as a whole. */
+function paramsFor<Id extends SceneId>(scene: Id): readonly Param<SceneStates[Id]>[] {
+  return SCENE_PARAMS[scene] as readonly Param<SceneStates[Id]>[];
 }
 
 /** Reads a scene's parameters; never throws. Parameters that are absent are simply not in the patch. */
-export function readSceneParams(scene: SceneId, params: URLSearchParams, lang: Lang): ParamsResult {
-  const patch: Record<string, unknown> = {};
+export function readSceneParams<Id extends SceneId>(
+  scene: Id,
+  params: URLSearchParams,
+  lang: Lang,
+): ParamsResult<SceneStates[Id]> {
+  const patch: Partial<SceneStates[Id]> = {};
   const errors: string[] = [];
-  for (const param of SCENE_PARAMS[scene]) {
+  for (const param of paramsFor(scene)) {
     const text = params.get(param.name);
     if (text === null) continue;
     try {
@@ -252,11 +300,15 @@ export function readSceneParams(scene: SceneId, params: URLSearchParams, lang: L
 }
 
 /** A scene's state as URL parameters, in the same form `readSceneParams` reads. */
-export function writeSceneParams(scene: SceneId, state: Record<string, unknown>): [string, string][] {
+export function writeSceneParams<Id extends SceneId>(
+  scene: Id,
+  state: Partial<SceneStates[Id]>,
+): [string, string][] {
   const out: [string, string][] = [];
-  for (const param of SCENE_PARAMS[scene]) {
-    if (state[param.key] === undefined) continue;
-    out.push([param.name, param.write(state[param.key])]);
+  for (const param of paramsFor(scene)) {
+    const value = state[param.key];
+    if (value === undefined) continue;
+    out.push([param.name, param.write(value)]);
   }
   return out;
 }
