@@ -7,7 +7,7 @@ import "katex/dist/katex.min.css";
 import "../styles/base.css";
 import "../ui/controls.css";
 import "./embed.css";
-import { detectLang } from "../i18n/lang";
+import { type Bilingual, detectLang } from "../i18n/lang";
 import { mountScenes } from "../scenes/mount";
 import { isSceneId } from "../scenes/registry";
 import { SCENE_TITLES } from "../scenes/titles";
@@ -24,8 +24,11 @@ const lessonLink = document.getElementById("embed-lesson-link") as HTMLAnchorEle
 const scene = params.get("scene") ?? "";
 container.dataset.scene = scene;
 
-lessonLink.textContent =
-  lang === "pl" ? "Otwórz całą lekcję o kwaternionach ↗" : "Open the full quaternion lesson ↗";
+const LESSON_LINK: Bilingual<string> = {
+  pl: "Otwórz całą lekcję o kwaternionach ↗",
+  en: "Open the full quaternion lesson ↗",
+};
+lessonLink.textContent = LESSON_LINK[lang];
 
 function announceState(state: object): void {
   if (!isSceneId(scene)) return;

@@ -6,10 +6,10 @@
 import { MAX_COMPONENT, MIN_AXIS_COMPONENT } from "../input/domain";
 import { QuaternionError } from "../math/errors";
 import { EULER_ORDERS, ORTHONORMAL_TOLERANCE } from "../math/quaternion";
-import type { Lang } from "./lang";
+import { type Lang, LOCALES } from "./lang";
 
 /** A number written as the page's language writes it: 1 000 000 and 0,001 in Polish. */
-const local = (n: number, lang: Lang): string => n.toLocaleString(lang === "pl" ? "pl-PL" : "en-GB");
+const local = (n: number, lang: Lang): string => n.toLocaleString(LOCALES[lang]);
 
 export function describeError(error: unknown, lang: Lang): string {
   if (!(error instanceof QuaternionError)) {

@@ -22,3 +22,6 @@ export function detectLang(search: string, languages: readonly string[]): Lang {
  * missing from either language is a type error. `T` is the shape of one language.
  */
 export type Bilingual<T> = Readonly<Record<Lang, T>>;
+
+/** The locale whose conventions a page's numbers follow (1 000 000 and 0,5 in Polish). */
+export const LOCALES: Bilingual<string> = { pl: "pl-PL", en: "en-GB" };

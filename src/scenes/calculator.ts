@@ -89,3 +89,8 @@ export function requireFinite(what: string, ...values: number[]): void {
     throw new QuaternionError("non-finite", what, `An intermediate value of ${what} is not finite`);
   }
 }
+
+/** "≈" when showing `values` rounds one of them, "=" otherwise. */
+export function plainEq(...values: number[]): string {
+  return isRounded(...values) ? "≈" : "=";
+}

@@ -12,13 +12,13 @@
  * (the numbers change sign, the orientation does not) and compares the short arc with the
  * long one by the path the nose tip takes along each.
  */
-import type { Bilingual, Lang } from "../i18n/lang";
+import type { Lang } from "../i18n/lang";
 import { type AxisAngle, MAX_ANGLE_DEG, radToDeg, readAxisAngle, toQuaternion } from "../input/domain";
 import { formatRounded, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { button, el, slider, toggle } from "../ui/controls";
 import { Airplane, airplaneLegendItems, airplaneLights, NOSE_TIP } from "./asymmetric-object";
-import { axisAngleControls, formatAxisAngle, formatVector } from "./axis-angle";
+import { axisAngleControls, formatAxisAngle } from "./axis-angle";
 import type SLERP_FORMULAS from "./formulas/slerp";
 import slerpFormulas from "./formulas/slerp.ts?prerendered";
 import { numberValues, type Prerendered, quaternionValues, showLiveFormula } from "./live-tex";
@@ -32,6 +32,8 @@ import { axisLegendItems } from "./three/legend";
 import type { AnimationHandle } from "./three/scheduler";
 import { ThreeView } from "./three/view";
 import "./rotation-figures.css";
+import { NEEDS_WEBGL } from "./text/common";
+import { TEXT } from "./text/slerp";
 
 export interface SlerpState {
   qa: AxisAngle;
@@ -123,93 +125,6 @@ export function nosePath(orientationAt: (t: number) => Quaternion, count = PATH_
 const rounded = (q: Quaternion): string => formatRounded(q.s, q.x, q.y, q.z);
 const HTML = slerpFormulas as Prerendered<typeof SLERP_FORMULAS>;
 const other = (name: string): string => (name === "qb" ? "−qb" : "qb");
-/** "qa·(−qb)", not "qa·−qb". */
-const dotted = (name: string): string => (name.startsWith("−") ? `(${name})` : name);
-
-interface Text {
-  orientation: string;
-  t: string;
-  play: string;
-  negate: string;
-  captions: readonly [string, string];
-  towards: (name: string, turn: string) => string;
-  describe: (d: {
-    qa: string;
-    qb: string;
-    t: string;
-    q: string;
-    qRotation: string;
-    negated: string | undefined;
-    endName: string;
-    dot: string;
-    towardsNear: boolean;
-    nearName: string;
-    farName: string;
-    shortTurn: string;
-    longTurn: string;
-  }) => string;
-  numbersHeading: string;
-  flipNote: (d: { endName: string; nearName: string; dot: string }) => string;
-  straightNote: (d: { endName: string; dot: string }) => string;
-  doubleCoverNote: string;
-  legend: { short: string; long: string; ends: string };
-  canvasLabel: string;
-  noWebGL: string;
-}
-
-const TEXT: Bilingual<Text> = {
-  en: {
-    orientation: "Orientation",
-    t: "t",
-    play: "Play from t = 0",
-    negate: "Use −qb in place of qb (the same orientation)",
-    captions: ["Short arc: slerp(qa, qb, t)", "Long arc, the other way round"],
-    towards: (name, turn) => `towards ${name}, ${turn}° in all`,
-    describe: (d) =>
-      `qa: rotation by ${d.qa}; qb: rotation by ${d.qb}.${d.negated ? ` In place of qb the figure uses −qb = ${d.negated}: every number changes sign, the orientation does not.` : ""} At t = ${d.t}, q(t) = slerp(qa, ${d.endName}, t) = ${d.q}, a rotation by ${d.qRotation}. qa·${dotted(d.endName)} = ${d.dot}, so slerp ${d.towardsNear ? `heads straight for ${d.nearName}` : `heads for ${d.nearName} instead, the same orientation`}: the short arc, turning by ${d.shortTurn}° in all. The long arc, towards ${d.farName}, would turn by ${d.longTurn}°.`,
-    numbersHeading: "The numbers",
-    flipNote: (d) =>
-      `qa·${dotted(d.endName)} = ${d.dot} < 0: the arc to ${d.endName} is the long one, so slerp uses ${d.nearName}, the same orientation, and takes the short arc.`,
-    straightNote: (d) =>
-      `qa·${dotted(d.endName)} = ${d.dot} ≥ 0: the arc to ${d.endName} is already the short one.`,
-    doubleCoverNote:
-      "Double cover: q and −q turn every vector alike, because q p q⁻¹ contains q twice. So every orientation has two quaternions, and between two orientations run two arcs.",
-    legend: {
-      short: "path of the nose tip, short arc (solid)",
-      long: "path of the nose tip, long arc (dashed)",
-      ends: "where the nose tip is at qa and at qb",
-    },
-    canvasLabel:
-      "Two views of an airplane turning from orientation qa to orientation qb: in the first along the short arc that slerp takes, in the second along the long arc; each with the path of its nose tip.",
-    noWebGL:
-      "This 3D figure needs WebGL, which this browser does not provide. The controls, the numbers and the description below still work.",
-  },
-  pl: {
-    orientation: "Orientacja",
-    t: "t",
-    play: "Odtwórz od t = 0",
-    negate: "Użyj −qb zamiast qb (ta sama orientacja)",
-    captions: ["Krótszy łuk: slerp(qa, qb, t)", "Dłuższy łuk, w drugą stronę"],
-    towards: (name, turn) => `do ${name}, łącznie ${turn}°`,
-    describe: (d) =>
-      `qa: obrót o ${d.qa}; qb: obrót o ${d.qb}.${d.negated ? ` Zamiast qb ilustracja używa −qb = ${d.negated}: każda liczba zmienia znak, orientacja pozostaje ta sama.` : ""} Dla t = ${d.t}: q(t) = slerp(qa, ${d.endName}, t) = ${d.q}, czyli obrót o ${d.qRotation}. qa·${dotted(d.endName)} = ${d.dot}, więc slerp ${d.towardsNear ? `zmierza wprost do ${d.nearName}` : `zmierza zamiast tego do ${d.nearName}, tej samej orientacji`}: krótszym łukiem, łącznie obrót o ${d.shortTurn}°. Dłuższy łuk, do ${d.farName}, dałby obrót o ${d.longTurn}°.`,
-    numbersHeading: "Liczby",
-    flipNote: (d) =>
-      `qa·${dotted(d.endName)} = ${d.dot} < 0: łuk do ${d.endName} jest dłuższy, więc slerp używa ${d.nearName}, tej samej orientacji, i idzie krótszym łukiem.`,
-    straightNote: (d) => `qa·${dotted(d.endName)} = ${d.dot} ≥ 0: łuk do ${d.endName} jest już krótszy.`,
-    doubleCoverNote:
-      "Podwójne pokrycie: q i −q obracają każdy wektor tak samo, bo w q p q⁻¹ kwaternion q występuje dwa razy. Każda orientacja ma więc dwa kwaterniony, a między dwiema orientacjami biegną dwa łuki.",
-    legend: {
-      short: "droga czubka dziobu, krótszy łuk (ciągła)",
-      long: "droga czubka dziobu, dłuższy łuk (przerywana)",
-      ends: "położenie czubka dziobu w qa i w qb",
-    },
-    canvasLabel:
-      "Dwa widoki samolotu obracającego się od orientacji qa do orientacji qb: w pierwszym krótszym łukiem, którym idzie slerp, w drugim dłuższym łukiem; w każdym z drogą czubka dziobu.",
-    noWebGL:
-      "Ta trójwymiarowa ilustracja wymaga WebGL, którego ta przeglądarka nie udostępnia. Pola, liczby i opis poniżej nadal działają.",
-  },
-};
 
 export function describeSlerp(state: SlerpState, lang: Lang): string {
   const n = slerpNumbers(state);
@@ -221,7 +136,7 @@ export function describeSlerp(state: SlerpState, lang: Lang): string {
     qb: withQ(state.qb),
     t: roundedNumber(state.t, 2),
     q: rounded(n.q),
-    qRotation: `${roundedNumber(n.qRotation.angleDeg, 1)}° ${lang === "pl" ? "wokół osi" : "about"} ${formatVector(n.qRotation.axis)}`,
+    qRotation: formatAxisAngle(n.qRotation, lang),
     negated: state.negateB ? rounded(n.end) : undefined,
     endName,
     dot: roundedNumber(n.dot),
@@ -272,7 +187,7 @@ export const slerpScene: SceneDefinition<SlerpState> = {
     const view = new ThreeView(figure, {
       label: text.canvasLabel,
       lang,
-      fallbackText: text.noWebGL,
+      fallbackText: NEEDS_WEBGL[lang],
       aspect: SPLIT_ASPECT,
       narrowAspect: SPLIT_NARROW_ASPECT,
       camera: { position: [5.8, 3.6, 3.2], target: [0, 0, 0.3] },

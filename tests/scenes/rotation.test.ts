@@ -17,6 +17,7 @@ import {
   sandwichCase,
   suggestedP,
 } from "../../src/scenes/rotation";
+import { NEEDS_WEBGL } from "../../src/scenes/text/common";
 import { mathBoxes } from "../../src/ui/math-boxes";
 import { formulaText, slotElement } from "./formula-text";
 import { fakeEnvironment } from "./three/fake-environment";
@@ -232,9 +233,9 @@ describe("the scene without WebGL", () => {
   it("shows the explanation in place of the canvas, and the numbers and readout still work", () => {
     const { scene, readout } = mount("en");
     expect(container.querySelector("canvas")).toBeNull();
-    expect(container.querySelector(".three-fallback")?.textContent).toBe(
-      "This 3D figure needs WebGL, which this browser has turned off. The numbers below still work.",
-    );
+    // The one sentence every 3D figure shows (src/scenes/text/common.ts).
+    expect(container.querySelector(".three-fallback")?.textContent).toBe(NEEDS_WEBGL.en);
+    expect(NEEDS_WEBGL.en).toContain("needs WebGL");
     expect(readout?.textContent).toBe("p = (1, 0, 0) rotated by 90° about (0, 0, 1) gives (0, 1, 0)");
     expect(scene.describe()).toBe(readout?.textContent);
     expect(container.querySelectorAll('[role="status"]').length).toBe(1);
@@ -243,9 +244,8 @@ describe("the scene without WebGL", () => {
 
   it("the Polish page explains in Polish", () => {
     const { readout } = mount("pl");
-    expect(container.querySelector(".three-fallback")?.textContent).toBe(
-      "Ten rysunek 3D wymaga WebGL, który ta przeglądarka ma wyłączony. Liczby poniżej nadal działają.",
-    );
+    expect(container.querySelector(".three-fallback")?.textContent).toBe(NEEDS_WEBGL.pl);
+    expect(NEEDS_WEBGL.pl).toContain("wymaga WebGL");
     expect(readout?.textContent).toBe("p = (1, 0, 0) obrócony o 90° wokół osi (0, 0, 1) daje (0, 1, 0)");
   });
 

@@ -10,9 +10,9 @@ export const pl = {
     siteName: "Kwaterniony",
     pageTitle: "Kwaterniony i obroty w 3D: interaktywna lekcja",
     description:
-      "Interaktywna lekcja o kwaternionach i obrotach w 3D według wykładu „Kwaterniony” (Grafika czasu rzeczywistego, Uniwersytet Śląski): wszystkie wzory, intuicje i ryciny do samodzielnego sprawdzania.",
+      "Interaktywna lekcja o kwaternionach i obrotach w 3D według wykładu „Kwaterniony” (Grafika czasu rzeczywistego, Uniwersytet Śląski): wszystkie wzory, intuicje i ilustracje do samodzielnego sprawdzania.",
     heading: "Kwaterniony i obroty w 3D",
-    lead: "Interaktywna lekcja według wykładu *Kwaterniony* z przedmiotu *Grafika czasu rzeczywistego* na Uniwersytecie Śląskim (autor wykładu: Krzysztof Gdawiec). Każdy pomysł ma tu swój wzór zapisany tak jak na slajdach, wyjaśnienie, dlaczego działa, oraz rycinę, na której można go wypróbować. Wektory zapisujemy pogrubioną czcionką.",
+    lead: "Interaktywna lekcja według wykładu *Kwaterniony* z przedmiotu *Grafika czasu rzeczywistego* na Uniwersytecie Śląskim (autor wykładu: Krzysztof Gdawiec). Każdy pomysł ma tu swój wzór zapisany tak jak na slajdach, wyjaśnienie, dlaczego działa, oraz ilustrację, na której można go wypróbować. Wektory zapisujemy pogrubioną czcionką.",
     skipLink: "Przejdź do treści lekcji",
     tocHeading: "Spis treści",
     languageNav: "Wybór języka",
@@ -20,11 +20,12 @@ export const pl = {
     beyondLecture: "Poza wykładem",
     sectionLink: "Odnośnik do tej sekcji:",
     wideFormula: "Szeroki wzór: przewiń w bok, aby zobaczyć całość",
-    figureNeedsScript: "Ta interaktywna rycina wymaga JavaScriptu. Tekst i wzory obok wyjaśniają to samo.",
+    figureNeedsScript:
+      "Ta interaktywna ilustracja wymaga JavaScriptu. Tekst i wzory obok wyjaśniają to samo.",
     figureNeedsWebGL:
-      "Ta trójwymiarowa rycina wymaga WebGL, a ta przeglądarka go nie udostępnia. Tekst i wzory obok wyjaśniają to samo.",
+      "Ta trójwymiarowa ilustracja wymaga WebGL, a ta przeglądarka go nie udostępnia. Tekst i wzory obok wyjaśniają to samo.",
     credit:
-      "Źródło: wykład *Kwaterniony* z przedmiotu *Grafika czasu rzeczywistego*, autor: Krzysztof Gdawiec, Uniwersytet Śląski. Wyjaśnienia wykraczające poza slajdy, sekcje oznaczone jako *Poza wykładem* i ryciny są dziełem tej strony, podobnie jak ewentualne błędy w nich.",
+      "Źródło: wykład *Kwaterniony* z przedmiotu *Grafika czasu rzeczywistego*, autor: Krzysztof Gdawiec, Uniwersytet Śląski. Wyjaśnienia wykraczające poza slajdy, sekcje oznaczone jako *Poza wykładem* i ilustracje są dziełem tej strony, podobnie jak ewentualne błędy w nich.",
   },
   sections: {
     history: {
@@ -249,7 +250,7 @@ export const pl = {
         conversion:
           "Zamiana kwaternionu na macierz kosztuje 3 podwojenia, 9 mnożeń i 12 dodawań lub odejmowań, więc konwersja obu kwaternionów przed mnożeniem tylko dokłada pracy. Przy długich łańcuchach obrotów, np. w stawach szkieletu postaci albo przy orientacji aktualizowanej w każdej klatce, kwaterniony zajmują też 4 liczby zamiast 9 i łatwiej utrzymać je jako poprawny obrót: normalizacja kwaternionu jest tańsza niż naprawianie macierzy.",
         caveat:
-          "Liczenie działań to tylko model: rzeczywista szybkość zależy od procesora, kompilatora i pamięci. Rycina poniżej mierzy obie drogi w twojej przeglądarce.",
+          "Liczenie działań to tylko model: rzeczywista szybkość zależy od procesora, kompilatora i pamięci. Ilustracja poniżej mierzy obie drogi w twojej przeglądarce.",
       },
     },
     "double-cover": {
@@ -301,7 +302,7 @@ export const pl = {
     rotation: {
       title: "Obrót wektora przez $qpq^{-1}$",
       caption:
-        "Ustaw oś $\\hat{\\mathbf{v}}$, kąt $\\theta$ i wektor $\\mathbf{p}$; rycina pokazuje $\\mathbf{p}$, oś i obrócony wektor. Sprawdź regułę prawej dłoni dla dodatniego kąta, a potem przełącz na $q^{-1}pq$ i zobacz obrót w odwrotną stronę.",
+        "Ustaw oś $\\hat{\\mathbf{v}}$, kąt $\\theta$ i wektor $\\mathbf{p}$; ilustracja pokazuje $\\mathbf{p}$, oś i obrócony wektor. Sprawdź regułę prawej dłoni dla dodatniego kąta, a potem przełącz na $q^{-1}pq$ i zobacz obrót w odwrotną stronę.",
     },
     matrix: {
       title: "Od kwaternionu do macierzy",

@@ -26,7 +26,7 @@
  *   const view = new ThreeView(container, {
  *     label: TEXT[lang].canvasLabel,          // what the picture shows, for screen readers
  *     lang,                                   // for the view's own words (its keys)
- *     fallbackText: TEXT[lang].noWebGL,       // "This 3D figure needs WebGL, which …"
+ *     fallbackText: NEEDS_WEBGL[lang],        // "This 3D figure needs WebGL, which …"
  *     legend: [...axisLegendItems(lang), { colour: PALETTE.vector, label: "p" }],
  *   });
  *   view.add(new Axes());
