@@ -5,7 +5,7 @@
  * the Quaternion module; this file recognises which exact form a double stands for, and
  * writes it as text (for the answer field) or as TeX (for the worked solutions).
  */
-import { texNumber } from "../ui/tex";
+import { texNumber } from "../math/notation";
 
 /** value = (num / den)·√root, with den > 0, gcd(num, den) = 1 and root square-free. */
 export interface NiceNumber {
@@ -67,11 +67,6 @@ export function niceOf(value: number): NiceNumber | undefined {
     }
   }
   return undefined;
-}
-
-/** True when `value` has an exact form (every number an exercise shows must). */
-export function isNice(value: number): boolean {
-  return niceOf(value) !== undefined;
 }
 
 /**

@@ -4,6 +4,7 @@
  * as text a student could type into the answer field (`[√2/2, 0i + 0j + √2/2k]`), which the
  * answer reader reads back to the same values.
  */
+import { signedTerms } from "../math/notation";
 import type { Vec3 } from "../math/vec3";
 import { niceTex, niceText } from "./nice";
 import type { PartSpec } from "./types";
@@ -31,13 +32,7 @@ function coefficient(n: number): string {
 
 /** The vector part as terms, every unit present so the pattern xi + yj + zk shows: `-2i + 5j - 6k`. */
 export function texTerms(v: Vec3): string {
-  return v
-    .map((c, n) => {
-      const term = `${coefficient(c)}${UNITS[n]}`;
-      if (n === 0) return term;
-      return term.startsWith("-") ? ` - ${term.slice(1)}` : ` + ${term}`;
-    })
-    .join("");
+  return signedTerms(v, UNITS, (c, unit) => `${coefficient(c)}${unit}`);
 }
 
 /** `[s, xi + yj + zk]` as TeX. */
@@ -46,20 +41,13 @@ export function texQuat(q: { s: number; x: number; y: number; z: number }): stri
 }
 
 /** `(x, y, z)` as TeX. */
-export function texVec(v: readonly number[]): string {
+export function texTuple(v: readonly number[]): string {
   return `(${v.map(tex).join(", ")})`;
 }
 
 /** Text for the answer field: `[√2/2, 0i + 0j + √2/2k]`, ASCII minus. */
 export function textQuat(q: readonly number[]): string {
-  const terms = [1, 2, 3]
-    .map((n) => {
-      const t = `${niceText(q[n])}${UNITS[n - 1]}`;
-      if (n === 1) return t;
-      return t.startsWith("-") ? ` - ${t.slice(1)}` : ` + ${t}`;
-    })
-    .join("");
-  return `[${niceText(q[0])}, ${terms}]`;
+  return `[${niceText(q[0])}, ${signedTerms(q.slice(1, 4), UNITS, (c, unit) => `${niceText(c)}${unit}`)}]`;
 }
 
 /** Text for the answer field: `(1, -√3/2, 0)`. */

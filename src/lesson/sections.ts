@@ -426,10 +426,6 @@ export const SECTIONS: readonly LessonSection[] = LAYOUT.map((section) => ({
 
 export const SECTION_IDS: readonly SectionId[] = SECTIONS.map((section) => section.id);
 
-export function isSectionId(value: unknown): value is SectionId {
-  return typeof value === "string" && (SECTION_IDS as readonly string[]).includes(value);
-}
-
 /** The section an exercise kind is placed in, if any. */
 export function sectionOfExercise(kind: string): SectionId | undefined {
   return SECTIONS.find((section) => section.exercises.includes(kind))?.id;

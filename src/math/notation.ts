@@ -17,6 +17,11 @@
  *
  * Each part may appear once. Anything else is refused with a QuaternionError whose `detail`
  * is the part of the text that could not be read.
+ *
+ * This is also the site's one writer of numbers, vectors and quaternions: exact
+ * (`formatComponents`), rounded plain text (`formatRounded`, `formatVector`, `roundedNumber`)
+ * and TeX (`texNumber`, `texQuaternion`); `signedTerms` is the one join of "a + bj − ck" that
+ * every other writer (the calculators', the exercises') builds on.
  */
 import { QuaternionError } from "./errors";
 
@@ -26,9 +31,30 @@ const UNIT_INDEX = { i: 1, j: 2, k: 3 } as const;
 const PART_NAMES = ["scalar", "i", "j", "k"] as const;
 const NUMBER = /^(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?/;
 
+const UNITS = ["i", "j", "k"] as const;
+
+/**
+ * Terms joined with their signs, as the slides write a vector part: `-2i + 3j - 4k`. `term`
+ * writes one term (a number and its unit, in whatever style); a term that starts with "-"
+ * is joined as " - …", any other as " + …".
+ */
+export function signedTerms(
+  values: readonly number[],
+  units: readonly string[],
+  term: (n: number, unit: string) => string,
+): string {
+  return values
+    .map((n, index) => {
+      const t = term(n, units[index]);
+      if (index === 0) return t;
+      return t.startsWith("-") ? ` - ${t.slice(1)}` : ` + ${t}`;
+    })
+    .join("");
+}
+
 /** `[s, xi + yj + zk]` with the shortest exact decimal for each number. */
 export function formatComponents(s: number, x: number, y: number, z: number): string {
-  return `[${formatNumber(s)}, ${formatNumber(x)}i ${signed(y)}j ${signed(z)}k]`;
+  return `[${formatNumber(s)}, ${signedTerms([x, y, z], UNITS, (n, unit) => `${formatNumber(n)}${unit}`)}]`;
 }
 
 /**
@@ -36,7 +62,24 @@ export function formatComponents(s: number, x: number, y: number, z: number): st
  * dropped, and no "-0" (a rounded −0.0001 is just 0). `[0.707, 0i + 0j + 0.707k]`.
  */
 export function formatRounded(s: number, x: number, y: number, z: number, digits = 3): string {
-  return `[${roundedNumber(s, digits)}, ${roundedNumber(x, digits)}i ${roundedSigned(y, digits)}j ${roundedSigned(z, digits)}k]`;
+  const vector = signedTerms([x, y, z], UNITS, (n, unit) => `${roundedNumber(n, digits)}${unit}`);
+  return `[${roundedNumber(s, digits)}, ${vector}]`;
+}
+
+/** `(0.707, 0, 1)`: a vector for reading, rounded like every number on screen. */
+export function formatVector(v: readonly number[], digits = 3): string {
+  return `(${v.map((c) => roundedNumber(c, digits)).join(", ")})`;
+}
+
+/** A number as TeX: rounded for reading, never "-0". */
+export function texNumber(n: number, digits = 3): string {
+  return roundedNumber(n, digits);
+}
+
+/** [s, xi + yj + zk] as TeX, rounded: `[2,\ -2i + 3j - 4k]`. */
+export function texQuaternion(q: { s: number; x: number; y: number; z: number }, digits = 3): string {
+  const vector = signedTerms([q.x, q.y, q.z], UNITS, (n, unit) => `${texNumber(n, digits)}${unit}`);
+  return `[${texNumber(q.s, digits)},\\ ${vector}]`;
 }
 
 /** A number for the screen: at most `digits` decimals, no trailing zeros, never "-0". */
@@ -45,18 +88,8 @@ export function roundedNumber(n: number, digits = 3): string {
   return text === "-0" || Object.is(Number(text), -0) ? "0" : text;
 }
 
-function roundedSigned(n: number, digits: number): string {
-  const text = roundedNumber(n, digits);
-  return text.startsWith("-") ? `- ${text.slice(1)}` : `+ ${text}`;
-}
-
 function formatNumber(n: number): string {
   return Object.is(n, -0) ? "-0" : String(n);
-}
-
-function signed(n: number): string {
-  const negative = n < 0 || Object.is(n, -0);
-  return `${negative ? "-" : "+"} ${formatNumber(Math.abs(n))}`;
 }
 
 /** Reads either form; throws QuaternionError("parse") naming the unreadable part. */

@@ -40,9 +40,8 @@ export const AIRPLANE_COLOURS = {
   fin: "#f0e442",
 } as const;
 
-/** The points the figures follow with trails, in the airplane's own (rest) coordinates. */
+/** The point the figures follow with trails, in the airplane's own (rest) coordinates. */
 export const NOSE_TIP: Vec3 = [1.05, 0, 0];
-export const FIN_TIP: Vec3 = [-0.62, 0, 0.62];
 
 const PART_NAMES: Bilingual<Record<keyof typeof AIRPLANE_COLOURS, string>> = {
   en: {

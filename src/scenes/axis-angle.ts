@@ -5,14 +5,8 @@
  */
 import type { Bilingual, Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, type AxisAngle } from "../input/domain";
-import { roundedNumber } from "../math/notation";
-import type { Vec3 } from "../math/quaternion";
+import { formatVector, roundedNumber } from "../math/notation";
 import { el, type Field, slider, vectorField } from "../ui/controls";
-
-/** `(0.707, 0, 1)`: a vector for reading, rounded like every number on screen. */
-export function formatVector(v: Vec3, digits = 3): string {
-  return `(${v.map((c) => roundedNumber(c, digits)).join(", ")})`;
-}
 
 const WORDS: Bilingual<{ about: string; axis: string; angle: string }> = {
   pl: { about: "wokół osi", axis: "Oś obrotu", angle: "Kąt obrotu" },

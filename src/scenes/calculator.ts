@@ -2,11 +2,9 @@
  * Numbers and quaternions written for the calculator figures (units, product, properties): at
  * any size, as TeX or plain text. The boxes and fields these go into are in src/ui/calculator.ts.
  */
-
-import { roundedNumber } from "../math/notation";
+import { roundedNumber, signedTerms, texNumber } from "../math/notation";
 import { type Quaternion, QuaternionError } from "../math/quaternion";
 import type { Vec3 } from "../math/vec3";
-import { texNumber } from "../ui/tex";
 
 /** From a million on, a power of ten: 21 digits of 1e20 help nobody, and 1e200 has 201. */
 const SCIENTIFIC_FROM = 1e6;
@@ -49,34 +47,21 @@ export function isRounded(...values: number[]): boolean {
   return isRoundedTo(3, ...values);
 }
 
-function signedTerms(values: readonly number[], units: readonly string[], format: (n: number) => string) {
-  return values
-    .map((n, index) => {
-      const t = format(n);
-      if (index === 0) return `${t}${units[index]}`;
-      return t.startsWith("-") ? ` - ${t.slice(1)}${units[index]}` : ` + ${t}${units[index]}`;
-    })
-    .join("");
-}
+const UNITS = ["i", "j", "k"];
 
-/** A vector xi + yj + zk as TeX, every term present as on the slides: `-2i + 3j - 4k`. */
-export function texVec(v: Vec3, digits = 3): string {
-  return signedTerms(v, ["i", "j", "k"], (n) => texNum(n, digits));
+/** A vector part xi + yj + zk as TeX, every term present as on the slides: `-2i + 3j - 4k`. */
+export function texTerms(v: Vec3, digits = 3): string {
+  return signedTerms(v, UNITS, (n, unit) => `${texNum(n, digits)}${unit}`);
 }
 
 /** [s, xi + yj + zk] as TeX, with large components as powers of ten. */
 export function texQ(q: Quaternion, digits = 3): string {
-  return `[${texNum(q.s, digits)},\\ ${texVec(q.vector, digits)}]`;
+  return `[${texNum(q.s, digits)},\\ ${texTerms(q.vector, digits)}]`;
 }
 
 /** [s, xi + yj + zk] as plain text for readouts. */
 export function plainQ(q: Quaternion): string {
-  return `[${plainNum(q.s)}, ${signedTerms(q.vector, ["i", "j", "k"], plainNum)}]`;
-}
-
-/** (x, y, z) as plain text. */
-export function plainVec(v: Vec3): string {
-  return `(${v.map(plainNum).join(", ")})`;
+  return `[${plainNum(q.s)}, ${signedTerms(q.vector, UNITS, (n, unit) => `${plainNum(n)}${unit}`)}]`;
 }
 
 /**

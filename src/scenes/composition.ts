@@ -18,11 +18,11 @@ import {
   readVector,
   toQuaternion,
 } from "../input/domain";
-import { formatRounded } from "../math/notation";
+import { formatRounded, formatVector } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3 } from "../math/vec3";
 import { button, el, setAvailable, vectorField } from "../ui/controls";
-import { axisAngleControls, formatAxisAngle, formatVector } from "./axis-angle";
+import { axisAngleControls, formatAxisAngle } from "./axis-angle";
 import { type CompositionCosts, compositionCosts, type OperationCounts } from "./composition-counts";
 import type { TimingResult } from "./composition-timing";
 import type COMPOSITION_FORMULAS from "./formulas/composition";

@@ -10,12 +10,12 @@
  */
 import type { Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, degToRad, MAX_ANGLE_DEG } from "../input/domain";
-import { roundedNumber } from "../math/notation";
+import { formatVector, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3, scale3, sub3 } from "../math/vec3";
 import { el, type Field, slider, vectorField } from "../ui/controls";
 import { mathBoxes } from "../ui/math-boxes";
-import { formatVector } from "./axis-angle";
+
 import type MATRIX_FORMULAS from "./formulas/matrix";
 import matrixFormulas from "./formulas/matrix.ts?prerendered";
 import {

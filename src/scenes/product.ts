@@ -30,7 +30,7 @@ import {
 } from "../ui/calculator";
 import { el } from "../ui/controls";
 import { renderTex } from "../ui/tex";
-import { requireFinite, texFactor, texNum, texQ, texVec } from "./calculator";
+import { requireFinite, texFactor, texNum, texQ, texTerms } from "./calculator";
 import type { SceneDefinition, SceneInstance } from "./scene";
 import { TEXT } from "./text/product";
 
@@ -146,8 +146,8 @@ function expansionTex(r: ProductResult): string {
   const f = texFactor;
   const dotTex = `${f(xa)} \\cdot ${f(xb)} + ${f(ya)} \\cdot ${f(yb)} + ${f(za)} \\cdot ${f(zb)}`;
   const scalar = braced("scalar", `${f(r.qa.s)} \\cdot ${f(r.qb.s)} - (${dotTex})`);
-  const saB = braced("saB", `${f(r.qa.s)}(${texVec(r.qb.vector)})`);
-  const sbA = braced("sbA", `${f(r.qb.s)}(${texVec(r.qa.vector)})`);
+  const saB = braced("saB", `${f(r.qa.s)}(${texTerms(r.qb.vector)})`);
+  const sbA = braced("sbA", `${f(r.qb.s)}(${texTerms(r.qa.vector)})`);
   // a × b as the slide writes it: (y_a z_b − z_a y_b)i − (x_a z_b − z_a x_b)j + (x_a y_b − y_a x_b)k
   const crossI = braced(
     "cross",
@@ -161,7 +161,7 @@ function expansionTex(r: ProductResult): string {
   );
   const sumLine =
     `[${coloured("scalar", texNum(r.ab.s))},\\ ` +
-    `${coloured("saB", `(${texVec(r.saB)})`)} + ${coloured("sbA", `(${texVec(r.sbA)})`)} + ${coloured("cross", `(${texVec(r.cross)})`)}]`;
+    `${coloured("saB", `(${texTerms(r.saB)})`)} + ${coloured("sbA", `(${texTerms(r.sbA)})`)} + ${coloured("cross", `(${texTerms(r.cross)})`)}]`;
   return (
     `\\begin{aligned} q_a q_b &= [\\,${scalar},\\ ${saB} \\\\ ` +
     `&\\qquad + ${sbA} + ${crossI} \\\\ ` +
@@ -177,11 +177,11 @@ function termTex(term: Term, r: ProductResult): string {
     case "scalar":
       return `${TERM_TEX.scalar} = ${texNum(r.scalars)} - ${texFactor(r.dot)} = ${texNum(r.ab.s)}`;
     case "saB":
-      return `${TERM_TEX.saB} = ${texFactor(r.qa.s)}(${texVec(r.qb.vector)}) = ${texVec(r.saB)}`;
+      return `${TERM_TEX.saB} = ${texFactor(r.qa.s)}(${texTerms(r.qb.vector)}) = ${texTerms(r.saB)}`;
     case "sbA":
-      return `${TERM_TEX.sbA} = ${texFactor(r.qb.s)}(${texVec(r.qa.vector)}) = ${texVec(r.sbA)}`;
+      return `${TERM_TEX.sbA} = ${texFactor(r.qb.s)}(${texTerms(r.qa.vector)}) = ${texTerms(r.sbA)}`;
     case "cross":
-      return `${TERM_TEX.cross} = ${texVec(r.cross)}`;
+      return `${TERM_TEX.cross} = ${texTerms(r.cross)}`;
   }
 }
 
@@ -212,7 +212,7 @@ function linearTex(r: ProductResult): string {
     `&= ${texQ(r.sum)} \\\\[0.6em] ` +
     `q_a - q_b &= [s_a - s_b,\\ \\mathbf{a} - \\mathbf{b}] \\\\ &= ${componentwise(r.qa, r.qb, "-")} \\\\ ` +
     `&= ${texQ(r.diff)} \\\\[0.6em] ` +
-    `\\lambda q_a &= [\\lambda s_a,\\ \\lambda \\mathbf{a}] \\\\ &= [${l} \\cdot ${texFactor(r.qa.s)},\\ ${l}(${texVec(r.qa.vector)})] \\\\ ` +
+    `\\lambda q_a &= [\\lambda s_a,\\ \\lambda \\mathbf{a}] \\\\ &= [${l} \\cdot ${texFactor(r.qa.s)},\\ ${l}(${texTerms(r.qa.vector)})] \\\\ ` +
     `&= ${texQ(r.scaled)} \\end{aligned}`
   );
 }
@@ -355,8 +355,8 @@ export const productScene: SceneDefinition<ProductState> = {
       }
       setTex(
         sumFormula,
-        `${coloured("saB", `(${texVec(r.saB)})`)} + ${coloured("sbA", `(${texVec(r.sbA)})`)} + ` +
-          `${coloured("cross", `(${texVec(r.cross)})`)} = ${texVec(r.ab.vector)}`,
+        `${coloured("saB", `(${texTerms(r.saB)})`)} + ${coloured("sbA", `(${texTerms(r.sbA)})`)} + ` +
+          `${coloured("cross", `(${texTerms(r.cross)})`)} = ${texTerms(r.ab.vector)}`,
         true,
       );
 
@@ -365,7 +365,7 @@ export const productScene: SceneDefinition<ProductState> = {
       setTex(
         differenceFormula,
         `\\begin{aligned} q_a q_b - q_b q_a &= [0,\\ 2(\\mathbf{a} \\times \\mathbf{b})] \\\\ ` +
-          `&= [0,\\ 2(${texVec(r.cross)})] \\\\ &= ${texQ(r.difference)} \\end{aligned}`,
+          `&= [0,\\ 2(${texTerms(r.cross)})] \\\\ &= ${texQ(r.difference)} \\end{aligned}`,
         true,
       );
       orderVerdict.replaceChildren(richText("span", t.orderVerdict(r.ab.equals(r.ba))));

@@ -28,7 +28,7 @@ import {
   verdictElement,
 } from "../ui/calculator";
 import { el } from "../ui/controls";
-import { isRounded, isRoundedTo, requireFinite, texFactor, texNum, texQ, texVec } from "./calculator";
+import { isRounded, isRoundedTo, requireFinite, texFactor, texNum, texQ, texTerms } from "./calculator";
 import type { SceneDefinition, SceneInstance } from "./scene";
 import { CHECK_PLAIN, TEXT } from "./text/properties";
 
@@ -385,7 +385,7 @@ export const propertiesScene: SceneDefinition<PropertiesState> = {
         setTex(
           vectorPartFormula,
           `[0,\\ \\mathbf{v}] = \\lVert \\mathbf{v} \\rVert\\,[0,\\ \\hat{\\mathbf{v}}] ${eq(r.vectorNorm, ...r.direction)} ` +
-            `${texNum(r.vectorNorm)}\\,[0,\\ ${texVec(r.direction)}]`,
+            `${texNum(r.vectorNorm)}\\,[0,\\ ${texTerms(r.direction)}]`,
           true,
         );
       }

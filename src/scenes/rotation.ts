@@ -13,7 +13,7 @@
  */
 import type { Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, degToRad, MAX_ANGLE_DEG } from "../input/domain";
-import { roundedNumber } from "../math/notation";
+import { formatVector, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { add3, dot3, norm3, scale3, sub3 } from "../math/vec3";
 import {
@@ -27,7 +27,7 @@ import {
   vectorField,
 } from "../ui/controls";
 import { mathBoxes } from "../ui/math-boxes";
-import { formatVector } from "./axis-angle";
+
 import type ROTATION_FORMULAS from "./formulas/rotation";
 import rotationFormulas from "./formulas/rotation.ts?prerendered";
 import {

@@ -34,20 +34,3 @@ export function templateToHtml(tex: string, display = false): string {
   });
   return html.replace('<span class="katex-html" aria-hidden="true">', '<span class="katex-html">');
 }
-
-/** A number as TeX: rounded for reading, with a true minus sign. */
-export function texNumber(n: number, digits = 3): string {
-  const rounded = Number(n.toFixed(digits));
-  const text = (Object.is(rounded, -0) ? 0 : rounded).toString();
-  return text.startsWith("-") ? `-${text.slice(1)}` : text;
-}
-
-/** [s, xi + yj + zk] as TeX, e.g. [2, -2i + 3j - 4k] → `[2,\ -2i + 3j - 4k]`. */
-export function texQuaternion(q: { s: number; x: number; y: number; z: number }, digits = 3): string {
-  const term = (n: number, unit: string, first: boolean): string => {
-    const t = texNumber(n, digits);
-    if (first) return `${t}${unit}`;
-    return t.startsWith("-") ? ` - ${t.slice(1)}${unit}` : ` + ${t}${unit}`;
-  };
-  return `[${texNumber(q.s, digits)},\\ ${term(q.x, "i", true)}${term(q.y, "j", false)}${term(q.z, "k", false)}]`;
-}

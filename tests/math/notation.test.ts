@@ -4,7 +4,16 @@
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { formatComponents, formatRounded, parseComponents, roundedNumber } from "../../src/math/notation";
+import {
+  formatComponents,
+  formatRounded,
+  formatVector,
+  parseComponents,
+  roundedNumber,
+  signedTerms,
+  texNumber,
+  texQuaternion,
+} from "../../src/math/notation";
 import { Quaternion } from "../../src/math/quaternion";
 import { expectQuaternionError } from "../test-utils";
 
@@ -271,5 +280,27 @@ describe("formatRounded and roundedNumber, for the screen", () => {
       }),
       { numRuns: 1000 },
     );
+  });
+});
+
+describe("the writers", () => {
+  it("join terms with their signs, every term present, whatever writes each term", () => {
+    const units = ["i", "j", "k"];
+    expect(signedTerms([-2, 3, -4], units, (n, u) => `${n}${u}`)).toBe("-2i + 3j - 4k");
+    expect(signedTerms([0, -0.5, 0], units, (n, u) => `${n}${u}`)).toBe("0i - 0.5j + 0k");
+    // The term writer decides: here a coefficient of 1 is left out.
+    expect(signedTerms([1, -1, 2], units, (n, u) => `${n === 1 ? "" : n === -1 ? "-" : n}${u}`)).toBe(
+      "i - j + 2k",
+    );
+  });
+
+  it("write a vector and a quaternion rounded, in plain text and TeX", () => {
+    expect(formatVector([Math.SQRT1_2, -0.00001, 1])).toBe("(0.707, 0, 1)");
+    expect(formatVector([1.25, 2, 3], 1)).toBe("(1.3, 2, 3)");
+    expect(texQuaternion({ s: 2, x: -2, y: 3, z: -4 })).toBe(String.raw`[2,\ -2i + 3j - 4k]`);
+    expect(texQuaternion({ s: Math.SQRT1_2, x: 0, y: -0.0001, z: Math.SQRT1_2 })).toBe(
+      String.raw`[0.707,\ 0i + 0j + 0.707k]`,
+    );
+    expect(texNumber(-0.0001)).toBe("0");
   });
 });

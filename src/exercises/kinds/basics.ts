@@ -6,7 +6,7 @@
 import type { Lang } from "../../i18n/lang";
 import { Quaternion } from "../../math/quaternion";
 import { scale3 } from "../../math/vec3";
-import { tex, texFactor, texQuat, texTerms, texVec } from "../notation";
+import { tex, texFactor, texQuat, texTerms, texTuple } from "../notation";
 import type { Block, KindDefinition } from "../types";
 import { arrayOf, intPair, intQuaternion, NAMES_A, NAMES_B, productBlocks, same } from "./common";
 
@@ -231,7 +231,7 @@ export const vectorPart: KindDefinition<"vector-part"> = {
       solution: (lang) => [
         { p: [FORM_TEXT[lang].how] },
         {
-          math: String.raw`\begin{aligned} q &= ${tex(q.s)} + ${texTerms(q.vector)} \\ &= ${texQuat(q)}, \\ s &= ${tex(q.s)}, \quad \mathbf{v} = ${texVec(q.vector)} \end{aligned}`,
+          math: String.raw`\begin{aligned} q &= ${tex(q.s)} + ${texTerms(q.vector)} \\ &= ${texQuat(q)}, \\ s &= ${tex(q.s)}, \quad \mathbf{v} = ${texTuple(q.vector)} \end{aligned}`,
         },
       ],
     };

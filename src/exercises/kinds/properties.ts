@@ -5,7 +5,7 @@
  */
 import { Quaternion } from "../../math/quaternion";
 import type { Vec3 } from "../../math/vec3";
-import { tex, texFactor, texQuat, texTerms, texVec } from "../notation";
+import { tex, texFactor, texQuat, texTerms, texTuple } from "../notation";
 import type { Random } from "../random";
 import type { Block, Inline, KindDefinition } from "../types";
 import { arrayOf, intQuaternion, niceRotation, quaternionOf } from "./common";
@@ -117,7 +117,7 @@ export const pureSplit: KindDefinition<"pure-split"> = {
       solution: (lang) => [
         { p: [PURE_TEXT[lang].how] },
         {
-          math: String.raw`\begin{aligned} ${normLines("v", v)}, \\ \hat{\mathbf{v}} &= \frac{\mathbf{v}}{v} = ${texVec(direction)}, \\ [0, \mathbf{v}] &= ${texFactor(length)}\,[0, ${texTerms(direction)}] \end{aligned}`,
+          math: String.raw`\begin{aligned} ${normLines("v", v)}, \\ \hat{\mathbf{v}} &= \frac{\mathbf{v}}{v} = ${texTuple(direction)}, \\ [0, \mathbf{v}] &= ${texFactor(length)}\,[0, ${texTerms(direction)}] \end{aligned}`,
         },
       ],
     };

@@ -10,7 +10,7 @@ import type { Lang } from "../../i18n/lang";
 import type { AxisAngle } from "../../input/domain";
 import { Quaternion } from "../../math/quaternion";
 import type { Vec3 } from "../../math/vec3";
-import { tex, texFactor, texQuat, texVec } from "../notation";
+import { tex, texFactor, texQuat, texTuple } from "../notation";
 import type { Block, Inline, KindDefinition } from "../types";
 import {
   COORDINATE_AXES,
@@ -194,7 +194,7 @@ export const rotateVector: KindDefinition<"rotate-vector"> = {
           name: { en: "the rotated vector p′", pl: "obrócony wektor p′" },
         },
       ],
-      statement: (lang) => [{ p: ROTATE_TEXT[lang].prompt(rotationWords(rotation, lang), texVec(p)) }],
+      statement: (lang) => [{ p: ROTATE_TEXT[lang].prompt(rotationWords(rotation, lang), texTuple(p)) }],
       solution: (lang) => [
         { p: [ROTATE_TEXT[lang].q] },
         ...rotationQuaternionBlocks(rotation),
@@ -202,7 +202,7 @@ export const rotateVector: KindDefinition<"rotate-vector"> = {
         { math: `q^{-1} = q^* = ${texQuat(q.conjugate())}` },
         ...sandwichBlocks(q, p, q.conjugate(), ["q", "q^{-1}"]),
         { p: [ROTATE_TEXT[lang].result] },
-        { math: String.raw`\mathbf{p}' = ${texVec(image)}` },
+        { math: String.raw`\mathbf{p}' = ${texTuple(image)}` },
       ],
     };
   },
@@ -294,7 +294,7 @@ export const inverseRotation: KindDefinition<"inverse-rotation"> = {
         },
       ],
       statement: (lang) => [
-        { p: INVERSE_ROTATION_TEXT[lang].prompt(rotationWords(rotation, lang), texVec(p), texQuat(q)) },
+        { p: INVERSE_ROTATION_TEXT[lang].prompt(rotationWords(rotation, lang), texTuple(p), texQuat(q)) },
       ],
       solution: (lang) => [
         { p: INVERSE_ROTATION_TEXT[lang].inverse },
@@ -303,7 +303,7 @@ export const inverseRotation: KindDefinition<"inverse-rotation"> = {
         },
         { p: [INVERSE_ROTATION_TEXT[lang].sandwich] },
         ...sandwichBlocks(inverse, p, q, ["q^{-1}", "q"]),
-        { math: String.raw`\mathbf{p}' = ${texVec(image)}` },
+        { math: String.raw`\mathbf{p}' = ${texTuple(image)}` },
       ],
     };
   },
