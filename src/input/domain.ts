@@ -23,6 +23,16 @@ export const VECTOR_DIGITS = 3;
 /** The smallest component an axis needs: anything less prints as 0. */
 export const MIN_AXIS_COMPONENT = 10 ** -VECTOR_DIGITS;
 
+/** Decimals of a point placed by dragging it in a 3D view (a drag is no finer than that). */
+export const DRAG_DIGITS = 2;
+
+/** `n` rounded to `digits` decimals, never −0. */
+export function roundTo(n: number, digits: number): number {
+  const scale = 10 ** digits;
+  const r = Math.round(n * scale) / scale;
+  return r === 0 ? 0 : r;
+}
+
 export const degToRad = (degrees: number): number => (degrees * Math.PI) / 180;
 export const radToDeg = (radians: number): number => (radians * 180) / Math.PI;
 

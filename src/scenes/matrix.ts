@@ -9,7 +9,7 @@
  * that R·p and the sandwich q p q⁻¹, computed independently, are the same vector.
  */
 import type { Lang } from "../i18n/lang";
-import { ANGLE_DIGITS, degToRad, MAX_ANGLE_DEG } from "../input/domain";
+import { ANGLE_DIGITS, DRAG_DIGITS, degToRad, MAX_ANGLE_DEG, roundTo } from "../input/domain";
 import { formatVector, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3, scale3, sub3 } from "../math/vec3";
@@ -27,7 +27,7 @@ import {
   vectorValues,
 } from "./live-tex";
 import { PALETTE } from "./palette";
-import { mergeRotationState } from "./rotation-state";
+import { mergeRotationState, sameAxisAngleP } from "./rotation-state";
 import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
 import { enableDrag, GrabHandle } from "./three/drag";
 import type { ViewEnvironment } from "./three/environment";
@@ -162,7 +162,7 @@ export function createMatrixScene(
 
   // ------------------------------------------------------------------ controls
   const setState = (next: MatrixState): void => {
-    if (sameState(next, state)) return;
+    if (sameAxisAngleP(next, state)) return;
     state = next;
     update();
     context.onStateChange?.(getState());
@@ -232,7 +232,11 @@ export function createMatrixScene(
     onDrag: (to) => {
       const length = norm3(to);
       const limited = length > DRAG_LIMIT ? scale3(to, DRAG_LIMIT / length) : to;
-      const p: Vec3 = [round2(limited[0]), round2(limited[1]), round2(limited[2])];
+      const p: Vec3 = [
+        roundTo(limited[0], DRAG_DIGITS),
+        roundTo(limited[1], DRAG_DIGITS),
+        roundTo(limited[2], DRAG_DIGITS),
+      ];
       if (norm3(sub3(p, state.p)) === 0) return;
       pField.set(p);
       setState({ ...state, p });
@@ -310,17 +314,6 @@ export function createMatrixScene(
       container.replaceChildren();
     },
   };
-}
-
-function sameState(a: MatrixState, b: MatrixState): boolean {
-  return (
-    a.angleDeg === b.angleDeg && a.axis.every((c, n) => c === b.axis[n]) && a.p.every((c, n) => c === b.p[n])
-  );
-}
-
-function round2(n: number): number {
-  const r = Math.round(n * 100) / 100;
-  return r === 0 ? 0 : r;
 }
 
 export const matrixScene: SceneDefinition<MatrixState> = {

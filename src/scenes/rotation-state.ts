@@ -35,3 +35,13 @@ export function mergeRotationState(base: RotationState, patch: unknown): Rotatio
     inverse: typeof inverse === "boolean" ? inverse : base.inverse,
   };
 }
+
+/** Whether two states of the rotation or matrix figure show the same axis, angle and p. */
+export function sameAxisAngleP(
+  a: Pick<RotationState, "axis" | "angleDeg" | "p">,
+  b: Pick<RotationState, "axis" | "angleDeg" | "p">,
+): boolean {
+  return (
+    a.angleDeg === b.angleDeg && a.axis.every((c, n) => c === b.axis[n]) && a.p.every((c, n) => c === b.p[n])
+  );
+}

@@ -12,7 +12,7 @@
  * Every number on screen comes from src/math/quaternion.ts; three.js only places meshes.
  */
 import type { Lang } from "../i18n/lang";
-import { ANGLE_DIGITS, degToRad, MAX_ANGLE_DEG } from "../input/domain";
+import { ANGLE_DIGITS, DRAG_DIGITS, degToRad, MAX_ANGLE_DEG, roundTo } from "../input/domain";
 import { formatVector, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { add3, dot3, norm3, scale3, sub3 } from "../math/vec3";
@@ -39,7 +39,12 @@ import {
   vectorValues,
 } from "./live-tex";
 import { PALETTE } from "./palette";
-import { defaultRotationState, mergeRotationState, type RotationState } from "./rotation-state";
+import {
+  defaultRotationState,
+  mergeRotationState,
+  type RotationState,
+  sameAxisAngleP,
+} from "./rotation-state";
 import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
 import { enableDrag, GrabHandle } from "./three/drag";
 import type { ViewEnvironment } from "./three/environment";
@@ -210,7 +215,7 @@ export function createRotationScene(
   };
   const setState = (next: RotationState, animate = false): void => {
     // Retyping the same number is no change: no redraw, no message to the page.
-    if (sameState(next, state) && !animate) return;
+    if (sameAxisAngleP(next, state) && next.inverse === state.inverse && !animate) return;
     state = next;
     stopTween();
     progress = 1;
@@ -313,7 +318,11 @@ export function createRotationScene(
     onDrag: (to) => {
       const length = norm3(to);
       const limited = length > DRAG_LIMIT ? scale3(to, DRAG_LIMIT / length) : to;
-      const p: Vec3 = [round2(limited[0]), round2(limited[1]), round2(limited[2])];
+      const p: Vec3 = [
+        roundTo(limited[0], DRAG_DIGITS),
+        roundTo(limited[1], DRAG_DIGITS),
+        roundTo(limited[2], DRAG_DIGITS),
+      ];
       if (norm3(sub3(p, state.p)) === 0) return;
       pField.set(p);
       setState({ ...state, p });
@@ -482,20 +491,6 @@ export function createRotationScene(
       container.replaceChildren();
     },
   };
-}
-
-function sameState(a: RotationState, b: RotationState): boolean {
-  return (
-    a.angleDeg === b.angleDeg &&
-    a.inverse === b.inverse &&
-    a.axis.every((c, n) => c === b.axis[n]) &&
-    a.p.every((c, n) => c === b.p[n])
-  );
-}
-
-function round2(n: number): number {
-  const r = Math.round(n * 100) / 100;
-  return r === 0 ? 0 : r;
 }
 
 export const rotationScene: SceneDefinition<RotationState> = {

@@ -17,14 +17,14 @@ import { type AxisAngle, MAX_ANGLE_DEG, radToDeg, readAxisAngle, toQuaternion } 
 import { formatRounded, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { button, el, slider, toggle } from "../ui/controls";
-import { Airplane, airplaneLegendItems, airplaneLights, NOSE_TIP } from "./asymmetric-object";
+import { Airplane, airplaneLegendItems, airplaneLights, NOSE_TIP } from "./three/airplane";
 import { axisAngleControls, formatAxisAngle } from "./axis-angle";
 import type SLERP_FORMULAS from "./formulas/slerp";
 import slerpFormulas from "./formulas/slerp.ts?prerendered";
 import { numberValues, type Prerendered, quaternionValues, showLiveFormula } from "./live-tex";
 import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
-import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./split-views";
+import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./three/split-views";
 import { Axes, Polyline, Trail } from "./three/helpers";
 import { bindAnimationKeys } from "./three/keys";
 import { Label } from "./three/labels";

@@ -4,7 +4,7 @@ import { BufferGeometry, Material, type Object3D } from "three";
 import { afterEach, describe, expect, it, vi } from "vitest";
 import type { Lang } from "../../src/i18n/lang";
 import { Quaternion } from "../../src/math/quaternion";
-import { Airplane } from "../../src/scenes/asymmetric-object";
+import { Airplane } from "../../src/scenes/three/airplane";
 import {
   describeNoncommutative,
   type NoncommutativeState,

@@ -12,9 +12,9 @@
  * then `split.attach(view, figure, [objectsOnlyInFirst, objectsOnlyInSecond])`.
  */
 import type { Object3D, WebGLRenderer } from "three";
-import { el } from "../ui/controls";
-import { isPixelSized } from "./three/labels";
-import type { ThreeView } from "./three/view";
+import { el } from "../../ui/controls";
+import { isPixelSized } from "./labels";
+import type { ThreeView } from "./view";
 
 /** For ThreeViewOptions: two square views side by side, or stacked on a phone. */
 export const SPLIT_ASPECT = 2;

@@ -27,10 +27,10 @@ import {
   SRGBColorSpace,
 } from "three";
 import { mergeGeometries } from "three/addons/utils/BufferGeometryUtils.js";
-import type { Bilingual, Lang } from "../i18n/lang";
-import type { Quaternion, Vec3 } from "../math/quaternion";
-import { toXYZW } from "../math/xyzw";
-import type { LegendItem } from "./three/legend";
+import type { Bilingual, Lang } from "../../i18n/lang";
+import type { Quaternion, Vec3 } from "../../math/quaternion";
+import { toXYZW } from "../../math/xyzw";
+import type { LegendItem } from "./legend";
 
 export const AIRPLANE_COLOURS = {
   body: "#c5ccd3",

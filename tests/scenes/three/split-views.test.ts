@@ -1,8 +1,8 @@
 // @vitest-environment happy-dom
 import { Mesh, PerspectiveCamera, Scene, type WebGLRenderer } from "three";
 import { describe, expect, it } from "vitest";
-import { SplitViews } from "../../src/scenes/split-views";
-import type { ThreeView } from "../../src/scenes/three/view";
+import { SplitViews } from "../../../src/scenes/three/split-views";
+import type { ThreeView } from "../../../src/scenes/three/view";
 
 type Box = [number, number, number, number];
 

@@ -11,7 +11,7 @@ import {
   ShaderLib,
 } from "three";
 import { describe, expect, it } from "vitest";
-import { AIRPLANE_COLOURS, Airplane } from "../../src/scenes/asymmetric-object";
+import { AIRPLANE_COLOURS, Airplane } from "../../../src/scenes/three/airplane";
 
 /** Everything in `object` that makes a draw call. */
 function drawn(object: Object3D): Object3D[] {
