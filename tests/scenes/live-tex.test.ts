@@ -140,3 +140,24 @@ describe("live formulas for screen readers", () => {
     expect(html).not.toContain("<math");
   });
 });
+
+describe("the live formulas follow the lesson's notation", () => {
+  const modules = import.meta.glob<{ default: Record<string, { tex: string }> }>(
+    "../../src/scenes/formulas/*.ts",
+    {
+      eager: true,
+    },
+  );
+
+  it("write vectors bold, as the lesson states: v̂ is \\hat{\\mathbf{v}}, p's vector \\mathbf{p}", () => {
+    const all = Object.entries(modules).flatMap(([file, module]) =>
+      Object.entries(module.default).map(([key, template]) => [`${file} ${key}`, template.tex] as const),
+    );
+    expect(all.length).toBeGreaterThan(20);
+    for (const [name, tex] of all) {
+      expect(tex, name).not.toMatch(/\\hat\s*\{?v\b/);
+      expect(tex, name).not.toMatch(/\[0,\\ p\]/);
+      expect(tex, name).not.toMatch(/R\\,p\b/);
+    }
+  });
+});

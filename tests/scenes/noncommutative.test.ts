@@ -4,7 +4,6 @@ import { BufferGeometry, Material, type Object3D } from "three";
 import { afterEach, describe, expect, it, vi } from "vitest";
 import type { Lang } from "../../src/i18n/lang";
 import { Quaternion } from "../../src/math/quaternion";
-import { Airplane } from "../../src/scenes/three/airplane";
 import {
   describeNoncommutative,
   type NoncommutativeState,
@@ -12,6 +11,7 @@ import {
   noncommutativeScene,
   orientationAt,
 } from "../../src/scenes/noncommutative";
+import { Airplane } from "../../src/scenes/three/airplane";
 import { ThreeView } from "../../src/scenes/three/view";
 import { formulaText } from "./formula-text";
 

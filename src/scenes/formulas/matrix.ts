@@ -15,7 +15,7 @@ export default {
   q: {
     tex: [
       "\\begin{aligned}",
-      `q &= [\\cos ${slot("half")}^\\circ,\\ \\sin ${slot("half")}^\\circ\\,\\hat v]\\\\`,
+      `q &= [\\cos ${slot("half")}^\\circ,\\ \\sin ${slot("half")}^\\circ\\,\\hat{\\mathbf{v}}]\\\\`,
       `&= ${quaternionSlots("q")}\\\\`,
       `s &= ${slot("s")},\\ x = ${slot("x")},\\ y = ${slot("y")},\\ z = ${slot("z")}`,
       "\\end{aligned}",
@@ -24,7 +24,7 @@ export default {
   },
   numeric: { tex: `R = ${matrixSlots("R")}`, display: true },
   product: {
-    tex: `\\begin{aligned}R\\,p &= ${matrixSlots("R")}${columnSlots("p")}\\\\&= ${columnSlots("Rp")}\\end{aligned}`,
+    tex: `\\begin{aligned}R\\,\\mathbf{p} &= ${matrixSlots("R")}${columnSlots("p")}\\\\&= ${columnSlots("Rp")}\\end{aligned}`,
     display: true,
   },
   sandwich: { tex: `q\\,p\\,q^{-1} = ${quaternionSlots("r")}`, display: true },

@@ -10,7 +10,7 @@ const relation = (sign: string): string =>
 
 export default {
   q1: {
-    tex: `q_1 = {[\\cos\\tfrac{1}{2}\\theta_1,\\ \\sin\\tfrac{1}{2}\\theta_1\\,\\hat{v}_1]} = ${group("q1")}`,
+    tex: `q_1 = {[\\cos\\tfrac{1}{2}\\theta_1,\\ \\sin\\tfrac{1}{2}\\theta_1\\,\\hat{\\mathbf{v}}_1]} = ${group("q1")}`,
   },
   q2: { tex: `q_2 = ${group("q2")}` },
   q2q1: { tex: `q_2 q_1 = ${group("q2q1")}` },

@@ -7,9 +7,9 @@ import { type LiveTemplate, quaternionSlots, slot, vectorSlots } from "../live-t
 
 const q = [
   "\\begin{aligned}",
-  `\\hat v &= \\tfrac{v}{\\lVert v\\rVert} = ${vectorSlots("v")}\\\\`,
-  `p &= [0,\\ p] = ${quaternionSlots("p")}\\\\`,
-  "q &= [\\cos\\tfrac12\\theta,\\ \\sin\\tfrac12\\theta\\,\\hat v]\\\\",
+  `\\hat{\\mathbf{v}} &= \\tfrac{\\mathbf{v}}{\\lVert \\mathbf{v}\\rVert} = ${vectorSlots("v")}\\\\`,
+  `p &= [0,\\ \\mathbf{p}] = ${quaternionSlots("p")}\\\\`,
+  "q &= [\\cos\\tfrac12\\theta,\\ \\sin\\tfrac12\\theta\\,\\hat{\\mathbf{v}}]\\\\",
   `&= [\\cos ${slot("half")}^\\circ,\\ \\sin ${slot("half")}^\\circ\\,${vectorSlots("v")}]\\\\`,
   `&= ${quaternionSlots("q")}\\\\`,
   `q^{-1} &= \\tfrac{q^*}{|q|^2} = ${quaternionSlots("qi")}`,
