@@ -1,11 +1,13 @@
 /**
- * The inputs and the readout of one rotation in the 3D figures: an axis field and an angle
- * slider, and "90° about (1, 0, 0)". The rotation itself, `AxisAngle`, and what counts as a
- * valid one live in the input domain (src/input/domain.ts).
+ * The inputs and the readout of rotations in the 3D figures: an axis field and an angle slider
+ * per rotation (and, for the rotation and matrix figures, the vector p with them), and
+ * "90° about (1, 0, 0)". The rotation itself, `AxisAngle`, and what counts as a valid one
+ * live in the input domain (src/input/domain.ts).
  */
 import type { Bilingual, Lang } from "../i18n/lang";
-import { ANGLE_DIGITS, type AxisAngle } from "../input/domain";
+import { ANGLE_DIGITS, type AxisAngle, MAX_ANGLE_DEG } from "../input/domain";
 import { formatVector, roundedNumber } from "../math/notation";
+import type { Vec3 } from "../math/quaternion";
 import { el, type Field, slider, vectorField } from "../ui/controls";
 
 const WORDS: Bilingual<{ about: string; axis: string; angle: string }> = {
@@ -63,6 +65,62 @@ export function axisAngleControls(options: {
       current = value;
       axisField.set(value.axis);
       angleField.set(value.angleDeg);
+    },
+  };
+}
+
+/** What the rotation and matrix figures take from the reader: an axis, an angle and a vector p. */
+export interface AxisAngleP {
+  readonly axis: Vec3;
+  readonly angleDeg: number;
+  readonly p: Vec3;
+}
+
+export interface AxisAnglePFields {
+  readonly axis: Field<Vec3>;
+  readonly angle: Field<number>;
+  readonly p: Field<Vec3>;
+  /** Shows a state in all three fields without calling back. */
+  set(value: AxisAngleP): void;
+}
+
+/**
+ * The axis field (zero refused beside it), the angle slider (±360°, to 0.1°) and the p field
+ * of the rotation and matrix figures, each reporting its own change as a patch.
+ */
+export function axisAnglePFields(options: {
+  words: { axis: string; angle: string; vector: string };
+  lang: Lang;
+  value: AxisAngleP;
+  onChange: (patch: Partial<AxisAngleP>) => void;
+}): AxisAnglePFields {
+  const { words, lang, value, onChange } = options;
+  const axis = vectorField({
+    label: words.axis,
+    value: value.axis,
+    lang,
+    nonZero: true,
+    onValid: (a) => onChange({ axis: a }),
+  });
+  const angle = slider({
+    label: words.angle,
+    min: -MAX_ANGLE_DEG,
+    max: MAX_ANGLE_DEG,
+    step: 1,
+    value: value.angleDeg,
+    unit: "°",
+    digits: ANGLE_DIGITS,
+    onInput: (angleDeg) => onChange({ angleDeg }),
+  });
+  const p = vectorField({ label: words.vector, value: value.p, lang, onValid: (v) => onChange({ p: v }) });
+  return {
+    axis,
+    angle,
+    p,
+    set(state) {
+      axis.set(state.axis);
+      angle.set(state.angleDeg);
+      p.set(state.p);
     },
   };
 }

@@ -9,12 +9,13 @@
  * that R·p and the sandwich q p q⁻¹, computed independently, are the same vector.
  */
 import type { Lang } from "../i18n/lang";
-import { ANGLE_DIGITS, DRAG_DIGITS, degToRad, MAX_ANGLE_DEG, roundTo } from "../input/domain";
+import { DRAG_DIGITS, degToRad, roundTo } from "../input/domain";
 import { formatVector, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3, scale3, sub3 } from "../math/vec3";
-import { el, type Field, slider, vectorField } from "../ui/controls";
+import { el } from "../ui/controls";
 import { mathBoxes } from "../ui/math-boxes";
+import { axisAnglePFields } from "./axis-angle";
 
 import type MATRIX_FORMULAS from "./formulas/matrix";
 import matrixFormulas from "./formulas/matrix.ts?prerendered";
@@ -167,29 +168,13 @@ export function createMatrixScene(
     update();
     context.onStateChange?.(getState());
   };
-  const axisField: Field<Vec3> = vectorField({
-    label: text.axis,
-    value: state.axis,
+  const fields = axisAnglePFields({
+    words: text,
     lang,
-    nonZero: true,
-    onValid: (axis) => setState({ ...state, axis }),
+    value: state,
+    onChange: (patch) => setState({ ...state, ...patch }),
   });
-  const angleField = slider({
-    label: text.angle,
-    min: -MAX_ANGLE_DEG,
-    max: MAX_ANGLE_DEG,
-    step: 1,
-    value: state.angleDeg,
-    unit: "°",
-    digits: ANGLE_DIGITS,
-    onInput: (angleDeg) => setState({ ...state, angleDeg }),
-  });
-  const pField: Field<Vec3> = vectorField({
-    label: text.vector,
-    value: state.p,
-    lang,
-    onValid: (p) => setState({ ...state, p }),
-  });
+  const { axis: axisField, angle: angleField, p: pField } = fields;
 
   // ------------------------------------------------------------------ numbers and readout
   const math = mathBoxes(text.formulaRegion);
@@ -299,9 +284,7 @@ export function createMatrixScene(
   return {
     setState(patch) {
       state = mergeMatrixState(state, patch);
-      axisField.set(state.axis);
-      angleField.set(state.angleDeg);
-      pField.set(state.p);
+      fields.set(state);
       update();
     },
     getState,

@@ -12,21 +12,13 @@
  * Every number on screen comes from src/math/quaternion.ts; three.js only places meshes.
  */
 import type { Lang } from "../i18n/lang";
-import { ANGLE_DIGITS, DRAG_DIGITS, degToRad, MAX_ANGLE_DEG, roundTo } from "../input/domain";
+import { DRAG_DIGITS, degToRad, roundTo } from "../input/domain";
 import { formatVector, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { add3, dot3, norm3, scale3, sub3 } from "../math/vec3";
-import {
-  button,
-  el,
-  type Field,
-  hideKeepingFocus,
-  setAvailable,
-  slider,
-  toggle,
-  vectorField,
-} from "../ui/controls";
+import { button, el, hideKeepingFocus, setAvailable, toggle } from "../ui/controls";
 import { mathBoxes } from "../ui/math-boxes";
+import { axisAnglePFields } from "./axis-angle";
 
 import type ROTATION_FORMULAS from "./formulas/rotation";
 import rotationFormulas from "./formulas/rotation.ts?prerendered";
@@ -222,29 +214,13 @@ export function createRotationScene(
     if (animate) play();
     changed();
   };
-  const axisField: Field<Vec3> = vectorField({
-    label: text.axis,
-    value: state.axis,
+  const fields = axisAnglePFields({
+    words: text,
     lang,
-    nonZero: true,
-    onValid: (axis) => setState({ ...state, axis }),
+    value: state,
+    onChange: (patch) => setState({ ...state, ...patch }),
   });
-  const angleField = slider({
-    label: text.angle,
-    min: -MAX_ANGLE_DEG,
-    max: MAX_ANGLE_DEG,
-    step: 1,
-    value: state.angleDeg,
-    unit: "°",
-    digits: ANGLE_DIGITS,
-    onInput: (angleDeg) => setState({ ...state, angleDeg }),
-  });
-  const pField: Field<Vec3> = vectorField({
-    label: text.vector,
-    value: state.p,
-    lang,
-    onValid: (p) => setState({ ...state, p }),
-  });
+  const { axis: axisField, angle: angleField, p: pField } = fields;
   const inverseField = toggle({
     label: text.inverse,
     checked: state.inverse,
@@ -471,9 +447,7 @@ export function createRotationScene(
     setState(patch) {
       const next = mergeRotationState(state, patch);
       state = next;
-      axisField.set(state.axis);
-      angleField.set(state.angleDeg);
-      pField.set(state.p);
+      fields.set(state);
       inverseField.set(state.inverse);
       stopTween();
       progress = 1;
