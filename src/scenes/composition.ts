@@ -37,7 +37,8 @@ import { axisLegendItems } from "./three/legend";
 import type { AnimationHandle } from "./three/scheduler";
 import { ThreeView } from "./three/view";
 import "./rotation-figures.css";
-import { NEEDS_WEBGL } from "./text/common";
+import { mathBoxes } from "../ui/math-boxes";
+import { FORMULA_REGION, NEEDS_WEBGL } from "./text/common";
 import { TEXT } from "./text/composition";
 
 export interface CompositionState {
@@ -346,15 +347,16 @@ export const compositionScene: SceneDefinition<CompositionState> = {
 
     // ------------------------------------------------------------------ numbers
     // One formula per line: a phone may wrap a line at "=", which reads badly inside a list.
+    const boxes = mathBoxes(FORMULA_REGION[lang], "rf-math");
     const math = {
-      q1: el("div", { class: "rf-math" }),
-      first: el("div", { class: "rf-math" }),
-      q2: el("div", { class: "rf-math" }),
-      second: el("div", { class: "rf-math" }),
-      product: el("div", { class: "rf-math" }),
-      single: el("div", { class: "rf-math" }),
-      wrong: el("div", { class: "rf-math" }),
-      wrongVerdict: el("div", { class: "rf-math" }),
+      q1: boxes.box(),
+      first: boxes.box(),
+      q2: boxes.box(),
+      second: boxes.box(),
+      product: boxes.box(),
+      single: boxes.box(),
+      wrong: boxes.box(),
+      wrongVerdict: boxes.box(),
     };
     const verdict = el("p", { class: "rf-note" });
     const numbers = el(
@@ -545,6 +547,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
           : text.agree(difference);
       verdict.dataset.agree = String(n.agree);
       readout.textContent = describeComposition(state, lang);
+      boxes.refresh();
     }
 
     function getState(): CompositionState {
@@ -578,6 +581,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
         timing.abort();
         tween?.cancel();
         view.dispose();
+        boxes.dispose();
         container.replaceChildren();
       },
     };

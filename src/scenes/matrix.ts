@@ -37,7 +37,7 @@ import type { LegendItem } from "./three/legend";
 import { ThreeView } from "./three/view";
 import "./rotation.css";
 import "./matrix.css";
-import { NEEDS_WEBGL } from "./text/common";
+import { FORMULA_REGION, NEEDS_WEBGL } from "./text/common";
 import { BASIS, TEXT } from "./text/matrix";
 
 export interface MatrixState {
@@ -177,7 +177,7 @@ export function createMatrixScene(
   const { axis: axisField, angle: angleField, p: pField } = fields;
 
   // ------------------------------------------------------------------ numbers and readout
-  const math = mathBoxes(text.formulaRegion);
+  const math = mathBoxes(FORMULA_REGION[lang]);
   const formulas = {
     q: math.box(),
     symbolic: math.box("mx-matrix mx-symbolic"),

@@ -30,7 +30,8 @@ import type { AnimationHandle } from "./three/scheduler";
 import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./three/split-views";
 import { ThreeView } from "./three/view";
 import "./rotation-figures.css";
-import { NEEDS_WEBGL } from "./text/common";
+import { mathBoxes } from "../ui/math-boxes";
+import { FORMULA_REGION, NEEDS_WEBGL } from "./text/common";
 import { TEXT } from "./text/noncommutative";
 
 /** 0: the start; 1: after the first rotation; 2: after both. */
@@ -246,12 +247,13 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
     );
 
     // ------------------------------------------------------------------ numbers and readout
+    const boxes = mathBoxes(FORMULA_REGION[lang], "rf-math");
     const formulas = {
-      q1: el("div", { class: "rf-math" }),
-      q2: el("div", { class: "rf-math" }),
-      q2q1: el("div", { class: "rf-math" }),
-      q1q2: el("div", { class: "rf-math" }),
-      relation: el("div", { class: "rf-math" }),
+      q1: boxes.box(),
+      q2: boxes.box(),
+      q2q1: boxes.box(),
+      q1q2: boxes.box(),
+      relation: boxes.box(),
     };
     const relationNote = el("p", { class: "rf-note" });
     const readout = el("p", { class: "rf-readout", role: "status" });
@@ -336,6 +338,7 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
         b.setAttribute("aria-pressed", String(state.step === step));
       });
       readout.textContent = describeNoncommutative(state, lang);
+      boxes.refresh();
     }
 
     function getState(): NoncommutativeState {
@@ -368,6 +371,7 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
         unbindKeys();
         stopTween();
         view.dispose();
+        boxes.dispose();
         container.replaceChildren();
       },
     };

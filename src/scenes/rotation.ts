@@ -46,7 +46,7 @@ import { axisLegendItems, type LegendItem } from "./three/legend";
 import type { AnimationHandle } from "./three/scheduler";
 import { ThreeView } from "./three/view";
 import "./rotation.css";
-import { NEEDS_WEBGL } from "./text/common";
+import { FORMULA_REGION, NEEDS_WEBGL } from "./text/common";
 import { TEXT } from "./text/rotation";
 
 export { defaultRotationState, mergeRotationState, type RotationState } from "./rotation-state";
@@ -250,7 +250,7 @@ export function createRotationScene(
   );
 
   // ------------------------------------------------------------------ numbers and readout
-  const math = mathBoxes(text.formulaRegion);
+  const math = mathBoxes(FORMULA_REGION[lang]);
   const formulas = { q: math.box(), half: math.box(), sandwich: math.box() };
   const why = el("p", { class: "rot-note" });
   const tryButton = button("", () => setState({ ...state, p: suggestedP(state) }, true), {

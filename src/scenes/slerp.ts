@@ -32,7 +32,8 @@ import type { AnimationHandle } from "./three/scheduler";
 import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./three/split-views";
 import { ThreeView } from "./three/view";
 import "./rotation-figures.css";
-import { NEEDS_WEBGL } from "./text/common";
+import { mathBoxes } from "../ui/math-boxes";
+import { FORMULA_REGION, NEEDS_WEBGL } from "./text/common";
 import { TEXT } from "./text/slerp";
 
 export interface SlerpState {
@@ -305,16 +306,17 @@ export const slerpScene: SceneDefinition<SlerpState> = {
 
     // ------------------------------------------------------------------ numbers and readout
     // One formula per line: a phone may wrap a line at "=", which reads badly inside a list.
+    const boxes = mathBoxes(FORMULA_REGION[lang], "rf-math");
     const math = {
-      qa: el("div", { class: "rf-math" }),
-      end: el("div", { class: "rf-math" }),
-      dot: el("div", { class: "rf-math" }),
-      formula: el("div", { class: "rf-math" }),
-      omega: el("div", { class: "rf-math" }),
-      q: el("div", { class: "rf-math" }),
-      angles: el("div", { class: "rf-math" }),
-      long: el("div", { class: "rf-math" }),
-      longAngle: el("div", { class: "rf-math" }),
+      qa: boxes.box(),
+      end: boxes.box(),
+      dot: boxes.box(),
+      formula: boxes.box(),
+      omega: boxes.box(),
+      q: boxes.box(),
+      angles: boxes.box(),
+      long: boxes.box(),
+      longAngle: boxes.box(),
     };
     const flipNote = el("p", { class: "rf-note" });
     const numbers = el(
@@ -414,6 +416,7 @@ export const slerpScene: SceneDefinition<SlerpState> = {
           ? text.flipNote({ endName, nearName: other(endName), dot: roundedNumber(n.dot) })
           : text.straightNote({ endName, dot: roundedNumber(n.dot) });
       readout.textContent = describeSlerp(state, lang);
+      boxes.refresh();
     }
 
     function getState(): SlerpState {
@@ -450,6 +453,7 @@ export const slerpScene: SceneDefinition<SlerpState> = {
         unbindKeys();
         stopTween();
         view.dispose();
+        boxes.dispose();
         container.replaceChildren();
       },
     };

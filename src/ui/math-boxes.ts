@@ -1,18 +1,20 @@
 import { el, markScrollable } from "./controls";
 
 /**
- * The display formulas of a figure, each in a box that scrolls sideways only when it must
- * (see markScrollable). `refresh()` after rendering; boxes are re-measured when they resize.
+ * The display formulas of a figure, each in a box that scrolls sideways only when it must,
+ * and only then is a tab stop (see markScrollable): the one focus rule of every figure's
+ * formulas. `refresh()` after rendering; boxes are re-measured when they resize. Boxes get
+ * `boxClass`, and `${boxClass}-scrolls` while they scroll.
  */
-export function mathBoxes(regionLabel: string) {
+export function mathBoxes(regionLabel: string, boxClass = "rot-math") {
   const boxes: HTMLDivElement[] = [];
   const refresh = (): void => {
-    for (const box of boxes) box.classList.toggle("rot-math-scrolls", markScrollable(box, regionLabel));
+    for (const box of boxes) box.classList.toggle(`${boxClass}-scrolls`, markScrollable(box, regionLabel));
   };
   const observer = typeof ResizeObserver === "undefined" ? undefined : new ResizeObserver(refresh);
   return {
     box(className = ""): HTMLDivElement {
-      const box = el("div", { class: `rot-math ${className}`.trim() });
+      const box = el("div", { class: `${boxClass} ${className}`.trim() });
       boxes.push(box);
       observer?.observe(box);
       return box;

@@ -279,6 +279,22 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     expect(container.querySelector('[role="status"]')?.textContent).toContain("obrót o 30°");
   });
 
+  it("a formula box is a named tab stop only while its formula is wider than the box", () => {
+    // The one focus rule of every figure's formulas (src/ui/math-boxes.ts).
+    const { container, instance } = mount("en");
+    const boxes = [...container.querySelectorAll<HTMLElement>(".rf-math")];
+    expect(boxes.length).toBe(5);
+    for (const box of boxes) expect(box.hasAttribute("tabindex")).toBe(false);
+    const wide = boxes[2];
+    Object.defineProperty(wide, "scrollWidth", { value: 500, configurable: true });
+    Object.defineProperty(wide, "clientWidth", { value: 300, configurable: true });
+    instance.setState({ q1: { axis: [0, 1, 0], angleDeg: 45 } });
+    expect(wide.getAttribute("tabindex")).toBe("0");
+    expect(wide.getAttribute("aria-label")).toBe("Formula (scrolls sideways)");
+    expect(wide.classList.contains("rf-math-scrolls")).toBe(true);
+    expect(boxes[0].hasAttribute("tabindex")).toBe(false);
+  });
+
   it("dispose frees every geometry and material and empties the container", () => {
     const added: Object3D[] = [];
     const add = ThreeView.prototype.add;

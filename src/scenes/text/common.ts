@@ -9,3 +9,9 @@ export const NEEDS_WEBGL: Bilingual<string> = {
   pl: "Ta trójwymiarowa ilustracja wymaga WebGL, którego ta przeglądarka nie udostępnia. Pola, liczby i opis poniżej nadal działają.",
   en: "This 3D figure needs WebGL, which this browser does not provide. The controls, the numbers and the description below still work.",
 };
+
+/** The name of a formula box that scrolls sideways, for screen readers (see mathBoxes). */
+export const FORMULA_REGION: Bilingual<string> = {
+  pl: "Wzór (przewijany w bok)",
+  en: "Formula (scrolls sideways)",
+};

@@ -20,7 +20,6 @@ export interface Text {
   agree(difference: string): string;
   agreeExactly: string;
   differ(difference: string): string;
-  formulaRegion: string;
 }
 
 export const BASIS = ["i", "j", "k"] as const;
@@ -48,7 +47,6 @@ export const TEXT: Bilingual<Text> = {
       `✓ R·p and q p q⁻¹ are the same vector: they differ by at most ${difference}, which is rounding.`,
     agreeExactly: "✓ R·p and q p q⁻¹ are exactly the same vector.",
     differ: (difference) => `✗ R·p and q p q⁻¹ differ by ${difference}.`,
-    formulaRegion: "Formula (scrolls sideways)",
   },
   pl: {
     sentence: (angle, axis, [ri, rj, rk], p, rp) =>
@@ -72,6 +70,5 @@ export const TEXT: Bilingual<Text> = {
       `✓ R·p i q p q⁻¹ to ten sam wektor: różnią się co najwyżej o ${difference}, czyli tylko zaokrągleniem.`,
     agreeExactly: "✓ R·p i q p q⁻¹ to dokładnie ten sam wektor.",
     differ: (difference) => `✗ R·p i q p q⁻¹ różnią się o ${difference}.`,
-    formulaRegion: "Wzór (przewijany w bok)",
   },
 };

@@ -27,7 +27,6 @@ export interface Text {
   zeroVector: string;
   tryP(p: string): string;
   result(name: string, v: string): string;
-  formulaRegion: string;
 }
 
 export const TEXT: Bilingual<Text> = {
@@ -61,7 +60,6 @@ export const TEXT: Bilingual<Text> = {
     zeroVector: "p is the zero vector, so every product here is 0.",
     tryP: (p) => `Try p = ${p}`,
     result: (name, v) => `${name} holds the rotated vector ${v}.`,
-    formulaRegion: "Formula (scrolls sideways)",
   },
   pl: {
     sentence: (p, angle, axis, result, inverse) =>
@@ -93,6 +91,5 @@ export const TEXT: Bilingual<Text> = {
     zeroVector: "p jest wektorem zerowym, więc każdy iloczyn jest tu równy 0.",
     tryP: (p) => `Wypróbuj p = ${p}`,
     result: (name, v) => `${name} przechowuje obrócony wektor ${v}.`,
-    formulaRegion: "Wzór (przewijany w bok)",
   },
 };
