@@ -5,7 +5,9 @@
 
 import { MAX_COMPONENT, MIN_AXIS_COMPONENT } from "../input/domain";
 import { QuaternionError } from "../math/errors";
-import { EULER_ORDERS, ORTHONORMAL_TOLERANCE } from "../math/quaternion";
+// From their own modules, not quaternion.ts: this file is on every page, the class is not.
+import { EULER_ORDERS } from "../math/euler";
+import { ORTHONORMAL_TOLERANCE } from "../math/rotation-matrix";
 import { type Lang, LOCALES } from "./lang";
 
 /** A number written as the page's language writes it: 1 000 000 and 0,001 in Polish. */

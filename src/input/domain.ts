@@ -10,7 +10,7 @@
  *   (0, 0, 0) would read as "about (0, 0, 0)", so it is refused like the zero vector.
  */
 import { roundedNumber } from "../math/notation";
-import { Quaternion, type Vec3 } from "../math/quaternion";
+import type { Vec3 } from "../math/vec3";
 
 /** The largest magnitude a number field, URL parameter or state patch takes for one number. */
 export const MAX_COMPONENT = 1e6;
@@ -44,11 +44,6 @@ export const radToDeg = (radians: number): number => (radians * 180) / Math.PI;
 export interface AxisAngle {
   readonly axis: Vec3;
   readonly angleDeg: number;
-}
-
-/** The rotation quaternion [cos ½θ, sin ½θ v̂]. */
-export function toQuaternion(rotation: AxisAngle): Quaternion {
-  return Quaternion.fromAxisAngle(rotation.axis, degToRad(rotation.angleDeg));
 }
 
 /** A finite number no larger than MAX_COMPONENT in absolute value. */

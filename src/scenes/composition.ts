@@ -16,8 +16,8 @@ import {
   radToDeg,
   readAxisAngle,
   readVector,
-  toQuaternion,
 } from "../input/domain";
+import { toQuaternion } from "../input/rotation";
 import { formatRounded, formatVector } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3 } from "../math/vec3";

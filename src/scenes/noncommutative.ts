@@ -10,7 +10,8 @@
  * 0° whose vector part is zero). The figure says which case it is in.
  */
 import type { Lang } from "../i18n/lang";
-import { type AxisAngle, degToRad, MAX_ANGLE_DEG, readAxisAngle, toQuaternion } from "../input/domain";
+import { type AxisAngle, degToRad, MAX_ANGLE_DEG, readAxisAngle } from "../input/domain";
+import { toQuaternion } from "../input/rotation";
 import { formatRounded } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3 } from "../math/vec3";

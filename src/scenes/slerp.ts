@@ -13,7 +13,8 @@
  * long one by the path the nose tip takes along each.
  */
 import type { Lang } from "../i18n/lang";
-import { type AxisAngle, MAX_ANGLE_DEG, radToDeg, readAxisAngle, toQuaternion } from "../input/domain";
+import { type AxisAngle, MAX_ANGLE_DEG, radToDeg, readAxisAngle } from "../input/domain";
+import { toQuaternion } from "../input/rotation";
 import { formatRounded, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { button, el, slider, toggle } from "../ui/controls";

@@ -12,8 +12,8 @@ import {
   readAxisAngle,
   readVector,
   showsAsZeroVector,
-  toQuaternion,
 } from "../../src/input/domain";
+import { toQuaternion } from "../../src/input/rotation";
 import { Quaternion } from "../../src/math/quaternion";
 
 describe("the input domain", () => {

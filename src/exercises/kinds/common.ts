@@ -4,7 +4,8 @@
  */
 
 import type { Bilingual } from "../../i18n/lang";
-import { type AxisAngle, degToRad, toQuaternion } from "../../input/domain";
+import { type AxisAngle, degToRad } from "../../input/domain";
+import { toQuaternion } from "../../input/rotation";
 import { Quaternion } from "../../math/quaternion";
 import { cross3, dot3, scale3, type Vec3 } from "../../math/vec3";
 import { tex, texFactor, texQuat, texTerms } from "../notation";

@@ -7,16 +7,15 @@
 
 import { type PerspectiveCamera, Vector3 } from "three";
 import type { Bilingual, Lang } from "../../i18n/lang";
-import { degToRad } from "../../input/domain";
 
 /** One press of ← or →. */
-export const TURN_STEP = degToRad(15);
+export const TURN_STEP = Math.PI / 12; // 15°
 /** One press of ↑ or ↓. */
-export const TILT_STEP = degToRad(10);
+export const TILT_STEP = Math.PI / 18; // 10°
 /** One press of + (its inverse for −). */
 export const ZOOM_FACTOR = 0.85;
 /** The camera keeps this far from straight over or under the target, where "up" turns over. */
-const POLE_MARGIN = degToRad(5);
+const POLE_MARGIN = Math.PI / 36; // 5°
 
 /** The view's accessible name for the keys, and the hint shown while it has the focus. */
 export const KEYS_HINT: Bilingual<string> = {
