@@ -583,7 +583,11 @@ function createResetButton(
   };
 }
 
-/** A summary of the page's sections with exercises, with the total and a reset button. */
+/**
+ * A summary of the page's sections with exercises, and of any other section with stored
+ * counts (from another page of the site), so that the lines add up to the total; with the
+ * total and a reset button.
+ */
 function createProgressPanel(
   panel: HTMLElement,
   text: ExerciseText,
@@ -600,7 +604,7 @@ function createProgressPanel(
     const all = progress.total();
     total.textContent = `${text.totalLabel}: ${text.counts(all.solved, all.attempted)}.`;
     list.replaceChildren(
-      ...sections.map((section) => {
+      ...[...new Set([...sections, ...progress.sectionIds()])].map((section) => {
         const mine = progress.section(section);
         // The section's own heading from the lesson page, when it is there.
         const heading = document.getElementById(`${section}-title`)?.textContent?.trim() || section;

@@ -38,6 +38,8 @@ export interface Progress {
   /** False when nothing is saved across reloads (storage unavailable or failing). */
   readonly persistent: boolean;
   section(id: string): Counts;
+  /** The sections with stored counts, in the order first recorded. */
+  sectionIds(): string[];
   total(): Counts;
   /** 0 not yet attempted, 1 attempted, 2 solved. */
   state(problem: string): 0 | ProblemState;
@@ -147,6 +149,7 @@ export function openProgress(storage: Storage | null = availableStorage()): Prog
       return store !== null;
     },
     section: (id) => saved.sections[id] ?? ZERO,
+    sectionIds: () => Object.keys(saved.sections),
     total() {
       let attempted = 0;
       let solved = 0;

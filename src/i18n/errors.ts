@@ -41,7 +41,9 @@ export function describeError(error: unknown, lang: Lang): string {
           ? "Macierz obrotu 3×3 ma dziewięć liczb, po trzy w wierszu."
           : d === "points"
             ? "Punkty podaje się trójkami współrzędnych x, y, z."
-            : "Tablica wyników musi mieć tyle liczb co tablica punktów.";
+            : d === "out"
+              ? "Tablica wyników musi mieć tyle liczb co tablica punktów."
+              : "Wektor ma trzy współrzędne: x, y i z.";
       case "not-orthonormal":
         return `To nie jest macierz obrotu: jej kolumny nie są wektorami jednostkowymi prostopadłymi do siebie (z dokładnością do ${local(ORTHONORMAL_TOLERANCE, lang)}).`;
       case "reflection":
@@ -72,7 +74,9 @@ export function describeError(error: unknown, lang: Lang): string {
         ? "A 3×3 rotation matrix has nine numbers, three in each row."
         : d === "points"
           ? "Points are given as triples of coordinates x, y, z."
-          : "The output array must hold as many numbers as the points.";
+          : d === "out"
+            ? "The output array must hold as many numbers as the points."
+            : "A vector has three coordinates: x, y and z.";
     case "not-orthonormal":
       return `This is not a rotation matrix: its columns are not perpendicular unit vectors (to within ${local(ORTHONORMAL_TOLERANCE, lang)}).`;
     case "reflection":

@@ -10,7 +10,6 @@
  * alone (measured on Node 20).
  */
 import { QuaternionError } from "./errors";
-import { scaledHypot } from "./vec3";
 
 /** Anything indexable as `[s, x, y, z]` or `[x, y, z]`: a plain array or a Float64Array. */
 export type NumberArray = { [index: number]: number; readonly length: number };
@@ -64,8 +63,10 @@ export function rotateInto(out: NumberArray, q: NumberArray, p: NumberArray): Nu
  * into `out`, which may be `points` itself. Returns `out`.
  *
  * The lecture's rotation matrix is built once, so each point costs 9 multiplications and 6
- * additions, against 15 and 15 for q p q⁻¹ done point by point (`rotateInto`). The matrix is
- * that of q/|q| (its entries are divided by |q|²), so q need not be exactly unit.
+ * additions, against 18 and 12 for q p q⁻¹ done point by point (`rotateInto`). The matrix is
+ * that of q/|q| (q is normalised once, first), so q need not be exactly unit. `out` and
+ * `points` must be the same array or not overlap at all: overlapping subarrays of one buffer
+ * would read points already overwritten.
  *
  * Checked once per call, not per point: q must be finite and non-zero (QuaternionError
  * "non-finite" or "zero-quaternion"), `points.length` a multiple of 3 and `out` as long as
@@ -98,19 +99,14 @@ export function rotateManyInto(out: Float64Array, q: NumberArray, points: Float6
       "rotateManyInto(): q must have finite components",
     );
   }
-  const norm = scaledHypot(s, x, y, z);
-  if (norm === 0) {
+  const [us, ux, uy, uz] = unitOf(s, x, y, z);
+  if (Number.isNaN(us)) {
     throw new QuaternionError(
       "zero-quaternion",
       "rotateManyInto",
       "rotateManyInto(): the zero quaternion is not a rotation",
     );
   }
-  // The unit quaternion's components, so that the doubled products below stay in range.
-  const us = s / norm;
-  const ux = x / norm;
-  const uy = y / norm;
-  const uz = z / norm;
   const m00 = 1 - 2 * (uy * uy + uz * uz);
   const m01 = 2 * (ux * uy - us * uz);
   const m02 = 2 * (ux * uz + us * uy);
@@ -198,14 +194,23 @@ function copy4(out: NumberArray, s: number, x: number, y: number, z: number): Nu
  * unit sphere, where rounding would otherwise let |q| drift. Leaves a zero array untouched.
  */
 export function normalizeInPlace(q: NumberArray): NumberArray {
-  const n = scaledHypot(q[0], q[1], q[2], q[3]);
-  if (n > 0) {
-    q[0] /= n;
-    q[1] /= n;
-    q[2] /= n;
-    q[3] /= n;
-  }
+  const [s, x, y, z] = unitOf(q[0], q[1], q[2], q[3]);
+  if (!Number.isNaN(s)) copy4(q, s, x, y, z);
   return q;
+}
+
+/**
+ * q/|q|, divided by the largest magnitude first so that |q| neither overflows (components near
+ * 1e308) nor loses digits (subnormal ones). NaNs for the zero quaternion.
+ */
+function unitOf(s: number, x: number, y: number, z: number): [number, number, number, number] {
+  const m = Math.max(Math.abs(s), Math.abs(x), Math.abs(y), Math.abs(z));
+  const a = s / m;
+  const b = x / m;
+  const c = y / m;
+  const d = z / m;
+  const n = Math.sqrt(a * a + b * b + c * c + d * d);
+  return [a / n, b / n, c / n, d / n];
 }
 
 /**

@@ -16,9 +16,12 @@ export type QuaternionErrorCode =
   | "parse"
   /** A direction given as the zero vector (`fromUnitVectors`). `detail` is "from" or "to". */
   | "zero-vector"
-  /** An array of the wrong length: a matrix not of 9 entries, points not in triples. `detail` names it. */
+  /**
+   * An array of the wrong length: a vector not of 3 components, a matrix not of 9 entries,
+   * points not in triples. `detail` names it ("axis", "matrix", "points", …).
+   */
   | "wrong-length"
-  /** A 3×3 matrix whose rows are not orthonormal within the stated tolerance. */
+  /** A 3×3 matrix whose columns are not orthonormal within the stated tolerance. */
   | "not-orthonormal"
   /** An orthonormal 3×3 matrix with determinant −1: a mirror image, not a rotation. */
   | "reflection"

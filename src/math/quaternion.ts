@@ -376,12 +376,8 @@ export class Quaternion {
    * logarithms. Throws for the zero quaternion.
    */
   log(): Quaternion {
-    const n = this.nonZeroNorm("log");
-    const length = scaledHypot(this.x, this.y, this.z, 0);
-    const angle = Math.atan2(length, this.s);
-    // v̂ by `direction`, not v/‖v‖: ‖v‖ may be subnormal, and angle/‖v‖ would overflow.
-    const [ax, ay, az] = length === 0 ? [1, 0, 0] : direction(this.x, this.y, this.z);
-    return new Quaternion(Math.log(n), ax * angle, ay * angle, az * angle);
+    const { m, n, angle, axis } = this.polar("log");
+    return new Quaternion(Math.log(m) + Math.log(n), axis[0] * angle, axis[1] * angle, axis[2] * angle);
   }
 
   /**
@@ -392,11 +388,10 @@ export class Quaternion {
    */
   pow(t: number): Quaternion {
     checkNumber(t, "exponent", "The exponent");
-    const n = this.nonZeroNorm("pow");
-    const length = scaledHypot(this.x, this.y, this.z, 0);
-    const angle = Math.atan2(length, this.s);
-    const scale = n ** t;
-    const [ax, ay, az] = length === 0 ? [1, 0, 0] : direction(this.x, this.y, this.z);
+    const { m, n, angle, axis } = this.polar("pow");
+    const [ax, ay, az] = axis;
+    // |q|^t as m^t n^t: |q| itself may overflow while |q|^t does not (t < 1).
+    const scale = m ** t * n ** t;
     const sin = scale * Math.sin(t * angle);
     return result(scale * Math.cos(t * angle), ax * sin, ay * sin, az * sin, "pow");
   }
@@ -462,8 +457,38 @@ export class Quaternion {
 
   /** q/|q|; for the zero quaternion an error that names the operation the caller asked for. */
   private unit(operation: ZeroOperation): Quaternion {
-    const n = this.nonZeroNorm(operation);
-    return new Quaternion(this.s / n, this.x / n, this.y / n, this.z / n);
+    const [s, x, y, z] = this.scaled(operation);
+    const n = Math.sqrt(s * s + x * x + y * y + z * z);
+    return new Quaternion(s / n, x / n, y / n, z / n);
+  }
+
+  /**
+   * q divided by its largest component's magnitude, so that the largest is ±1: the norm of
+   * what is left neither overflows (components near 1e308) nor loses digits (subnormal ones).
+   */
+  private scaled(operation: ZeroOperation): [number, number, number, number] {
+    const m = Math.max(Math.abs(this.s), Math.abs(this.x), Math.abs(this.y), Math.abs(this.z));
+    if (m === 0) {
+      throw new QuaternionError("zero-quaternion", operation, `${operation}(): ${ZERO_MESSAGES[operation]}`);
+    }
+    return [this.s / m, this.x / m, this.y / m, this.z / m];
+  }
+
+  /**
+   * |q| as m·n (m the largest magnitude, n the norm of q/m, in [1, 2]), φ = atan2(‖v‖, s)
+   * and v̂, all from the scaled components, so that none overflows or loses digits.
+   */
+  private polar(operation: ZeroOperation): { m: number; n: number; angle: number; axis: Vec3 } {
+    const m = Math.max(Math.abs(this.s), Math.abs(this.x), Math.abs(this.y), Math.abs(this.z));
+    const [s, x, y, z] = this.scaled(operation);
+    const length = scaledHypot(x, y, z, 0);
+    return {
+      m,
+      n: Math.sqrt(s * s + length * length),
+      angle: Math.atan2(length, s),
+      // A real q has no v̂; i stands in (see `log`).
+      axis: length === 0 ? [1, 0, 0] : direction(x, y, z),
+    };
   }
 
   private nonZeroNorm(operation: ZeroOperation): number {
@@ -573,7 +598,7 @@ function leastAlignedCross(u: Vec3): Vec3 {
 
 function checkVector(v: Vec3, what: string): void {
   if (v?.length !== 3) {
-    throw new QuaternionError("non-finite", what, `The ${what} must have three components`);
+    throw new QuaternionError("wrong-length", what, `The ${what} must have three components`);
   }
   for (let n = 0; n < 3; n++) {
     if (!Number.isFinite(v[n])) {

@@ -7,10 +7,11 @@ import { scaledHypot } from "./vec3";
 
 /**
  * How far MᵀM may be from the identity, entry by entry, for M to count as a rotation: loose
- * enough for a matrix typed with six decimals or chained in single precision, tight enough
- * that a scaled or sheared matrix is refused.
+ * enough for a matrix typed with six decimals (rounding each entry by up to 5e-7 moves MᵀM by
+ * up to about 2e-6) or kept in single precision, tight enough that a matrix scaled by 1.00001
+ * or sheared is refused.
  */
-export const ORTHONORMAL_TOLERANCE = 1e-6;
+export const ORTHONORMAL_TOLERANCE = 1e-5;
 
 /**
  * The unit quaternion [s, x, y, z] of a rotation matrix, with s ≥ 0.

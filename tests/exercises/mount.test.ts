@@ -130,7 +130,6 @@ describe("placeholders", () => {
         const title = box.querySelector("h3")?.textContent ?? "";
         expect(title).toBe(`${lang === "pl" ? "Zadanie" : "Exercise"}: ${kindInfo(kind).title[lang]}`);
         expect(box.querySelector(".exercise-check")?.textContent).toBe(lang === "pl" ? "Sprawdź" : "Check");
-        expect(box.dataset.section).toBe(sectionOfExercise(kind));
         const seed = Number(box.dataset.seed);
         expect(JSON.parse(box.dataset.problem as string)).toEqual(
           JSON.parse(JSON.stringify(generateProblem(kind, seed).data)),
@@ -396,6 +395,34 @@ describe("progress", () => {
       "All exercises: 1 solved of 2 attempted.",
     );
     expect(panel.querySelector('li[data-section="norm"]')?.textContent).toContain("1 solved of 1 attempted");
+  });
+
+  it("counts an exercise placed without a section on its own", () => {
+    const root = page(["norm"]);
+    delete exercise(root, "norm").dataset.section;
+    mount(root, "en", "exercise=norm&seed=5");
+    solve(root, "norm");
+    expect(stored()).toMatchObject({ sections: { exercises: { attempted: 1, solved: 1 } } });
+    expect(sectionCounts(exercise(root, "norm"))).toBe("This section: 1 solved of 1 attempted.");
+  });
+
+  it("lists in the summary every section with stored counts, so its lines add up to the total", () => {
+    localStorage.setItem(
+      STORAGE_KEY,
+      JSON.stringify({
+        version: 1,
+        sections: { norm: { attempted: 1, solved: 1 }, product: { attempted: 2, solved: 1 } },
+        problems: {},
+      }),
+    );
+    const root = page(["norm"], true);
+    mount(root, "en");
+    const panel = root.querySelector("[data-exercise-progress]") as HTMLElement;
+    const listed = [...panel.querySelectorAll("li")].map((li) => li.getAttribute("data-section"));
+    expect(listed).toEqual(["norm", "product"]);
+    expect(panel.querySelector(".exercise-summary-total")?.textContent).toBe(
+      "All exercises: 2 solved of 3 attempted.",
+    );
   });
 
   it("updates every exercise's counts at once", () => {

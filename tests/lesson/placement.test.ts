@@ -6,6 +6,7 @@
  */
 import { describe, expect, it } from "vitest";
 import { KIND_IDS, type KindId, kindInfo } from "../../src/exercises/kinds";
+import { renderLessonHtml } from "../../src/lesson/render";
 import { SECTIONS, sectionOfExercise, sectionOfScene } from "../../src/lesson/sections";
 import { SCENE_IDS, SCENE_ROWS } from "../../src/scenes/registry";
 import { readOutline } from "./outline";
@@ -61,6 +62,17 @@ describe("the map from the lecture to the site", () => {
           placed[0].rows.some((row) => rows.includes(row)),
           `${id} in ${sectionOfScene(id)}`,
         ).toBe(true);
+    }
+  });
+
+  it("renders each placed exercise as a placeholder that names its section", () => {
+    for (const lang of ["pl", "en"] as const) {
+      const html = renderLessonHtml(lang);
+      const found = [...html.matchAll(/data-exercise="([a-z-]+)" data-section="([a-z-]+)"/g)].map((m) => [
+        m[1],
+        m[2],
+      ]);
+      expect(found).toEqual(SECTIONS.flatMap((s) => s.exercises.map((kind) => [kind, s.id])));
     }
   });
 

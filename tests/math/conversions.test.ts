@@ -89,11 +89,17 @@ describe("fromMatrix3", () => {
     expect(q).toBeNearAll(Quaternion.fromAxisAngle([0, 0, 1], 1e-9), { rel: 1e-15 });
   });
 
-  it("accepts a matrix orthonormal only to within the tolerance, and still returns a unit quaternion", () => {
-    const m = rodriguesMatrix([1, 2, 3], 1).map((x) => Math.round(x * 1e7) / 1e7);
-    const q = Quaternion.fromMatrix3(m);
-    expect(q.norm()).toBeNear(1, { rel: 1e-15 });
-    expect(q.toMatrix3()).toBeNearAll(m, { rel: 1e-6 });
+  it("accepts any rotation matrix typed with six decimals, and still returns a unit quaternion", () => {
+    fc.assert(
+      fc.property(unitQuaternionArb(), (u) => {
+        const m = u.toMatrix3().map((x) => Math.round(x * 1e6) / 1e6);
+        const q = Quaternion.fromMatrix3(m);
+        expect(q.norm()).toBeNear(1, { rel: 1e-15 });
+        expect(q.toMatrix3()).toBeNearAll(m, { rel: 1e-5 });
+        expect(sameSign(q, u, 1e-5)).toBe(true);
+      }),
+      RUNS,
+    );
   });
 
   it("refuses a wrong number of entries", () => {
@@ -122,7 +128,8 @@ describe("fromMatrix3", () => {
     const sheared = [1, 0.1, 0, 0, 1, 0, 0, 0, 1];
     const zero = Array(9).fill(0);
     const justOutside = [1 + 2 * ORTHONORMAL_TOLERANCE, 0, 0, 0, 1, 0, 0, 0, 1];
-    for (const m of [scaled, sheared, zero, justOutside]) {
+    const barelyScaled = [1.00001, 0, 0, 0, 1.00001, 0, 0, 0, 1.00001];
+    for (const m of [scaled, sheared, zero, justOutside, barelyScaled]) {
       expectQuaternionError(() => Quaternion.fromMatrix3(m), "not-orthonormal", "matrix", [
         `${ORTHONORMAL_TOLERANCE}`,
       ]);

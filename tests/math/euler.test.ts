@@ -92,7 +92,7 @@ describe("fromEuler", () => {
     expectQuaternionError(() => Quaternion.fromEuler([0, Number.NaN, 0]), "non-finite", "angles", [
       "position 2",
     ]);
-    expectQuaternionError(() => Quaternion.fromEuler([0, 0] as unknown as Vec3), "non-finite", "angles", [
+    expectQuaternionError(() => Quaternion.fromEuler([0, 0] as unknown as Vec3), "wrong-length", "angles", [
       "three",
     ]);
     expectQuaternionError(
@@ -196,22 +196,30 @@ describe("toEuler", () => {
     });
 
     it("turns the outer and the inner ring about one axis there: only their sum or difference counts", () => {
-      // With the middle turn at ±90°, the first and third axes coincide, so (a + d, c − d) or
-      // (a + d, c + d) is the same rotation: the lost degree of freedom.
-      const middle = Math.PI / 2;
-      const q = Quaternion.fromEuler([0.5, middle, 0.3], order);
+      // At the lock the first and third axes coincide. At +90° a cyclic order (XYZ, YZX, ZXY)
+      // turns by a + c about it, so (a + d, c − d) is the same rotation and (a + d, c + d) is
+      // not; at −90°, and for the other orders at +90°, the turn is a − c, so the reverse.
       const cyclic = ["XYZ", "YZX", "ZXY"].includes(order);
-      const shifted = Quaternion.fromEuler([0.5 + 0.2, middle, cyclic ? 0.3 + 0.2 : 0.3 - 0.2], order);
-      const other = Quaternion.fromEuler([0.5 + 0.2, middle, cyclic ? 0.3 - 0.2 : 0.3 + 0.2], order);
-      // One of the two combinations is the same rotation, the other is not.
-      expect([q.sameRotation(shifted, 1e-12), q.sameRotation(other, 1e-12)].sort()).toEqual([false, true]);
+      for (const sign of [1, -1]) {
+        const middle = (sign * Math.PI) / 2;
+        const q = Quaternion.fromEuler([0.5, middle, 0.3], order);
+        const keepSum = Quaternion.fromEuler([0.5 + 0.2, middle, 0.3 - 0.2], order);
+        const keepDifference = Quaternion.fromEuler([0.5 + 0.2, middle, 0.3 + 0.2], order);
+        const sumCounts = cyclic === sign > 0;
+        expect(q.sameRotation(keepSum, 1e-12), `${order} at ${sign * 90}°`).toBe(sumCounts);
+        expect(q.sameRotation(keepDifference, 1e-12), `${order} at ${sign * 90}°`).toBe(!sumCounts);
+      }
     });
   });
 
-  it("locks below GIMBAL_LOCK_COS and not above it", () => {
-    const near = Quaternion.fromEuler([0.4, Math.PI / 2 - 1e-9, 0.3], "ZYX").toEuler("ZYX");
-    expect(near[2]).not.toBe(0);
-    expect(Math.cos(Math.PI / 2 - 1e-9)).toBeGreaterThan(GIMBAL_LOCK_COS);
+  it("locks within GIMBAL_LOCK_COS of 90° (third angle exactly 0), not at 1e-9 from it", () => {
+    for (const order of EULER_ORDERS) {
+      const locked = Quaternion.fromEuler([0.4, Math.PI / 2 - 1e-13, 0.3], order).toEuler(order);
+      expect(locked[2], order).toBe(0);
+      const near = Quaternion.fromEuler([0.4, Math.PI / 2 - 1e-9, 0.3], order).toEuler(order);
+      expect(near[2], order).toBeNear(0.3, { rel: 1e-6 });
+    }
+    expect(Math.cos(Math.PI / 2 - 1e-13)).toBeLessThan(GIMBAL_LOCK_COS);
   });
 
   it("refuses the zero quaternion", () => {

@@ -4,7 +4,7 @@
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { Quaternion, type Vec3 } from "../../src/math/quaternion";
+import { normalizeInPlace, Quaternion, rotateManyInto, type Vec3 } from "../../src/math/quaternion";
 import {
   angleArb,
   axisArb,
@@ -203,5 +203,49 @@ describe("nlerp", () => {
       "non-finite",
       "t",
     );
+  });
+});
+
+describe("components near the ends of the doubles", () => {
+  // |q| overflows for components near 1e308 and loses digits for subnormal ones; every
+  // operation that normalises works from the components scaled by the largest first.
+  const huge = new Quaternion(1e308, 1e308, 1e308, 1e308);
+  const tiny = new Quaternion(5e-324, 5e-324, 0, 0);
+  const half = new Quaternion(0.5, 0.5, 0.5, 0.5);
+  const eighth = Quaternion.fromAxisAngle([1, 0, 0], Math.PI / 2);
+
+  it("normalise, rotate, toMatrix3 and toEuler as for the same direction at a moderate size", () => {
+    expect(huge.normalize()).toBeNearAll(half, { rel: 1e-15 });
+    expect(huge.rotate([1, 2, 3])).toBeNearAll(half.rotate([1, 2, 3]), { rel: 1e-15 });
+    expect(huge.toMatrix3()).toBeNearAll(half.toMatrix3(), { rel: 1e-15 });
+    expect(huge.toEuler("XYZ")).toBeNearAll(half.toEuler("XYZ"), { rel: 1e-15 });
+    expect(tiny.normalize()).toBeNearAll(eighth, { rel: 1e-15 });
+    expect(tiny.rotate([1, 2, 3])).toBeNearAll(eighth.rotate([1, 2, 3]), { rel: 1e-15 });
+    expect(tiny.toEuler("XYZ")).toBeNearAll([Math.PI / 2, 0, 0], { rel: 1e-15 });
+  });
+
+  it("measure angles and interpolate", () => {
+    expect(huge.angleTo(Quaternion.ONE)).toBeNear(half.angleTo(Quaternion.ONE), { rel: 1e-15 });
+    expect(huge.slerp(Quaternion.ONE, 0.5)).toBeNearAll(half.slerp(Quaternion.ONE, 0.5), { rel: 1e-15 });
+    expect(huge.nlerp(Quaternion.ONE, 0.5)).toBeNearAll(half.nlerp(Quaternion.ONE, 0.5), { rel: 1e-15 });
+  });
+
+  it("take logarithms and powers without an overflowing |q|", () => {
+    const log = huge.log();
+    expect(log.s).toBeNear(Math.log(2e308 / 1e10) + Math.log(1e10), { rel: 1e-15 });
+    expect(log.vector).toBeNearAll(half.log().vector, { rel: 1e-15 });
+    // |q|^½ is finite even though |q| is not.
+    const root = huge.pow(0.5);
+    expect(root.norm()).toBeNear(Math.sqrt(2) * 1e154, { rel: 1e-14 });
+    expect(root.normalize()).toBeNearAll(half.pow(0.5), { rel: 1e-14 });
+    expect(tiny.log().vector).toBeNearAll(eighth.log().vector, { rel: 1e-15 });
+  });
+
+  it("rotate a batch and normalise in place", () => {
+    const points = Float64Array.from([1, 2, 3, -4, 5, 6]);
+    const expected = rotateManyInto(new Float64Array(6), half.toArray(), points);
+    expect(rotateManyInto(new Float64Array(6), huge.toArray(), points)).toBeNearAll(expected, { rel: 1e-15 });
+    expect(normalizeInPlace(huge.toArray())).toBeNearAll(half, { rel: 1e-15 });
+    expect(normalizeInPlace(tiny.toArray())).toBeNearAll(eighth, { rel: 1e-15 });
   });
 });

@@ -127,7 +127,7 @@ describe("fromAxisAngle", () => {
   it("refuses an axis without three components", () => {
     expectQuaternionError(
       () => Quaternion.fromAxisAngle([1, 2] as unknown as Vec3, 1),
-      "non-finite",
+      "wrong-length",
       "axis",
       ["three components"],
     );
@@ -139,7 +139,7 @@ describe("vectors to rotate", () => {
     const r = Quaternion.fromAxisAngle([0, 0, 1], 1);
     expectQuaternionError(() => r.rotate([1, Number.NaN, 0]), "non-finite", "vector", ["NaN", "position 2"]);
     expectQuaternionError(() => r.rotateInverse([Number.POSITIVE_INFINITY, 0, 0]), "non-finite", "vector");
-    expectQuaternionError(() => r.rotate([1, 2] as unknown as Vec3), "non-finite", "vector", ["three"]);
+    expectQuaternionError(() => r.rotate([1, 2] as unknown as Vec3), "wrong-length", "vector", ["three"]);
     expectQuaternionError(() => Quaternion.pure([0, 0, Number.NaN]), "non-finite", "vector");
   });
 
