@@ -78,6 +78,8 @@ function numbers(v: Numbers): number[] {
 
 /** |a − b| ≤ rel · max(scale, |a|, |b|). */
 export function isClose(a: number, b: number, { rel = 1e-12, scale = 1 }: Tolerance = {}): boolean {
+  // Infinity is near nothing but itself (the relative bound would otherwise be infinite too).
+  if (!Number.isFinite(a) || !Number.isFinite(b)) return Object.is(a, b);
   return Math.abs(a - b) <= rel * Math.max(scale, Math.abs(a), Math.abs(b));
 }
 

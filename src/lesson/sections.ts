@@ -411,7 +411,7 @@ export interface LessonSection {
   /** The exercise kinds at its end, in order. */
   readonly exercises: readonly string[];
   readonly body: readonly Block[];
-  /** True for material the lecture does not cover (no OUTLINE row). */
+  /** True for material the lecture does not cover (no row of the lecture's record). */
   readonly beyondLecture: boolean;
 }
 

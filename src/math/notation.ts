@@ -18,10 +18,11 @@
  * Each part may appear once. Anything else is refused with a QuaternionError whose `detail`
  * is the part of the text that could not be read.
  *
- * This is also the site's one writer of numbers, vectors and quaternions: exact
+ * This is also where the site writes numbers, vectors and quaternions: exact
  * (`formatComponents`), rounded plain text (`formatRounded`, `formatVector`, `roundedNumber`)
- * and TeX (`texNumber`, `texQuaternion`); `signedTerms` is the one join of "a + bj − ck" that
- * every other writer (the calculators', the exercises') builds on.
+ * and TeX (`texNumber`); `signedTerms` is the one join of "a + bj − ck" that the writers with
+ * a style of their own build on (the calculators' powers of ten in src/scenes/calculator.ts,
+ * the exercises' exact fractions and roots in src/exercises/notation.ts).
  */
 import { QuaternionError } from "./errors";
 
@@ -74,12 +75,6 @@ export function formatVector(v: readonly number[], digits = 3): string {
 /** A number as TeX: rounded for reading, never "-0". */
 export function texNumber(n: number, digits = 3): string {
   return roundedNumber(n, digits);
-}
-
-/** [s, xi + yj + zk] as TeX, rounded: `[2,\ -2i + 3j - 4k]`. */
-export function texQuaternion(q: { s: number; x: number; y: number; z: number }, digits = 3): string {
-  const vector = signedTerms([q.x, q.y, q.z], UNITS, (n, unit) => `${texNumber(n, digits)}${unit}`);
-  return `[${texNumber(q.s, digits)},\\ ${vector}]`;
 }
 
 /** A number for the screen: at most `digits` decimals, no trailing zeros, never "-0". */

@@ -4,7 +4,7 @@
  * the way distill's d-figure wakes figures. The lesson page and the embed page both mount
  * through here; the scenes themselves never learn which page they are on.
  */
-import type { Lang } from "../i18n/lang";
+import type { Bilingual, Lang } from "../i18n/lang";
 import { isSceneId, loadScene, SCENE_IDS, type SceneId } from "./registry";
 import type { SceneInstance } from "./scene";
 
@@ -88,11 +88,13 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
 }
 
 /** An unknown id is a typo in someone's course page: say so, and list the ids that exist. */
+const UNKNOWN_SCENE: Bilingual<(id: string, ids: string) => string> = {
+  pl: (id, ids) => `Nie ma sceny o nazwie „${id}”. Dostępne sceny: ${ids}.`,
+  en: (id, ids) => `There is no scene called “${id}”. Available scenes: ${ids}.`,
+};
+
 function showUnknownScene(element: HTMLElement, id: string, lang: Lang): void {
-  const text =
-    lang === "pl"
-      ? `Nie ma sceny o nazwie „${id}”. Dostępne sceny: ${SCENE_IDS.join(", ")}.`
-      : `There is no scene called “${id}”. Available scenes: ${SCENE_IDS.join(", ")}.`;
+  const text = UNKNOWN_SCENE[lang](id, SCENE_IDS.join(", "));
   const message = document.createElement("p");
   message.className = "scene-error";
   message.setAttribute("role", "alert");

@@ -106,10 +106,7 @@ const HTML = noncommutativeFormulas as Prerendered<typeof NONCOMMUTATIVE_FORMULA
 export function describeNoncommutative(state: NoncommutativeState, lang: Lang): string {
   const text = TEXT[lang];
   const n = noncommutativeNumbers(state);
-  const rotation = (name: string, r: AxisAngle): string =>
-    lang === "pl"
-      ? `${name}: obrót o ${formatAxisAngle(r, lang)}`
-      : `${name}: rotation by ${formatAxisAngle(r, lang)}`;
+  const rotation = (name: string, r: AxisAngle): string => text.rotationLine(name, formatAxisAngle(r, lang));
   return [
     `${rotation("q₁", state.q1)}; ${rotation("q₂", state.q2)}.`,
     text.products(rounded(n.q2q1), rounded(n.q1q2)),

@@ -16,7 +16,7 @@
  * read from a URL is a `Partial<S>`, and a key the state does not have is a compile error.
  */
 import { describeError } from "../i18n/errors";
-import type { Lang } from "../i18n/lang";
+import type { Bilingual, Lang } from "../i18n/lang";
 import type { AxisAngle } from "../input/domain";
 import { ANGLE_DIGITS, MAX_ANGLE_DEG, MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
 import { roundedNumber } from "../math/notation";
@@ -270,6 +270,11 @@ function paramsFor<Id extends SceneId>(scene: Id): readonly Param<SceneStates[Id
   return SCENE_PARAMS[scene] as readonly Param<SceneStates[Id]>[];
 }
 
+const IGNORED: Bilingual<(param: string, reason: string) => string> = {
+  pl: (param, reason) => `Parametr „${param}” pominięto: ${reason}.`,
+  en: (param, reason) => `Ignored the parameter “${param}”: ${reason}.`,
+};
+
 /** Reads a scene's parameters; never throws. Parameters that are absent are simply not in the patch. */
 export function readSceneParams<Id extends SceneId>(
   scene: Id,
@@ -289,11 +294,7 @@ export function readSceneParams<Id extends SceneId>(
         "",
       );
       const shown = text.length > 40 ? `${text.slice(0, 40)}…` : text;
-      errors.push(
-        lang === "pl"
-          ? `Parametr „${param.name}=${shown}” pominięto: ${reason}.`
-          : `Ignored the parameter “${param.name}=${shown}”: ${reason}.`,
-      );
+      errors.push(IGNORED[lang](`${param.name}=${shown}`, reason));
     }
   }
   return { patch, errors };

@@ -1,5 +1,5 @@
 /**
- * The problem generators: every OUTLINE row 2–19 has a kind, the same seed gives the same
+ * The problem generators: every lecture row 2–19 has a kind, the same seed gives the same
  * problem, seeds vary the problems, every number a student meets is nice (an integer, a
  * simple fraction, or a fraction times one root), the published data gives the same answers
  * when recomputed independently, and the expected answer typed back in the lecture's notation
@@ -81,7 +81,7 @@ describe("the nice-number check used below", () => {
 });
 
 describe("the registry", () => {
-  it("has at least one kind for every OUTLINE row from 2 to 19", () => {
+  it("has at least one kind for every lecture row from 2 to 19", () => {
     for (let row = 2; row <= 19; row++) {
       const kinds = KIND_IDS.filter((id) => kindInfo(id).rows.includes(row));
       expect(kinds.length, `row ${row}`).toBeGreaterThan(0);
@@ -298,7 +298,7 @@ describe("the numbers match the lecture's formulas", () => {
   });
 
   it("lays out the lecture's worked example exactly as the slides compute it", () => {
-    // OUTLINE row 6: q_a = [2, −2i + 3j − 4k], q_b = [1, −2i + 5j − 6k]; a·b = 43,
+    // Lecture row 6: q_a = [2, −2i + 3j − 4k], q_b = [1, −2i + 5j − 6k]; a·b = 43,
     // a × b = 2i − 4j − 4k, q_a q_b = [−41, −4i + 9j − 20k], q_b q_a = [−41, −8i + 17j − 12k].
     const qa = Quaternion.parse("[2, -2i + 3j - 4k]");
     const qb = Quaternion.parse("[1, -2i + 5j - 6k]");

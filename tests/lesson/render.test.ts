@@ -59,7 +59,7 @@ describe("renderLessonHtml", () => {
     expect(html.pl.length).toBeGreaterThan(10_000);
   });
 
-  it("covers every OUTLINE row, in the lecture's order", () => {
+  it("covers every row of the lecture's record, in the lecture's order", () => {
     const outlineRows = readOutline().map((row) => row.number);
     expect(outlineRows).toEqual(Array.from({ length: 20 }, (_, n) => n + 1));
     const covered = SECTIONS.flatMap((section) => section.rows);

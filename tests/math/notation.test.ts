@@ -12,7 +12,6 @@ import {
   roundedNumber,
   signedTerms,
   texNumber,
-  texQuaternion,
 } from "../../src/math/notation";
 import { Quaternion } from "../../src/math/quaternion";
 import { expectQuaternionError } from "../test-utils";
@@ -294,13 +293,9 @@ describe("the writers", () => {
     );
   });
 
-  it("write a vector and a quaternion rounded, in plain text and TeX", () => {
+  it("write a vector and a number rounded, in plain text and TeX", () => {
     expect(formatVector([Math.SQRT1_2, -0.00001, 1])).toBe("(0.707, 0, 1)");
     expect(formatVector([1.25, 2, 3], 1)).toBe("(1.3, 2, 3)");
-    expect(texQuaternion({ s: 2, x: -2, y: 3, z: -4 })).toBe(String.raw`[2,\ -2i + 3j - 4k]`);
-    expect(texQuaternion({ s: Math.SQRT1_2, x: 0, y: -0.0001, z: Math.SQRT1_2 })).toBe(
-      String.raw`[0.707,\ 0i + 0j + 0.707k]`,
-    );
     expect(texNumber(-0.0001)).toBe("0");
   });
 });

@@ -232,7 +232,7 @@ describe("components near the ends of the doubles", () => {
 
   it("take logarithms and powers without an overflowing |q|", () => {
     const log = huge.log();
-    expect(log.s).toBeNear(Math.log(2e308 / 1e10) + Math.log(1e10), { rel: 1e-15 });
+    expect(log.s).toBeNear(Math.log(2) + Math.log(1e308), { rel: 1e-15 }); // ln |q|, |q| = 2e308
     expect(log.vector).toBeNearAll(half.log().vector, { rel: 1e-15 });
     // |q|^½ is finite even though |q| is not.
     const root = huge.pow(0.5);

@@ -1,5 +1,5 @@
 /**
- * The algebra of the lecture (OUTLINE.md rows 2–19) checked on the Quaternion class: worked
+ * The algebra of the lecture (rows 2–19 of docs/lecture.md) checked on the Quaternion class: worked
  * examples by hand, and every stated property over many random quaternions.
  */
 import fc from "fast-check";

@@ -155,7 +155,8 @@ describe("the live formulas follow the lesson's notation", () => {
     );
     expect(all.length).toBeGreaterThan(20);
     for (const [name, tex] of all) {
-      expect(tex, name).not.toMatch(/\\hat\s*\{?v\b/);
+      // Every hat sits on a bold vector: \hat{\mathbf{v}}, never \hat v.
+      expect(tex, name).not.toMatch(/\\hat(?!\{\\mathbf\{)/);
       expect(tex, name).not.toMatch(/\[0,\\ p\]/);
       expect(tex, name).not.toMatch(/R\\,p\b/);
     }

@@ -1,5 +1,5 @@
 /**
- * Exercises for the algebra of the lecture's first half (OUTLINE rows 2–9): Hamilton's rules,
+ * Exercises for the algebra of the lecture's first half (lecture rows 2–9, docs/lecture.md): Hamilton's rules,
  * the products of the units, the scalar–vector form, the product and its order, the product
  * matrix, sums and scalar multiples. Every expected answer comes from the Quaternion module.
  */

@@ -1,5 +1,5 @@
 /**
- * Exercises for the quaternion's properties (OUTLINE rows 10–15): pure quaternions as length
+ * Exercises for the quaternion's properties (lecture rows 10–15, docs/lecture.md): pure quaternions as length
  * times direction, telling pure and unit quaternions apart, the conjugate, the norm, the
  * normalised quaternion and the inverse. Expected answers come from the Quaternion module.
  */

@@ -1,12 +1,12 @@
 /**
- * Exercises for rotations (OUTLINE rows 16–19): the quaternion of an axis and an angle, a
+ * Exercises for rotations (lecture rows 16–19, docs/lecture.md): the quaternion of an axis and an angle, a
  * vector rotated by q p q⁻¹, the inverse rotation q⁻¹ p q, an entry of the rotation matrix,
  * and the composition q₂q₁ with the question whether the order matters. Angles are whole
  * degrees chosen so that every number is nice (90°, 180°, 120° about (1, 1, 1), …); the
  * expected answers come from the Quaternion module.
  */
 
-import type { Lang } from "../../i18n/lang";
+import type { Bilingual, Lang } from "../../i18n/lang";
 import type { AxisAngle } from "../../input/domain";
 import { Quaternion } from "../../math/quaternion";
 import type { Vec3 } from "../../math/vec3";
@@ -25,20 +25,19 @@ import {
 } from "./common";
 
 /** "by 90° about (0, 0, 1)" as inline pieces. */
+const ROTATION_WORDS: Bilingual<{ by: string; about: string }> = {
+  pl: { by: "o kąt ", about: " wokół osi " },
+  en: { by: "by ", about: " about the axis " },
+};
+
 function rotationWords(rotation: AxisAngle, lang: Lang): Inline[] {
-  return lang === "pl"
-    ? [
-        "o kąt ",
-        { tex: `\\theta = ${rotation.angleDeg}^\\circ` },
-        " wokół osi ",
-        { tex: texAxis(rotation.axis) },
-      ]
-    : [
-        "by ",
-        { tex: `\\theta = ${rotation.angleDeg}^\\circ` },
-        " about the axis ",
-        { tex: texAxis(rotation.axis) },
-      ];
+  const words = ROTATION_WORDS[lang];
+  return [
+    words.by,
+    { tex: `\\theta = ${rotation.angleDeg}^\\circ` },
+    words.about,
+    { tex: texAxis(rotation.axis) },
+  ];
 }
 
 /** The rotation as the page publishes it in data-problem: axis (integers) and angle in degrees. */

@@ -23,7 +23,7 @@ export const pl = {
     figureNeedsScript:
       "Ta interaktywna ilustracja wymaga JavaScriptu. Tekst i wzory obok wyjaśniają to samo.",
     figureNeedsWebGL:
-      "Ta trójwymiarowa ilustracja wymaga WebGL, a ta przeglądarka go nie udostępnia. Tekst i wzory obok wyjaśniają to samo.",
+      "Ta trójwymiarowa ilustracja wymaga WebGL, którego ta przeglądarka nie udostępnia. Tekst i wzory obok wyjaśniają to samo.",
     credit:
       "Źródło: wykład *Kwaterniony* z przedmiotu *Grafika czasu rzeczywistego*, autor: Krzysztof Gdawiec, Uniwersytet Śląski. Wyjaśnienia wykraczające poza slajdy, sekcje oznaczone jako *Poza wykładem* i ilustracje są dziełem tej strony, podobnie jak ewentualne błędy w nich.",
   },

@@ -5,6 +5,8 @@ import type { Relation } from "../noncommutative";
 export interface Text {
   rotation: string;
   firstThenSecond: (a: string, b: string) => string;
+  /** "q₁: rotation by 90° about (1, 0, 0)". */
+  rotationLine: (name: string, rotation: string) => string;
   products: (q2q1: string, q1q2: string) => string;
   relation: Record<Relation, (difference: string) => string>;
   verdict: Record<Relation, string>;
@@ -27,6 +29,7 @@ export const TEXT: Bilingual<Text> = {
   en: {
     rotation: "Rotation",
     firstThenSecond: (a, b) => `${a} applied first, then ${b}`,
+    rotationLine: (name, rotation) => `${name}: rotation by ${rotation}`,
     products: (q2q1, q1q2) => `q₁ then q₂ gives q₂q₁ = ${q2q1}; q₂ then q₁ gives q₁q₂ = ${q1q2}.`,
     relation: {
       differ: (d) =>
@@ -65,6 +68,7 @@ export const TEXT: Bilingual<Text> = {
   pl: {
     rotation: "Obrót",
     firstThenSecond: (a, b) => `najpierw ${a}, potem ${b}`,
+    rotationLine: (name, rotation) => `${name}: obrót o ${rotation}`,
     products: (q2q1, q1q2) =>
       `Najpierw q₁, potem q₂ daje q₂q₁ = ${q2q1}; najpierw q₂, potem q₁ daje q₁q₂ = ${q1q2}.`,
     relation: {
