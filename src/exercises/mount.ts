@@ -15,7 +15,7 @@
  */
 import "./exercises.css";
 import type { Lang } from "../i18n/lang";
-import { el, markScrollable, uniqueId } from "../ui/controls";
+import { el, markScrollable, uniqueId } from "../ui/dom";
 import { texToHtml } from "../ui/tex";
 import { describeReadProblem } from "./answer";
 import { type CheckOutcome, checkAnswers, type PartAnswer, type PartVerdict } from "./check";

@@ -8,7 +8,7 @@
 import type { Bilingual, Lang } from "../i18n/lang";
 import type { SceneId } from "../scenes/registry";
 import { SCENE_TITLES } from "../scenes/titles";
-import { button, el } from "../ui/controls";
+import { button, el } from "../ui/dom";
 import { embedUrl, iframeSnippet, lessonUrl } from "../url/links";
 import "./figure-tools.css";
 

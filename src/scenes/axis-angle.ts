@@ -8,7 +8,8 @@ import type { Bilingual, Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, type AxisAngle, MAX_ANGLE_DEG } from "../input/domain";
 import { formatVector, roundedNumber } from "../math/notation";
 import type { Vec3 } from "../math/quaternion";
-import { el, type Field, slider, vectorField } from "../ui/controls";
+import { type Field, slider, vectorField } from "../ui/controls";
+import { el } from "../ui/dom";
 
 const WORDS: Bilingual<{ about: string; axis: string; angle: string }> = {
   pl: { about: "wokół osi", axis: "Oś obrotu", angle: "Kąt obrotu" },

@@ -13,7 +13,7 @@ import { DRAG_DIGITS, degToRad, roundTo } from "../input/domain";
 import { formatVector, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3, scale3, sub3 } from "../math/vec3";
-import { el } from "../ui/controls";
+import { el } from "../ui/dom";
 import { mathBoxes } from "../ui/math-boxes";
 import { axisAnglePFields } from "./axis-angle";
 

@@ -15,7 +15,7 @@ import { toQuaternion } from "../input/rotation";
 import { formatRounded } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3 } from "../math/vec3";
-import { button, el } from "../ui/controls";
+import { button, el } from "../ui/dom";
 import { axisAngleControls, formatAxisAngle } from "./axis-angle";
 import type NONCOMMUTATIVE_FORMULAS from "./formulas/noncommutative";
 import noncommutativeFormulas from "./formulas/noncommutative.ts?prerendered";

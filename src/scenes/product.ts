@@ -28,7 +28,7 @@ import {
   textQuaternionField,
   verdictElement,
 } from "../ui/calculator";
-import { el } from "../ui/controls";
+import { el } from "../ui/dom";
 import { renderTex } from "../ui/tex";
 import { requireFinite, texFactor, texNum, texQ, texTerms } from "./calculator";
 import type { SceneDefinition, SceneInstance } from "./scene";

@@ -27,7 +27,7 @@ import {
   textQuaternionField,
   verdictElement,
 } from "../ui/calculator";
-import { el } from "../ui/controls";
+import { el } from "../ui/dom";
 import { isRounded, isRoundedTo, requireFinite, texFactor, texNum, texQ, texTerms } from "./calculator";
 import type { SceneDefinition, SceneInstance } from "./scene";
 import { CHECK_PLAIN, TEXT } from "./text/properties";

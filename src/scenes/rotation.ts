@@ -16,7 +16,8 @@ import { DRAG_DIGITS, degToRad, roundTo } from "../input/domain";
 import { formatVector, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { add3, dot3, norm3, scale3, sub3 } from "../math/vec3";
-import { button, el, hideKeepingFocus, setAvailable, toggle } from "../ui/controls";
+import { toggle } from "../ui/controls";
+import { button, el, hideKeepingFocus, setAvailable } from "../ui/dom";
 import { mathBoxes } from "../ui/math-boxes";
 import { axisAnglePFields } from "./axis-angle";
 

@@ -17,7 +17,8 @@ import { type AxisAngle, MAX_ANGLE_DEG, radToDeg, readAxisAngle } from "../input
 import { toQuaternion } from "../input/rotation";
 import { formatRounded, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
-import { button, el, slider, toggle } from "../ui/controls";
+import { slider, toggle } from "../ui/controls";
+import { button, el } from "../ui/dom";
 import { axisAngleControls, formatAxisAngle } from "./axis-angle";
 import type SLERP_FORMULAS from "./formulas/slerp";
 import slerpFormulas from "./formulas/slerp.ts?prerendered";

@@ -10,7 +10,7 @@ import "./calculators.css";
 import type { Lang } from "../i18n/lang";
 import { Quaternion } from "../math/quaternion";
 import { formulaSlot, mathBox, readoutElement, setTex } from "../ui/calculator";
-import { el, uniqueId } from "../ui/controls";
+import { el, uniqueId } from "../ui/dom";
 import { renderTex } from "../ui/tex";
 import { texQ } from "./calculator";
 import type { SceneDefinition, SceneInstance } from "./scene";

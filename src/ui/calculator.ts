@@ -7,7 +7,8 @@
 import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
 import { Quaternion, QuaternionError } from "../math/quaternion";
-import { el, quaternionField, uniqueId } from "./controls";
+import { quaternionField } from "./controls";
+import { el, uniqueId } from "./dom";
 import { renderTex, texToHtml } from "./tex";
 
 /**

@@ -1,4 +1,4 @@
-import { el, markScrollable } from "./controls";
+import { el, markScrollable } from "./dom";
 
 /**
  * The display formulas of a figure, each in a box that scrolls sideways only when it must,

@@ -19,8 +19,9 @@ import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
 import type { AxisAngle } from "../input/domain";
 import { ANGLE_DIGITS, MAX_ANGLE_DEG, MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
-import { roundedNumber } from "../math/notation";
-import { Quaternion, QuaternionError, type Vec3 } from "../math/quaternion";
+import { QuaternionError } from "../math/errors";
+import { formatComponents, parseComponents, roundedNumber } from "../math/notation";
+import type { Vec3 } from "../math/vec3";
 import type { CompositionState } from "../scenes/composition";
 import type { MatrixState } from "../scenes/matrix";
 import type { NoncommutativeState } from "../scenes/noncommutative";
@@ -169,15 +170,30 @@ function rotation(maxDeg: number): Reader<AxisAngle> {
  */
 const quaternionText: Reader<string> = (text, lang) => {
   try {
-    return Quaternion.parse(text).toString();
+    return notation(text);
   } catch (error) {
     try {
-      return Quaternion.parse(text.replace(/(?<=[\dijk.])\s+(?=[\d.ijk])/gi, "+")).toString();
+      return notation(text.replace(/(?<=[\dijk.])\s+(?=[\d.ijk])/gi, "+"));
     } catch {
       throw new ParamError(describeError(error, lang));
     }
   }
 };
+
+/**
+ * The quaternion `text` in the lecture's notation as `Quaternion.parse(text).toString()`
+ * writes it, without loading the class on pages that only read addresses: a number too large
+ * to be finite is refused as the class refuses it.
+ */
+function notation(text: string): string {
+  const components = parseComponents(text);
+  const bad = components.findIndex((c) => !Number.isFinite(c));
+  if (bad >= 0) {
+    const name = ["s", "x", "y", "z"][bad];
+    throw new QuaternionError("non-finite", name, `Quaternion component ${name} must be a finite number`);
+  }
+  return formatComponents(...components);
+}
 
 function numberIn(min: number, max: number, digits?: number): Reader<number> {
   return (text, lang) => {

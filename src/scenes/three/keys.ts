@@ -7,7 +7,7 @@
  * the keys press those buttons, so a key does exactly what the button does.
  */
 import type { Bilingual, Lang } from "../../i18n/lang";
-import { el, isAvailable } from "../../ui/controls";
+import { el, isAvailable } from "../../ui/dom";
 import type { ThreeView } from "./view";
 
 const HINT: Bilingual<{ steps: string; play: string }> = {

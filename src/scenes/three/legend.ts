@@ -4,7 +4,7 @@
  * (solid, faint, dashed), the second cue besides colour.
  */
 import type { Bilingual, Lang } from "../../i18n/lang";
-import { el } from "../../ui/controls";
+import { el } from "../../ui/dom";
 import { AXIS_COLOURS } from "./helpers";
 
 export interface LegendItem {

@@ -12,7 +12,7 @@
  * then `split.attach(view, figure, [objectsOnlyInFirst, objectsOnlyInSecond])`.
  */
 import type { Object3D, WebGLRenderer } from "three";
-import { el } from "../../ui/controls";
+import { el } from "../../ui/dom";
 import { isPixelSized } from "./labels";
 import type { ThreeView } from "./view";
 

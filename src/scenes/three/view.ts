@@ -45,7 +45,7 @@ import { type Object3D, PerspectiveCamera, Scene, Vector3, Vector4, type WebGLRe
 import type { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import type { Lang } from "../../i18n/lang";
 import type { Vec3 } from "../../math/vec3";
-import { el } from "../../ui/controls";
+import { el } from "../../ui/dom";
 import type { BudgetMember } from "./budget";
 import { pageEnvironment, type ViewEnvironment } from "./environment";
 import { type OrbitLimits, orbitByKey, turnableAttributes } from "./keyboard-orbit";
