@@ -182,17 +182,11 @@ const quaternionText: Reader<string> = (text, lang) => {
 
 /**
  * The quaternion `text` in the lecture's notation as `Quaternion.parse(text).toString()`
- * writes it, without loading the class on pages that only read addresses: a number too large
- * to be finite is refused as the class refuses it.
+ * writes it, without loading the class on pages that only read addresses (the parser itself
+ * refuses a number too large to be finite).
  */
 function notation(text: string): string {
-  const components = parseComponents(text);
-  const bad = components.findIndex((c) => !Number.isFinite(c));
-  if (bad >= 0) {
-    const name = ["s", "x", "y", "z"][bad];
-    throw new QuaternionError("non-finite", name, `Quaternion component ${name} must be a finite number`);
-  }
-  return formatComponents(...components);
+  return formatComponents(...parseComponents(text));
 }
 
 function numberIn(min: number, max: number, digits?: number): Reader<number> {
