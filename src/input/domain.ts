@@ -52,7 +52,7 @@ export function isComponent(value: unknown): value is number {
 }
 
 /** Three components, each within the domain. */
-export function isVector(value: unknown): value is Vec3 {
+function isVector(value: unknown): value is Vec3 {
   return Array.isArray(value) && value.length === 3 && value.every(isComponent);
 }
 

@@ -1,7 +1,8 @@
 /**
  * The allocation-free side of the module: functions that write into arrays the caller owns,
  * for animation loops and batches of points. Quaternions are `[s, x, y, z]`, vectors
- * `[x, y, z]`, exactly as in `quaternion.ts`, which re-exports everything here.
+ * `[x, y, z]`, exactly as in `quaternion.ts`, which re-exports all of them but the internal
+ * `unitComponents`.
  *
  * These functions check nothing per element (no NaN check, no length check) beyond what the
  * doc comment says: that is the price of the speed. Keep to one kind of array (plain arrays
@@ -99,7 +100,7 @@ export function rotateManyInto(out: Float64Array, q: NumberArray, points: Float6
       "rotateManyInto(): q must have finite components",
     );
   }
-  const [us, ux, uy, uz] = unitOf(s, x, y, z);
+  const [us, ux, uy, uz] = unitComponents(s, x, y, z);
   if (Number.isNaN(us)) {
     throw new QuaternionError(
       "zero-quaternion",
@@ -194,16 +195,17 @@ function copy4(out: NumberArray, s: number, x: number, y: number, z: number): Nu
  * unit sphere, where rounding would otherwise let |q| drift. Leaves a zero array untouched.
  */
 export function normalizeInPlace(q: NumberArray): NumberArray {
-  const [s, x, y, z] = unitOf(q[0], q[1], q[2], q[3]);
+  const [s, x, y, z] = unitComponents(q[0], q[1], q[2], q[3]);
   if (!Number.isNaN(s)) copy4(q, s, x, y, z);
   return q;
 }
 
 /**
  * q/|q|, divided by the largest magnitude first so that |q| neither overflows (components near
- * 1e308) nor loses digits (subnormal ones). NaNs for the zero quaternion.
+ * 1e308) nor loses digits (subnormal ones). NaNs for the zero quaternion. The one normaliser of
+ * the module: the Quaternion class uses it too.
  */
-function unitOf(s: number, x: number, y: number, z: number): [number, number, number, number] {
+export function unitComponents(s: number, x: number, y: number, z: number): [number, number, number, number] {
   const m = Math.max(Math.abs(s), Math.abs(x), Math.abs(y), Math.abs(z));
   const a = s / m;
   const b = x / m;

@@ -29,7 +29,7 @@ export const EULER_ORDERS: readonly EulerOrder[] = ["XYZ", "YXZ", "ZXY", "ZYX", 
 export const GIMBAL_LOCK_COS = 1e-12;
 
 /** The axes of an order as indices 0, 1, 2 for x, y, z. */
-export function eulerAxes(order: EulerOrder): [number, number, number] {
+function eulerAxes(order: EulerOrder): [number, number, number] {
   return [axisIndex(order[0]), axisIndex(order[1]), axisIndex(order[2])];
 }
 

@@ -22,7 +22,7 @@
  * arrays or Float64Arrays (`multiplyInto`, `rotateInto`, `slerpInto`, `rotateManyInto`, …),
  * in `./arrays.ts` and re-exported here.
  */
-import { type NumberArray, rotateInto, slerpInto } from "./arrays";
+import { type NumberArray, rotateInto, slerpInto, unitComponents } from "./arrays";
 import { QuaternionError } from "./errors";
 import { EULER_ORDERS, type EulerOrder, fromEulerAngles, toEulerAngles } from "./euler";
 import { formatComponents, parseComponents } from "./notation";
@@ -90,13 +90,7 @@ export class Quaternion {
    */
   static fromAxisAngle(axis: Vec3, angle: number): Quaternion {
     checkVector(axis, "axis");
-    if (!Number.isFinite(angle)) {
-      throw new QuaternionError(
-        "non-finite",
-        "angle",
-        `The rotation angle must be a finite number, got ${describeValue(angle)}`,
-      );
-    }
+    checkNumber(angle, "angle", "The rotation angle");
     const length = scaledHypot(axis[0], axis[1], axis[2], 0);
     if (length === 0) {
       throw new QuaternionError("zero-axis", "axis", "The rotation axis must not be the zero vector");
@@ -192,13 +186,7 @@ export class Quaternion {
 
   /** λ[s, v] = [λs, λv]. Throws for a non-finite λ (`detail` "factor") and on overflow. */
   scale(k: number): Quaternion {
-    if (!Number.isFinite(k)) {
-      throw new QuaternionError(
-        "non-finite",
-        "factor",
-        `The scale factor must be a finite number, got ${describeValue(k)}`,
-      );
-    }
+    checkNumber(k, "factor", "The scale factor");
     return result(this.s * k, this.x * k, this.y * k, this.z * k, "scale");
   }
 
@@ -457,21 +445,9 @@ export class Quaternion {
 
   /** q/|q|; for the zero quaternion an error that names the operation the caller asked for. */
   private unit(operation: ZeroOperation): Quaternion {
-    const [s, x, y, z] = this.scaled(operation);
-    const n = Math.sqrt(s * s + x * x + y * y + z * z);
-    return new Quaternion(s / n, x / n, y / n, z / n);
-  }
-
-  /**
-   * q divided by its largest component's magnitude, so that the largest is ±1: the norm of
-   * what is left neither overflows (components near 1e308) nor loses digits (subnormal ones).
-   */
-  private scaled(operation: ZeroOperation): [number, number, number, number] {
-    const m = Math.max(Math.abs(this.s), Math.abs(this.x), Math.abs(this.y), Math.abs(this.z));
-    if (m === 0) {
-      throw new QuaternionError("zero-quaternion", operation, `${operation}(): ${ZERO_MESSAGES[operation]}`);
-    }
-    return [this.s / m, this.x / m, this.y / m, this.z / m];
+    const [s, x, y, z] = unitComponents(this.s, this.x, this.y, this.z);
+    if (Number.isNaN(s)) throw zeroError(operation);
+    return new Quaternion(s, x, y, z);
   }
 
   /**
@@ -480,7 +456,8 @@ export class Quaternion {
    */
   private polar(operation: ZeroOperation): { m: number; n: number; angle: number; axis: Vec3 } {
     const m = Math.max(Math.abs(this.s), Math.abs(this.x), Math.abs(this.y), Math.abs(this.z));
-    const [s, x, y, z] = this.scaled(operation);
+    if (m === 0) throw zeroError(operation);
+    const [s, x, y, z] = [this.s / m, this.x / m, this.y / m, this.z / m];
     const length = scaledHypot(x, y, z, 0);
     return {
       m,
@@ -493,9 +470,7 @@ export class Quaternion {
 
   private nonZeroNorm(operation: ZeroOperation): number {
     const n = this.norm();
-    if (n === 0) {
-      throw new QuaternionError("zero-quaternion", operation, `${operation}(): ${ZERO_MESSAGES[operation]}`);
-    }
+    if (n === 0) throw zeroError(operation);
     return n;
   }
 }
@@ -517,6 +492,10 @@ const ZERO_MESSAGES = {
   nlerp: "cannot interpolate to or from the zero quaternion",
 } as const;
 type ZeroOperation = keyof typeof ZERO_MESSAGES;
+
+function zeroError(operation: ZeroOperation): QuaternionError {
+  return new QuaternionError("zero-quaternion", operation, `${operation}(): ${ZERO_MESSAGES[operation]}`);
+}
 
 /** A computed quaternion, or a "non-finite" error naming the operation that overflowed. */
 function result(s: number, x: number, y: number, z: number, operation: string): Quaternion {
