@@ -8,10 +8,31 @@ import { QuaternionError } from "../math/errors";
 // From their own modules, not quaternion.ts: this file is on every page, the class is not.
 import { EULER_ORDERS } from "../math/euler";
 import { ORTHONORMAL_TOLERANCE } from "../math/rotation-matrix";
-import { type Lang, LOCALES } from "./lang";
+import { type Bilingual, type Lang, LOCALES } from "./lang";
 
 /** A number written as the page's language writes it: 1 000 000 and 0,001 in Polish. */
 const local = (n: number, lang: Lang): string => n.toLocaleString(LOCALES[lang]);
+
+/** What has the wrong length: a matrix, packed points, their output, or else a vector. */
+const WRONG_LENGTH: Bilingual<Record<"matrix" | "points" | "out" | "vector", string>> = {
+  pl: {
+    matrix: "Macierz obrotu 3×3 ma dziewięć liczb, po trzy w wierszu.",
+    points: "Punkty podaje się trójkami współrzędnych x, y, z.",
+    out: "Tablica wyników musi mieć tyle liczb co tablica punktów.",
+    vector: "Wektor ma trzy współrzędne: x, y i z.",
+  },
+  en: {
+    matrix: "A 3×3 rotation matrix has nine numbers, three in each row.",
+    points: "Points are given as triples of coordinates x, y, z.",
+    out: "The output array must hold as many numbers as the points.",
+    vector: "A vector has three coordinates: x, y and z.",
+  },
+};
+
+function wrongLength(detail: string, lang: Lang): string {
+  const words = WRONG_LENGTH[lang];
+  return detail === "matrix" || detail === "points" || detail === "out" ? words[detail] : words.vector;
+}
 
 export function describeError(error: unknown, lang: Lang): string {
   if (!(error instanceof QuaternionError)) {
@@ -37,13 +58,7 @@ export function describeError(error: unknown, lang: Lang): string {
       case "zero-vector":
         return "Wektor zerowy nie wyznacza żadnego kierunku: podaj wektor niezerowy.";
       case "wrong-length":
-        return d === "matrix"
-          ? "Macierz obrotu 3×3 ma dziewięć liczb, po trzy w wierszu."
-          : d === "points"
-            ? "Punkty podaje się trójkami współrzędnych x, y, z."
-            : d === "out"
-              ? "Tablica wyników musi mieć tyle liczb co tablica punktów."
-              : "Wektor ma trzy współrzędne: x, y i z.";
+        return wrongLength(d, lang);
       case "not-orthonormal":
         return `To nie jest macierz obrotu: jej kolumny nie są wektorami jednostkowymi prostopadłymi do siebie (z dokładnością do ${local(ORTHONORMAL_TOLERANCE, lang)}).`;
       case "reflection":
@@ -70,13 +85,7 @@ export function describeError(error: unknown, lang: Lang): string {
     case "zero-vector":
       return "The zero vector has no direction: enter a non-zero vector.";
     case "wrong-length":
-      return d === "matrix"
-        ? "A 3×3 rotation matrix has nine numbers, three in each row."
-        : d === "points"
-          ? "Points are given as triples of coordinates x, y, z."
-          : d === "out"
-            ? "The output array must hold as many numbers as the points."
-            : "A vector has three coordinates: x, y and z.";
+      return wrongLength(d, lang);
     case "not-orthonormal":
       return `This is not a rotation matrix: its columns are not perpendicular unit vectors (to within ${local(ORTHONORMAL_TOLERANCE, lang)}).`;
     case "reflection":
