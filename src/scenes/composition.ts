@@ -22,7 +22,7 @@ import { formatRounded, formatVector } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3 } from "../math/vec3";
 import { vectorField } from "../ui/controls";
-import { button, el, setAvailable } from "../ui/dom";
+import { el, setAvailable } from "../ui/dom";
 import { axisAngleControls, formatAxisAngle } from "./axis-angle";
 import { type CompositionCosts, compositionCosts, type OperationCounts } from "./composition-counts";
 import type { TimingResult } from "./composition-timing";
@@ -31,15 +31,11 @@ import compositionFormulas from "./formulas/composition.ts?prerendered";
 import { numberValues, type Prerendered, quaternionValues, showLiveFormula } from "./live-tex";
 import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
+import { Figure3D, figureButton } from "./three/figure";
 import { Arrow, Axes, Polyline, Trail } from "./three/helpers";
-import { bindAnimationKeys } from "./three/keys";
 import { Label } from "./three/labels";
 import { axisLegendItems } from "./three/legend";
-import type { AnimationHandle } from "./three/scheduler";
-import { ThreeView } from "./three/view";
-import "./rotation-figures.css";
-import { mathBoxes } from "../ui/math-boxes";
-import { FORMULA_REGION, NEEDS_WEBGL } from "./text/common";
+import "./composition.css";
 import { TEXT } from "./text/composition";
 
 export interface CompositionState {
@@ -261,30 +257,31 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       q2: readAxisAngle(initial.q2, MAX_ANGLE_DEG) ?? defaults.q2,
       p: readVector(initial.p) ?? defaults.p,
     };
-    let tween: AnimationHandle | undefined;
     /** Animation progress, 0..1; 1 at rest: both paths fully drawn, both arrows at the end. */
     let progress = 1;
     const timing = new AbortController();
 
     // ------------------------------------------------------------------ the 3D view
-    const figure = el("div", { class: "rf-figure cmp-figure" });
-    const view = new ThreeView(figure, {
-      label: text.canvasLabel,
+    const figure = new Figure3D(container, {
       lang,
-      fallbackText: NEEDS_WEBGL[lang],
-      // Looking a little down on the upper half, where p travels by default.
-      camera: { position: [4.6, 3.0, 3.1], target: [0, 0, 0.35] },
-      legend: [
-        ...axisLegendItems(lang),
-        { colour: PALETTE.vector, label: text.legend.p },
-        { colour: PALETTE.first, label: text.legend.first },
-        { colour: PALETTE.first, label: text.legend.afterFirst, style: "faint" },
-        { colour: PALETTE.second, label: text.legend.second },
-        { colour: PALETTE.result, label: text.legend.single, style: "faint" },
-        { colour: WRONG_COLOUR, label: text.legend.wrong },
-        { colour: PALETTE.rotationAxis, label: text.legend.axes, style: "dashed" },
-      ],
+      name: "cmp",
+      view: {
+        label: text.canvasLabel,
+        // Looking a little down on the upper half, where p travels by default.
+        camera: { position: [4.6, 3.0, 3.1], target: [0, 0, 0.35] },
+        legend: [
+          ...axisLegendItems(lang),
+          { colour: PALETTE.vector, label: text.legend.p },
+          { colour: PALETTE.first, label: text.legend.first },
+          { colour: PALETTE.first, label: text.legend.afterFirst, style: "faint" },
+          { colour: PALETTE.second, label: text.legend.second },
+          { colour: PALETTE.result, label: text.legend.single, style: "faint" },
+          { colour: WRONG_COLOUR, label: text.legend.wrong },
+          { colour: PALETTE.rotationAxis, label: text.legend.axes, style: "dashed" },
+        ],
+      },
     });
+    const { view, readout } = figure;
     const arrowP = new Arrow({ colour: PALETTE.vector, label: "p" });
     const arrowFirst = new Arrow({ colour: PALETTE.first, label: "p₁", opacity: 0.55 });
     const arrowStepwise = new Arrow({ colour: PALETTE.second, label: "p₂" });
@@ -330,25 +327,25 @@ export const compositionScene: SceneDefinition<CompositionState> = {
         changed();
       },
     });
-    const playButton = button(text.play, () => play(), { "data-action": "play" });
+    const playButton = figureButton(text.play, () => play(), { action: "play" });
     const controls = el(
       "div",
-      { class: "rf-controls" },
+      { class: "fig-controls" },
       ...rotationFields.map((field, n) =>
         el(
           "fieldset",
-          { class: "rf-rotation" },
+          { class: "fig-group" },
           el("legend", {}, `${text.rotation} ${n === 0 ? "q₁" : "q₂"}`),
           field.element,
         ),
       ),
-      el("div", { class: "rf-rotation cmp-vector" }, pField.element),
-      el("div", { class: "rf-buttons" }, playButton),
+      el("div", { class: "fig-group cmp-vector" }, pField.element),
+      el("div", { class: "fig-buttons" }, playButton),
     );
 
     // ------------------------------------------------------------------ numbers
     // One formula per line: a phone may wrap a line at "=", which reads badly inside a list.
-    const boxes = mathBoxes(FORMULA_REGION[lang], "rf-math");
+    const boxes = figure.math;
     const math = {
       q1: boxes.box(),
       first: boxes.box(),
@@ -359,11 +356,11 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       wrong: boxes.box(),
       wrongVerdict: boxes.box(),
     };
-    const verdict = el("p", { class: "rf-note" });
+    const verdict = el("p", { class: "fig-note" });
     const numbers = el(
       "section",
-      { class: "rf-numbers" },
-      el("h3", { class: "rf-heading" }, text.numbersHeading),
+      { class: "fig-numbers" },
+      el("h3", { class: "fig-heading" }, text.numbersHeading),
       math.q1,
       math.first,
       math.q2,
@@ -381,7 +378,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       el("td", {}, counts[key] === 0 ? "–" : String(counts[key]));
     const table = el(
       "table",
-      { class: "rf-table" },
+      { class: "cmp-table" },
       el(
         "thead",
         {},
@@ -394,8 +391,8 @@ export const compositionScene: SceneDefinition<CompositionState> = {
             el(
               "th",
               { scope: "col" },
-              el("span", { class: "rf-long" }, text.costColumns[n + 1]),
-              el("span", { class: "rf-short", "aria-hidden": "true" }, symbol),
+              el("span", { class: "cmp-long" }, text.costColumns[n + 1]),
+              el("span", { class: "cmp-short", "aria-hidden": "true" }, symbol),
             ),
           ),
         ),
@@ -416,26 +413,21 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       ),
     );
     const timingOutput = el("p", { class: "cmp-timing-result", "aria-live": "polite" });
-    const measureButton = button(text.measure, () => void measure(), {
-      class: "rf-action rf-action-primary",
-    });
+    const measureButton = figureButton(text.measure, () => void measure(), { primary: true });
     const cost = el(
       "section",
-      { class: "rf-numbers cmp-cost" },
-      el("h3", { class: "rf-heading" }, text.costHeading),
-      el("p", { class: "rf-note-plain" }, text.costIntro),
-      el("div", { class: "rf-table-wrap" }, table),
-      el("p", { class: "rf-small" }, text.costNote),
-      el("h3", { class: "rf-heading" }, text.timingHeading),
+      { class: "fig-numbers cmp-cost" },
+      el("h3", { class: "fig-heading" }, text.costHeading),
+      el("p", { class: "fig-note" }, text.costIntro),
+      el("div", { class: "cmp-table-wrap" }, table),
+      el("p", { class: "fig-small" }, text.costNote),
+      el("h3", { class: "fig-heading" }, text.timingHeading),
       el("p", {}, text.timingIntro(formatCount(TIMING_CHUNK * TIMING_ROUNDS, lang))),
-      el("div", { class: "rf-buttons" }, measureButton),
+      el("div", { class: "fig-buttons" }, measureButton),
       timingOutput,
     );
 
-    const readout = el("p", { class: "rf-readout", role: "status" });
-    container.replaceChildren(
-      el("div", { class: "rf-scene cmp-scene" }, figure, controls, numbers, readout, cost),
-    );
+    figure.mount([controls, numbers], [cost]);
 
     // ------------------------------------------------------------------ behaviour
     async function measure(): Promise<void> {
@@ -460,17 +452,10 @@ export const compositionScene: SceneDefinition<CompositionState> = {
     }
 
     function play(): void {
-      tween?.cancel();
-      tween = view.tween(
-        PLAY_MS,
-        (t) => {
-          progress = t;
-          showProgress();
-        },
-        () => {
-          tween = undefined;
-        },
-      );
+      figure.animate(PLAY_MS, (t) => {
+        progress = t;
+        showProgress();
+      });
     }
 
     /** Puts the moving arrows and the growing arcs where `progress` says. */
@@ -523,8 +508,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       axisLines[2].line.visible = combinedVisible;
       axisLines[2].label.visible = combinedVisible;
       if (combinedVisible) axisLines[2].set(n.combined.axis);
-      tween?.cancel();
-      tween = undefined;
+      figure.stopAnimation();
       progress = 1;
       showProgress();
 
@@ -561,7 +545,6 @@ export const compositionScene: SceneDefinition<CompositionState> = {
 
     update();
 
-    const unbindKeys = bindAnimationKeys(container, view, lang);
     return {
       setState(patch) {
         state = {
@@ -578,12 +561,8 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       describe: () => describeComposition(state, lang),
       render: () => view.requestRender(),
       dispose() {
-        unbindKeys();
         timing.abort();
-        tween?.cancel();
-        view.dispose();
-        boxes.dispose();
-        container.replaceChildren();
+        figure.dispose();
       },
     };
   },

@@ -14,7 +14,6 @@ import { formatVector, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3, scale3, sub3 } from "../math/vec3";
 import { el } from "../ui/dom";
-import { mathBoxes } from "../ui/math-boxes";
 import { axisAnglePFields } from "./axis-angle";
 
 import type MATRIX_FORMULAS from "./formulas/matrix";
@@ -32,12 +31,10 @@ import { mergeRotationState, sameAxisAngleP } from "./rotation-state";
 import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
 import { enableDrag, GrabHandle } from "./three/drag";
 import type { ViewEnvironment } from "./three/environment";
+import { Figure3D } from "./three/figure";
 import { Arrow, AXIS_COLOURS, Axes } from "./three/helpers";
 import type { LegendItem } from "./three/legend";
-import { ThreeView } from "./three/view";
-import "./rotation.css";
 import "./matrix.css";
-import { FORMULA_REGION, NEEDS_WEBGL } from "./text/common";
 import { BASIS, TEXT } from "./text/matrix";
 
 export interface MatrixState {
@@ -134,7 +131,6 @@ export function createMatrixScene(
   let state = mergeMatrixState(defaultMatrixState(), initial);
 
   // ------------------------------------------------------------------ the 3D view
-  const figure = el("div", { class: "rot-figure" });
   const legend: LegendItem[] = [
     ...AXIS_COLOURS.map((colour, n) => ({ colour, label: text.legendColumn(n + 1, BASIS[n]) })),
     { colour: "#555555", label: text.legendBefore, style: "faint" as const },
@@ -142,15 +138,18 @@ export function createMatrixScene(
     { colour: PALETTE.vector, label: text.legendP },
     { colour: PALETTE.result, label: text.legendRp },
   ];
-  const view = new ThreeView(figure, {
-    label: text.canvasLabel,
+  const figure = new Figure3D(container, {
     lang,
-    fallbackText: NEEDS_WEBGL[lang],
-    camera: { position: [3.7, 2.4, 2.1], target: [0, 0, 0.15] },
-    narrowAspect: 1,
-    legend,
-    environment,
+    name: "mx",
+    view: {
+      label: text.canvasLabel,
+      camera: { position: [3.7, 2.4, 2.1], target: [0, 0, 0.15] },
+      narrowAspect: 1,
+      legend,
+      environment,
+    },
   });
+  const { view, math, readout } = figure;
   const before = new Axes({ length: 1, opacity: 0.3, labels: BASIS, negative: false });
   const columns = AXIS_COLOURS.map(
     (colour, n) => new Arrow({ colour, label: `R·${BASIS[n]}`, radius: 0.02, headLength: 0.13 }),
@@ -177,7 +176,6 @@ export function createMatrixScene(
   const { axis: axisField, angle: angleField, p: pField } = fields;
 
   // ------------------------------------------------------------------ numbers and readout
-  const math = mathBoxes(FORMULA_REGION[lang]);
   const formulas = {
     q: math.box(),
     symbolic: math.box("mx-matrix mx-symbolic"),
@@ -186,30 +184,24 @@ export function createMatrixScene(
     sandwich: math.box(),
   };
   const columnList = el("ul", { class: "mx-columns" });
-  const agreement = el("p", { class: "rot-note" });
-  const readout = el("p", { class: "rot-readout", role: "status" });
+  const agreement = el("p", { class: "fig-note" });
   showLiveFormula(formulas.symbolic, HTML.symbolic, {});
 
-  const root = el(
-    "div",
-    { class: "rot-scene mx-scene" },
-    figure,
-    el("p", { class: "rot-hint" }, text.dragHint),
-    el("div", { class: "rot-controls" }, axisField.element, pField.element, angleField.element),
+  figure.mount([
+    el("p", { class: "fig-hint" }, text.dragHint),
+    el("div", { class: "fig-controls" }, axisField.element, pField.element, angleField.element),
     el(
       "section",
-      { class: "rot-numbers", "aria-label": text.numbersHeading },
+      { class: "fig-numbers", "aria-label": text.numbersHeading },
       formulas.q,
       el("div", { class: "mx-matrices" }, formulas.symbolic, formulas.numeric),
-      el("p", { class: "rot-note" }, text.columnsHeading),
+      el("p", { class: "fig-note" }, text.columnsHeading),
       columnList,
       formulas.product,
       formulas.sandwich,
       agreement,
     ),
-    readout,
-  );
-  container.replaceChildren(root);
+  ]);
 
   const stopDrag = enableDrag(view, {
     handle: grab,
@@ -292,9 +284,7 @@ export function createMatrixScene(
     render: () => view.requestRender(),
     dispose() {
       stopDrag();
-      math.dispose();
-      view.dispose();
-      container.replaceChildren();
+      figure.dispose();
     },
   };
 }

@@ -15,25 +15,20 @@ import { toQuaternion } from "../input/rotation";
 import { formatRounded } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3 } from "../math/vec3";
-import { button, el } from "../ui/dom";
+import { el } from "../ui/dom";
 import { axisAngleControls, formatAxisAngle } from "./axis-angle";
 import type NONCOMMUTATIVE_FORMULAS from "./formulas/noncommutative";
 import noncommutativeFormulas from "./formulas/noncommutative.ts?prerendered";
 import { type Prerendered, quaternionValues, showLiveFormula } from "./live-tex";
 import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
+import { TEXT } from "./text/noncommutative";
 import { Airplane, airplaneLegendItems, airplaneLights } from "./three/airplane";
+import { buttonGroup, Figure3D, figureButton } from "./three/figure";
 import { Axes, Polyline } from "./three/helpers";
-import { bindAnimationKeys } from "./three/keys";
 import { Label } from "./three/labels";
 import { axisLegendItems } from "./three/legend";
-import type { AnimationHandle } from "./three/scheduler";
 import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./three/split-views";
-import { ThreeView } from "./three/view";
-import "./rotation-figures.css";
-import { mathBoxes } from "../ui/math-boxes";
-import { FORMULA_REGION, NEEDS_WEBGL } from "./text/common";
-import { TEXT } from "./text/noncommutative";
 
 /** 0: the start; 1: after the first rotation; 2: after both. */
 export type Step = 0 | 1 | 2;
@@ -168,28 +163,29 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
     };
     /** The stage drawn now, 0..2; differs from state.step only while animating. */
     let progress: number = state.step;
-    let tween: AnimationHandle | undefined;
 
     // ------------------------------------------------------------------ the 3D view
-    const figure = el("div", { class: "rf-figure nc-figure" });
     const split = new SplitViews([text.captionLeft, text.captionRight]);
     const airplanes = [new Airplane(), new Airplane()] as const;
-    const view = new ThreeView(figure, {
-      label: text.canvasLabel,
+    const figure = new Figure3D(container, {
       lang,
-      fallbackText: NEEDS_WEBGL[lang],
-      aspect: SPLIT_ASPECT,
-      narrowAspect: SPLIT_NARROW_ASPECT,
-      camera: { position: [6.6, 4.1, 3.4], target: [0, 0, 0.3] },
-      legend: [
-        ...axisLegendItems(lang),
-        ...airplaneLegendItems(lang),
-        { colour: PALETTE.rotationAxis, label: text.rotationAxis("q₁, q₂"), style: "dashed" },
-      ],
-      draw: (renderer, width, height) => split.draw(renderer, width, height),
+      name: "nc",
+      view: {
+        label: text.canvasLabel,
+        aspect: SPLIT_ASPECT,
+        narrowAspect: SPLIT_NARROW_ASPECT,
+        camera: { position: [6.6, 4.1, 3.4], target: [0, 0, 0.3] },
+        legend: [
+          ...axisLegendItems(lang),
+          ...airplaneLegendItems(lang),
+          { colour: PALETTE.rotationAxis, label: text.rotationAxis("q₁, q₂"), style: "dashed" },
+        ],
+        draw: (renderer, width, height) => split.draw(renderer, width, height),
+      },
     });
+    const { view, readout } = figure;
     view.add(new Axes({ length: 1.6 }), airplaneLights(), ...airplanes);
-    split.attach(view, figure, [[airplanes[0]], [airplanes[1]]]);
+    split.attach(view, figure.figure, [[airplanes[0]], [airplanes[1]]]);
     const axisLines = [new RotationAxis("q₁"), new RotationAxis("q₂")] as const;
     for (const axis of axisLines) view.add(axis.line, axis.label);
 
@@ -206,7 +202,7 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
         maxDeg: MAX_ANGLE_DEG,
         onChange: (rotation) => {
           state = { ...state, [key]: rotation };
-          stopTween();
+          figure.stopAnimation();
           progress = state.step;
           changed();
         },
@@ -215,37 +211,32 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
     const rotationGroups = rotationFields.map((field, n) =>
       el(
         "fieldset",
-        { class: "rf-rotation" },
+        { class: "fig-group" },
         el("legend", {}, `${text.rotation} ${n === 0 ? "q₁" : "q₂"}`),
         field.element,
       ),
     );
     const stepButtons = ([0, 1, 2] as const).map((step) =>
-      button(text.stepButtons[step], () => {
-        if (state.step === step && !tween) return;
+      figureButton(text.stepButtons[step], () => {
+        if (state.step === step && !figure.animating) return;
         state = { ...state, step };
         animateTo(step, progress);
         changed();
       }),
     );
-    const playButton = button(
+    const playButton = figureButton(
       text.play,
       () => {
         state = { ...state, step: 2 };
         animateTo(2, 0);
         changed();
       },
-      { "data-action": "play" },
+      { action: "play" },
     );
-    const steps = el(
-      "div",
-      { class: "rf-buttons", role: "group", "aria-label": text.stepGroup },
-      playButton,
-      ...stepButtons,
-    );
+    const steps = buttonGroup(text.stepGroup, playButton, ...stepButtons);
 
     // ------------------------------------------------------------------ numbers and readout
-    const boxes = mathBoxes(FORMULA_REGION[lang], "rf-math");
+    const boxes = figure.math;
     const formulas = {
       q1: boxes.box(),
       q2: boxes.box(),
@@ -253,55 +244,35 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
       q1q2: boxes.box(),
       relation: boxes.box(),
     };
-    const relationNote = el("p", { class: "rf-note" });
-    const readout = el("p", { class: "rf-readout", role: "status" });
+    const relationNote = el("p", { class: "fig-note" });
     const numbers = el(
       "section",
-      { class: "rf-numbers" },
-      el("h3", { class: "rf-heading" }, text.numbersHeading),
+      { class: "fig-numbers" },
+      el("h3", { class: "fig-heading" }, text.numbersHeading),
       formulas.q1,
       formulas.q2,
       formulas.q2q1,
       formulas.q1q2,
       formulas.relation,
       relationNote,
-      el("details", { class: "rf-details" }, el("summary", {}, text.whyHeading), el("p", {}, text.why)),
+      el("details", { class: "fig-details" }, el("summary", {}, text.whyHeading), el("p", {}, text.why)),
     );
 
-    const root = el(
-      "div",
-      { class: "rf-scene nc-scene" },
-      figure,
-      el("div", { class: "rf-controls" }, ...rotationGroups, steps),
-      numbers,
-      readout,
-    );
-    container.replaceChildren(root);
+    figure.mount([el("div", { class: "fig-controls" }, ...rotationGroups, steps), numbers]);
 
     // ------------------------------------------------------------------ updating
-    function stopTween(): void {
-      tween?.cancel();
-      tween = undefined;
-    }
-
     function animateTo(step: Step, from: number): void {
-      stopTween();
+      figure.stopAnimation();
       const distance = Math.abs(step - from);
       if (distance === 0) {
         progress = step;
         showProgress();
         return;
       }
-      tween = view.tween(
-        STEP_MS * distance,
-        (t) => {
-          progress = t >= 1 ? step : easeSteps(from + (step - from) * t);
-          showProgress();
-        },
-        () => {
-          tween = undefined;
-        },
-      );
+      figure.animate(STEP_MS * distance, (t) => {
+        progress = t >= 1 ? step : easeSteps(from + (step - from) * t);
+        showProgress();
+      });
     }
 
     /** Puts both airplanes where `progress` says and names the stage in the captions. */
@@ -349,7 +320,6 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
 
     update();
 
-    const unbindKeys = bindAnimationKeys(container, view, lang);
     return {
       setState(patch) {
         const q1 = patch.q1 === undefined ? state.q1 : (readAxisAngle(patch.q1, MAX_ANGLE_DEG) ?? state.q1);
@@ -358,20 +328,14 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
         state = { q1, q2, step };
         rotationFields[0].set(q1);
         rotationFields[1].set(q2);
-        stopTween();
+        figure.stopAnimation();
         progress = step;
         update();
       },
       getState,
       describe: () => describeNoncommutative(state, lang),
       render: () => view.requestRender(),
-      dispose() {
-        unbindKeys();
-        stopTween();
-        view.dispose();
-        boxes.dispose();
-        container.replaceChildren();
-      },
+      dispose: () => figure.dispose(),
     };
   },
 };

@@ -17,8 +17,7 @@ import { formatVector, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { add3, dot3, norm3, scale3, sub3 } from "../math/vec3";
 import { toggle } from "../ui/controls";
-import { button, el, hideKeepingFocus, setAvailable } from "../ui/dom";
-import { mathBoxes } from "../ui/math-boxes";
+import { el, hideKeepingFocus, setAvailable } from "../ui/dom";
 import { axisAnglePFields } from "./axis-angle";
 
 import type ROTATION_FORMULAS from "./formulas/rotation";
@@ -39,16 +38,12 @@ import {
   sameAxisAngleP,
 } from "./rotation-state";
 import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
+import { TEXT } from "./text/rotation";
 import { enableDrag, GrabHandle } from "./three/drag";
 import type { ViewEnvironment } from "./three/environment";
+import { Figure3D, figureButton, playbackGroup } from "./three/figure";
 import { Arrow, Axes, circleAbout, Polyline, Trail } from "./three/helpers";
-import { bindAnimationKeys } from "./three/keys";
 import { axisLegendItems, type LegendItem } from "./three/legend";
-import type { AnimationHandle } from "./three/scheduler";
-import { ThreeView } from "./three/view";
-import "./rotation.css";
-import { FORMULA_REGION, NEEDS_WEBGL } from "./text/common";
-import { TEXT } from "./text/rotation";
 
 export { defaultRotationState, mergeRotationState, type RotationState } from "./rotation-state";
 
@@ -166,10 +161,8 @@ export function createRotationScene(
   let state = mergeRotationState(defaultRotationState(), initial);
   /** How much of the turn the picture shows, 0..1; the numbers always show the whole turn. */
   let progress = 1;
-  let tween: AnimationHandle | undefined;
 
   // ------------------------------------------------------------------ the 3D view
-  const figure = el("div", { class: "rot-figure" });
   const resultName = (): string => names(state.inverse).sandwich;
   function legendItems(): LegendItem[] {
     return [
@@ -181,15 +174,18 @@ export function createRotationScene(
       { colour: CIRCLE_COLOUR, label: text.legendCircle, style: "dashed" },
     ];
   }
-  const view = new ThreeView(figure, {
-    label: text.canvasLabel,
+  const figure = new Figure3D(container, {
     lang,
-    fallbackText: NEEDS_WEBGL[lang],
-    camera: { position: [4.8, 3, 3], target: [0, 0, 0.25] },
-    narrowAspect: 1,
-    legend: legendItems(),
-    environment,
+    name: "rot",
+    view: {
+      label: text.canvasLabel,
+      camera: { position: [4.8, 3, 3], target: [0, 0, 0.25] },
+      narrowAspect: 1,
+      legend: legendItems(),
+      environment,
+    },
   });
+  const { view, math, readout } = figure;
   const axisArrow = new Arrow({ colour: PALETTE.rotationAxis, label: "v̂", radius: 0.012, headLength: 0.14 });
   const pArrow = new Arrow({ colour: PALETTE.vector, label: "p" });
   const resultArrow = new Arrow({ colour: PALETTE.result, label: resultName() });
@@ -210,7 +206,7 @@ export function createRotationScene(
     // Retyping the same number is no change: no redraw, no message to the page.
     if (sameAxisAngleP(next, state) && next.inverse === state.inverse && !animate) return;
     state = next;
-    stopTween();
+    figure.stopAnimation();
     progress = 1;
     if (animate) play();
     changed();
@@ -228,47 +224,24 @@ export function createRotationScene(
     onChange: (inverse) => setState({ ...state, inverse }),
   });
 
-  const playButton = button(text.play, () => play(), {
-    class: "rot-button rot-button-primary",
-    "data-action": "play",
-  });
-  const backButton = button(text.stepBack, () => stepBy(-1), {
-    class: "rot-button",
-    "data-action": "step-back",
-  });
-  const forwardButton = button(text.stepForward, () => stepBy(1), {
-    class: "rot-button",
-    "data-action": "step-forward",
-  });
-  const progressText = el("p", { class: "rot-progress" });
-  const animationGroup = el(
-    "div",
-    { class: "rot-animation", role: "group", "aria-label": text.animation },
-    playButton,
-    backButton,
-    forwardButton,
-    progressText,
-  );
+  const playButton = figureButton(text.play, () => play(), { primary: true, action: "play" });
+  const backButton = figureButton(text.stepBack, () => stepBy(-1), { action: "step-back" });
+  const forwardButton = figureButton(text.stepForward, () => stepBy(1), { action: "step-forward" });
+  const progressText = el("p", { class: "fig-progress" });
+  const animationGroup = playbackGroup(text.animation, playButton, backButton, forwardButton, progressText);
 
   // ------------------------------------------------------------------ numbers and readout
-  const math = mathBoxes(FORMULA_REGION[lang]);
   const formulas = { q: math.box(), half: math.box(), sandwich: math.box() };
-  const why = el("p", { class: "rot-note" });
-  const tryButton = button("", () => setState({ ...state, p: suggestedP(state) }, true), {
-    class: "rot-button",
-  });
-  const resultNote = el("p", { class: "rot-note" });
-  const readout = el("p", { class: "rot-readout", role: "status" });
+  const why = el("p", { class: "fig-note" });
+  const tryButton = figureButton("", () => setState({ ...state, p: suggestedP(state) }, true));
+  const resultNote = el("p", { class: "fig-note" });
 
-  const root = el(
-    "div",
-    { class: "rot-scene" },
-    figure,
-    el("p", { class: "rot-hint" }, text.dragHint),
+  figure.mount([
+    el("p", { class: "fig-hint" }, text.dragHint),
     animationGroup,
     el(
       "div",
-      { class: "rot-controls" },
+      { class: "fig-controls" },
       axisField.element,
       pField.element,
       angleField.element,
@@ -276,7 +249,7 @@ export function createRotationScene(
     ),
     el(
       "section",
-      { class: "rot-numbers", "aria-label": text.numbersHeading },
+      { class: "fig-numbers", "aria-label": text.numbersHeading },
       formulas.q,
       formulas.half,
       why,
@@ -284,14 +257,12 @@ export function createRotationScene(
       formulas.sandwich,
       resultNote,
     ),
-    readout,
-  );
-  container.replaceChildren(root);
+  ]);
 
   const stopDrag = enableDrag(view, {
     handle: grab,
     point: () => state.p,
-    onStart: () => stopTween(),
+    onStart: () => figure.stopAnimation(),
     onDrag: (to) => {
       const length = norm3(to);
       const limited = length > DRAG_LIMIT ? scale3(to, DRAG_LIMIT / length) : to;
@@ -307,30 +278,21 @@ export function createRotationScene(
   });
 
   // ------------------------------------------------------------------ animation
-  function stopTween(): void {
-    tween?.cancel();
-    tween = undefined;
-  }
-
   function play(): void {
-    stopTween();
     progress = 0;
     drawProgress();
-    tween = view.tween(
+    figure.animate(
       PLAY_MS,
       (t) => {
         progress = t;
         drawProgress();
       },
-      () => {
-        tween = undefined;
-        showProgressText();
-      },
+      showProgressText,
     );
   }
 
   function stepBy(direction: 1 | -1): void {
-    stopTween();
+    figure.stopAnimation();
     const step =
       direction > 0 ? Math.floor(progress * STEPS + 1e-9) + 1 : Math.ceil(progress * STEPS - 1e-9) - 1;
     progress = Math.min(STEPS, Math.max(0, step)) / STEPS;
@@ -443,14 +405,13 @@ export function createRotationScene(
   // with reduced motion the tween jumps straight to the end.
   play();
 
-  const unbindKeys = bindAnimationKeys(container, view, lang);
   return {
     setState(patch) {
       const next = mergeRotationState(state, patch);
       state = next;
       fields.set(state);
       inverseField.set(state.inverse);
-      stopTween();
+      figure.stopAnimation();
       progress = 1;
       update();
     },
@@ -458,12 +419,8 @@ export function createRotationScene(
     describe: () => describeRotation(state, lang),
     render: () => view.requestRender(),
     dispose() {
-      unbindKeys();
-      stopTween();
       stopDrag();
-      math.dispose();
-      view.dispose();
-      container.replaceChildren();
+      figure.dispose();
     },
   };
 }

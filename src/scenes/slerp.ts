@@ -18,25 +18,20 @@ import { toQuaternion } from "../input/rotation";
 import { formatRounded, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { slider, toggle } from "../ui/controls";
-import { button, el } from "../ui/dom";
+import { el } from "../ui/dom";
 import { axisAngleControls, formatAxisAngle } from "./axis-angle";
 import type SLERP_FORMULAS from "./formulas/slerp";
 import slerpFormulas from "./formulas/slerp.ts?prerendered";
 import { numberValues, type Prerendered, quaternionValues, showLiveFormula } from "./live-tex";
 import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
+import { TEXT } from "./text/slerp";
 import { Airplane, airplaneLegendItems, airplaneLights, NOSE_TIP } from "./three/airplane";
+import { Figure3D, figureButton } from "./three/figure";
 import { Axes, Polyline, Trail } from "./three/helpers";
-import { bindAnimationKeys } from "./three/keys";
 import { Label } from "./three/labels";
 import { axisLegendItems } from "./three/legend";
-import type { AnimationHandle } from "./three/scheduler";
 import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./three/split-views";
-import { ThreeView } from "./three/view";
-import "./rotation-figures.css";
-import { mathBoxes } from "../ui/math-boxes";
-import { FORMULA_REGION, NEEDS_WEBGL } from "./text/common";
-import { TEXT } from "./text/slerp";
 
 export interface SlerpState {
   qa: AxisAngle;
@@ -180,29 +175,30 @@ export const slerpScene: SceneDefinition<SlerpState> = {
     };
     /** The t drawn now: differs from state.t only while playing. */
     let shownT = state.t;
-    let tween: AnimationHandle | undefined;
     /** The playback's t the slider last moved to. */
     let sliderT = Number.NEGATIVE_INFINITY;
 
     // ------------------------------------------------------------------ the 3D view
-    const figure = el("div", { class: "rf-figure slerp-figure" });
     const split = new SplitViews(text.captions);
-    const view = new ThreeView(figure, {
-      label: text.canvasLabel,
+    const figure = new Figure3D(container, {
       lang,
-      fallbackText: NEEDS_WEBGL[lang],
-      aspect: SPLIT_ASPECT,
-      narrowAspect: SPLIT_NARROW_ASPECT,
-      camera: { position: [5.8, 3.6, 3.2], target: [0, 0, 0.3] },
-      legend: [
-        ...axisLegendItems(lang),
-        ...airplaneLegendItems(lang),
-        { colour: PALETTE.rotationAxis, label: text.legend.short },
-        { colour: PALETTE.rotationAxis, label: text.legend.long, style: "dashed" },
-        { colour: END_COLOUR, label: text.legend.ends },
-      ],
-      draw: (renderer, width, height) => split.draw(renderer, width, height),
+      name: "slerp",
+      view: {
+        label: text.canvasLabel,
+        aspect: SPLIT_ASPECT,
+        narrowAspect: SPLIT_NARROW_ASPECT,
+        camera: { position: [5.8, 3.6, 3.2], target: [0, 0, 0.3] },
+        legend: [
+          ...axisLegendItems(lang),
+          ...airplaneLegendItems(lang),
+          { colour: PALETTE.rotationAxis, label: text.legend.short },
+          { colour: PALETTE.rotationAxis, label: text.legend.long, style: "dashed" },
+          { colour: END_COLOUR, label: text.legend.ends },
+        ],
+        draw: (renderer, width, height) => split.draw(renderer, width, height),
+      },
     });
+    const { view, readout } = figure;
     const plane = new Airplane();
     const longPlane = new Airplane();
     const labelA = new Label("qa", { colour: END_COLOUR });
@@ -223,7 +219,7 @@ export const slerpScene: SceneDefinition<SlerpState> = {
     const longTrail = new Trail({ colour: PALETTE.rotationAxis, radius: 0.016, opacity: 0.35 });
     view.add(new Axes({ length: 1.6 }), airplaneLights(), plane, longPlane);
     view.add(labelA, labelB, shortPath, shortTrail, longPath, longTrail);
-    split.attach(view, figure, [
+    split.attach(view, figure.figure, [
       [plane, shortPath, shortTrail],
       [longPlane, longPath, longTrail],
     ]);
@@ -252,7 +248,7 @@ export const slerpScene: SceneDefinition<SlerpState> = {
       step: 0.01,
       value: state.t,
       onInput: (t) => {
-        stopTween();
+        figure.stopAnimation();
         state = { ...state, t };
         changed();
       },
@@ -265,50 +261,45 @@ export const slerpScene: SceneDefinition<SlerpState> = {
         changed();
       },
     });
-    const playButton = button(
+    const playButton = figureButton(
       text.play,
       () => {
         state = { ...state, t: 1 };
-        stopTween();
+        figure.stopAnimation();
         update();
         shownT = 0;
         sliderT = Number.NEGATIVE_INFINITY;
         showT();
-        const playing = view.tween(
+        figure.animate(
           PLAY_MS,
           (t) => {
             shownT = t;
             showT();
           },
-          () => {
-            tween = undefined;
-            tField.set(state.t);
-          },
+          () => tField.set(state.t),
         );
-        // With reduced motion (or no WebGL) the tween jumps to its end before it returns.
-        tween = playing.running ? playing : undefined;
         context.onStateChange?.(getState());
       },
-      { "data-action": "play" },
+      { action: "play" },
     );
     const controls = el(
       "div",
-      { class: "rf-controls" },
+      { class: "fig-controls" },
       ...orientationFields.map((field, n) =>
         el(
           "fieldset",
-          { class: "rf-rotation" },
+          { class: "fig-group" },
           el("legend", {}, `${text.orientation} ${n === 0 ? "qa" : "qb"}`),
           field.element,
         ),
       ),
-      el("div", { class: "rf-rotation slerp-t" }, tField.element, negateField.element),
-      el("div", { class: "rf-buttons" }, playButton),
+      el("div", { class: "fig-group slerp-t" }, tField.element, negateField.element),
+      el("div", { class: "fig-buttons" }, playButton),
     );
 
     // ------------------------------------------------------------------ numbers and readout
     // One formula per line: a phone may wrap a line at "=", which reads badly inside a list.
-    const boxes = mathBoxes(FORMULA_REGION[lang], "rf-math");
+    const boxes = figure.math;
     const math = {
       qa: boxes.box(),
       end: boxes.box(),
@@ -320,11 +311,11 @@ export const slerpScene: SceneDefinition<SlerpState> = {
       long: boxes.box(),
       longAngle: boxes.box(),
     };
-    const flipNote = el("p", { class: "rf-note" });
+    const flipNote = el("p", { class: "fig-note" });
     const numbers = el(
       "section",
-      { class: "rf-numbers" },
-      el("h3", { class: "rf-heading" }, text.numbersHeading),
+      { class: "fig-numbers" },
+      el("h3", { class: "fig-heading" }, text.numbersHeading),
       math.qa,
       math.end,
       math.dot,
@@ -335,20 +326,12 @@ export const slerpScene: SceneDefinition<SlerpState> = {
       math.angles,
       math.long,
       math.longAngle,
-      el("p", { class: "rf-small" }, text.doubleCoverNote),
+      el("p", { class: "fig-small" }, text.doubleCoverNote),
     );
-    const readout = el("p", { class: "rf-readout", role: "status" });
-    container.replaceChildren(
-      el("div", { class: "rf-scene slerp-scene" }, figure, controls, numbers, readout),
-    );
+    figure.mount([controls, numbers]);
 
     // ------------------------------------------------------------------ updating
     let numbersNow = slerpNumbers(state);
-
-    function stopTween(): void {
-      tween?.cancel();
-      tween = undefined;
-    }
 
     /** Everything that follows t: both airplanes, both trails, the slider while playing. */
     function showT(): void {
@@ -357,7 +340,7 @@ export const slerpScene: SceneDefinition<SlerpState> = {
       longPlane.setOrientation(turnTowards(n.qa, n.farEnd, shownT));
       shortTrail.setProgress(shownT);
       longTrail.setProgress(shownT);
-      if (tween) followSlider();
+      if (figure.animating) followSlider();
       view.requestRender();
     }
 
@@ -432,7 +415,6 @@ export const slerpScene: SceneDefinition<SlerpState> = {
 
     update();
 
-    const unbindKeys = bindAnimationKeys(container, view, lang);
     return {
       setState(patch) {
         state = {
@@ -445,19 +427,13 @@ export const slerpScene: SceneDefinition<SlerpState> = {
         orientationFields[1].set(state.qb);
         tField.set(state.t);
         negateField.set(state.negateB);
-        stopTween();
+        figure.stopAnimation();
         update();
       },
       getState,
       describe: () => describeSlerp(state, lang),
       render: () => view.requestRender(),
-      dispose() {
-        unbindKeys();
-        stopTween();
-        view.dispose();
-        boxes.dispose();
-        container.replaceChildren();
-      },
+      dispose: () => figure.dispose(),
     };
   },
 };

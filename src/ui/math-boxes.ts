@@ -7,7 +7,7 @@ import { el, markScrollable } from "./dom";
  * page's fonts have loaded (KaTeX's fonts widen a formula without resizing its box). Boxes get
  * `boxClass`, and `${boxClass}-scrolls` while they scroll.
  */
-export function mathBoxes(regionLabel: string, boxClass = "rot-math") {
+export function mathBoxes(regionLabel: string, boxClass = "fig-math") {
   const boxes: HTMLDivElement[] = [];
   const refresh = (): void => {
     for (const box of boxes) box.classList.toggle(`${boxClass}-scrolls`, markScrollable(box, regionLabel));

@@ -66,7 +66,7 @@ test("K plays, pauses and resumes an animation; . steps", async ({ page, problem
   await page.keyboard.press("k"); // resume
   await expect.poll(frames, { timeout: 5000 }).toBeGreaterThan(paused);
 
-  const readout = figure.locator(".rot-progress, [role='status']").first();
+  const readout = figure.locator(".fig-progress, [role='status']").first();
   const before = await readout.textContent();
   await page.keyboard.press(",");
   await expect(readout).not.toHaveText(before ?? "");

@@ -220,7 +220,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
 
   it("the table shows the operation counts of the lecture's outline", () => {
     const { container } = mount("en");
-    const rows = [...container.querySelectorAll(".rf-table tbody tr")].map((row) =>
+    const rows = [...container.querySelectorAll(".cmp-table tbody tr")].map((row) =>
       [...row.querySelectorAll("td")].map((cell) => cell.textContent),
     );
     expect(rows).toEqual([
@@ -234,7 +234,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
 
   it("the formulas show both ways with the same result", () => {
     const { container } = mount("en");
-    const numbers = container.querySelector(".rf-numbers")?.textContent ?? "";
+    const numbers = container.querySelector(".fig-numbers")?.textContent ?? "";
     const math = formulaText(container).split("\n");
     expect(math).toContain("q1=[0.707,0i+0j+0.707k]");
     expect(math).toContain("q1pq1−1=[0,0i+1j+0k]");

@@ -163,7 +163,7 @@ describe("the scene", () => {
       ["0.707", "0", "−0.707"],
       ["0.5", "0.707", "0.5"],
     ]);
-    const note = container.querySelector<HTMLElement>(".rot-note[data-agree]");
+    const note = container.querySelector<HTMLElement>(".fig-note[data-agree]");
     expect(note?.dataset.agree).toBe("true");
     expect(note?.textContent).toMatch(/^✓ R·p and q p q⁻¹ are (exactly )?the same vector/);
     expect(readout?.textContent).toBe(scene.describe());

@@ -255,7 +255,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
 
   it("the step buttons are real buttons that set the stage and report it", () => {
     const { container, instance, onStateChange } = mount("pl");
-    const buttons = [...container.querySelectorAll<HTMLButtonElement>(".rf-buttons button")];
+    const buttons = [...container.querySelectorAll<HTMLButtonElement>(".fig-buttons button")];
     const first = buttons.find((b) => b.textContent === "Po pierwszym obrocie");
     expect(first?.type).toBe("button");
     first?.click();
@@ -282,7 +282,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
   it("a formula box is a named tab stop only while its formula is wider than the box", () => {
     // The one focus rule of every figure's formulas (src/ui/math-boxes.ts).
     const { container, instance } = mount("en");
-    const boxes = [...container.querySelectorAll<HTMLElement>(".rf-math")];
+    const boxes = [...container.querySelectorAll<HTMLElement>(".fig-math")];
     expect(boxes.length).toBe(5);
     for (const box of boxes) expect(box.hasAttribute("tabindex")).toBe(false);
     const wide = boxes[2];
@@ -291,7 +291,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     instance.setState({ q1: { axis: [0, 1, 0], angleDeg: 45 } });
     expect(wide.getAttribute("tabindex")).toBe("0");
     expect(wide.getAttribute("aria-label")).toBe("Formula (scrolls sideways)");
-    expect(wide.classList.contains("rf-math-scrolls")).toBe(true);
+    expect(wide.classList.contains("fig-math-scrolls")).toBe(true);
     expect(boxes[0].hasAttribute("tabindex")).toBe(false);
   });
 

@@ -327,7 +327,7 @@ describe("the scene without WebGL", () => {
     const scalar = slotElement(container, "half.s");
     expect(scalar?.closest(".vlist-t")?.querySelector(".fbox"), "boxed").not.toBeNull();
     expect(scalar?.style.color, "red").toBe("#b00020");
-    const why = container.querySelector<HTMLElement>('.rot-note[data-case="not-pure"]');
+    const why = container.querySelector<HTMLElement>('.fig-note[data-case="not-pure"]');
     expect(why?.textContent).toContain("The scalar part of q p is -0.707, not 0");
     expect(why?.textContent).toContain("Multiplying by q⁻¹ on the right brings the scalar back to 0");
   });
@@ -364,7 +364,7 @@ describe("the scene without WebGL", () => {
 });
 
 describe("the scene with a (fake) renderer", () => {
-  const progress = () => container.querySelector(".rot-progress")?.textContent;
+  const progress = () => container.querySelector(".fig-progress")?.textContent;
   const buttonNamed = (name: string) =>
     [...container.querySelectorAll("button")].find((b) => b.textContent?.includes(name)) as HTMLButtonElement;
 
@@ -445,13 +445,13 @@ describe("formula boxes", () => {
       math.refresh();
     };
     size(400, 300);
-    expect(box.classList.contains("rot-math-scrolls")).toBe(true);
+    expect(box.classList.contains("fig-math-scrolls")).toBe(true);
     expect(box.getAttribute("tabindex")).toBe("0");
     expect(box.getAttribute("role")).toBe("group");
     expect(box.getAttribute("aria-label")).toBe("Formula (scrolls sideways)");
     // KaTeX's last pixel or two past the edge is no reason to scroll.
     size(302, 300);
-    expect(box.classList.contains("rot-math-scrolls")).toBe(false);
+    expect(box.classList.contains("fig-math-scrolls")).toBe(false);
     expect(box.hasAttribute("tabindex")).toBe(false);
     expect(box.hasAttribute("role")).toBe(false);
     math.dispose();

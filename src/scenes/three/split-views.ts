@@ -15,6 +15,7 @@ import type { Object3D, WebGLRenderer } from "three";
 import { el } from "../../ui/dom";
 import { isPixelSized } from "./labels";
 import type { ThreeView } from "./view";
+import "./split-views.css";
 
 /** For ThreeViewOptions: two square views side by side, or stacked on a phone. */
 export const SPLIT_ASPECT = 2;
@@ -32,11 +33,11 @@ export class SplitViews {
 
   constructor(titles: readonly [string, string]) {
     const caption = (title: string, n: number): [HTMLElement, HTMLElement] => {
-      const stage = el("span", { class: "rf-caption-stage" });
+      const stage = el("span", { class: "split-caption-stage" });
       const element = el(
         "p",
-        { class: `rf-caption rf-caption-${n === 0 ? "first" : "second"}` },
-        el("span", { class: "rf-caption-title" }, title),
+        { class: `split-caption split-caption-${n === 0 ? "first" : "second"}` },
+        el("span", { class: "split-caption-title" }, title),
         stage,
       );
       return [element, stage];
@@ -44,7 +45,7 @@ export class SplitViews {
     const [first, firstStage] = caption(titles[0], 0);
     const [second, secondStage] = caption(titles[1], 1);
     this.stages = [firstStage, secondStage];
-    this.overlay = el("div", { class: "rf-split-overlay" }, first, second);
+    this.overlay = el("div", { class: "split-overlay" }, first, second);
   }
 
   /**
@@ -69,7 +70,7 @@ export class SplitViews {
   ): void {
     this.view = view;
     this.only = only;
-    figure.classList.add("rf-split");
+    figure.classList.add("split");
     figure.insertBefore(this.overlay, figure.firstChild);
   }
 
@@ -80,7 +81,7 @@ export class SplitViews {
     const stacked = height > width;
     if (stacked !== this.stacked) {
       this.stacked = stacked;
-      this.overlay.classList.toggle("rf-stacked", stacked);
+      this.overlay.classList.toggle("split-stacked", stacked);
     }
     // The captions cover the stage, not the legend under it. Written only when it changes:
     // this runs every animation frame, and a style write makes the page recompute its style.

@@ -131,7 +131,7 @@ describe("SplitViews.draw", () => {
     } as unknown as ThreeView;
     split.attach(view, figure, [[], []]);
     split.setStages("start", "start");
-    const stages = [...figure.querySelectorAll(".rf-caption-stage")];
+    const stages = [...figure.querySelectorAll(".split-caption-stage")];
     expect(stages.map((stage) => stage.textContent)).toEqual(["start", "start"]);
     const nodes = stages.map((stage) => stage.firstChild);
     split.setStages("start", "after q₂");
