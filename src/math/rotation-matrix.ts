@@ -24,20 +24,45 @@ export const ORTHONORMAL_TOLERANCE = 1e-5;
  */
 export function quaternionOfMatrix3(m: readonly number[]): [number, number, number, number] {
   checkRotation(m);
-  const [m00, m01, m02, m10, m11, m12, m20, m21, m22] = m;
-  const candidates = [1 + m00 + m11 + m22, 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22];
-  let largest = 0;
-  for (let n = 1; n < 4; n++) if (candidates[n] > candidates[largest]) largest = n;
-  const r = Math.sqrt(candidates[largest]); // 2|component|
-  const f = 0.5 / r;
-  let q: [number, number, number, number];
-  if (largest === 0) q = [0.5 * r, (m21 - m12) * f, (m02 - m20) * f, (m10 - m01) * f];
-  else if (largest === 1) q = [(m21 - m12) * f, 0.5 * r, (m01 + m10) * f, (m02 + m20) * f];
-  else if (largest === 2) q = [(m02 - m20) * f, (m01 + m10) * f, 0.5 * r, (m12 + m21) * f];
-  else q = [(m10 - m01) * f, (m02 + m20) * f, (m12 + m21) * f, 0.5 * r];
+  const q = shepperdComponents(m);
   const sign = q[0] < 0 ? -1 : 1;
   const n = scaledHypot(q[0], q[1], q[2], q[3]);
   return [(sign * q[0]) / n, (sign * q[1]) / n, (sign * q[2]) / n, (sign * q[3]) / n];
+}
+
+/**
+ * [s, x, y, z] as Shepperd's method reads them off a rotation matrix, before the sign is made
+ * s ≥ 0 and before normalising: the component of the largest square is ½√(that square) > 0,
+ * the other three are sums or differences of off-diagonal pairs divided by 4 times it. The
+ * matrix is not checked here (quaternionOfMatrix3 checks it).
+ */
+export function shepperdComponents(m: readonly number[]): [number, number, number, number] {
+  const [, m01, m02, m10, , m12, m20, m21] = m;
+  const squares = squaresOfMatrix3(m);
+  const largest = largestSquare(squares);
+  const r = Math.sqrt(squares[largest]); // 2|component|
+  const f = 0.5 / r;
+  if (largest === 0) return [0.5 * r, (m21 - m12) * f, (m02 - m20) * f, (m10 - m01) * f];
+  if (largest === 1) return [(m21 - m12) * f, 0.5 * r, (m01 + m10) * f, (m02 + m20) * f];
+  if (largest === 2) return [(m02 - m20) * f, (m01 + m10) * f, 0.5 * r, (m12 + m21) * f];
+  return [(m10 - m01) * f, (m02 + m20) * f, (m12 + m21) * f, 0.5 * r];
+}
+
+/**
+ * [4s², 4x², 4y², 4z²] of the unit quaternion of a rotation matrix, each read off the diagonal:
+ * 1 + r₀₀ + r₁₁ + r₂₂, 1 + r₀₀ − r₁₁ − r₂₂, 1 − r₀₀ + r₁₁ − r₂₂, 1 − r₀₀ − r₁₁ + r₂₂. They sum
+ * to 4, so the largest is at least 1. The matrix is not checked here.
+ */
+export function squaresOfMatrix3(m: readonly number[]): [number, number, number, number] {
+  const [m00, , , , m11, , , , m22] = m;
+  return [1 + m00 + m11 + m22, 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22];
+}
+
+/** Which of the four squares Shepperd's method takes the root of: the largest (the first of equals). */
+export function largestSquare(squares: readonly number[]): 0 | 1 | 2 | 3 {
+  let largest: 0 | 1 | 2 | 3 = 0;
+  for (const n of [1, 2, 3] as const) if (squares[n] > squares[largest]) largest = n;
+  return largest;
 }
 
 function checkRotation(m: readonly number[]): void {

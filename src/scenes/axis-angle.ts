@@ -25,19 +25,25 @@ export interface AxisAngleControls extends Field<AxisAngle> {}
 
 /**
  * The inputs for one rotation named `name` (e.g. "q₁"): a vector field for the axis (the zero
- * vector is refused beside the field) and an angle slider in whole degrees.
+ * vector is refused beside the field) and an angle slider in whole degrees. `labels` replaces
+ * "Axis of q₁" and "Angle of q₁" where the figure shows a single rotation.
  */
 export function axisAngleControls(options: {
   name: string;
+  labels?: { axis: string; angle: string };
   lang: Lang;
   value: AxisAngle;
   maxDeg: number;
   onChange: (rotation: AxisAngle) => void;
 }): AxisAngleControls {
   const words = WORDS[options.lang];
+  const labels = options.labels ?? {
+    axis: `${words.axis} ${options.name}`,
+    angle: `${words.angle} ${options.name}`,
+  };
   let current = options.value;
   const axisField = vectorField({
-    label: `${words.axis} ${options.name}`,
+    label: labels.axis,
     value: current.axis,
     lang: options.lang,
     nonZero: true,
@@ -47,7 +53,7 @@ export function axisAngleControls(options: {
     },
   });
   const angleField = slider({
-    label: `${words.angle} ${options.name}`,
+    label: labels.angle,
     min: -options.maxDeg,
     max: options.maxDeg,
     step: 1,

@@ -32,8 +32,7 @@ import { numberValues, type Prerendered, quaternionValues, showLiveFormula } fro
 import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
 import { Figure3D, figureButton } from "./three/figure";
-import { Arrow, Axes, Polyline, Trail } from "./three/helpers";
-import { Label } from "./three/labels";
+import { Arrow, Axes, AxisLine, Trail } from "./three/helpers";
 import { axisLegendItems } from "./three/legend";
 import "./composition.css";
 import { TEXT } from "./text/composition";
@@ -199,30 +198,7 @@ export function describeTiming(result: TimingResult, lang: Lang): string {
 const DRAWN_LENGTH = 1.15;
 /** The wrong order's arrow: grey, apart from the palette colours of the right answer. */
 const WRONG_COLOUR = "#7b848d";
-const AXIS_LENGTH = 1.75;
-
-/** A dashed line along a rotation axis through the origin, with a label at its positive end. */
-class AxisLine {
-  readonly line: Polyline;
-  readonly label: Label;
-  constructor(name: string, colour: string) {
-    this.line = new Polyline({ colour, dashed: true, opacity: 0.9 });
-    this.label = new Label(name, { colour, pixelHeight: 18 });
-  }
-  set(axis: Vec3): void {
-    const n = norm3(axis);
-    const u: Vec3 = [axis[0] / n, axis[1] / n, axis[2] / n];
-    this.line.setPoints([
-      [-AXIS_LENGTH * u[0], -AXIS_LENGTH * u[1], -AXIS_LENGTH * u[2]],
-      [AXIS_LENGTH * u[0], AXIS_LENGTH * u[1], AXIS_LENGTH * u[2]],
-    ]);
-    const at = AXIS_LENGTH + 0.2;
-    this.label.position.set(at * u[0], at * u[1], at * u[2]);
-  }
-  get objects(): [Polyline, Label] {
-    return [this.line, this.label];
-  }
-}
+const AXIS_LINE = { length: 1.75, labelGap: 0.2, opacity: 0.9 };
 
 /** Where a point moving along `points` is at fraction t (0..1), linearly between samples. */
 function along(points: readonly Vec3[], t: number): Vec3 {
@@ -292,9 +268,9 @@ export const compositionScene: SceneDefinition<CompositionState> = {
     const arcSecond = new Trail({ colour: PALETTE.second });
     const arcSingle = new Trail({ colour: PALETTE.result, radius: 0.028, opacity: 0.45 });
     const axisLines = [
-      new AxisLine("q₁", PALETTE.rotationAxis),
-      new AxisLine("q₂", PALETTE.rotationAxis),
-      new AxisLine("q₂q₁", PALETTE.result),
+      new AxisLine("q₁", { colour: PALETTE.rotationAxis, ...AXIS_LINE }),
+      new AxisLine("q₂", { colour: PALETTE.rotationAxis, ...AXIS_LINE }),
+      new AxisLine("q₂q₁", { colour: PALETTE.result, ...AXIS_LINE }),
     ] as const;
     view.add(new Axes({ length: 1.6 }), arcFirst, arcSecond, arcSingle);
     view.add(arrowP, arrowFirst, arrowStepwise, arrowSingle, arrowWrong);
@@ -505,8 +481,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       axisLines[0].set(state.q1.axis);
       axisLines[1].set(state.q2.axis);
       const combinedVisible = n.combined.angleDeg > 1e-9;
-      axisLines[2].line.visible = combinedVisible;
-      axisLines[2].label.visible = combinedVisible;
+      axisLines[2].visible = combinedVisible;
       if (combinedVisible) axisLines[2].set(n.combined.axis);
       figure.stopAnimation();
       progress = 1;

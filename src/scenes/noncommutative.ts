@@ -13,7 +13,7 @@ import type { Lang } from "../i18n/lang";
 import { type AxisAngle, degToRad, MAX_ANGLE_DEG, readAxisAngle } from "../input/domain";
 import { toQuaternion } from "../input/rotation";
 import { formatRounded } from "../math/notation";
-import { Quaternion, type Vec3 } from "../math/quaternion";
+import { Quaternion } from "../math/quaternion";
 import { norm3 } from "../math/vec3";
 import { el } from "../ui/dom";
 import { axisAngleControls, formatAxisAngle } from "./axis-angle";
@@ -25,8 +25,7 @@ import type { SceneDefinition } from "./scene";
 import { TEXT } from "./text/noncommutative";
 import { Airplane, airplaneLegendItems, airplaneLights } from "./three/airplane";
 import { buttonGroup, Figure3D, figureButton } from "./three/figure";
-import { Axes, Polyline } from "./three/helpers";
-import { Label } from "./three/labels";
+import { Axes, AxisLine } from "./three/helpers";
 import { axisLegendItems } from "./three/legend";
 import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./three/split-views";
 
@@ -121,28 +120,8 @@ function easeSteps(progress: number): number {
   return whole + f * f * (3 - 2 * f);
 }
 
-const AXIS_LENGTH = 1.85;
-
-/** A dashed line along a rotation axis through the origin, labelled with its quaternion. */
-class RotationAxis {
-  readonly line = new Polyline({ colour: PALETTE.rotationAxis, dashed: true, opacity: 0.85 });
-  readonly label: Label;
-  constructor(name: string) {
-    // A little smaller than the coordinate axes' labels, which a rotation about x, y or z sits beside.
-    this.label = new Label(name, { colour: PALETTE.rotationAxis, pixelHeight: 18 });
-  }
-  set(axis: Vec3): void {
-    const n = norm3(axis);
-    const u: Vec3 = [axis[0] / n, axis[1] / n, axis[2] / n];
-    this.line.setPoints([
-      [-AXIS_LENGTH * u[0], -AXIS_LENGTH * u[1], -AXIS_LENGTH * u[2]],
-      [AXIS_LENGTH * u[0], AXIS_LENGTH * u[1], AXIS_LENGTH * u[2]],
-    ]);
-    // Beyond the coordinate axes' own labels, which a rotation about x, y or z would cover.
-    const at = AXIS_LENGTH + 0.45;
-    this.label.position.set(at * u[0], at * u[1], at * u[2]);
-  }
-}
+/** Beyond the coordinate axes' own labels, which a rotation about x, y or z would cover. */
+const AXIS_LINE = { colour: PALETTE.rotationAxis, length: 1.85, labelGap: 0.45, opacity: 0.85 };
 
 export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
   id: "noncommutative",
@@ -186,8 +165,8 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
     const { view, readout } = figure;
     view.add(new Axes({ length: 1.6 }), airplaneLights(), ...airplanes);
     split.attach(view, figure.figure, [[airplanes[0]], [airplanes[1]]]);
-    const axisLines = [new RotationAxis("q₁"), new RotationAxis("q₂")] as const;
-    for (const axis of axisLines) view.add(axis.line, axis.label);
+    const axisLines = [new AxisLine("q₁", AXIS_LINE), new AxisLine("q₂", AXIS_LINE)] as const;
+    for (const axis of axisLines) view.add(...axis.objects);
 
     // ------------------------------------------------------------------ controls
     const changed = (): void => {

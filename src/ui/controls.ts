@@ -19,7 +19,7 @@ export interface Field<T> {
   set(value: T): void;
 }
 
-interface FieldOptions<T> {
+export interface FieldOptions<T> {
   label: string;
   value: T;
   lang: Lang;
@@ -27,7 +27,7 @@ interface FieldOptions<T> {
 }
 
 /** Wires a text input to a reader that throws on bad text; shows the error beside the field. */
-function validatedInput<T>(
+export function validatedInput<T>(
   input: HTMLInputElement,
   message: HTMLElement,
   read: () => T,
@@ -58,8 +58,10 @@ function validatedInput<T>(
   return clear;
 }
 
-/** A text field for a quaternion in the lecture's notation. */
-export function quaternionField(options: FieldOptions<Quaternion>): Field<Quaternion> {
+/** A text field for a quaternion in the lecture's notation; `nonZero` refuses the zero quaternion (a rotation). */
+export function quaternionField(
+  options: FieldOptions<Quaternion> & { nonZero?: boolean },
+): Field<Quaternion> {
   const id = uniqueId("q");
   const input = el("input", {
     id,
@@ -72,7 +74,14 @@ export function quaternionField(options: FieldOptions<Quaternion>): Field<Quater
   input.value = options.value.toString();
   const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
   message.hidden = true;
-  const clear = validatedInput(input, message, () => Quaternion.parse(input.value), options);
+  const read = (): Quaternion => {
+    const q = Quaternion.parse(input.value);
+    if (options.nonZero && q.norm() === 0) {
+      throw new QuaternionError("zero-quaternion", "rotation", "The zero quaternion is no rotation");
+    }
+    return q;
+  };
+  const clear = validatedInput(input, message, read, options);
   const element = el("div", { class: "field" }, el("label", { for: id }, options.label), input, message);
   return {
     element,

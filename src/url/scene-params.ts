@@ -20,9 +20,11 @@ import type { Bilingual, Lang } from "../i18n/lang";
 import type { AxisAngle } from "../input/domain";
 import { ANGLE_DIGITS, MAX_ANGLE_DEG, MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
 import { QuaternionError } from "../math/errors";
-import { formatComponents, parseComponents, roundedNumber } from "../math/notation";
+import { EULER_ORDERS, type EulerOrder } from "../math/euler";
+import { type Components, formatComponents, parseComponents, roundedNumber } from "../math/notation";
 import type { Vec3 } from "../math/vec3";
 import type { CompositionState } from "../scenes/composition";
+import type { ConvertState } from "../scenes/convert";
 import type { MatrixState } from "../scenes/matrix";
 import type { NoncommutativeState } from "../scenes/noncommutative";
 import type { ProductState } from "../scenes/product";
@@ -42,6 +44,7 @@ export interface SceneStates {
   noncommutative: NoncommutativeState;
   composition: CompositionState;
   slerp: SlerpState;
+  convert: ConvertState;
 }
 
 export interface ParamsResult<S> {
@@ -202,6 +205,28 @@ function numberIn(min: number, max: number, digits?: number): Reader<number> {
   };
 }
 
+/**
+ * A rotation as a quaternion in the lecture's notation, of any non-zero length (the figure
+ * normalises it): `q=[0.5,0.5i+0.5j+0.5k]`.
+ */
+const rotationQuaternion: Reader<Components> = (text, lang) => {
+  const [s, x, y, z] = parseComponents(quaternionText(text, lang));
+  if (s === 0 && x === 0 && y === 0 && z === 0) {
+    throw new ParamError(describeError(new QuaternionError("zero-quaternion", "rotation", "zero"), lang));
+  }
+  return [s, x, y, z];
+};
+
+const eulerOrder: Reader<EulerOrder> = (text, lang) => {
+  const order = text.trim().toUpperCase();
+  if ((EULER_ORDERS as readonly string[]).includes(order)) return order as EulerOrder;
+  return message(
+    lang,
+    `oczekiwano jednej z kolejności ${EULER_ORDERS.join(", ")}`,
+    `expected one of the orders ${EULER_ORDERS.join(", ")}`,
+  );
+};
+
 const flag: Reader<boolean> = (text, lang) => {
   if (text === "1" || text === "true") return true;
   if (text === "0" || text === "false") return false;
@@ -217,6 +242,8 @@ const unit: Reader<Unit> = (text, lang) => {
 const list: Writer<readonly number[]> = (value) => value.map((n) => roundedNumber(n, 6)).join(",");
 const plain: Writer<string | number | boolean> = (value) =>
   typeof value === "boolean" ? (value ? "1" : "0") : String(value);
+const writeComponents: Writer<Components> = ([s, x, y, z]) =>
+  formatComponents(...([s, x, y, z].map((n) => Number(roundedNumber(n, 6))) as Components));
 const writeRotation: Writer<AxisAngle> = (r) => list([...r.axis, r.angleDeg]);
 
 /** The parameter builder for a scene whose state is S: `param(name, key, read, write)`. */
@@ -237,6 +264,7 @@ const matrix = paramsOf<MatrixState>();
 const noncommutative = paramsOf<NoncommutativeState>();
 const composition = paramsOf<CompositionState>();
 const slerp = paramsOf<SlerpState>();
+const convert = paramsOf<ConvertState>();
 
 export const SCENE_PARAMS: { readonly [Id in SceneId]: readonly AnyParam<SceneStates[Id]>[] } = {
   units: [units("a", "a", unit, plain), units("b", "b", unit, plain)],
@@ -272,6 +300,10 @@ export const SCENE_PARAMS: { readonly [Id in SceneId]: readonly AnyParam<SceneSt
     slerp("q2", "qb", rotation(MAX_ANGLE_DEG), writeRotation),
     slerp("t", "t", numberIn(0, 1, 2), plain),
     slerp("negate", "negateB", flag, plain),
+  ],
+  convert: [
+    convert("q", "q", rotationQuaternion, writeComponents),
+    convert("order", "order", eulerOrder, plain),
   ],
 };
 

@@ -325,6 +325,22 @@ export const en = {
           "A cheaper approximation, normalised linear interpolation ($(1 - t)\\,q_a + t\\,q_b$ divided by its norm), follows the same path but not at a constant speed; for keyframes close together the difference is small.",
       },
     },
+    forms: {
+      title: "One rotation, four forms",
+      paragraphs: {
+        intro:
+          "This section also goes beyond the lecture. A rotation can be written in four forms: an axis and an angle, a unit quaternion, a $3 \\times 3$ rotation matrix and three Euler angles. Engines and file formats each use one or more of them, so programmers convert between them all the time. From axis and angle to the quaternion is the lecture's $q = [\\cos\\tfrac12\\theta, \\sin\\tfrac12\\theta\\,\\hat{\\mathbf{v}}]$, and from the quaternion to the matrix is its matrix $R$.",
+        back: "The way back, from $R$ to $q$, reads the quaternion off the diagonal of $R$. Adding and subtracting the diagonal entries gives four times the square of each component:",
+        largest:
+          "The four add up to 4, so the largest is at least 1. Take the square root of the largest; the other three components are sums or differences of the entries off the diagonal, divided by 4 times it. When the largest is $4s^2$:",
+        why: "Why the largest? Near a half turn $s = \\cos\\tfrac12\\theta$ is close to 0, and dividing by a number close to 0 magnifies its rounding errors: the formula above loses every digit at 180°. Dividing by the largest of the four, which is never below 1, keeps them. This is Shepperd's method (1978). It gives $q$ or $-q$, the same rotation; the usual choice is $s \\ge 0$.",
+        euler:
+          "Euler angles write the same rotation as three turns about coordinate axes, in an order named by letters. In three.js's naming the order ZYX is the matrix $R_z(\\alpha)R_y(\\beta)R_x(\\gamma)$. Read from the left, it turns by $\\alpha$ about $z$ (yaw), then by $\\beta$ about the new $y$ (pitch), then by $\\gamma$ about the newest $x$ (roll): *intrinsic* turns, each about the axes as the turn before left them. Read from the right, the same product turns about the fixed axes $x$, then $y$, then $z$: *extrinsic* turns, in the opposite order. For the figures' world, with $z$ up, ZYX is the natural order. Its quaternion is the product of the three turns' quaternions, in the same order:",
+        lock: "When the middle angle is $\\pm 90^\\circ$, the first and third axes coincide, so only the sum or the difference of the first and third angles matters: one degree of freedom is lost. This is **gimbal lock**. Converting back then has no single answer, and by convention the third angle is set to 0. Quaternions have no such point, which is why engines store orientations as quaternions and offer Euler angles only for editing.",
+        engines:
+          "Engines also differ in how they write a quaternion and which way their world faces. three.js, gl-matrix and glTF put the scalar last, $[x, y, z, w]$; the constructors of GLM and Eigen take $w$ first. glTF and Unity fix $y$ as up, and Unity's world is left-handed. The figure writes the rotation out for each of them, converted wherever its world differs from this site's right-handed world with $z$ up.",
+      },
+    },
   },
   figures: {
     units: {
@@ -366,6 +382,11 @@ export const en = {
       title: "Slerp and the double cover",
       caption:
         "Pick two orientations and move $t$ from 0 to 1 to watch the turn at constant speed. Flip the sign of $q_b$: the rotation stays the same, but without the shorter-arc rule the path would go the long way round.",
+    },
+    convert: {
+      title: "One rotation, four forms",
+      caption:
+        "Edit any form, axis and angle, quaternion, matrix or Euler angles, and watch the other three follow. Set the middle Euler angle to 90° for gimbal lock, type a matrix that is not a rotation, and copy the rotation for your engine.",
     },
   },
 } satisfies LessonText;

@@ -277,6 +277,22 @@ export const pl = {
           "Tańsze przybliżenie, znormalizowana interpolacja liniowa ($(1 - t)\\,q_a + t\\,q_b$ podzielone przez normę), idzie tą samą drogą, ale nie ze stałą prędkością; dla bliskich klatek kluczowych różnica jest niewielka.",
       },
     },
+    forms: {
+      title: "Jeden obrót, cztery postacie",
+      paragraphs: {
+        intro:
+          "Także ta sekcja wykracza poza wykład. Obrót można zapisać w czterech postaciach: jako oś i kąt, kwaternion jednostkowy, macierz obrotu $3 \\times 3$ i trzy kąty Eulera. Silniki i formaty plików używają jednej lub kilku z nich, więc programista ciągle przelicza jedną na drugą. Od osi i kąta do kwaternionu prowadzi wzór z wykładu $q = [\\cos\\tfrac12\\theta, \\sin\\tfrac12\\theta\\,\\hat{\\mathbf{v}}]$, a od kwaternionu do macierzy jego macierz $R$.",
+        back: "Droga powrotna, od $R$ do $q$, odczytuje kwaternion z przekątnej $R$. Dodając i odejmując wyrazy przekątnej, dostajemy czterokrotność kwadratu każdej składowej:",
+        largest:
+          "Te cztery liczby sumują się do 4, więc największa wynosi co najmniej 1. Bierzemy pierwiastek z największej; pozostałe trzy składowe to sumy lub różnice wyrazów spoza przekątnej podzielone przez jej czterokrotność. Gdy największa jest $4s^2$:",
+        why: "Dlaczego największa? W pobliżu obrotu o pół pełnego kąta $s = \\cos\\tfrac12\\theta$ jest bliskie 0, a dzielenie przez liczbę bliską 0 powiększa jej błędy zaokrągleń: powyższy wzór przy 180° gubi wszystkie cyfry. Dzielenie przez największą z czterech, nigdy mniejszą niż 1, je zachowuje. To metoda Shepperda (1978). Daje $q$ albo $-q$, czyli ten sam obrót; zwykle wybiera się $s \\ge 0$.",
+        euler:
+          "Kąty Eulera zapisują ten sam obrót jako trzy obroty wokół osi układu, w kolejności oznaczonej literami. W nazewnictwie three.js kolejność ZYX to macierz $R_z(\\alpha)R_y(\\beta)R_x(\\gamma)$. Czytana od lewej obraca o $\\alpha$ wokół $z$ (odchylenie), potem o $\\beta$ wokół nowej osi $y$ (pochylenie), potem o $\\gamma$ wokół najnowszej osi $x$ (przechylenie): to obroty *wewnętrzne*, każdy wokół osi ustawionych przez poprzedni. Czytany od prawej ten sam iloczyn obraca wokół nieruchomych osi $x$, potem $y$, potem $z$: to obroty *zewnętrzne*, w odwrotnej kolejności. W świecie ilustracji, z osią $z$ w górę, ZYX jest kolejnością naturalną. Jej kwaternion to iloczyn kwaternionów trzech obrotów, w tej samej kolejności:",
+        lock: "Gdy środkowy kąt wynosi $\\pm 90^\\circ$, pierwsza i trzecia oś pokrywają się, więc liczy się tylko suma albo różnica pierwszego i trzeciego kąta: jeden stopień swobody przepada. To **blokada przegubu** (ang. *gimbal lock*). Przeliczenie z powrotem nie ma wtedy jednej odpowiedzi i umownie trzeci kąt ustawia się na 0. Kwaterniony nie mają takiego punktu, dlatego silniki przechowują orientacje jako kwaterniony, a kąty Eulera udostępniają tylko do edycji.",
+        engines:
+          "Silniki różnią się też tym, jak zapisują kwaternion i jak ustawiony jest ich świat. three.js, gl-matrix i glTF stawiają skalar na końcu, $[x, y, z, w]$; konstruktory GLM i Eigen przyjmują najpierw $w$. glTF i Unity ustalają oś $y$ w górę, a świat Unity jest lewoskrętny. Ilustracja zapisuje obrót dla każdego z nich, przeliczony tam, gdzie jego świat różni się od prawoskrętnego świata tej strony z osią $z$ w górę.",
+      },
+    },
   },
   figures: {
     units: {
@@ -318,6 +334,11 @@ export const pl = {
       title: "Slerp i podwójne pokrycie",
       caption:
         "Wybierz dwie orientacje i przesuwaj $t$ od 0 do 1, aby zobaczyć obrót ze stałą prędkością. Zmień znak $q_b$: obrót się nie zmienia, ale bez reguły krótszego łuku droga wiodłaby dłuższą stroną.",
+    },
+    convert: {
+      title: "Jeden obrót, cztery postacie",
+      caption:
+        "Zmień dowolną postać: oś i kąt, kwaternion, macierz albo kąty Eulera, i zobacz, jak pozostałe trzy nadążają. Ustaw środkowy kąt Eulera na 90°, aby zobaczyć blokadę przegubu, wpisz macierz, która nie jest obrotem, i skopiuj obrót do swojego silnika.",
     },
   },
 } satisfies LessonText;

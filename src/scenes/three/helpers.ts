@@ -626,3 +626,42 @@ export function circleAbout(axis: Vec3, p: Vec3, count = 96): Vec3[] {
   }
   return points;
 }
+
+/**
+ * A dashed line along a rotation axis through the origin, from −length·v̂ to length·v̂, named
+ * just beyond its far end (`labelGap` further out, clear of the coordinate axes' own labels).
+ */
+export class AxisLine {
+  readonly line: Polyline;
+  readonly label: Label;
+  constructor(
+    name: string,
+    private readonly options: { colour: string; length: number; labelGap: number; opacity: number },
+  ) {
+    this.line = new Polyline({ colour: options.colour, dashed: true, opacity: options.opacity });
+    // A little smaller than the coordinate axes' labels, which an axis along x, y or z sits beside.
+    this.label = new Label(name, { colour: options.colour, pixelHeight: 18 });
+  }
+
+  /** Points the line along `axis` (any non-zero length). */
+  set(axis: Vec3): void {
+    const n = Math.hypot(axis[0], axis[1], axis[2]);
+    const u: Vec3 = [axis[0] / n, axis[1] / n, axis[2] / n];
+    const { length, labelGap } = this.options;
+    this.line.setPoints([
+      [-length * u[0], -length * u[1], -length * u[2]],
+      [length * u[0], length * u[1], length * u[2]],
+    ]);
+    const at = length + labelGap;
+    this.label.position.set(at * u[0], at * u[1], at * u[2]);
+  }
+
+  set visible(visible: boolean) {
+    this.line.visible = visible;
+    this.label.visible = visible;
+  }
+
+  get objects(): [Polyline, Label] {
+    return [this.line, this.label];
+  }
+}

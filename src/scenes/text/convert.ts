@@ -1,0 +1,241 @@
+/** The words of the convert figure (src/scenes/convert.ts), in each language. */
+import type { Bilingual } from "../../i18n/lang";
+import type { Engine } from "../../math/engines";
+
+/** One row of the table of engine conventions. */
+export interface EngineConventions {
+  /** How the constructor or the array takes the components. */
+  order: string;
+  /** Handedness and up axis. */
+  world: string;
+  /** What the library's product of two quaternions means. */
+  product: string;
+  /** How "first q₁, then q₂" is written. */
+  sequence: string;
+}
+
+export interface Text {
+  canvasLabel: string;
+  legendAxis: string;
+  formsHeading: string;
+  axisAngle: string;
+  axis: string;
+  angle: string;
+  quaternionForm: string;
+  quaternion: string;
+  matrix: string;
+  euler: string;
+  /** The label of the n-th Euler angle, about the axis `axis` (a letter). */
+  eulerAngle(n: number, axis: string): string;
+  normalised(norm: string): string;
+  /** Shown when the middle Euler angle is ±90°: which turns now do the same thing. */
+  locked(order: string, first: string, third: string, sign: "+" | "-"): string;
+  numbersHeading: string;
+  squaresIntro: string;
+  /** Why the largest square is the one to take the root of; `name` is s, x, y or z. */
+  largest(name: string, value: string): string;
+  signNote: string;
+  sentence(angle: string, axis: string, q: string, order: string, euler: string): string;
+  copyHeading: string;
+  copyIntro: string;
+  copy: string;
+  copyFor(engine: string): string;
+  copied(engine: string): string;
+  copyFailed: string;
+  engineNotes: Record<Engine, string>;
+  conventionsHeading: string;
+  conventionsColumns: [string, string, string, string, string];
+  conventions: Record<Engine, EngineConventions>;
+}
+
+/** Names of the engines as their users write them; the same in both languages. */
+export const ENGINE_NAMES: Record<Engine, string> = {
+  three: "three.js",
+  "gl-matrix": "gl-matrix",
+  gltf: "glTF",
+  glm: "GLM",
+  eigen: "Eigen",
+  unity: "Unity",
+  css: "CSS",
+};
+
+const GREEK = ["α", "β", "γ"] as const;
+
+export const TEXT: Bilingual<Text> = {
+  en: {
+    canvasLabel:
+      "3D view: the airplane turned by the rotation, its axis drawn dashed through the origin. The same rotation is written below in four forms.",
+    legendAxis: "the rotation axis v̂ (dashed)",
+    formsHeading: "One rotation, four forms",
+    axisAngle: "Axis and angle",
+    axis: "Axis v̂",
+    angle: "Angle θ",
+    quaternionForm: "Quaternion",
+    quaternion: "q, normalised",
+    matrix: "Rotation matrix R",
+    euler: "Euler angles",
+    eulerAngle: (n, axis) => `${GREEK[n]} about ${axis} (°)`,
+    normalised: (norm) => `|q| was ${norm}: the figure uses q/|q|, the same rotation.`,
+    locked: (order, first, third, sign) =>
+      `Gimbal lock: the middle angle is ±90°, so in the order ${order} the turns about ${first} and ${third} are now turns about the same axis. Only ${sign === "+" ? "their sum" : "their difference"} matters; one degree of freedom is lost, so the third angle is set to 0.`,
+    numbersHeading: "From the matrix back to the quaternion",
+    squaresIntro:
+      "Each of 4s², 4x², 4y², 4z² is 1 plus a signed sum of the diagonal of R. They add up to 4, so the largest is at least 1:",
+    largest: (name, value) =>
+      `The largest is 4${name}² = ${value}: its root is taken, and the other three components come from sums and differences of the off-diagonal entries divided by 4${name}. Dividing by the largest keeps every digit; the trace alone (4s² = 1 + r₁₁ + r₂₂ + r₃₃) gives s → 0 near 180°, and dividing by it loses them all.`,
+    signNote: "q and −q are the same rotation (the double cover); the result is given with s ≥ 0.",
+    sentence: (angle, axis, q, order, euler) =>
+      `A rotation by ${angle}° about ${axis}: q = ${q}; Euler angles in the order ${order}: ${euler}.`,
+    copyHeading: "Copy for your engine",
+    copyIntro:
+      "This site's world is right-handed with z up. Each line builds this rotation in a library or format, converted where it fixes another world:",
+    copy: "Copy",
+    copyFor: (engine) => `Copy the line for ${engine}`,
+    copied: (engine) => `Copied the line for ${engine}.`,
+    copyFailed: "The browser did not allow copying: the line is selected, press Ctrl+C (⌘C on a Mac).",
+    engineNotes: {
+      three: "three.js fixes no up axis; this site's figures are three.js with camera.up = (0, 0, 1).",
+      "gl-matrix": "The same numbers, in gl-matrix's order [x, y, z, w].",
+      gltf: "glTF is right-handed with +y up: this site's (x, y, z) is glTF's (x, z, −y).",
+      glm: "GLM's constructor takes w first.",
+      eigen: "Eigen's constructor takes w first (it stores x, y, z, w).",
+      unity:
+        "Unity is left-handed with +y up: this site's (x, y, z) is Unity's (x, z, y). That swap is a mirror, and a mirror turns every rotation the other way, so x, y and z also change sign.",
+      css: "CSS's axes: x right, y down, z toward you. With y down, a positive angle about z turns clockwise on screen.",
+    },
+    conventionsHeading: "Conventions of the engines",
+    conventionsColumns: ["Library", "Components", "World", "a·b", "First q₁, then q₂"],
+    conventions: {
+      three: {
+        order: "new Quaternion(x, y, z, w)",
+        world: "right-handed, y up by default",
+        product: "a.multiply(b) is the Hamilton product ab",
+        sequence: "q2.clone().multiply(q1)",
+      },
+      "gl-matrix": {
+        order: "[x, y, z, w]",
+        world: "right-handed, no fixed up",
+        product: "quat.multiply(out, a, b) is ab",
+        sequence: "quat.multiply(out, q2, q1)",
+      },
+      gltf: {
+        order: '"rotation": [x, y, z, w]',
+        world: "right-handed, +y up, +z forward",
+        product: "— (a file format)",
+        sequence: "a parent node's rotation applies after its child's: parent q₂, child q₁",
+      },
+      glm: {
+        order: "glm::quat(w, x, y, z)",
+        world: "right-handed by default",
+        product: "a * b is ab",
+        sequence: "q2 * q1",
+      },
+      eigen: {
+        order: "Quaterniond(w, x, y, z); coeffs() is x, y, z, w",
+        world: "right-handed",
+        product: "a * b is ab",
+        sequence: "q2 * q1",
+      },
+      unity: {
+        order: "new Quaternion(x, y, z, w)",
+        world: "left-handed, +y up, +z forward",
+        product: "a * b: b first, then a (in the world frame)",
+        sequence: "q2 * q1",
+      },
+      css: {
+        order: "rotate3d(x, y, z, angle): an axis and an angle",
+        world: "x right, y down, z toward the viewer",
+        product: "transform: A B applies B first, then A",
+        sequence: "transform: rotate3d(q₂) rotate3d(q₁)",
+      },
+    },
+  },
+  pl: {
+    canvasLabel:
+      "Widok 3D: samolot obrócony przez obrót, z osią obrotu narysowaną linią przerywaną przez początek układu. Ten sam obrót jest zapisany poniżej w czterech postaciach.",
+    legendAxis: "oś obrotu v̂ (przerywana)",
+    formsHeading: "Jeden obrót, cztery postacie",
+    axisAngle: "Oś i kąt",
+    axis: "Oś v̂",
+    angle: "Kąt θ",
+    quaternionForm: "Kwaternion",
+    quaternion: "q, znormalizowany",
+    matrix: "Macierz obrotu R",
+    euler: "Kąty Eulera",
+    eulerAngle: (n, axis) => `${GREEK[n]} wokół ${axis} (°)`,
+    normalised: (norm) => `|q| wynosiło ${norm}: ilustracja używa q/|q|, to ten sam obrót.`,
+    locked: (order, first, third, sign) =>
+      `Blokada przegubu (gimbal lock): środkowy kąt wynosi ±90°, więc w kolejności ${order} obroty wokół ${first} i wokół ${third} są teraz obrotami wokół tej samej osi. Liczy się tylko ${sign === "+" ? "ich suma" : "ich różnica"}; jeden stopień swobody przepadł, dlatego trzeci kąt ustawiono na 0.`,
+    numbersHeading: "Z macierzy z powrotem do kwaternionu",
+    squaresIntro:
+      "Każda z liczb 4s², 4x², 4y², 4z² to 1 plus suma wyrazów przekątnej R ze znakami. Razem dają 4, więc największa wynosi co najmniej 1:",
+    largest: (name, value) =>
+      `Największa jest 4${name}² = ${value}: z niej bierzemy pierwiastek, a pozostałe trzy składowe to sumy i różnice wyrazów spoza przekątnej podzielone przez 4${name}. Dzielenie przez największą zachowuje wszystkie cyfry; sam ślad (4s² = 1 + r₁₁ + r₂₂ + r₃₃) daje s → 0 w pobliżu 180°, a dzielenie przez taką liczbę gubi je wszystkie.`,
+    signNote: "q i −q to ten sam obrót (podwójne pokrycie); wynik podajemy z s ≥ 0.",
+    sentence: (angle, axis, q, order, euler) =>
+      `Obrót o ${angle}° wokół osi ${axis}: q = ${q}; kąty Eulera w kolejności ${order}: ${euler}.`,
+    copyHeading: "Skopiuj do swojego silnika",
+    copyIntro:
+      "Świat tej strony jest prawoskrętny, z osią z w górę. Każdy wiersz tworzy ten obrót w bibliotece lub formacie, przeliczony tam, gdzie obowiązuje inny świat:",
+    copy: "Kopiuj",
+    copyFor: (engine) => `Skopiuj wiersz dla ${engine}`,
+    copied: (engine) => `Skopiowano wiersz dla ${engine}.`,
+    copyFailed: "Przeglądarka nie pozwoliła skopiować: wiersz jest zaznaczony, naciśnij Ctrl+C (⌘C na Macu).",
+    engineNotes: {
+      three: "three.js nie ustala osi w górę; ilustracje tej strony to three.js z camera.up = (0, 0, 1).",
+      "gl-matrix": "Te same liczby, w kolejności gl-matrix [x, y, z, w].",
+      gltf: "glTF jest prawoskrętny, z osią +y w górę: (x, y, z) tej strony to (x, z, −y) w glTF.",
+      glm: "Konstruktor GLM przyjmuje najpierw w.",
+      eigen: "Konstruktor Eigen przyjmuje najpierw w (przechowuje x, y, z, w).",
+      unity:
+        "Unity jest lewoskrętne, z osią +y w górę: (x, y, z) tej strony to (x, z, y) w Unity. Taka zamiana to odbicie lustrzane, a odbicie odwraca kierunek każdego obrotu, więc x, y i z zmieniają też znak.",
+      css: "Osie CSS: x w prawo, y w dół, z w stronę patrzącego. Ponieważ y wskazuje w dół, dodatni kąt wokół z obraca na ekranie zgodnie z ruchem wskazówek zegara.",
+    },
+    conventionsHeading: "Konwencje silników",
+    conventionsColumns: ["Biblioteka", "Składowe", "Świat", "a·b", "Najpierw q₁, potem q₂"],
+    conventions: {
+      three: {
+        order: "new Quaternion(x, y, z, w)",
+        world: "prawoskrętny, domyślnie y w górę",
+        product: "a.multiply(b) to iloczyn Hamiltona ab",
+        sequence: "q2.clone().multiply(q1)",
+      },
+      "gl-matrix": {
+        order: "[x, y, z, w]",
+        world: "prawoskrętny, bez ustalonej osi w górę",
+        product: "quat.multiply(out, a, b) to ab",
+        sequence: "quat.multiply(out, q2, q1)",
+      },
+      gltf: {
+        order: '"rotation": [x, y, z, w]',
+        world: "prawoskrętny, +y w górę, +z do przodu",
+        product: "— (format pliku)",
+        sequence: "obrót węzła nadrzędnego działa po obrocie podrzędnego: nadrzędny q₂, podrzędny q₁",
+      },
+      glm: {
+        order: "glm::quat(w, x, y, z)",
+        world: "domyślnie prawoskrętny",
+        product: "a * b to ab",
+        sequence: "q2 * q1",
+      },
+      eigen: {
+        order: "Quaterniond(w, x, y, z); coeffs() to x, y, z, w",
+        world: "prawoskrętny",
+        product: "a * b to ab",
+        sequence: "q2 * q1",
+      },
+      unity: {
+        order: "new Quaternion(x, y, z, w)",
+        world: "lewoskrętny, +y w górę, +z do przodu",
+        product: "a * b: najpierw b, potem a (w układzie świata)",
+        sequence: "q2 * q1",
+      },
+      css: {
+        order: "rotate3d(x, y, z, kąt): oś i kąt",
+        world: "x w prawo, y w dół, z w stronę patrzącego",
+        product: "transform: A B stosuje najpierw B, potem A",
+        sequence: "transform: rotate3d(q₂) rotate3d(q₁)",
+      },
+    },
+  },
+};

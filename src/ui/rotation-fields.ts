@@ -1,0 +1,155 @@
+/**
+ * The fields of a rotation in the forms that have more than one number: a 3×3 rotation matrix
+ * and three Euler angles in a chosen order. Kept apart from ./controls.ts so that only the
+ * figures that convert between forms load them.
+ *
+ * Like every field (see ./controls.ts), they read only `.value`, show a message in the page's
+ * language beside the field when the input is not a rotation, and report only valid values.
+ */
+import type { Bilingual } from "../i18n/lang";
+import { MAX_ANGLE_DEG, MAX_COMPONENT } from "../input/domain";
+import { EULER_ORDERS, type EulerOrder, Quaternion, QuaternionError, type Vec3 } from "../math/quaternion";
+import { type Field, type FieldOptions, validatedInput } from "./controls";
+import { el, uniqueId } from "./dom";
+
+/** Digits a matrix entry is shown with: six, which the module's orthonormality check accepts. */
+const MATRIX_DIGITS = 6;
+
+const WORDS: Bilingual<{ entry: (row: number, column: number) => string; order: string }> = {
+  pl: { entry: (row, column) => `wiersz ${row}, kolumna ${column}`, order: "Kolejność osi" },
+  en: { entry: (row, column) => `row ${row}, column ${column}`, order: "Order of axes" },
+};
+
+function readNumber(input: HTMLInputElement, detail: string, limit: number): number {
+  // A number input's value is "" both for an empty field and for text the browser cannot read.
+  if (input.value.trim() === "") throw new QuaternionError("non-finite", "empty", `${detail} is empty`);
+  const n = Number(input.value);
+  if (!Number.isFinite(n) || Math.abs(n) > limit) {
+    throw new QuaternionError("non-finite", "too-large", `${detail} must be a finite number`);
+  }
+  return n;
+}
+
+/**
+ * Nine number inputs, row by row, for a 3×3 rotation matrix (row-major, R·p = q p q⁻¹). Reports
+ * the rotation's quaternion once all nine make a rotation; a matrix that is not orthonormal,
+ * or a reflection, gets the module's message for it.
+ */
+export function matrixField(options: FieldOptions<Quaternion>): Field<Quaternion> {
+  const id = uniqueId("m");
+  const words = WORDS[options.lang];
+  const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
+  message.hidden = true;
+  const inputs = Array.from({ length: 9 }, (_, n) =>
+    el("input", {
+      id: `${id}-${n}`,
+      type: "number",
+      step: "0.1",
+      inputmode: "decimal",
+      "aria-label": `${options.label}: ${words.entry(Math.floor(n / 3) + 1, (n % 3) + 1)}`,
+      "aria-describedby": `${id}-error`,
+    }),
+  );
+  const read = (): Quaternion =>
+    Quaternion.fromMatrix3(
+      inputs.map((input, n) => readNumber(input, `matrix entry ${n + 1}`, MAX_COMPONENT)),
+    );
+  const clears = inputs.map((input) => validatedInput(input, message, read, options));
+  const show = (q: Quaternion): void => {
+    q.toMatrix3().forEach((entry, n) => {
+      inputs[n].value = String(Number(entry.toFixed(MATRIX_DIGITS)) || 0);
+    });
+  };
+  show(options.value);
+  const element = el(
+    "fieldset",
+    { class: "field matrix-field" },
+    el("legend", {}, options.label),
+    el("div", { class: "matrix-grid" }, ...inputs),
+    message,
+  );
+  return {
+    element,
+    set(value) {
+      show(value);
+      for (const clear of clears) clear();
+    },
+  };
+}
+
+export interface EulerAngles {
+  /** Degrees, in the order of the letters of `order`. */
+  readonly anglesDeg: Vec3;
+  readonly order: EulerOrder;
+}
+
+/**
+ * The order as a choice of the six, and an angle in degrees for each of its letters. Valid
+ * angles go to `onValid`; a new order goes to `onOrder` alone, and the figure decides what it
+ * means (the convert figure keeps the rotation and shows its angles in the new order).
+ */
+export function eulerField(
+  options: FieldOptions<EulerAngles> & {
+    angleLabel: (n: number, axis: string) => string;
+    onOrder: (order: EulerOrder) => void;
+  },
+): Field<EulerAngles> {
+  const id = uniqueId("e");
+  const words = WORDS[options.lang];
+  let order = options.value.order;
+  const select = el("select", { id: `${id}-order` });
+  for (const o of EULER_ORDERS) select.append(el("option", { value: o }, o));
+  select.value = order;
+  const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
+  message.hidden = true;
+  const inputs = [0, 1, 2].map((n) =>
+    el("input", {
+      id: `${id}-${n}`,
+      type: "number",
+      step: "1",
+      inputmode: "decimal",
+      "aria-describedby": `${id}-error`,
+    }),
+  );
+  const labels = inputs.map((_input) => el("span", {}));
+  const showLabels = (): void => {
+    labels.forEach((label, n) => {
+      label.textContent = options.angleLabel(n, order[n]);
+    });
+  };
+  const read = (): EulerAngles => {
+    const values = inputs.map((input, n) => readNumber(input, `angle ${n + 1}`, MAX_ANGLE_DEG));
+    return { anglesDeg: [values[0], values[1], values[2]], order };
+  };
+  const clears = inputs.map((input) => validatedInput(input, message, read, options));
+  const show = (value: EulerAngles): void => {
+    order = value.order;
+    select.value = order;
+    showLabels();
+    value.anglesDeg.forEach((angle, n) => {
+      inputs[n].value = String(angle);
+    });
+  };
+  show(options.value);
+  select.addEventListener("change", () => {
+    order = select.value as EulerOrder;
+    showLabels();
+    for (const clear of clears) clear();
+    options.onOrder(order);
+  });
+  const element = el(
+    "fieldset",
+    { class: "field euler-field" },
+    el("legend", {}, options.label),
+    el("label", { for: select.id, class: "euler-order" }, el("span", {}, words.order), select),
+    ...inputs.map((input, n) => el("label", { for: input.id, class: "euler-angle" }, labels[n], input)),
+    message,
+  );
+  return {
+    element,
+    set(value) {
+      show(value);
+      for (const clear of clears) clear();
+    },
+  };
+}
