@@ -9,13 +9,14 @@
  * a table of their conventions. Every number comes from the quaternion module.
  */
 import type { Lang } from "../i18n/lang";
-import { ANGLE_DIGITS, type AxisAngle, degToRad, radToDeg, roundTo } from "../input/domain";
+import { ANGLE_DIGITS, type AxisAngle, degToRad, radToDeg, roundTo, VECTOR_DIGITS } from "../input/domain";
 import { ENGINES, type Engine, engineLine } from "../math/engines";
 import { type Components, formatRounded, formatVector, roundedNumber } from "../math/notation";
 import { EULER_ORDERS, type EulerOrder, Quaternion, type Vec3 } from "../math/quaternion";
 import { largestSquare, shepperdComponents, squaresOfMatrix3 } from "../math/rotation-matrix";
 import { quaternionField } from "../ui/controls";
 import { button, el } from "../ui/dom";
+import { mathBoxes } from "../ui/math-boxes";
 import { eulerField, matrixField } from "../ui/rotation-fields";
 import { axisAngleControls } from "./axis-angle";
 import type CONVERT_FORMULAS from "./formulas/convert";
@@ -259,9 +260,13 @@ export const convertScene: SceneDefinition<ConvertState> = {
     // ------------------------------------------------------------------ copy for engines
     const copyStatus = el("p", { class: "fig-small cv-copy-status", role: "status" });
     const lines = new Map<Engine, HTMLElement>();
+    // A long line scrolls sideways on a phone, and is then a tab stop (the formulas' rule).
+    const lineBoxes = mathBoxes(text.lineRegion, "cv-line-wrap");
     const copyRows = ENGINES.map((engine) => {
       const code = el("code", { class: "cv-line" });
       lines.set(engine, code);
+      const wrap = lineBoxes.box();
+      wrap.append(code);
       const copy = button(text.copy, () => void copyLine(engine, code), {
         class: "fig-button cv-copy",
         "aria-label": text.copyFor(ENGINE_NAMES[engine]),
@@ -271,7 +276,7 @@ export const convertScene: SceneDefinition<ConvertState> = {
         "li",
         { class: "cv-engine" },
         el("span", { class: "cv-engine-name" }, ENGINE_NAMES[engine]),
-        el("div", { class: "cv-line-wrap" }, code),
+        wrap,
         copy,
         el("p", { class: "fig-small cv-engine-note" }, text.engineNotes[engine]),
       );
@@ -351,7 +356,7 @@ export const convertScene: SceneDefinition<ConvertState> = {
       if (from !== "axisAngle") {
         const [x, y, z] = n.axisAngle.axis;
         axisAngleField.set({
-          axis: [roundTo(x, 6), roundTo(y, 6), roundTo(z, 6)],
+          axis: [roundTo(x, VECTOR_DIGITS), roundTo(y, VECTOR_DIGITS), roundTo(z, VECTOR_DIGITS)],
           angleDeg: shownDeg(n.axisAngle.angleDeg),
         });
       }
@@ -385,6 +390,7 @@ export const convertScene: SceneDefinition<ConvertState> = {
         ...quaternionValues("q", n.fromMatrix),
       });
       for (const [engine, code] of lines) code.textContent = engineLine(engine, q);
+      lineBoxes.refresh();
       readout.textContent = describeConvert(state, lang);
       math.refresh();
     }
@@ -403,7 +409,10 @@ export const convertScene: SceneDefinition<ConvertState> = {
       getState,
       describe: () => describeConvert(state, lang),
       render: () => view.requestRender(),
-      dispose: () => figure.dispose(),
+      dispose() {
+        lineBoxes.dispose();
+        figure.dispose();
+      },
     };
   },
 };

@@ -39,6 +39,8 @@ export interface Text {
   copyHeading: string;
   copyIntro: string;
   copy: string;
+  /** The name of a line of code that scrolls sideways, for screen readers. */
+  lineRegion: string;
   copyFor(engine: string): string;
   copied(engine: string): string;
   copyFailed: string;
@@ -90,6 +92,7 @@ export const TEXT: Bilingual<Text> = {
     copyIntro:
       "This site's world is right-handed with z up. Each line builds this rotation in a library or format, converted where it fixes another world:",
     copy: "Copy",
+    lineRegion: "Line of code (scrolls sideways)",
     copyFor: (engine) => `Copy the line for ${engine}`,
     copied: (engine) => `Copied the line for ${engine}.`,
     copyFailed: "The browser did not allow copying: the line is selected, press Ctrl+C (⌘C on a Mac).",
@@ -178,6 +181,7 @@ export const TEXT: Bilingual<Text> = {
     copyIntro:
       "Świat tej strony jest prawoskrętny, z osią z w górę. Każdy wiersz tworzy ten obrót w bibliotece lub formacie, przeliczony tam, gdzie obowiązuje inny świat:",
     copy: "Kopiuj",
+    lineRegion: "Wiersz kodu (przewijany w bok)",
     copyFor: (engine) => `Skopiuj wiersz dla ${engine}`,
     copied: (engine) => `Skopiowano wiersz dla ${engine}.`,
     copyFailed: "Przeglądarka nie pozwoliła skopiować: wiersz jest zaznaczony, naciśnij Ctrl+C (⌘C na Macu).",
