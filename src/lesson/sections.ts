@@ -124,10 +124,10 @@ export const FORMULAS = {
   slerp: String.raw`\begin{aligned} \operatorname{slerp}(q_a, q_b; t) &= \frac{\sin\big((1 - t)\,\Omega\big)}{\sin\Omega}\, q_a \\ &\quad + \frac{\sin(t\,\Omega)}{\sin\Omega}\, q_b \end{aligned}`,
   "slerp-example": String.raw`\begin{gathered} q_b = \left[\cos\tfrac12 90^\circ,\ \sin\tfrac12 90^\circ\,k\right]: \\ \operatorname{slerp}(1, q_b; \tfrac12) = \left[\cos\tfrac12 45^\circ,\ \sin\tfrac12 45^\circ\,k\right] \end{gathered}`,
 
-  // Beyond the lecture: one rotation in four forms. Entries of R are numbered from 1.
+  // Beyond the lecture: Euler angles (euler-product), then one rotation in four forms. Entries of R are numbered from 1.
   "conv-squares": String.raw`\begin{aligned} 4s^2 &= 1 + r_{11} + r_{22} + r_{33} \\ 4x^2 &= 1 + r_{11} - r_{22} - r_{33} \\ 4y^2 &= 1 - r_{11} + r_{22} - r_{33} \\ 4z^2 &= 1 - r_{11} - r_{22} + r_{33} \end{aligned}`,
   "conv-recover": String.raw`\begin{gathered} s = \tfrac12\sqrt{1 + r_{11} + r_{22} + r_{33}}, \\ x = \frac{r_{32} - r_{23}}{4s}, \quad y = \frac{r_{13} - r_{31}}{4s}, \quad z = \frac{r_{21} - r_{12}}{4s} \end{gathered}`,
-  "conv-euler": String.raw`\begin{gathered} R = R_z(\alpha)\,R_y(\beta)\,R_x(\gamma), \\ q = [\cos\tfrac12\alpha,\ \sin\tfrac12\alpha\,k]\,[\cos\tfrac12\beta,\ \sin\tfrac12\beta\,j]\,[\cos\tfrac12\gamma,\ \sin\tfrac12\gamma\,i] \end{gathered}`,
+  "euler-product": String.raw`\begin{gathered} R = R_z(\alpha)\,R_y(\beta)\,R_x(\gamma), \\ q = [\cos\tfrac12\alpha,\ \sin\tfrac12\alpha\,k]\,[\cos\tfrac12\beta,\ \sin\tfrac12\beta\,j]\,[\cos\tfrac12\gamma,\ \sin\tfrac12\gamma\,i] \end{gathered}`,
 } as const;
 
 export type FormulaId = keyof typeof FORMULAS;
@@ -398,6 +398,11 @@ const LAYOUT = [
     ],
   },
   {
+    id: "euler",
+    rows: [],
+    body: [p("intro"), p("order"), f("euler-product"), p("lock"), figure("euler"), p("storage")],
+  },
+  {
     id: "forms",
     rows: [],
     body: [
@@ -407,9 +412,6 @@ const LAYOUT = [
       p("largest"),
       f("conv-recover"),
       p("why"),
-      p("euler"),
-      f("conv-euler"),
-      p("lock"),
       p("engines"),
       figure("convert"),
     ],

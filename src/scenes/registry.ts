@@ -14,6 +14,7 @@ const LOADERS = {
   noncommutative: () => import("./noncommutative").then((m) => m.noncommutativeScene),
   composition: () => import("./composition").then((m) => m.compositionScene),
   slerp: () => import("./slerp").then((m) => m.slerpScene),
+  euler: () => import("./euler").then((m) => m.eulerScene),
   convert: () => import("./convert").then((m) => m.convertScene),
 } satisfies Record<string, () => Promise<AnySceneDefinition>>;
 
@@ -33,6 +34,7 @@ export const SCENE_ROWS: Record<SceneId, readonly number[]> = {
   noncommutative: [6, 19],
   composition: [19, 20],
   slerp: [],
+  euler: [],
   convert: [],
 };
 export const SCENE_IDS = Object.keys(LOADERS) as SceneId[];

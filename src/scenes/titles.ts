@@ -12,6 +12,7 @@ export const SCENE_TITLES: Bilingual<Record<SceneId, string>> = {
     noncommutative: "Mnożenie nie jest przemienne: kolejność obrotów",
     composition: "Złożenie obrotów: q₂ q₁",
     slerp: "Podwójne pokrycie i interpolacja sferyczna (slerp)",
+    euler: "Kąty Eulera i blokada przegubu (gimbal lock)",
     convert: "Jeden obrót w czterech postaciach: oś i kąt, kwaternion, macierz, kąty Eulera",
   },
   en: {
@@ -23,6 +24,7 @@ export const SCENE_TITLES: Bilingual<Record<SceneId, string>> = {
     noncommutative: "Multiplication is not commutative: the order of rotations",
     composition: "Composing rotations: q₂ q₁",
     slerp: "The double cover and spherical interpolation (slerp)",
+    euler: "Euler angles and gimbal lock",
     convert: "One rotation in four forms: axis and angle, quaternion, matrix, Euler angles",
   },
 };

@@ -25,6 +25,7 @@ import { type Components, formatComponents, parseComponents, roundedNumber } fro
 import type { Vec3 } from "../math/vec3";
 import type { CompositionState } from "../scenes/composition";
 import type { ConvertState } from "../scenes/convert";
+import type { EulerState } from "../scenes/euler";
 import type { MatrixState } from "../scenes/matrix";
 import type { NoncommutativeState } from "../scenes/noncommutative";
 import type { ProductState } from "../scenes/product";
@@ -44,6 +45,7 @@ export interface SceneStates {
   noncommutative: NoncommutativeState;
   composition: CompositionState;
   slerp: SlerpState;
+  euler: EulerState;
   convert: ConvertState;
 }
 
@@ -227,6 +229,19 @@ const eulerOrder: Reader<EulerOrder> = (text, lang) => {
   );
 };
 
+/** α, β, γ in degrees: the outer two within ±180°, the middle one within ±90°. */
+const eulerAngles: Reader<Vec3> = (text, lang) => {
+  const [a, b, c] = readNumberList(text, 3, lang);
+  if (Math.abs(a) > 180 || Math.abs(b) > 90 || Math.abs(c) > 180) {
+    message(
+      lang,
+      "trzy kąty w stopniach: pierwszy i trzeci od −180 do 180, środkowy od −90 do 90",
+      "three angles in degrees: the first and third from −180 to 180, the middle one from −90 to 90",
+    );
+  }
+  return [toDigits(a, ANGLE_DIGITS), toDigits(b, ANGLE_DIGITS), toDigits(c, ANGLE_DIGITS)];
+};
+
 const flag: Reader<boolean> = (text, lang) => {
   if (text === "1" || text === "true") return true;
   if (text === "0" || text === "false") return false;
@@ -265,6 +280,7 @@ const noncommutative = paramsOf<NoncommutativeState>();
 const composition = paramsOf<CompositionState>();
 const slerp = paramsOf<SlerpState>();
 const convert = paramsOf<ConvertState>();
+const euler = paramsOf<EulerState>();
 
 export const SCENE_PARAMS: { readonly [Id in SceneId]: readonly AnyParam<SceneStates[Id]>[] } = {
   units: [units("a", "a", unit, plain), units("b", "b", unit, plain)],
@@ -301,6 +317,7 @@ export const SCENE_PARAMS: { readonly [Id in SceneId]: readonly AnyParam<SceneSt
     slerp("t", "t", numberIn(0, 1, 2), plain),
     slerp("negate", "negateB", flag, plain),
   ],
+  euler: [euler("angles", "angles", eulerAngles, list), euler("order", "order", eulerOrder, plain)],
   convert: [
     convert("q", "q", rotationQuaternion, writeComponents),
     convert("order", "order", eulerOrder, plain),

@@ -325,6 +325,18 @@ export const en = {
           "A cheaper approximation, normalised linear interpolation ($(1 - t)\\,q_a + t\\,q_b$ divided by its norm), follows the same path but not at a constant speed; for keyframes close together the difference is small.",
       },
     },
+    euler: {
+      title: "Euler angles and gimbal lock",
+      paragraphs: {
+        intro:
+          "This section and the next go beyond the lecture. The lecture's slerp section mentioned that interpolating Euler angles gives uneven motion; here is what Euler angles are, and why engines store quaternions instead. Euler angles write a rotation as three turns about coordinate axes, in an order named by letters.",
+        order:
+          "In three.js's naming the order ZYX is the matrix $R_z(\\alpha)R_y(\\beta)R_x(\\gamma)$. Read from the left, it turns by $\\alpha$ about $z$ (yaw), then by $\\beta$ about the new $y$ (pitch), then by $\\gamma$ about the newest $x$ (roll): *intrinsic* turns, each about the axes as the turn before left them. Read from the right, the same product turns about the fixed axes $x$, then $y$, then $z$: *extrinsic* turns, in the opposite order. For the figures' world, with $z$ up, ZYX is the natural order. Its quaternion is the product of the three turns' quaternions, in the same order:",
+        lock: "A gimbal builds exactly this product: three nested rings, each turning everything inside it. When the middle angle is $\\pm 90^\\circ$, the inner ring's axis lies along the outer ring's, so only the sum or the difference of the first and third angles matters: one degree of freedom is lost. This is **gimbal lock**. No turn of any ring moves the airplane about the third direction, and converting back to angles has no single answer (by convention the third angle is set to 0).",
+        storage:
+          "A unit quaternion has no such point: every orientation is a point on the sphere of unit quaternions, and every small turn about any axis is a small step on it. That is why engines store orientations as quaternions, interpolate them with slerp, and offer Euler angles only for a person to edit.",
+      },
+    },
     forms: {
       title: "One rotation, four forms",
       paragraphs: {
@@ -334,9 +346,6 @@ export const en = {
         largest:
           "The four add up to 4, so the largest is at least 1. Take the square root of the largest; the other three components are sums or differences of the entries off the diagonal, divided by 4 times it. When the largest is $4s^2$:",
         why: "Why the largest? Near a half turn $s = \\cos\\tfrac12\\theta$ is close to 0, and dividing by a number close to 0 magnifies its rounding errors: the formula above loses every digit at 180°. Dividing by the largest of the four, which is never below 1, keeps them. This is Shepperd's method (1978). It gives $q$ or $-q$, the same rotation; the usual choice is $s \\ge 0$.",
-        euler:
-          "Euler angles write the same rotation as three turns about coordinate axes, in an order named by letters. In three.js's naming the order ZYX is the matrix $R_z(\\alpha)R_y(\\beta)R_x(\\gamma)$. Read from the left, it turns by $\\alpha$ about $z$ (yaw), then by $\\beta$ about the new $y$ (pitch), then by $\\gamma$ about the newest $x$ (roll): *intrinsic* turns, each about the axes as the turn before left them. Read from the right, the same product turns about the fixed axes $x$, then $y$, then $z$: *extrinsic* turns, in the opposite order. For the figures' world, with $z$ up, ZYX is the natural order. Its quaternion is the product of the three turns' quaternions, in the same order:",
-        lock: "When the middle angle is $\\pm 90^\\circ$, the first and third axes coincide, so only the sum or the difference of the first and third angles matters: one degree of freedom is lost. This is **gimbal lock**. Converting back then has no single answer, and by convention the third angle is set to 0. Quaternions have no such point, which is why engines store orientations as quaternions and offer Euler angles only for editing.",
         engines:
           "Engines also differ in how they write a quaternion and which way their world faces. three.js, gl-matrix and glTF put the scalar last, $[x, y, z, w]$; the constructors of GLM and Eigen take $w$ first. glTF and Unity fix $y$ as up, and Unity's world is left-handed. The figure writes the rotation out for each of them, converted wherever its world differs from this site's right-handed world with $z$ up.",
       },
@@ -382,6 +391,11 @@ export const en = {
       title: "Slerp and the double cover",
       caption:
         "Pick two orientations and move $t$ from 0 to 1 to watch the turn at constant speed. Flip the sign of $q_b$: the rotation stays the same, but without the shorter-arc rule the path would go the long way round.",
+    },
+    euler: {
+      title: "The gimbal",
+      caption:
+        'Move the three angles and watch each ring turn everything inside it. Set the middle angle to 90° (or −90°): the inner and outer rings line up, and "Try it" shows that their turns now do the same thing. Change the order to see the other five gimbals.',
     },
     convert: {
       title: "One rotation, four forms",

@@ -1,7 +1,8 @@
 /**
- * The convert figure in a real browser: a matrix typed by hand turns the quaternion, a mirror
- * image is refused with a message, and the CSS line, applied to an element, gives Chromium's
- * own matrix equal to the module's toMatrix3.
+ * The figures beyond the lecture in a real browser. The gimbal: the middle slider moved into
+ * gimbal lock highlights the rings and says which turns coincide. The convert figure: a matrix
+ * typed by hand turns the quaternion, a mirror image is refused with a message, and the CSS
+ * line, applied to an element, gives Chromium's own matrix equal to the module's toMatrix3.
  */
 import { Quaternion } from "../../src/math/quaternion";
 import { expect, test } from "./fixtures";
@@ -50,5 +51,32 @@ test("the CSS line applied in Chromium gives the module's rotation matrix", asyn
   for (let r = 0; r < 3; r++) {
     for (let c = 0; c < 3; c++) expect(computed[4 * c + r]).toBeCloseTo(expected[3 * r + c], 4);
   }
+  expect(problems.list).toEqual([]);
+});
+
+test("the gimbal: the middle slider moved to 90° locks, and the readout and the note say so", async ({
+  page,
+  problems,
+}) => {
+  await page.goto("./embed.html?scene=euler&lang=pl");
+  const figure = page.locator('[data-scene="euler"]');
+  await expect(figure).toHaveAttribute("data-mounted", "true");
+  const canvas = figure.locator("canvas");
+  await expect(canvas).toBeVisible();
+  const before = await canvas.screenshot();
+  const middle = figure.locator('input[type="range"]').nth(1);
+  await middle.focus();
+  // From −25° to 90° by the arrow keys, as a keyboard user would.
+  for (let n = 0; n < 115; n++) await middle.press("ArrowRight");
+  await expect(middle).toHaveValue("90");
+  await expect(figure.locator(".eu-lock")).toHaveAttribute("data-locked", "true");
+  await expect(figure.locator(".eu-lock")).toContainText("Blokada przegubu");
+  await expect(figure.locator('[role="status"]').first()).toContainText("obroty wokół Z i X pokrywają się");
+  const tryButton = figure.locator('button[data-action="play"]');
+  await expect(tryButton).toBeVisible();
+  // The rings are redrawn: the picture changed.
+  expect(Buffer.compare(before, await canvas.screenshot())).not.toBe(0);
+  await tryButton.click();
+  await expect(figure.locator(".eu-lock")).toContainText("po tym samym okręgu");
   expect(problems.list).toEqual([]);
 });

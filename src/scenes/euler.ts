@@ -1,0 +1,359 @@
+/**
+ * Euler angles and gimbal lock (beyond the lecture): the airplane held by three nested rings.
+ * For the order "ABC" (the matrix R_A(α) R_B(β) R_C(γ), as three.js names it) the outer ring
+ * turns about the world's A, the middle ring, mounted in it, about its own B, and the inner
+ * ring, mounted in the middle one, about its own C; the airplane sits in the inner ring. Each
+ * ring is drawn in the plane perpendicular to its axis, with its angle's letter on it.
+ *
+ * When the middle angle is ±90°, the inner ring's axis lies along the outer ring's: both
+ * rings turn the airplane about the same axis, and no ring turns it about the axis
+ * perpendicular to that one and to the middle ring's (drawn dashed red). "Try it" turns the
+ * outer ring and then the inner one and draws the nose's path: one circle for both turns.
+ */
+import type { Lang } from "../i18n/lang";
+import { ANGLE_DIGITS, degToRad, roundTo } from "../input/domain";
+import { formatRounded, roundedNumber } from "../math/notation";
+import { EULER_ORDERS, type EulerOrder, Quaternion, type Vec3 } from "../math/quaternion";
+import { cross3, norm3 } from "../math/vec3";
+import { slider } from "../ui/controls";
+import { el, hideKeepingFocus, uniqueId } from "../ui/dom";
+import type EULER_FORMULAS from "./formulas/euler";
+import eulerFormulas from "./formulas/euler.ts?prerendered";
+import { type Prerendered, quaternionValues, showLiveFormula } from "./live-tex";
+import { PALETTE } from "./palette";
+import type { SceneDefinition } from "./scene";
+import { TEXT } from "./text/euler";
+import { Airplane, airplaneLegendItems, airplaneLights, NOSE_TIP } from "./three/airplane";
+import { Figure3D, figureButton, playbackGroup } from "./three/figure";
+import { AXIS_COLOURS, Axes, AxisLine, circleAbout, Trail } from "./three/helpers";
+import { Label } from "./three/labels";
+import "./euler.css";
+
+export interface EulerState {
+  /** Degrees, in the order of the letters of `order`: α (outer ring), β (middle), γ (inner). */
+  angles: Vec3;
+  order: EulerOrder;
+}
+
+/** Yaw about z, pitch about y, roll about x: the order that suits the figures' z-up world. */
+export const DEFAULT_ORDER: EulerOrder = "ZYX";
+const MIDDLE_LIMIT = 90;
+const OUTER_LIMIT = 180;
+const RING_RADII = [1.95, 1.7, 1.45] as const;
+/** The two rings whose axes coincide at the lock: near-black, apart from every axis colour. */
+const LOCK_COLOUR = "#1b1f24";
+const LOST_COLOUR = "#b00020";
+const TRY_DEG = 45;
+const TRY_MS = 900;
+const HTML = eulerFormulas as Prerendered<typeof EULER_FORMULAS>;
+
+const BASIS: Record<string, Vec3> = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };
+/** Orders whose letters run x → y → z → x: at +90° their first and third angles add up. */
+const CYCLIC: ReadonlySet<EulerOrder> = new Set<EulerOrder>(["XYZ", "YZX", "ZXY"]);
+
+export interface EulerNumbers {
+  /** The orientation: q_A(α) q_B(β) q_C(γ). */
+  q: Quaternion;
+  /** Each ring's orientation: q_A(α); q_A(α) q_B(β); q. */
+  rings: [Quaternion, Quaternion, Quaternion];
+  /** Each ring's axis in the world. */
+  axes: [Vec3, Vec3, Vec3];
+  /** The middle angle shows as ±90°. */
+  locked: boolean;
+  /** At the lock, whether α and γ add ("+") or subtract ("-"). */
+  lockSign: "+" | "-";
+  /** The direction no ring turns about at the lock: outer axis × middle axis. */
+  lostAxis: Vec3;
+}
+
+function turn(axis: string, deg: number): Quaternion {
+  return Quaternion.fromAxisAngle(BASIS[axis], degToRad(deg));
+}
+
+export function eulerNumbers(state: EulerState): EulerNumbers {
+  const [a, b, c] = state.order;
+  const [alpha, beta, gamma] = state.angles;
+  const outer = turn(a, alpha);
+  const middle = outer.mul(turn(b, beta));
+  const inner = middle.mul(turn(c, gamma));
+  const axes: [Vec3, Vec3, Vec3] = [BASIS[a], outer.rotate(BASIS[b]), middle.rotate(BASIS[c])];
+  const lost = cross3(axes[0], axes[1]);
+  const length = norm3(lost);
+  return {
+    q: inner,
+    rings: [outer, middle, inner],
+    axes,
+    locked: roundedNumber(Math.abs(beta), ANGLE_DIGITS) === String(MIDDLE_LIMIT),
+    lockSign: CYCLIC.has(state.order) === beta > 0 ? "+" : "-",
+    lostAxis: [lost[0] / length, lost[1] / length, lost[2] / length],
+  };
+}
+
+const anglesText = (angles: Vec3): string =>
+  `(${angles.map((a) => `${roundedNumber(a, ANGLE_DIGITS)}°`).join(", ")})`;
+
+export function describeEuler(state: EulerState, lang: Lang): string {
+  const text = TEXT[lang];
+  const { q, locked } = eulerNumbers(state);
+  const sentence = text.sentence(state.order, anglesText(state.angles), formatRounded(q.s, q.x, q.y, q.z));
+  return locked ? sentence + text.sentenceLocked(state.order[0], state.order[2]) : sentence;
+}
+
+function isAngleWithin(value: unknown, limit: number): value is number {
+  return typeof value === "number" && Number.isFinite(value) && Math.abs(value) <= limit;
+}
+
+/** `patch` over `base`, keeping what is not a valid angle or order. */
+export function mergeEulerState(base: EulerState, patch: Partial<EulerState>): EulerState {
+  const order = EULER_ORDERS.includes(patch.order as EulerOrder) ? (patch.order as EulerOrder) : base.order;
+  const given = Array.isArray(patch.angles) && patch.angles.length === 3 ? patch.angles : base.angles;
+  const limits = [OUTER_LIMIT, MIDDLE_LIMIT, OUTER_LIMIT];
+  const angles = base.angles.map((old, n) =>
+    isAngleWithin(given[n], limits[n]) ? roundTo(given[n], ANGLE_DIGITS) : old,
+  ) as unknown as Vec3;
+  return { angles, order };
+}
+
+/** A ring: a tube around its axis, and its angle's letter at the point that started on the next axis. */
+class Ring {
+  readonly tube: Trail;
+  readonly label: Label;
+  constructor(
+    private readonly radius: number,
+    name: string,
+  ) {
+    this.tube = new Trail({ colour: LOCK_COLOUR, radius: 0.035 });
+    this.label = new Label(name, { colour: "#1b1f24", pixelHeight: 18 });
+  }
+
+  /** The ring of axis `axisLetter` turned by `orientation`, in `colour`. */
+  set(orientation: Quaternion, axisLetter: string, colour: string): void {
+    const axis = orientation.rotate(BASIS[axisLetter]);
+    // The point where the ring meets the next coordinate axis, carried by the ring's turn.
+    const next = { X: BASIS.Y, Y: BASIS.Z, Z: BASIS.X }[axisLetter as "X" | "Y" | "Z"];
+    const start = orientation.rotate([next[0] * this.radius, next[1] * this.radius, next[2] * this.radius]);
+    this.tube.setPath(circleAbout(axis, start, 96));
+    this.tube.material.color.set(colour);
+    this.label.position.set(start[0] * 1.08, start[1] * 1.08, start[2] * 1.08);
+  }
+
+  get objects(): [Trail, Label] {
+    return [this.tube, this.label];
+  }
+}
+
+const colourOf = (axis: string): string => AXIS_COLOURS["XYZ".indexOf(axis)];
+
+export const eulerScene: SceneDefinition<EulerState> = {
+  id: "euler",
+  usesWebGL: true,
+  defaultState: () => ({ angles: [40, -25, 15], order: DEFAULT_ORDER }),
+  create(container, initial, context) {
+    const { lang } = context;
+    const text = TEXT[lang];
+    let state = mergeEulerState(eulerScene.defaultState(), initial);
+    /** The angles drawn now: differ from state.angles only while "try it" plays. */
+    let shown: Vec3 = [...state.angles];
+
+    // ------------------------------------------------------------------ the 3D view
+    const ringLegend = () =>
+      [0, 1, 2].map((n) => ({ colour: colourOf(state.order[n]), label: text.ring(n, state.order[n]) }));
+    const figure = new Figure3D(container, {
+      lang,
+      name: "eu",
+      view: {
+        label: text.canvasLabel,
+        camera: { position: [4.4, 6.6, 3.6], target: [0, 0, 0] },
+        narrowAspect: 1,
+        legend: [
+          ...ringLegend(),
+          ...airplaneLegendItems(lang),
+          { colour: LOST_COLOUR, label: text.legendLost, style: "dashed" },
+          { colour: PALETTE.result, label: text.legendNose },
+        ],
+      },
+    });
+    const { view, math, readout } = figure;
+    const airplane = new Airplane();
+    const rings = [0, 1, 2].map((n) => new Ring(RING_RADII[n], ["α", "β", "γ"][n]));
+    const lost = new AxisLine(text.lostLabel, {
+      colour: LOST_COLOUR,
+      length: 2.3,
+      labelGap: 0.25,
+      opacity: 0.95,
+    });
+    const nosePath = new Trail({ colour: PALETTE.result, radius: 0.02 });
+    view.add(new Axes({ length: 2.4, opacity: 0.45 }), airplaneLights(), airplane, nosePath, ...lost.objects);
+    for (const ring of rings) view.add(...ring.objects);
+
+    // ------------------------------------------------------------------ controls
+    const limits = [OUTER_LIMIT, MIDDLE_LIMIT, OUTER_LIMIT];
+    const sliders = [0, 1, 2].map((n) =>
+      slider({
+        label: text.angle(n, state.order[n]),
+        min: -limits[n],
+        max: limits[n],
+        step: 1,
+        value: state.angles[n],
+        unit: "°",
+        digits: ANGLE_DIGITS,
+        onInput: (value) => {
+          figure.stopAnimation();
+          const [a, b, c] = state.angles.map((old, k) => (k === n ? value : old));
+          setState({ ...state, angles: [a, b, c] });
+        },
+      }),
+    );
+    const orderId = uniqueId("order");
+    const orderSelect = el("select", { id: orderId });
+    for (const o of EULER_ORDERS) orderSelect.append(el("option", { value: o }, o));
+    orderSelect.value = state.order;
+    orderSelect.addEventListener("change", () => {
+      figure.stopAnimation();
+      setState({ ...state, order: orderSelect.value as EulerOrder });
+    });
+    const orderField = el(
+      "div",
+      { class: "field eu-order" },
+      el("label", { for: orderId }, text.order),
+      orderSelect,
+    );
+    const intrinsicNote = el("p", { class: "fig-small" });
+    const tryButton = figureButton(text.tryIt, () => tryIt(), { action: "play" });
+    const lockNote = el("p", { class: "fig-note eu-lock", "aria-live": "polite" });
+    const controls = el(
+      "section",
+      { class: "eu-controls", "aria-label": text.anglesHeading },
+      el("div", { class: "fig-controls" }, orderField, ...sliders.map((s) => s.element)),
+      intrinsicNote,
+      lockNote,
+      playbackGroup(text.tryIt, tryButton),
+    );
+
+    const formula = math.box();
+    const numbers = el(
+      "section",
+      { class: "fig-numbers" },
+      el("h3", { class: "fig-heading" }, text.numbersHeading),
+      formula,
+    );
+    figure.mount([controls, numbers]);
+
+    // ------------------------------------------------------------------ behaviour
+    function setState(next: EulerState): void {
+      const orderChanged = next.order !== state.order;
+      state = next;
+      shown = [...state.angles];
+      nosePath.setPath([]);
+      if (orderChanged) relabel();
+      update();
+      context.onStateChange?.(getState());
+    }
+
+    function relabel(): void {
+      sliders.forEach((s, n) => {
+        s.element.querySelector("label")?.replaceChildren(text.angle(n, state.order[n]));
+      });
+      view.setLegend([
+        ...ringLegend(),
+        ...airplaneLegendItems(lang),
+        { colour: LOST_COLOUR, label: text.legendLost, style: "dashed" },
+        { colour: PALETTE.result, label: text.legendNose },
+      ]);
+    }
+
+    /** Turns the outer ring by TRY_DEG, then the inner one, drawing the nose's path. */
+    function tryIt(): void {
+      const start: Vec3 = [...state.angles];
+      const noseAt = (angles: Vec3): Vec3 => eulerNumbers({ angles, order: state.order }).q.rotate(NOSE_TIP);
+      const at = (t: number): Vec3 => [
+        start[0] + TRY_DEG * Math.min(1, 2 * t),
+        start[1],
+        start[2] + TRY_DEG * Math.max(0, 2 * t - 1),
+      ];
+      const path: Vec3[] = [];
+      for (let k = 0; k <= 64; k++) path.push(noseAt(at(k / 64)));
+      nosePath.setPath(path);
+      nosePath.setProgress(0);
+      figure.animate(
+        TRY_MS * 2,
+        (t) => {
+          shown = at(t);
+          nosePath.setProgress(t);
+          draw();
+        },
+        () => {
+          // The outer and inner angles stay within ±180° as the sliders show them.
+          const wrap = (a: number): number => ((((a + 180) % 360) + 360) % 360) - 180;
+          const end = at(1);
+          state = { ...state, angles: [wrap(end[0]), end[1], wrap(end[2])] };
+          shown = [...state.angles];
+          sliders.forEach((s, n) => {
+            s.set(state.angles[n]);
+          });
+          update();
+          lockNote.textContent = text.tryDone(state.order[0], state.order[2]);
+          context.onStateChange?.(getState());
+        },
+      );
+    }
+
+    /** Puts the rings and the airplane where `shown` says. */
+    function draw(): void {
+      const n = eulerNumbers({ angles: shown, order: state.order });
+      rings.forEach((ring, k) => {
+        ring.set(n.rings[k], state.order[k], n.locked && k !== 1 ? LOCK_COLOUR : colourOf(state.order[k]));
+      });
+      airplane.setOrientation(n.q);
+      lost.visible = n.locked;
+      if (n.locked) lost.set(n.lostAxis);
+      view.requestRender();
+    }
+
+    function update(): void {
+      draw();
+      const n = eulerNumbers(state);
+      const [first, second, third] = state.order;
+      intrinsicNote.textContent = text.intrinsic(state.order, first, second, third);
+      lockNote.textContent = n.locked ? text.locked(first, third, n.lockSign) : text.free;
+      lockNote.dataset.locked = String(n.locked);
+      hideKeepingFocus(tryButton, !n.locked, () => sliders[1].element.querySelector("input"));
+      showLiveFormula(formula, HTML[state.order], {
+        ...Object.fromEntries(
+          state.angles.map((a, k) => [`h.${k}`, roundedNumber(a / 2, 2).replace("-", "−")]),
+        ),
+        ...quaternionValues("q", n.q),
+      });
+      readout.textContent = describeEuler(state, lang);
+      math.refresh();
+    }
+
+    function getState(): EulerState {
+      return { angles: [...state.angles], order: state.order };
+    }
+
+    relabel();
+    update();
+
+    return {
+      setState(patch) {
+        const next = mergeEulerState(state, patch);
+        const orderChanged = next.order !== state.order;
+        state = next;
+        shown = [...state.angles];
+        figure.stopAnimation();
+        nosePath.setPath([]);
+        orderSelect.value = state.order;
+        sliders.forEach((s, n) => {
+          s.set(state.angles[n]);
+        });
+        if (orderChanged) relabel();
+        update();
+      },
+      getState,
+      describe: () => describeEuler(state, lang),
+      render: () => view.requestRender(),
+      dispose: () => figure.dispose(),
+    };
+  },
+};
