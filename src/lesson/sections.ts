@@ -400,7 +400,15 @@ const LAYOUT = [
   {
     id: "euler",
     rows: [],
-    body: [p("intro"), p("order"), f("euler-product"), p("lock"), figure("euler"), p("storage")],
+    body: [
+      p("intro"),
+      p("order"),
+      f("euler-product"),
+      p("lock"),
+      figure("euler"),
+      p("storage"),
+      figure("interpolation"),
+    ],
   },
   {
     id: "forms",

@@ -223,8 +223,8 @@ export const convertScene: SceneDefinition<ConvertState> = {
     euler.element.classList.add("fig-group");
     euler.element.append(lockNote);
     const forms = el(
-      "section",
-      { class: "cv-forms", "aria-label": text.formsHeading },
+      "div",
+      { class: "cv-forms" },
       el("h3", { class: "fig-heading" }, text.formsHeading),
       el(
         "div",

@@ -15,6 +15,7 @@ const LOADERS = {
   composition: () => import("./composition").then((m) => m.compositionScene),
   slerp: () => import("./slerp").then((m) => m.slerpScene),
   euler: () => import("./euler").then((m) => m.eulerScene),
+  interpolation: () => import("./interpolation").then((m) => m.interpolationScene),
   convert: () => import("./convert").then((m) => m.convertScene),
 } satisfies Record<string, () => Promise<AnySceneDefinition>>;
 
@@ -35,6 +36,7 @@ export const SCENE_ROWS: Record<SceneId, readonly number[]> = {
   composition: [19, 20],
   slerp: [],
   euler: [],
+  interpolation: [],
   convert: [],
 };
 export const SCENE_IDS = Object.keys(LOADERS) as SceneId[];

@@ -26,7 +26,7 @@ import { numberValues, type Prerendered, quaternionValues, showLiveFormula } fro
 import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
 import { TEXT } from "./text/slerp";
-import { Airplane, airplaneLegendItems, airplaneLights, NOSE_TIP } from "./three/airplane";
+import { Airplane, airplaneLegendItems, airplaneLights, NOSE_TIP, nosePath } from "./three/airplane";
 import { Figure3D, figureButton } from "./three/figure";
 import { Axes, Polyline, Trail } from "./three/helpers";
 import { Label } from "./three/labels";
@@ -113,11 +113,6 @@ export function slerpNumbers(state: SlerpState): SlerpNumbers {
     qRotation: { axis, angleDeg: radToDeg(angle) },
     qLong: turnTowards(qa, farEnd, state.t),
   };
-}
-
-/** Where the nose tip goes along a path of orientations, sampled from t = 0 to 1. */
-export function nosePath(orientationAt: (t: number) => Quaternion, count = PATH_SAMPLES): Vec3[] {
-  return Array.from({ length: count + 1 }, (_, n) => orientationAt(n / count).rotate(NOSE_TIP));
 }
 
 const rounded = (q: Quaternion): string => formatRounded(q.s, q.x, q.y, q.z);

@@ -13,6 +13,7 @@ export const SCENE_TITLES: Bilingual<Record<SceneId, string>> = {
     composition: "Złożenie obrotów: q₂ q₁",
     slerp: "Podwójne pokrycie i interpolacja sferyczna (slerp)",
     euler: "Kąty Eulera i blokada przegubu (gimbal lock)",
+    interpolation: "Interpolacja kątów Eulera a slerp",
     convert: "Jeden obrót w czterech postaciach: oś i kąt, kwaternion, macierz, kąty Eulera",
   },
   en: {
@@ -25,6 +26,7 @@ export const SCENE_TITLES: Bilingual<Record<SceneId, string>> = {
     composition: "Composing rotations: q₂ q₁",
     slerp: "The double cover and spherical interpolation (slerp)",
     euler: "Euler angles and gimbal lock",
+    interpolation: "Interpolating Euler angles against slerp",
     convert: "One rotation in four forms: axis and angle, quaternion, matrix, Euler angles",
   },
 };

@@ -91,7 +91,8 @@ export interface EulerAngles {
 export function eulerField(
   options: FieldOptions<EulerAngles> & {
     angleLabel: (n: number, axis: string) => string;
-    onOrder: (order: EulerOrder) => void;
+    /** Without it the order is fixed and not shown as a choice. */
+    onOrder?: (order: EulerOrder) => void;
   },
 ): Field<EulerAngles> {
   const id = uniqueId("e");
@@ -135,13 +136,15 @@ export function eulerField(
     order = select.value as EulerOrder;
     showLabels();
     for (const clear of clears) clear();
-    options.onOrder(order);
+    options.onOrder?.(order);
   });
   const element = el(
     "fieldset",
     { class: "field euler-field" },
     el("legend", {}, options.label),
-    el("label", { for: select.id, class: "euler-order" }, el("span", {}, words.order), select),
+    ...(options.onOrder
+      ? [el("label", { for: select.id, class: "euler-order" }, el("span", {}, words.order), select)]
+      : []),
     ...inputs.map((input, n) => el("label", { for: input.id, class: "euler-angle" }, labels[n], input)),
     message,
   );

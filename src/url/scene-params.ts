@@ -26,6 +26,7 @@ import type { Vec3 } from "../math/vec3";
 import type { CompositionState } from "../scenes/composition";
 import type { ConvertState } from "../scenes/convert";
 import type { EulerState } from "../scenes/euler";
+import type { InterpolationState } from "../scenes/interpolation";
 import type { MatrixState } from "../scenes/matrix";
 import type { NoncommutativeState } from "../scenes/noncommutative";
 import type { ProductState } from "../scenes/product";
@@ -46,6 +47,7 @@ export interface SceneStates {
   composition: CompositionState;
   slerp: SlerpState;
   euler: EulerState;
+  interpolation: InterpolationState;
   convert: ConvertState;
 }
 
@@ -281,6 +283,7 @@ const composition = paramsOf<CompositionState>();
 const slerp = paramsOf<SlerpState>();
 const convert = paramsOf<ConvertState>();
 const euler = paramsOf<EulerState>();
+const interpolation = paramsOf<InterpolationState>();
 
 export const SCENE_PARAMS: { readonly [Id in SceneId]: readonly AnyParam<SceneStates[Id]>[] } = {
   units: [units("a", "a", unit, plain), units("b", "b", unit, plain)],
@@ -318,6 +321,11 @@ export const SCENE_PARAMS: { readonly [Id in SceneId]: readonly AnyParam<SceneSt
     slerp("negate", "negateB", flag, plain),
   ],
   euler: [euler("angles", "angles", eulerAngles, list), euler("order", "order", eulerOrder, plain)],
+  interpolation: [
+    interpolation("from", "from", eulerAngles, list),
+    interpolation("to", "to", eulerAngles, list),
+    interpolation("t", "t", numberIn(0, 1, 2), plain),
+  ],
   convert: [
     convert("q", "q", rotationQuaternion, writeComponents),
     convert("order", "order", eulerOrder, plain),

@@ -7,12 +7,12 @@ import { Quaternion, type Vec3 } from "../../src/math/quaternion";
 import { fromXYZW, toXYZW } from "../../src/math/xyzw";
 import {
   describeSlerp,
-  nosePath,
   type SlerpState,
   slerpNumbers,
   slerpScene,
   turnTowards,
 } from "../../src/scenes/slerp";
+import { nosePath } from "../../src/scenes/three/airplane";
 import { ThreeView } from "../../src/scenes/three/view";
 import { formulaText } from "./formula-text";
 

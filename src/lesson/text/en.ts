@@ -397,6 +397,11 @@ export const en = {
       caption:
         'Move the three angles and watch each ring turn everything inside it. Set the middle angle to 90° (or −90°): the inner and outer rings line up, and "Try it" shows that their turns now do the same thing. Change the order to see the other five gimbals.',
     },
+    interpolation: {
+      title: "Angles against slerp",
+      caption:
+        "The same two orientations, joined two ways: each Euler angle moving at a constant rate (left) and slerp (right). Press Play and compare the dots, one every eighth of the time: the angles bunch up and spread out, slerp's are evenly spaced along one arc.",
+    },
     convert: {
       title: "One rotation, four forms",
       caption:

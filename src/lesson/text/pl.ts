@@ -349,6 +349,11 @@ export const pl = {
       caption:
         "Zmieniaj trzy kąty i patrz, jak każdy pierścień obraca wszystko, co jest w nim. Ustaw środkowy kąt na 90° (albo −90°): pierścienie wewnętrzny i zewnętrzny ustawiają się w jednej płaszczyźnie, a „Wypróbuj” pokazuje, że ich obroty dają teraz to samo. Zmień kolejność, aby zobaczyć pięć pozostałych przegubów.",
     },
+    interpolation: {
+      title: "Kąty a slerp",
+      caption:
+        "Te same dwie orientacje połączone na dwa sposoby: każdy kąt Eulera zmienia się w stałym tempie (po lewej) i slerp (po prawej). Naciśnij Odtwórz i porównaj kropki, po jednej co ósmą część czasu: kąty raz się zagęszczają, raz rozrzedzają, a kropki slerpa leżą równo na jednym łuku.",
+    },
     convert: {
       title: "Jeden obrót, cztery postacie",
       caption:

@@ -68,7 +68,7 @@ export const TEXT: Bilingual<Text> = {
     canvasLabel:
       "3D view: the airplane turned by the rotation, its axis drawn dashed through the origin. The same rotation is written below in four forms.",
     legendAxis: "the rotation axis v̂ (dashed)",
-    formsHeading: "One rotation, four forms",
+    formsHeading: "The four forms: edit any one",
     axisAngle: "Axis and angle",
     axis: "Axis v̂",
     angle: "Angle θ",
@@ -157,7 +157,7 @@ export const TEXT: Bilingual<Text> = {
     canvasLabel:
       "Widok 3D: samolot obrócony przez obrót, z osią obrotu narysowaną linią przerywaną przez początek układu. Ten sam obrót jest zapisany poniżej w czterech postaciach.",
     legendAxis: "oś obrotu v̂ (przerywana)",
-    formsHeading: "Jeden obrót, cztery postacie",
+    formsHeading: "Cztery postacie: zmień dowolną",
     axisAngle: "Oś i kąt",
     axis: "Oś v̂",
     angle: "Kąt θ",

@@ -254,3 +254,8 @@ export function airplaneLights(): Group {
   lights.add(sun);
   return lights;
 }
+
+/** Where the nose tip goes along a path of orientations, sampled from t = 0 to 1. */
+export function nosePath(orientationAt: (t: number) => Quaternion, count = 64): Vec3[] {
+  return Array.from({ length: count + 1 }, (_, n) => orientationAt(n / count).rotate(NOSE_TIP));
+}

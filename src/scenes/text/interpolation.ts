@@ -1,0 +1,58 @@
+/** The words of the interpolation figure (src/scenes/interpolation.ts), in each language. */
+import type { Bilingual } from "../../i18n/lang";
+
+export interface Text {
+  canvasLabel: string;
+  captions: [string, string];
+  legendPath: string;
+  legendTicks: string;
+  from: string;
+  to: string;
+  eulerAngle(n: number, axis: string): string;
+  t: string;
+  play: string;
+  numbersHeading: string;
+  /** How far each turns in all (degrees), and the angles' fastest eighth over their slowest. */
+  comparison(anglesTurn: string, slerpTurn: string, anglesSpeed: string | undefined): string;
+  same: string;
+  sentence(from: string, to: string, t: string, anglesLength: string, slerpLength: string): string;
+}
+
+export const TEXT: Bilingual<Text> = {
+  en: {
+    canvasLabel:
+      "3D view, two halves: on the left the airplane turned by interpolating its three Euler angles (ZYX), on the right by slerp between the same two orientations. Each half draws the path of the nose, with a dot every eighth of the way.",
+    captions: ["Euler angles interpolated", "slerp"],
+    legendPath: "the path of the nose",
+    legendTicks: "dots: the nose every eighth of t",
+    from: "Orientation A (ZYX)",
+    to: "Orientation B (ZYX)",
+    eulerAngle: (n, axis) => `${["α", "β", "γ"][n]} about ${axis} (°)`,
+    t: "t",
+    play: "▶ Play from A to B",
+    numbersHeading: "The two paths of the nose",
+    comparison: (anglesTurn, slerpTurn, anglesSpeed) =>
+      `Interpolating the angles, the airplane turns through ${anglesTurn}° in all, about an axis that keeps changing${anglesSpeed ? `, and its fastest eighth turns ${anglesSpeed} times as far as its slowest` : ""}. Slerp turns through ${slerpTurn}°, the least any path from A to B can, about one axis at a constant speed: its path is a great-circle arc on the sphere of unit quaternions.`,
+    same: "The two orientations are the same: there is nothing to interpolate.",
+    sentence: (from, to, t, anglesTurn, slerpTurn) =>
+      `From ${from} to ${to}, shown at t = ${t}: interpolating the angles turns the airplane through ${anglesTurn}° in all, slerp through ${slerpTurn}°.`,
+  },
+  pl: {
+    canvasLabel:
+      "Widok 3D w dwóch połowach: po lewej samolot obracany przez interpolację trzech kątów Eulera (ZYX), po prawej przez slerp między tymi samymi dwiema orientacjami. Każda połowa rysuje drogę dzioba, z kropką co ósmą część drogi.",
+    captions: ["interpolacja kątów Eulera", "slerp"],
+    legendPath: "droga dzioba",
+    legendTicks: "kropki: dziób co ósmą część t",
+    from: "Orientacja A (ZYX)",
+    to: "Orientacja B (ZYX)",
+    eulerAngle: (n, axis) => `${["α", "β", "γ"][n]} wokół ${axis} (°)`,
+    t: "t",
+    play: "▶ Odtwórz od A do B",
+    numbersHeading: "Dwie drogi dzioba",
+    comparison: (anglesTurn, slerpTurn, anglesSpeed) =>
+      `Przy interpolacji kątów samolot obraca się łącznie o ${anglesTurn}°, wokół osi, która ciągle się zmienia${anglesSpeed ? `, a jego najszybsza ósma część drogi obraca go ${anglesSpeed} razy dalej niż najwolniejsza` : ""}. Slerp obraca o ${slerpTurn}°, najmniej, ile może jakakolwiek droga od A do B, wokół jednej osi ze stałą prędkością: jego droga to łuk koła wielkiego na sferze kwaternionów jednostkowych.`,
+    same: "Obie orientacje są takie same: nie ma czego interpolować.",
+    sentence: (from, to, t, anglesTurn, slerpTurn) =>
+      `Od ${from} do ${to}, pokazane dla t = ${t}: przy interpolacji kątów samolot obraca się łącznie o ${anglesTurn}°, przy slerpie o ${slerpTurn}°.`,
+  },
+};
