@@ -21,6 +21,7 @@ import {
   unitProductKind,
   vectorPart,
 } from "./kinds/basics";
+import { eulerQuaternion, gimbalLock, matrixQuaternion } from "./kinds/beyond";
 import { conjugate, inverse, normalise, normKind, pureOrUnit, pureSplit } from "./kinds/properties";
 import { composition, inverseRotation, matrixEntry, rotateVector, rotationQ } from "./kinds/rotations";
 import { Random } from "./random";
@@ -47,6 +48,10 @@ const DEFINITIONS = [
   inverseRotation,
   matrixEntry,
   composition,
+  // Beyond the lecture, in the lesson's order.
+  eulerQuaternion,
+  gimbalLock,
+  matrixQuaternion,
 ] as const;
 
 export type KindId = (typeof DEFINITIONS)[number]["id"];

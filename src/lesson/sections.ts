@@ -400,6 +400,7 @@ const LAYOUT = [
   {
     id: "euler",
     rows: [],
+    exercises: ["euler-quaternion", "gimbal-lock"],
     body: [
       p("intro"),
       p("order"),
@@ -413,6 +414,7 @@ const LAYOUT = [
   {
     id: "forms",
     rows: [],
+    exercises: ["matrix-quaternion"],
     body: [
       p("intro"),
       p("back"),

@@ -6,7 +6,7 @@
  *
  * No vitest imports here: the Playwright test imports this file too.
  */
-import { Quaternion, type Vec3 } from "../../src/math/quaternion";
+import { EULER_ORDERS, Quaternion, type Vec3 } from "../../src/math/quaternion";
 
 export type ProblemData = Record<string, number | number[]>;
 /** Part id → numbers ([s, x, y, z], [x, y, z], [v], a matrix row) or a yes/no answer. */
@@ -103,6 +103,15 @@ export function expectedAnswers(kind: string, data: ProblemData): Answers {
       const q2 = rotation(data, "axis2", "angle2");
       return { composed: q2.mul(q1).toArray(), order: !q2.mul(q1).sameRotation(q1.mul(q2), 1e-9) };
     }
+    case "euler-quaternion": {
+      const [a, b, c] = (data.angles as number[]).map((deg) => (deg * Math.PI) / 180);
+      return { q: Quaternion.fromEuler([a, b, c], EULER_ORDERS[data.order as number]).toArray() };
+    }
+    case "gimbal-lock":
+      // Only the middle angle locks, at ±90°.
+      return { locked: Math.abs((data.angles as number[])[1]) === 90 };
+    case "matrix-quaternion":
+      return { q: Quaternion.fromMatrix3(data.matrix as number[]).toArray() };
     default:
       throw new Error(`no expected answers for ${kind}`);
   }

@@ -95,7 +95,9 @@ describe("the registry", () => {
       const info = kindInfo(id);
       const section = SECTIONS.find((s) => s.id === sectionOfExercise(id));
       expect(section, id).toBeDefined();
-      expect(section?.rows, `${id} in ${section?.id}`).toContain(Math.max(...info.rows));
+      // A kind beyond the lecture (no rows) goes in a section beyond the lecture.
+      if (info.rows.length === 0) expect(section?.beyondLecture, `${id} in ${section?.id}`).toBe(true);
+      else expect(section?.rows, `${id} in ${section?.id}`).toContain(Math.max(...info.rows));
     }
   });
 

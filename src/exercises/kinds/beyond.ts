@@ -1,0 +1,299 @@
+/**
+ * Exercises beyond the lecture: the quaternion of three Euler angles, which angle locks a
+ * gimbal, and the quaternion read back off a rotation matrix. Angles are multiples of 90° and
+ * matrices have entries 0 and ±1 (the 24 turns of a cube), so every number is nice and the
+ * work can be done by hand; the expected answers come from the Quaternion module.
+ */
+import type { Lang } from "../../i18n/lang";
+import { degToRad } from "../../input/domain";
+import { EULER_ORDERS, type EulerOrder, Quaternion } from "../../math/quaternion";
+import { largestSquare, shepperdComponents, squaresOfMatrix3 } from "../../math/rotation-matrix";
+import { tex, texQuat } from "../notation";
+import type { Block, Inline, KindDefinition } from "../types";
+import { niceRotation, quaternionOf } from "./common";
+
+const UNIT = { X: "i", Y: "j", Z: "k" } as const;
+const GREEK = ["\\alpha", "\\beta", "\\gamma"] as const;
+
+function turnOf(axis: string, deg: number): Quaternion {
+  const v = axis === "X" ? [1, 0, 0] : axis === "Y" ? [0, 1, 0] : [0, 0, 1];
+  return Quaternion.fromAxisAngle([v[0], v[1], v[2]], degToRad(deg));
+}
+
+/** "α = 90°, β = 0°, γ = −90°" as TeX. */
+function texAngles(angles: readonly number[]): string {
+  return angles.map((a, n) => `${GREEK[n]} = ${tex(a)}^\\circ`).join(",\\ ");
+}
+
+/** R_Z(α) R_Y(β) R_X(γ) for "ZYX", as TeX. */
+function texMatrixProduct(order: EulerOrder): string {
+  return [...order].map((axis, n) => `R_${axis.toLowerCase()}(${GREEK[n]})`).join("\\,");
+}
+
+// ------------------------------------------------------------------ Euler angles → q
+
+const EULER_TEXT = {
+  en: {
+    prompt: (order: EulerOrder, angles: readonly number[]): Inline[] => [
+      `Write the unit quaternion of the Euler angles `,
+      { tex: texAngles(angles) },
+      ` in the order ${order}, that is of the matrix `,
+      { tex: texMatrixProduct(order) },
+      ".",
+    ],
+    factors: "Each angle is a turn about its axis, q = [cos ½θ, sin ½θ u] with u = i, j or k:",
+    product: "The quaternion is their product in the same order, multiplied out left to right:",
+    negative: ["The other sign, ", { tex: "-q" }, ", is the same rotation and is accepted too."],
+  },
+  pl: {
+    prompt: (order: EulerOrder, angles: readonly number[]): Inline[] => [
+      `Zapisz kwaternion jednostkowy kątów Eulera `,
+      { tex: texAngles(angles) },
+      ` w kolejności ${order}, czyli macierzy `,
+      { tex: texMatrixProduct(order) },
+      ".",
+    ],
+    factors: "Każdy kąt to obrót wokół swojej osi, q = [cos ½θ, sin ½θ u], gdzie u = i, j albo k:",
+    product: "Kwaternion to ich iloczyn w tej samej kolejności, wymnażany od lewej:",
+    negative: ["Drugi znak, ", { tex: "-q" }, ", to ten sam obrót i też jest przyjmowany."],
+  },
+} satisfies Record<Lang, unknown>;
+
+export const eulerQuaternion: KindDefinition<"euler-quaternion"> = {
+  id: "euler-quaternion",
+  rows: [],
+  title: { en: "Euler angles as a quaternion", pl: "Kąty Eulera jako kwaternion" },
+  generate(random) {
+    const orderIndex = random.int(0, EULER_ORDERS.length - 1);
+    const order = EULER_ORDERS[orderIndex];
+    let angles: number[];
+    do {
+      angles = [0, 1, 2].map(() => random.pick([0, 90, 90, -90, 180]));
+    } while (angles.filter((a) => a !== 0).length < 2);
+    const turns = [...order].map((axis, n) => turnOf(axis, angles[n]));
+    const q = Quaternion.fromEuler([degToRad(angles[0]), degToRad(angles[1]), degToRad(angles[2])], order);
+    const firstTwo = turns[0].mul(turns[1]);
+    return {
+      data: { angles, order: orderIndex },
+      parts: [
+        {
+          id: "q",
+          shape: "quaternion",
+          expected: q.toArray(),
+          rotation: true,
+          labelTex: "q =",
+          name: { en: "the quaternion q", pl: "kwaternion q" },
+        },
+      ],
+      statement: (lang) => [{ p: EULER_TEXT[lang].prompt(order, angles) }],
+      solution: (lang) => {
+        const text = EULER_TEXT[lang];
+        const factors = [...order].map(
+          (axis, n) =>
+            String.raw`q_${axis.toLowerCase()}(${GREEK[n]}) &= [\cos ${tex(angles[n] / 2)}^\circ,\ \sin ${tex(angles[n] / 2)}^\circ\,${UNIT[axis as keyof typeof UNIT]}] = ${texQuat(turns[n])}`,
+        );
+        const [a, b, c] = [...order].map((axis, n) => `q_${axis.toLowerCase()}(${GREEK[n]})`);
+        return [
+          { p: [text.factors] },
+          { math: `\\begin{aligned} ${factors.join(" \\\\ ")} \\end{aligned}` },
+          { p: [text.product] },
+          {
+            math: String.raw`\begin{aligned} ${a}\,${b} &= ${texQuat(firstTwo)}, \\ q = (${a}\,${b})\,${c} &= ${texQuat(q)} \end{aligned}`,
+          },
+          { p: text.negative },
+        ];
+      },
+    };
+  },
+};
+
+// ------------------------------------------------------------------ which angle locks
+
+const LOCK_TEXT = {
+  en: {
+    prompt: (order: EulerOrder, angles: readonly number[]): Inline[] => [
+      `A gimbal in the order ${order} (outer ring about ${order[0]}, middle about ${order[1]}, inner about ${order[2]}) holds the angles `,
+      { tex: texAngles(angles) },
+      ". Is it in gimbal lock?",
+    ],
+    question: "Is it in gimbal lock?",
+    rule: "Only the middle angle can lock a gimbal: at β = ±90° the middle ring turns the inner ring's axis onto the outer ring's.",
+    locked: (first: string, third: string, sum: boolean): Inline[] => [
+      `Here β = ±90°: the turns about ${first} and about ${third} are now turns about one axis, so only `,
+      { tex: sum ? "\\alpha + \\gamma" : "\\alpha - \\gamma" },
+      " matters. Yes, it is locked.",
+    ],
+    free: (middle: number): Inline[] => [
+      "Here ",
+      { tex: `\\beta = ${tex(middle)}^\\circ` },
+      ": the three ring axes point three different ways, whatever the outer and inner angles are. No, it is not locked.",
+    ],
+  },
+  pl: {
+    prompt: (order: EulerOrder, angles: readonly number[]): Inline[] => [
+      `Przegub w kolejności ${order} (pierścień zewnętrzny wokół ${order[0]}, środkowy wokół ${order[1]}, wewnętrzny wokół ${order[2]}) ma kąty `,
+      { tex: texAngles(angles) },
+      ". Czy jest w blokadzie przegubu?",
+    ],
+    question: "Czy przegub jest zablokowany?",
+    rule: "Zablokować przegub może tylko środkowy kąt: przy β = ±90° pierścień środkowy ustawia oś wewnętrznego wzdłuż osi zewnętrznego.",
+    locked: (first: string, third: string, sum: boolean): Inline[] => [
+      `Tu β = ±90°: obroty wokół ${first} i wokół ${third} są teraz obrotami wokół jednej osi, więc liczy się tylko `,
+      { tex: sum ? "\\alpha + \\gamma" : "\\alpha - \\gamma" },
+      ". Tak, przegub jest zablokowany.",
+    ],
+    free: (middle: number): Inline[] => [
+      "Tu ",
+      { tex: `\\beta = ${tex(middle)}^\\circ` },
+      ": osie trzech pierścieni wskazują trzy różne kierunki, jakiekolwiek są kąty zewnętrzny i wewnętrzny. Nie, przegub nie jest zablokowany.",
+    ],
+  },
+} satisfies Record<Lang, unknown>;
+
+/** Orders whose letters run x → y → z → x: at +90° their first and third angles add up. */
+const CYCLIC: readonly EulerOrder[] = ["XYZ", "YZX", "ZXY"];
+
+export const gimbalLock: KindDefinition<"gimbal-lock"> = {
+  id: "gimbal-lock",
+  rows: [],
+  title: { en: "Which angle locks a gimbal", pl: "Który kąt blokuje przegub" },
+  generate(random) {
+    const orderIndex = random.int(0, EULER_ORDERS.length - 1);
+    const order = EULER_ORDERS[orderIndex];
+    const locked = random.chance(0.5);
+    const other = () => random.pick([10, 20, 30, 40, 50, 60, -30]);
+    // Unlocked problems often hold 90° in the first or third angle: only the middle one locks.
+    const angles = locked
+      ? [other(), random.pick([90, -90]), other()]
+      : random.chance(0.6)
+        ? random.chance(0.5)
+          ? [90, random.pick([0, 30, 45, 60, -45]), other()]
+          : [other(), random.pick([0, 30, 45, 60, -45]), 90]
+        : [other(), random.pick([30, 45, 60, 80, -80]), other()];
+    const sum = CYCLIC.includes(order) === angles[1] > 0;
+    return {
+      data: { angles, order: orderIndex },
+      parts: [
+        {
+          id: "locked",
+          shape: "choice",
+          expected: [locked ? 1 : 0],
+          labelTex: "",
+          labelText: { en: LOCK_TEXT.en.question, pl: LOCK_TEXT.pl.question },
+          name: { en: "is it in gimbal lock", pl: "czy przegub jest zablokowany" },
+        },
+      ],
+      statement: (lang) => [{ p: LOCK_TEXT[lang].prompt(order, angles) }],
+      solution: (lang) => {
+        const text = LOCK_TEXT[lang];
+        return [
+          { p: [text.rule] },
+          { p: locked ? text.locked(order[0], order[2], sum) : text.free(angles[1]) },
+        ];
+      },
+    };
+  },
+};
+
+// ------------------------------------------------------------------ matrix → q
+
+const MATRIX_TEXT = {
+  en: {
+    prompt: (matrix: string): Inline[] => [
+      "Find a unit quaternion q of the rotation matrix ",
+      { tex: `R = ${matrix}` },
+      " (either sign).",
+    ],
+    squares: "Four times the square of each component, from the diagonal:",
+    largest: (name: string): Inline[] => [
+      "The largest is ",
+      { tex: `4${name}^2` },
+      `: take ${name} from its root, and divide the sums and differences of the other entries by `,
+      { tex: `4${name}` },
+      ":",
+    ],
+    sign: "Both q and −q are right; with s ≥ 0:",
+  },
+  pl: {
+    prompt: (matrix: string): Inline[] => [
+      "Znajdź kwaternion jednostkowy q macierzy obrotu ",
+      { tex: `R = ${matrix}` },
+      " (z dowolnym znakiem).",
+    ],
+    squares: "Czterokrotności kwadratów składowych, z przekątnej:",
+    largest: (name: string): Inline[] => [
+      "Największa jest ",
+      { tex: `4${name}^2` },
+      `: ${name} bierzemy z jej pierwiastka, a sumy i różnice pozostałych wyrazów dzielimy przez `,
+      { tex: `4${name}` },
+      ":",
+    ],
+    sign: "Dobre są q i −q; z s ≥ 0:",
+  },
+} satisfies Record<Lang, unknown>;
+
+const NAMES = ["s", "x", "y", "z"] as const;
+
+function texMatrix(m: readonly number[]): string {
+  const rows = [0, 1, 2].map((r) => [0, 1, 2].map((c) => tex(m[3 * r + c])).join(" & "));
+  return `\\begin{bmatrix} ${rows.join(" \\\\ ")} \\end{bmatrix}`;
+}
+
+export const matrixQuaternion: KindDefinition<"matrix-quaternion"> = {
+  id: "matrix-quaternion",
+  rows: [],
+  title: { en: "From a matrix back to the quaternion", pl: "Z macierzy z powrotem do kwaternionu" },
+  generate(random) {
+    // A turn of the cube: every entry 0 or ±1, so the matrix can be typed and read by hand.
+    let matrix: number[];
+    do {
+      matrix = quaternionOf(niceRotation(random))
+        .toMatrix3()
+        .map((entry) => Math.round(entry * 1e9) / 1e9);
+    } while (!matrix.every(Number.isInteger));
+    matrix = matrix.map((entry) => entry + 0); // no −0
+    const q = Quaternion.fromMatrix3(matrix);
+    const squares = squaresOfMatrix3(matrix);
+    const largest = largestSquare(squares);
+    const raw = shepperdComponents(matrix);
+    return {
+      data: { matrix },
+      parts: [
+        {
+          id: "q",
+          shape: "quaternion",
+          expected: q.toArray(),
+          rotation: true,
+          labelTex: "q =",
+          name: { en: "the quaternion q", pl: "kwaternion q" },
+        },
+      ],
+      statement: (lang) => [{ p: MATRIX_TEXT[lang].prompt(texMatrix(matrix)) }],
+      solution: (lang): Block[] => {
+        const text = MATRIX_TEXT[lang];
+        const sums = [
+          "1 + r_{11} + r_{22} + r_{33}",
+          "1 + r_{11} - r_{22} - r_{33}",
+          "1 - r_{11} + r_{22} - r_{33}",
+          "1 - r_{11} - r_{22} + r_{33}",
+        ];
+        const squareRows = NAMES.map((name, n) => `4${name}^2 &= ${sums[n]} = ${tex(squares[n])}`);
+        const c = NAMES[largest];
+        const componentRows = NAMES.map((name, n) =>
+          n === largest
+            ? `${name} &= \\tfrac12\\sqrt{${tex(squares[n])}} = ${tex(raw[n])}`
+            : `${name} &= ${tex(raw[n])}`,
+        );
+        const result = Quaternion.fromArray(raw);
+        return [
+          { p: [text.squares] },
+          { math: `\\begin{aligned} ${squareRows.join(" \\\\ ")} \\end{aligned}` },
+          { p: text.largest(c) },
+          { math: `\\begin{aligned} ${componentRows.join(" \\\\ ")} \\end{aligned}` },
+          { p: [text.sign] },
+          { math: `q = ${texQuat(result.s < 0 ? result.negate() : result)}` },
+        ];
+      },
+    };
+  },
+};
