@@ -124,6 +124,8 @@ export const FORMULAS = {
   slerp: String.raw`\begin{aligned} \operatorname{slerp}(q_a, q_b; t) &= \frac{\sin\big((1 - t)\,\Omega\big)}{\sin\Omega}\, q_a \\ &\quad + \frac{\sin(t\,\Omega)}{\sin\Omega}\, q_b \end{aligned}`,
   "slerp-example": String.raw`\begin{gathered} q_b = \left[\cos\tfrac12 90^\circ,\ \sin\tfrac12 90^\circ\,k\right]: \\ \operatorname{slerp}(1, q_b; \tfrac12) = \left[\cos\tfrac12 45^\circ,\ \sin\tfrac12 45^\circ\,k\right] \end{gathered}`,
 
+  "slerp-power": String.raw`\begin{gathered} q^t = [\cos\tfrac12 t\theta,\ \sin\tfrac12 t\theta\,\hat{\mathbf{v}}], \\ \operatorname{slerp}(q_a, q_b; t) = q_a\,(q_a^{-1} q_b)^t \end{gathered}`,
+
   // Beyond the lecture: Euler angles (euler-product), then one rotation in four forms. Entries of R are numbered from 1.
   "conv-squares": String.raw`\begin{aligned} 4s^2 &= 1 + r_{11} + r_{22} + r_{33} \\ 4x^2 &= 1 + r_{11} - r_{22} - r_{33} \\ 4y^2 &= 1 - r_{11} + r_{22} - r_{33} \\ 4z^2 &= 1 - r_{11} - r_{22} + r_{33} \end{aligned}`,
   "conv-recover": String.raw`\begin{gathered} s = \tfrac12\sqrt{1 + r_{11} + r_{22} + r_{33}}, \\ x = \frac{r_{32} - r_{23}}{4s}, \quad y = \frac{r_{13} - r_{31}}{4s}, \quad z = \frac{r_{21} - r_{12}}{4s} \end{gathered}`,
@@ -394,6 +396,8 @@ const LAYOUT = [
       p("sign"),
       f("slerp-example"),
       p("nlerp"),
+      p("power"),
+      f("slerp-power"),
       figure("slerp"),
     ],
   },

@@ -318,6 +318,9 @@ export const eulerScene: SceneDefinition<EulerState> = {
       lockNote.textContent = n.locked ? text.locked(first, third, n.lockSign) : text.free;
       lockNote.dataset.locked = String(n.locked);
       hideKeepingFocus(tryButton, !n.locked, () => sliders[1].element.querySelector("input"));
+      // The keys' hint under the button says K plays: only true while there is a button.
+      const hint = container.querySelector<HTMLElement>(".key-hint");
+      if (hint) hint.hidden = !n.locked;
       showLiveFormula(formula, HTML[state.order], {
         ...Object.fromEntries(
           state.angles.map((a, k) => [`h.${k}`, roundedNumber(a / 2, 2).replace("-", "−")]),

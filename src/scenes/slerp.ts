@@ -77,6 +77,8 @@ export interface SlerpNumbers {
   qRotation: { axis: Vec3; angleDeg: number };
   /** The same moment on the long arc. */
   qLong: Quaternion;
+  /** q by powers: qa (qa⁻¹ nearEnd)^t, the same point as `q`. */
+  byPower: Quaternion;
 }
 
 /**
@@ -112,6 +114,7 @@ export function slerpNumbers(state: SlerpState): SlerpNumbers {
     q,
     qRotation: { axis, angleDeg: radToDeg(angle) },
     qLong: turnTowards(qa, farEnd, state.t),
+    byPower: qa.mul(qa.inverse().mul(nearEnd).pow(state.t)),
   };
 }
 
@@ -302,6 +305,7 @@ export const slerpScene: SceneDefinition<SlerpState> = {
       formula: boxes.box(),
       omega: boxes.box(),
       q: boxes.box(),
+      power: boxes.box(),
       angles: boxes.box(),
       long: boxes.box(),
       longAngle: boxes.box(),
@@ -318,6 +322,7 @@ export const slerpScene: SceneDefinition<SlerpState> = {
       math.formula,
       math.omega,
       math.q,
+      math.power,
       math.angles,
       math.long,
       math.longAngle,
@@ -384,6 +389,10 @@ export const slerpScene: SceneDefinition<SlerpState> = {
       showLiveFormula(math.formula, towardsNegated ? HTML.formulaNegated : HTML.formula, {});
       showLiveFormula(math.omega, HTML.omega, degrees("omega", n.omegaDeg));
       showLiveFormula(math.q, HTML.q, { ...t, ...quaternionValues("q", n.q) });
+      showLiveFormula(math.power, towardsNegated ? HTML.powerNegated : HTML.power, {
+        ...t,
+        ...quaternionValues("power", n.byPower),
+      });
       showLiveFormula(math.angles, HTML.angles, {
         ...t,
         ...degrees("theta", n.qRotation.angleDeg),

@@ -89,6 +89,22 @@ describe("the numbers", () => {
     );
   });
 
+  it("the power form qa (qa⁻¹ qb)^t shown beside q(t) is the same quaternion, sign and all", () => {
+    fc.assert(
+      fc.property(
+        rotation,
+        rotation,
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.boolean(),
+        (qa, qb, t, negateB) => {
+          const n = slerpNumbers({ qa, qb, t, negateB });
+          close(n.byPower, n.q, 1e-9);
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
+
   it("turnTowards the near end is exactly slerp; towards the far end it arrives at the same orientation", () => {
     fc.assert(
       fc.property(rotation, rotation, fc.double({ min: 0, max: 1, noNaN: true }), (qa, qb, t) => {

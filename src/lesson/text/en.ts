@@ -323,6 +323,8 @@ export const en = {
         sign: "If $q_a \\cdot q_b < 0$, first replace $q_b$ by $-q_b$: it is the same rotation (the double cover) and the arc to it is shorter, so the animation takes the short way round. The rotation between the two orientations is by $2\\Omega$, and slerp turns through it at a constant angular speed. Halfway from no rotation to a quarter turn about $k$ lies an eighth of a turn:",
         nlerp:
           "A cheaper approximation, normalised linear interpolation ($(1 - t)\\,q_a + t\\,q_b$ divided by its norm), follows the same path but not at a constant speed; for keyframes close together the difference is small.",
+        power:
+          "The same path has a shorter formula with powers. For a unit quaternion $q = [\\cos\\tfrac12\\theta, \\sin\\tfrac12\\theta\\,\\hat{\\mathbf{v}}]$ the power $q^t$ is the rotation by $t\\theta$ about the same axis: $t$ of the rotation. Slerp multiplies $q_a$ by $t$ of the rotation $q_a^{-1}q_b$ that takes $q_a$ to $q_b$, since $q_a\\,(q_a^{-1}q_b) = q_b$ (with the sign of $q_b$ chosen as above):",
       },
     },
     euler: {

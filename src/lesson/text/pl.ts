@@ -275,6 +275,8 @@ export const pl = {
         sign: "Jeśli $q_a \\cdot q_b < 0$, najpierw zastępujemy $q_b$ przez $-q_b$: to ten sam obrót (podwójne pokrycie), a łuk do niego jest krótszy, więc animacja idzie krótszą drogą. Obie orientacje dzieli obrót o kąt $2\\Omega$, a slerp przechodzi go ze stałą prędkością kątową. W połowie drogi od braku obrotu do obrotu o 90° wokół $k$ leży obrót o 45°:",
         nlerp:
           "Tańsze przybliżenie, znormalizowana interpolacja liniowa ($(1 - t)\\,q_a + t\\,q_b$ podzielone przez normę), idzie tą samą drogą, ale nie ze stałą prędkością; dla bliskich klatek kluczowych różnica jest niewielka.",
+        power:
+          "Ta sama droga ma krótszy zapis przez potęgi. Dla kwaternionu jednostkowego $q = [\\cos\\tfrac12\\theta, \\sin\\tfrac12\\theta\\,\\hat{\\mathbf{v}}]$ potęga $q^t$ to obrót o $t\\theta$ wokół tej samej osi, czyli $t$ obrotu. Slerp mnoży $q_a$ przez $t$ obrotu $q_a^{-1}q_b$, który prowadzi od $q_a$ do $q_b$, bo $q_a\\,(q_a^{-1}q_b) = q_b$ (ze znakiem $q_b$ wybranym jak wyżej):",
       },
     },
     euler: {

@@ -11,6 +11,8 @@ const dot = (b: string): string => `q_a \\cdot ${b} = ${slot("dot")} ${relationS
 const formula = (near: string): string =>
   `q(t) = \\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}\\,q_a + \\frac{\\sin(t\\Omega)}{\\sin\\Omega}\\,${near}`;
 
+const power = (near: string): string => `q_a,(q_a^{-1}${near})^{${slot("t")}} = ${group("power")}`;
+
 export default {
   qa: { tex: `q_a = ${group("qa")}` },
   end: { tex: `q_b = ${group("end")}` },
@@ -21,6 +23,9 @@ export default {
   formulaNegated: { tex: formula("(-q_b)") },
   omega: { tex: `\\Omega = \\arccos|q_a \\cdot q_b| = ${degrees("omega")}` },
   q: { tex: `q(${slot("t")}) = ${group("q")}` },
+  // The same point by powers: t of the rotation q_a⁻¹ q_b that takes q_a to (the nearer) q_b.
+  power: { tex: power("q_b") },
+  powerNegated: { tex: power("(-q_b)") },
   angles: { tex: `{\\theta(${slot("t")}) = ${degrees("theta")}},\\quad {2\\Omega = ${degrees("short")}}` },
   long: { tex: `q_{\\text{long}}(${slot("t")}) = ${group("long")}` },
   longAngle: { tex: `360^\\circ - 2\\Omega = ${degrees("long")}` },
