@@ -126,6 +126,9 @@ export const FORMULAS = {
 
   "slerp-power": String.raw`\begin{gathered} q^t = [\cos\tfrac12 t\theta,\ \sin\tfrac12 t\theta\,\hat{\mathbf{v}}], \\ \operatorname{slerp}(q_a, q_b; t) = q_a\,(q_a^{-1} q_b)^t \end{gathered}`,
 
+  // Beyond the lecture: the rotation from one direction to another (a and b unit vectors).
+  "between-q": String.raw`\begin{gathered} \theta = \operatorname{atan2}(\lVert\mathbf{a}\times\mathbf{b}\rVert,\ \mathbf{a}\cdot\mathbf{b}), \qquad \hat{\mathbf{v}} = \frac{\mathbf{a}\times\mathbf{b}}{\lVert\mathbf{a}\times\mathbf{b}\rVert}, \\ q = [\cos\tfrac12\theta,\ \sin\tfrac12\theta\,\hat{\mathbf{v}}] \end{gathered}`,
+
   // Beyond the lecture: Euler angles (euler-product), then one rotation in four forms. Entries of R are numbered from 1.
   "conv-squares": String.raw`\begin{aligned} 4s^2 &= 1 + r_{11} + r_{22} + r_{33} \\ 4x^2 &= 1 + r_{11} - r_{22} - r_{33} \\ 4y^2 &= 1 - r_{11} + r_{22} - r_{33} \\ 4z^2 &= 1 - r_{11} - r_{22} + r_{33} \end{aligned}`,
   "conv-recover": String.raw`\begin{gathered} s = \tfrac12\sqrt{1 + r_{11} + r_{22} + r_{33}}, \\ x = \frac{r_{32} - r_{23}}{4s}, \quad y = \frac{r_{13} - r_{31}}{4s}, \quad z = \frac{r_{21} - r_{12}}{4s} \end{gathered}`,
@@ -429,6 +432,11 @@ const LAYOUT = [
       p("engines"),
       figure("convert"),
     ],
+  },
+  {
+    id: "between",
+    rows: [],
+    body: [p("intro"), f("between-q"), p("opposite"), figure("between")],
   },
 ] as const satisfies readonly SectionLayout[];
 

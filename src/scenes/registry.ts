@@ -17,6 +17,7 @@ const LOADERS = {
   euler: () => import("./euler").then((m) => m.eulerScene),
   interpolation: () => import("./interpolation").then((m) => m.interpolationScene),
   convert: () => import("./convert").then((m) => m.convertScene),
+  between: () => import("./between").then((m) => m.betweenScene),
 } satisfies Record<string, () => Promise<AnySceneDefinition>>;
 
 export type SceneId = keyof typeof LOADERS;
@@ -38,6 +39,7 @@ export const SCENE_ROWS: Record<SceneId, readonly number[]> = {
   euler: [],
   interpolation: [],
   convert: [],
+  between: [],
 };
 export const SCENE_IDS = Object.keys(LOADERS) as SceneId[];
 

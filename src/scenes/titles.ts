@@ -14,6 +14,7 @@ export const SCENE_TITLES: Bilingual<Record<SceneId, string>> = {
     slerp: "Podwójne pokrycie i interpolacja sferyczna (slerp)",
     euler: "Kąty Eulera i blokada przegubu (gimbal lock)",
     interpolation: "Interpolacja kątów Eulera a slerp",
+    between: "Obrót jednego kierunku na drugi",
     convert: "Jeden obrót w czterech postaciach: oś i kąt, kwaternion, macierz, kąty Eulera",
   },
   en: {
@@ -27,6 +28,7 @@ export const SCENE_TITLES: Bilingual<Record<SceneId, string>> = {
     slerp: "The double cover and spherical interpolation (slerp)",
     euler: "Euler angles and gimbal lock",
     interpolation: "Interpolating Euler angles against slerp",
+    between: "Turning one direction into another",
     convert: "One rotation in four forms: axis and angle, quaternion, matrix, Euler angles",
   },
 };

@@ -23,6 +23,7 @@ import { QuaternionError } from "../math/errors";
 import { EULER_ORDERS, type EulerOrder } from "../math/euler";
 import { type Components, formatComponents, parseComponents, roundedNumber } from "../math/notation";
 import type { Vec3 } from "../math/vec3";
+import type { BetweenState } from "../scenes/between";
 import type { CompositionState } from "../scenes/composition";
 import type { ConvertState } from "../scenes/convert";
 import type { EulerState } from "../scenes/euler";
@@ -49,6 +50,7 @@ export interface SceneStates {
   euler: EulerState;
   interpolation: InterpolationState;
   convert: ConvertState;
+  between: BetweenState;
 }
 
 export interface ParamsResult<S> {
@@ -282,6 +284,7 @@ const noncommutative = paramsOf<NoncommutativeState>();
 const composition = paramsOf<CompositionState>();
 const slerp = paramsOf<SlerpState>();
 const convert = paramsOf<ConvertState>();
+const between = paramsOf<BetweenState>();
 const euler = paramsOf<EulerState>();
 const interpolation = paramsOf<InterpolationState>();
 
@@ -330,6 +333,7 @@ export const SCENE_PARAMS: { readonly [Id in SceneId]: readonly AnyParam<SceneSt
     convert("q", "q", rotationQuaternion, writeComponents),
     convert("order", "order", eulerOrder, plain),
   ],
+  between: [between("to", "to", axis, list)],
 };
 
 /** The parameters of one scene, each seen through the state's keys as a whole. */

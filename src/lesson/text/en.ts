@@ -352,6 +352,15 @@ export const en = {
           "Engines also differ in how they write a quaternion and which way their world faces. three.js, gl-matrix and glTF put the scalar last, $[x, y, z, w]$; the constructors of GLM and Eigen take $w$ first. glTF and Unity fix $y$ as up, and Unity's world is left-handed. The figure writes the rotation out for each of them, converted wherever its world differs from this site's right-handed world with $z$ up.",
       },
     },
+    between: {
+      title: "Turning one direction into another",
+      paragraphs: {
+        intro:
+          "Programs often need the rotation that turns one direction into another: point a camera at a target, turn a character towards where it walks, stand a model on a slope. For unit vectors $\\mathbf{a}$ and $\\mathbf{b}$ the shortest such rotation turns in their plane, about $\\mathbf{a}\\times\\mathbf{b}$, by the angle between them (three.js calls it setFromUnitVectors):",
+        opposite:
+          "The angle comes from atan2 rather than from $\\arccos(\\mathbf{a}\\cdot\\mathbf{b})$, which loses its digits near 0° and 180°. When $\\mathbf{b} = -\\mathbf{a}$ the cross product is zero and every axis perpendicular to $\\mathbf{a}$ gives a half turn onto $\\mathbf{b}$. There is no single shortest rotation, so a program has to choose one; code that forgets this case divides by zero.",
+      },
+    },
   },
   figures: {
     units: {
@@ -408,6 +417,11 @@ export const en = {
       title: "One rotation, four forms",
       caption:
         "Edit any form, axis and angle, quaternion, matrix or Euler angles, and watch the other three follow. Set the middle Euler angle to 90° for gimbal lock, type a matrix that is not a rotation, and copy the rotation for your engine.",
+    },
+    between: {
+      title: "From a to b",
+      caption:
+        "Drag the tip of b, or type it, and watch the nose turn onto it about a × b. Then point b straight back: a × b vanishes, and the figure shows the axis the module chooses.",
     },
   },
 } satisfies LessonText;

@@ -304,6 +304,15 @@ export const pl = {
           "Silniki różnią się też tym, jak zapisują kwaternion i jak ustawiony jest ich świat. three.js, gl-matrix i glTF stawiają skalar na końcu, $[x, y, z, w]$; konstruktory GLM i Eigen przyjmują najpierw $w$. glTF i Unity ustalają oś $y$ w górę, a świat Unity jest lewoskrętny. Ilustracja zapisuje obrót dla każdego z nich, przeliczony tam, gdzie jego świat różni się od prawoskrętnego świata tej strony z osią $z$ w górę.",
       },
     },
+    between: {
+      title: "Obrót jednego kierunku na drugi",
+      paragraphs: {
+        intro:
+          "Programy często potrzebują obrotu, który przeprowadza jeden kierunek na drugi: skierować kamerę na cel, obrócić postać w stronę, w którą idzie, postawić model na zboczu. Dla wektorów jednostkowych $\\mathbf{a}$ i $\\mathbf{b}$ najkrótszy taki obrót odbywa się w ich płaszczyźnie, wokół $\\mathbf{a}\\times\\mathbf{b}$, o kąt między nimi (w three.js to setFromUnitVectors):",
+        opposite:
+          "Kąt bierzemy z atan2, a nie z $\\arccos(\\mathbf{a}\\cdot\\mathbf{b})$, który traci cyfry w pobliżu 0° i 180°. Gdy $\\mathbf{b} = -\\mathbf{a}$, iloczyn wektorowy jest zerowy, a każda oś prostopadła do $\\mathbf{a}$ daje obrót o 180° na $\\mathbf{b}$. Nie ma jednego najkrótszego obrotu, więc program musi któryś wybrać; kod, który zapomina o tym przypadku, dzieli przez zero.",
+      },
+    },
   },
   figures: {
     units: {
@@ -360,6 +369,11 @@ export const pl = {
       title: "Jeden obrót, cztery postacie",
       caption:
         "Zmień dowolną postać: oś i kąt, kwaternion, macierz albo kąty Eulera, i zobacz, jak pozostałe trzy nadążają. Ustaw środkowy kąt Eulera na 90°, aby zobaczyć blokadę przegubu, wpisz macierz, która nie jest obrotem, i skopiuj obrót do swojego silnika.",
+    },
+    between: {
+      title: "Od a do b",
+      caption:
+        "Przeciągnij grot wektora b albo wpisz jego składowe i patrz, jak dziób obraca się na niego wokół a × b. Potem skieruj b dokładnie do tyłu: a × b znika, a ilustracja pokazuje oś, którą wybiera moduł.",
     },
   },
 } satisfies LessonText;
