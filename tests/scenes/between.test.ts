@@ -30,8 +30,9 @@ describe("the numbers", () => {
           const t = new ThreeQuaternion().setFromUnitVectors(new Vector3(...FROM), b);
           expect(fromXYZW(t.toArray()).sameRotation(n.q, 1e-9)).toBe(true);
         }
-        // The axis is perpendicular to both directions: the turn is in their plane.
-        expect(Math.abs(dot3(n.axis, FROM))).toBeLessThan(1e-9);
+        // The axis is perpendicular to both directions: the turn is in their plane (no turn,
+        // when b points along a, has no axis to speak of).
+        if (n.kind !== "same") expect(Math.abs(dot3(n.axis, FROM))).toBeLessThan(1e-9);
       }),
     );
   });
