@@ -21,7 +21,7 @@ import {
   unitProductKind,
   vectorPart,
 } from "./kinds/basics";
-import { eulerQuaternion, gimbalLock, matrixQuaternion } from "./kinds/beyond";
+import { betweenQuaternion, eulerQuaternion, gimbalLock, matrixQuaternion } from "./kinds/beyond";
 import { conjugate, inverse, normalise, normKind, pureOrUnit, pureSplit } from "./kinds/properties";
 import { composition, inverseRotation, matrixEntry, rotateVector, rotationQ } from "./kinds/rotations";
 import { Random } from "./random";
@@ -52,6 +52,7 @@ const DEFINITIONS = [
   eulerQuaternion,
   gimbalLock,
   matrixQuaternion,
+  betweenQuaternion,
 ] as const;
 
 export type KindId = (typeof DEFINITIONS)[number]["id"];

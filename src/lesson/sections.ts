@@ -436,6 +436,7 @@ const LAYOUT = [
   {
     id: "between",
     rows: [],
+    exercises: ["between-q"],
     body: [p("intro"), f("between-q"), p("opposite"), figure("between")],
   },
 ] as const satisfies readonly SectionLayout[];

@@ -110,6 +110,8 @@ export function expectedAnswers(kind: string, data: ProblemData): Answers {
     case "gimbal-lock":
       // Only the middle angle locks, at ±90°.
       return { locked: Math.abs((data.angles as number[])[1]) === 90 };
+    case "between-q":
+      return { q: Quaternion.fromUnitVectors(vec(data, "a"), vec(data, "b")).toArray() };
     case "matrix-quaternion":
       return { q: Quaternion.fromMatrix3(data.matrix as number[]).toArray() };
     default:

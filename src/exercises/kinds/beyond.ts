@@ -1,6 +1,6 @@
 /**
  * Exercises beyond the lecture: the quaternion of three Euler angles, which angle locks a
- * gimbal, and the quaternion read back off a rotation matrix. Angles are multiples of 90° and
+ * gimbal, the quaternion read back off a rotation matrix, and the rotation from a to b. Angles are multiples of 90° and
  * matrices have entries 0 and ±1 (the 24 turns of a cube), so every number is nice and the
  * work can be done by hand; the expected answers come from the Quaternion module.
  */
@@ -8,9 +8,11 @@ import type { Lang } from "../../i18n/lang";
 import { degToRad } from "../../input/domain";
 import { EULER_ORDERS, type EulerOrder, Quaternion } from "../../math/quaternion";
 import { largestSquare, shepperdComponents, squaresOfMatrix3 } from "../../math/rotation-matrix";
-import { tex, texQuat } from "../notation";
+import { cross3, dot3, norm3, type Vec3 } from "../../math/vec3";
+import { tex, texQuat, texTuple } from "../notation";
+import type { Random } from "../random";
 import type { Block, Inline, KindDefinition } from "../types";
-import { niceRotation, quaternionOf } from "./common";
+import { COORDINATE_AXES, niceRotation, quaternionOf, rotationQuaternionBlocks } from "./common";
 
 const UNIT = { X: "i", Y: "j", Z: "k" } as const;
 const GREEK = ["\\alpha", "\\beta", "\\gamma"] as const;
@@ -292,6 +294,95 @@ export const matrixQuaternion: KindDefinition<"matrix-quaternion"> = {
           { math: `\\begin{aligned} ${componentRows.join(" \\\\ ")} \\end{aligned}` },
           { p: [text.sign] },
           { math: `q = ${texQuat(result.s < 0 ? result.negate() : result)}` },
+        ];
+      },
+    };
+  },
+};
+
+// ------------------------------------------------------------------ from a to b
+
+const BETWEEN_TEXT = {
+  en: {
+    prompt: (a: string, b: string): Inline[] => [
+      "Find the unit quaternion of the shortest rotation that turns the direction of ",
+      { tex: `\\mathbf{a} = ${a}` },
+      " into the direction of ",
+      { tex: `\\mathbf{b} = ${b}` },
+      ".",
+    ],
+    how: "The shortest rotation turns in the plane of a and b: about a × b, by the angle between them.",
+    quaternion: "Then the rotation's quaternion, from the unit axis and half the angle:",
+  },
+  pl: {
+    prompt: (a: string, b: string): Inline[] => [
+      "Znajdź kwaternion jednostkowy najkrótszego obrotu, który przeprowadza kierunek ",
+      { tex: `\\mathbf{a} = ${a}` },
+      " na kierunek ",
+      { tex: `\\mathbf{b} = ${b}` },
+      ".",
+    ],
+    how: "Najkrótszy obrót odbywa się w płaszczyźnie a i b: wokół a × b, o kąt między nimi.",
+    quaternion: "Potem kwaternion obrotu, z osi jednostkowej i połowy kąta:",
+  },
+} satisfies Record<Lang, unknown>;
+
+/** Pairs of directions with a nice angle (90° between coordinate axes, 60° or 120° between edge axes), never opposite. */
+function niceDirections(random: Random): [Vec3, Vec3] {
+  const signed = (v: Vec3): Vec3 => (random.chance(0.3) ? [-v[0], -v[1], -v[2]] : v);
+  if (random.chance(0.5)) {
+    const [a, b] = random.shuffle(COORDINATE_AXES).slice(0, 2);
+    return [signed(a), signed(b)];
+  }
+  const edges: readonly Vec3[] = [
+    [1, 1, 0],
+    [0, 1, 1],
+    [1, 0, 1],
+    [1, -1, 0],
+    [0, 1, -1],
+    [-1, 0, 1],
+  ];
+  let a: Vec3;
+  let b: Vec3;
+  do {
+    a = signed(random.pick(edges));
+    b = signed(random.pick(edges));
+  } while (Math.abs(Math.abs(dot3(a, b)) - 1) > 1e-12); // |a·b| = 1 for edge axes: 60° or 120°
+  return [a, b];
+}
+
+export const betweenQuaternion: KindDefinition<"between-q"> = {
+  id: "between-q",
+  rows: [],
+  title: { en: "The rotation from a to b", pl: "Obrót od a do b" },
+  generate(random) {
+    const [a, b] = niceDirections(random);
+    const q = Quaternion.fromUnitVectors(a, b);
+    const axis = cross3(a, b);
+    const cos = dot3(a, b) / (norm3(a) * norm3(b));
+    const angleDeg = Math.round((Math.acos(cos) * 180) / Math.PI);
+    return {
+      data: { a: [...a], b: [...b] },
+      parts: [
+        {
+          id: "q",
+          shape: "quaternion",
+          expected: q.toArray(),
+          rotation: true,
+          labelTex: "q =",
+          name: { en: "the quaternion q", pl: "kwaternion q" },
+        },
+      ],
+      statement: (lang) => [{ p: BETWEEN_TEXT[lang].prompt(texTuple(a), texTuple(b)) }],
+      solution: (lang) => {
+        const text = BETWEEN_TEXT[lang];
+        return [
+          { p: [text.how] },
+          {
+            math: String.raw`\begin{aligned} \mathbf{a}\times\mathbf{b} &= ${texTuple(axis)}, \\ \cos\theta &= \frac{\mathbf{a}\cdot\mathbf{b}}{\lVert\mathbf{a}\rVert\,\lVert\mathbf{b}\rVert} = ${tex(cos)}, \quad \theta = ${angleDeg}^\circ \end{aligned}`,
+          },
+          { p: [text.quaternion] },
+          ...rotationQuaternionBlocks({ axis, angleDeg }),
         ];
       },
     };
