@@ -155,7 +155,7 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
   usesWebGL: true,
   // All three angles change: the angles' way bends away from slerp's (by up to 23° at the
   // default) and turns unevenly (its fastest eighth turns about 1.26 times its slowest).
-  defaultState: () => ({ from: [0, 0, 0], to: [90, -60, 90], t: 1 }),
+  defaultState: () => ({ from: [0, 0, 0], to: [90, -60, 90], t: 0.5 }),
   create(container, initial, context) {
     const { lang } = context;
     const text = TEXT[lang];

@@ -69,7 +69,7 @@ describe("the numbers", () => {
   it("the readout in both languages", () => {
     const state = interpolationScene.defaultState();
     expect(describeInterpolation(state, "en")).toBe(
-      "From (0°, 0°, 0°) to (90°, -60°, 90°), shown at t = 1: interpolating the angles turns the airplane through 165.5° in all, slerp through 158.9°.",
+      "From (0°, 0°, 0°) to (90°, -60°, 90°), shown at t = 0.5: interpolating the angles turns the airplane through 165.5° in all, slerp through 158.9°.",
     );
     expect(describeInterpolation(state, "pl")).toContain("przy slerpie o 158.9°");
   });
@@ -118,9 +118,9 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     // Two angles about perpendicular axes turn at a steady rate: no "fastest eighth" then.
     expect(container.querySelector(".fig-numbers")?.textContent).not.toContain("fastest");
     const t = container.querySelector<HTMLInputElement>('input[type="range"]') as HTMLInputElement;
-    t.value = "0.5";
+    t.value = "0.25";
     t.dispatchEvent(new Event("input"));
-    expect(instance.getState().t).toBe(0.5);
-    expect(container.querySelector('[role="status"]')?.textContent).toContain("shown at t = 0.5");
+    expect(instance.getState().t).toBe(0.25);
+    expect(container.querySelector('[role="status"]')?.textContent).toContain("shown at t = 0.25");
   });
 });
