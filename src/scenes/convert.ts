@@ -42,7 +42,6 @@ export interface ConvertState {
 export const DEFAULT_ORDER: EulerOrder = "ZYX";
 
 const HTML = convertFormulas as Prerendered<typeof CONVERT_FORMULAS>;
-const SQUARES = [HTML.squares0, HTML.squares1, HTML.squares2, HTML.squares3] as const;
 const RECOVER = [HTML.recover0, HTML.recover1, HTML.recover2, HTML.recover3] as const;
 const COMPONENT_NAMES = ["s", "x", "y", "z"] as const;
 
@@ -243,7 +242,7 @@ export const convertScene: SceneDefinition<ConvertState> = {
     );
 
     // ------------------------------------------------------------------ numbers
-    const formulas = { q: math.box(), squares: math.box(), recover: math.box() };
+    const formulas = { q: math.box(), squares: math.box("cv-squares"), recover: math.box() };
     const largestNote = el("p", { class: "fig-note" });
     const numbers = el(
       "section",
@@ -381,9 +380,12 @@ export const convertScene: SceneDefinition<ConvertState> = {
       });
       showLiveFormula(
         formulas.squares,
-        SQUARES[n.largest],
+        HTML.squares,
         Object.fromEntries(n.squares.map((v, k) => [`sq.${k}`, numberValues("x", v).x])),
       );
+      for (const pick of formulas.squares.querySelectorAll<HTMLElement>("[data-pick]")) {
+        pick.dataset.chosen = String(pick.dataset.pick === String(n.largest));
+      }
       largestNote.textContent = text.largest(COMPONENT_NAMES[n.largest], roundedNumber(n.squares[n.largest]));
       showLiveFormula(formulas.recover, RECOVER[n.largest], {
         ...Object.fromEntries(n.shepperd.map((v, k) => [`c.${k}`, numberValues("x", v).x])),

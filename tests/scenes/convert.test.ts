@@ -188,9 +188,10 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     // The largest square is 4x² = 2, boxed, and the case that divides by 4x is shown.
     const formulas = formulaText(container);
     expect(formulas).toContain("=1+r11−r22−r33=2");
-    const boxed = (name: string) => slotElement(container, name)?.closest(".vlist-t")?.querySelector(".fbox");
-    expect(boxed("sq.1"), "4x² boxed").not.toBeNull();
-    expect(slotElement(container, "sq.0")?.closest(".fbox"), "4s² not boxed").toBeNull();
+    const chosen = (name: string) =>
+      slotElement(container, name)?.closest<HTMLElement>("[data-pick]")?.dataset.chosen;
+    expect(chosen("sq.1"), "4x² framed").toBe("true");
+    expect(["sq.0", "sq.2", "sq.3"].map(chosen), "the others not").toEqual(["false", "false", "false"]);
     // x's case: s = (r₃₂ − r₂₃)/4x = 0, x = ½√2, y = (r₁₂ + r₂₁)/4x = ½√2.
     expect(formulas).toContain("4xr32−r23");
     expect(["c.0", "c.1", "c.2", "c.3"].map((name) => slotElement(container, name)?.textContent)).toEqual([

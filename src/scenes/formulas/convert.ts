@@ -1,6 +1,6 @@
 /**
  * The convert figure's live formulas (see ../live-tex.ts): q from axis and angle, the four
- * squares read off the diagonal of R with the largest boxed (one variant for each), and the
+ * squares read off the diagonal of R (the largest framed by the figure), and the
  * quaternion recovered from that square (one variant for each of Shepperd's four cases).
  * Entries of R are numbered from 1, r₁₁ to r₃₃.
  */
@@ -13,13 +13,15 @@ const SQUARE_ROWS = [
   ["4z^2", "1 - r_{11} - r_{22} + r_{33}"],
 ] as const;
 
-function squares(largest: number): LiveTemplate {
-  const rows = SQUARE_ROWS.map(([square, sum], n) => {
-    const value = slot(`sq.${n}`);
-    return `${square} &= ${sum} = ${n === largest ? `\\boxed{${value}}` : value}`;
-  });
-  return { tex: `\\begin{aligned}${rows.join("\\\\")}\\end{aligned}`, display: true };
-}
+/**
+ * One template for all four cases: each value is marked `data-pick=n`, and the figure frames
+ * the largest with CSS (convert.css) instead of a \\boxed variant per case, which would ship
+ * the same formula four times.
+ */
+const squares: LiveTemplate = {
+  tex: `\\begin{aligned}${SQUARE_ROWS.map(([square, sum], n) => `${square} &= ${sum} = \\htmlData{pick=${n}}{${slot(`sq.${n}`)}}`).join("\\\\")}\\end{aligned}`,
+  display: true,
+};
 
 const NAMES = ["s", "x", "y", "z"] as const;
 
@@ -49,10 +51,7 @@ export default {
     tex: `\\begin{aligned}q &= [\\cos ${slot("half")}^\\circ,\\ \\sin ${slot("half")}^\\circ\\,${vectorSlots("v")}]\\\\&= ${quaternionSlots("q")}\\end{aligned}`,
     display: true,
   },
-  squares0: squares(0),
-  squares1: squares(1),
-  squares2: squares(2),
-  squares3: squares(3),
+  squares,
   recover0: recover(0),
   recover1: recover(1),
   recover2: recover(2),
