@@ -17,6 +17,9 @@ import { type EulerOrder, Quaternion, type Vec3 } from "../math/quaternion";
 import { slider } from "../ui/controls";
 import { el } from "../ui/dom";
 import { eulerField } from "../ui/rotation-fields";
+import type INTERPOLATION_FORMULAS from "./formulas/interpolation";
+import interpolationFormulas from "./formulas/interpolation.ts?prerendered";
+import { numberValues, type Prerendered, quaternionValues, showLiveFormula } from "./live-tex";
 import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
 import { TEXT } from "./text/interpolation";
@@ -40,6 +43,7 @@ const SAMPLES = 64;
 const TICKS = 8;
 const PLAY_MS = 2400;
 const TICK_COLOUR = "#1b1f24";
+const HTML = interpolationFormulas as Prerendered<typeof INTERPOLATION_FORMULAS>;
 
 const orientation = (angles: Vec3): Quaternion =>
   Quaternion.fromEuler([degToRad(angles[0]), degToRad(angles[1]), degToRad(angles[2])], ORDER);
@@ -181,7 +185,7 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
         draw: (renderer, width, height) => split.draw(renderer, width, height),
       },
     });
-    const { view, readout } = figure;
+    const { view, math, readout } = figure;
     const angles = new Way((t) => anglesAt(state, t));
     const slerp = new Way((t) => slerpAt(state, t));
     view.add(new Axes({ length: 1.6 }), airplaneLights(), ...angles.objects, ...slerp.objects);
@@ -216,13 +220,14 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
         state = { ...state, t };
         shownT = t;
         show();
-        readout.textContent = describeInterpolation(state, lang);
+        showNumbersAt();
         context.onStateChange?.(getState());
       },
     });
     const playButton = figureButton(text.play, () => play(), { primary: true, action: "play" });
     for (const end of ends) end.element.classList.add("fig-group");
     const comparison = el("p", { class: "fig-note" });
+    const formula = math.box();
     figure.mount([
       el("div", { class: "fig-controls" }, ...ends.map((end) => end.element), tField.element),
       playbackGroup(text.play, playButton),
@@ -230,6 +235,7 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
         "section",
         { class: "fig-numbers" },
         el("h3", { class: "fig-heading" }, text.numbersHeading),
+        formula,
         comparison,
       ),
     ]);
@@ -244,7 +250,7 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
         () => {
           state = { ...state, t: 1 };
           tField.set(1);
-          readout.textContent = describeInterpolation(state, lang);
+          showNumbersAt();
           context.onStateChange?.(getState());
         },
       );
@@ -274,7 +280,22 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
                 ? roundedNumber(n.anglesSpeedRatio, 2)
                 : "∞",
           );
+      showNumbersAt();
+    }
+
+    /** The formula and the readout at the state's t. */
+    function showNumbersAt(): void {
+      const [a, b, c] = [0, 1, 2].map((k) => state.from[k] + (state.to[k] - state.from[k]) * state.t);
+      showLiveFormula(formula, HTML.at, {
+        ...numberValues("t", state.t, 2),
+        ...numberValues("e.0", a, 1),
+        ...numberValues("e.1", b, 1),
+        ...numberValues("e.2", c, 1),
+        ...quaternionValues("qe", anglesAt(state, state.t)),
+        ...quaternionValues("qs", slerpAt(state, state.t)),
+      });
       readout.textContent = describeInterpolation(state, lang);
+      math.refresh();
     }
 
     function getState(): InterpolationState {
