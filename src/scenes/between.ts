@@ -58,12 +58,17 @@ export function betweenNumbers(state: BetweenState): BetweenNumbers {
   const q = Quaternion.fromUnitVectors(FROM, state.to);
   const b = scale3(state.to, 1 / norm3(state.to));
   const crossLength = norm3(cross3(FROM, b));
-  const { axis, angle } = q.toAxisAngle();
+  const { angle } = q.toAxisAngle();
   const angleDeg = (angle * 180) / Math.PI;
-  // Decided on what the reader sees: an angle that prints as 0° or 180°.
-  const shown = roundedNumber(angleDeg, 1);
-  const kind: BetweenCase = shown === "0" ? "same" : shown === "180" ? "opposite" : "turn";
-  return { q, angleDeg, axis, cross: crossLength, dot: dot3(FROM, b), kind };
+  // Decided as the module decides: only an exactly zero cross product leaves the axis to choose.
+  const along = dot3(FROM, b);
+  const kind: BetweenCase = crossLength > 0 ? "turn" : along > 0 ? "same" : "opposite";
+  // The turn's axis is a × b̂ made a unit vector; straight back, the one the module chose.
+  const c = cross3(FROM, b);
+  // Divided, not multiplied by 1/length: a subnormal length has no finite reciprocal.
+  const axis: Vec3 =
+    kind === "turn" ? [c[0] / crossLength, c[1] / crossLength, c[2] / crossLength] : q.toAxisAngle().axis;
+  return { q, angleDeg, axis, cross: crossLength, dot: along, kind };
 }
 
 export function describeBetween(state: BetweenState, lang: Lang): string {

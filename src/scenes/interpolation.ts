@@ -245,6 +245,7 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
         PLAY_MS,
         (t) => {
           shownT = t;
+          tField.set(Math.round(t * 100) / 100);
           show();
         },
         () => {
@@ -270,16 +271,18 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
       const n = interpolationNumbers(state);
       comparison.textContent = n.same
         ? text.same
-        : text.comparison(
-            roundedNumber(n.anglesTurnDeg, 1),
-            roundedNumber(n.slerpTurnDeg, 1),
-            // Two of the angles alone turn about perpendicular axes at a steady rate.
-            n.anglesSpeedRatio < 1.005
-              ? undefined
-              : Number.isFinite(n.anglesSpeedRatio)
-                ? roundedNumber(n.anglesSpeedRatio, 2)
-                : "∞",
-          );
+        : n.anglesTurnDeg - n.slerpTurnDeg < 0.05
+          ? text.coincide(roundedNumber(n.slerpTurnDeg, 1))
+          : text.comparison(
+              roundedNumber(n.anglesTurnDeg, 1),
+              roundedNumber(n.slerpTurnDeg, 1),
+              // Two of the angles alone turn about perpendicular axes at a steady rate.
+              n.anglesSpeedRatio < 1.005
+                ? undefined
+                : Number.isFinite(n.anglesSpeedRatio)
+                  ? roundedNumber(n.anglesSpeedRatio, 2)
+                  : "∞",
+            );
       showNumbersAt();
     }
 

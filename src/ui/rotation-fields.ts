@@ -54,7 +54,13 @@ export function matrixField(options: FieldOptions<Quaternion>): Field<Quaternion
     Quaternion.fromMatrix3(
       inputs.map((input, n) => readNumber(input, `matrix entry ${n + 1}`, MAX_COMPONENT)),
     );
-  const clears = inputs.map((input) => validatedInput(input, message, read, options));
+  // A valid matrix clears the marks of all nine entries, not only of the one just edited.
+  const valid = { ...options, onValid: (q: Quaternion) => allClear(q) };
+  const clears = inputs.map((input) => validatedInput(input, message, read, valid));
+  const allClear = (q: Quaternion): void => {
+    for (const clear of clears) clear();
+    options.onValid(q);
+  };
   const show = (q: Quaternion): void => {
     q.toMatrix3().forEach((entry, n) => {
       inputs[n].value = String(Number(entry.toFixed(MATRIX_DIGITS)) || 0);
@@ -122,7 +128,12 @@ export function eulerField(
     const values = inputs.map((input, n) => readNumber(input, `angle ${n + 1}`, MAX_ANGLE_DEG));
     return { anglesDeg: [values[0], values[1], values[2]], order };
   };
-  const clears = inputs.map((input) => validatedInput(input, message, read, options));
+  const valid = { ...options, onValid: (value: EulerAngles) => allClear(value) };
+  const clears = inputs.map((input) => validatedInput(input, message, read, valid));
+  const allClear = (value: EulerAngles): void => {
+    for (const clear of clears) clear();
+    options.onValid(value);
+  };
   const show = (value: EulerAngles): void => {
     order = value.order;
     select.value = order;

@@ -55,6 +55,11 @@ describe("the numbers", () => {
     expect(back.cross).toBe(0);
     expect(Math.abs(dot3(back.axis, FROM))).toBeLessThan(1e-15);
     expect(betweenNumbers({ to: [3, 0, 0] }).kind).toBe("same");
+    // Nearly straight back is an ordinary turn: a × b is small but not zero, and it is the axis.
+    const nearly = betweenNumbers({ to: [-1, 0.0005, 0] });
+    expect(nearly.kind).toBe("turn");
+    expect(nearly.axis[2]).toBeCloseTo(1, 12);
+    expect(nearly.angleDeg).toBeGreaterThan(179.9);
   });
 
   it("the readout, in both languages, and state from outside", () => {

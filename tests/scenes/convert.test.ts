@@ -89,6 +89,15 @@ describe("the numbers", () => {
     );
   });
 
+  it("a middle angle that prints as 90° is the lock the note describes, even a little short of it", () => {
+    const q = Quaternion.fromEuler([0.3, 89.96 * DEG, 0.2], "ZYX");
+    const n = convertNumbers(stateOf(q));
+    expect(n.locked).toBe(true);
+    // The angles read back still give q (the module keeps the third angle exact off the lock).
+    const back = Quaternion.fromEuler([n.eulerDeg[0] * DEG, n.eulerDeg[1] * DEG, n.eulerDeg[2] * DEG], "ZYX");
+    expect(back.sameRotation(q, 1e-9)).toBe(true);
+  });
+
   it("a middle angle short of 90° is no lock", () => {
     const q = Quaternion.fromEuler([0.3, 89.9 * DEG, 0.2], "ZYX");
     expect(convertNumbers(stateOf(q)).locked).toBe(false);
@@ -226,10 +235,17 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
         lang === "en" ? /not a rotation matrix/ : /nie jest macierz obrotu/,
       );
       expect(instance.getState()).toEqual(before);
+      // A fixed matrix clears the marks of every entry, not only of the one edited last.
+      type(matrixInputs[3], "");
+      expect(matrixInputs[3].getAttribute("aria-invalid")).toBe("true");
+      typeMatrix(matrixInputs, [0, 1, 0, 1, 0, 0, 0, 0, -1]);
+      expect(matrixInputs.filter((input) => input.hasAttribute("aria-invalid"))).toEqual([]);
+      expect(message.hidden).toBe(true);
+      const fixed = instance.getState();
       // Text that is never put into the page as HTML:
       type(matrixInputs[4], "<img src=x onerror=alert(1)>");
       expect(container.querySelector("img")).toBeNull();
-      expect(instance.getState()).toEqual(before);
+      expect(instance.getState()).toEqual(fixed);
     }
   });
 
@@ -251,7 +267,12 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
 
   it("a middle angle of 90° names the lock and the axes that now coincide", () => {
     const { eulerInputs, container } = mount("pl");
+    type(eulerInputs[0], "10");
+    type(eulerInputs[2], "20");
     type(eulerInputs[1], "90");
+    // The typed angles stay as typed; the note claims nothing about them.
+    expect(eulerInputs.map((input) => input.value)).toEqual(["10", "90", "20"]);
+    expect(container.querySelector(".cv-lock")?.textContent).not.toContain("na 0");
     const note = container.querySelector<HTMLElement>(".cv-lock") as HTMLElement;
     expect(note.dataset.locked).toBe("true");
     expect(note.textContent).toContain("Blokada przegubu");

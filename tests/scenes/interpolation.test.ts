@@ -117,6 +117,11 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     expect(onStateChange).toHaveBeenCalled();
     // Two angles about perpendicular axes turn at a steady rate: no "fastest eighth" then.
     expect(container.querySelector(".fig-numbers")?.textContent).not.toContain("fastest");
+    // One angle alone: the two ways are the same, and the figure says so.
+    const second = fields[1].querySelectorAll("input")[1];
+    second.value = "0";
+    second.dispatchEvent(new Event("input"));
+    expect(container.querySelector(".fig-numbers")?.textContent).toContain("the two ways are the same");
     const t = container.querySelector<HTMLInputElement>('input[type="range"]') as HTMLInputElement;
     t.value = "0.25";
     t.dispatchEvent(new Event("input"));

@@ -116,7 +116,7 @@ const LOCK_TEXT = {
     prompt: (order: EulerOrder, angles: readonly number[]): Inline[] => [
       `A gimbal in the order ${order} (outer ring about ${order[0]}, middle about ${order[1]}, inner about ${order[2]}) holds the angles `,
       { tex: texAngles(angles) },
-      ". Is it in gimbal lock?",
+      ".",
     ],
     question: "Is it in gimbal lock?",
     rule: "Only the middle angle can lock a gimbal: at β = ±90° the middle ring turns the inner ring's axis onto the outer ring's.",
@@ -133,11 +133,11 @@ const LOCK_TEXT = {
   },
   pl: {
     prompt: (order: EulerOrder, angles: readonly number[]): Inline[] => [
-      `Przegub w kolejności ${order} (pierścień zewnętrzny wokół ${order[0]}, środkowy wokół ${order[1]}, wewnętrzny wokół ${order[2]}) ma kąty `,
+      `Zawieszenie kardanowe w kolejności ${order} (pierścień zewnętrzny wokół ${order[0]}, środkowy wokół ${order[1]}, wewnętrzny wokół ${order[2]}) ma kąty `,
       { tex: texAngles(angles) },
-      ". Czy jest w blokadzie przegubu?",
+      ".",
     ],
-    question: "Czy przegub jest zablokowany?",
+    question: "Czy jest w blokadzie przegubu?",
     rule: "Zablokować przegub może tylko środkowy kąt: przy β = ±90° pierścień środkowy ustawia oś wewnętrznego wzdłuż osi zewnętrznego.",
     locked: (first: string, third: string, sum: boolean): Inline[] => [
       `Tu β = ±90°: obroty wokół ${first} i wokół ${third} są teraz obrotami wokół jednej osi, więc liczy się tylko `,

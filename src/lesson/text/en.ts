@@ -331,7 +331,7 @@ export const en = {
       title: "Euler angles and gimbal lock",
       paragraphs: {
         intro:
-          "This section and the next go beyond the lecture. The lecture's slerp section mentioned that interpolating Euler angles gives uneven motion; here is what Euler angles are, and why engines store quaternions instead. Euler angles write a rotation as three turns about coordinate axes, in an order named by letters.",
+          "This section and the next two go beyond the lecture too. The slerp section mentioned that interpolating Euler angles gives uneven motion; here is what Euler angles are, and why engines store quaternions instead. Euler angles write a rotation as three turns about coordinate axes, in an order named by letters.",
         order:
           "In three.js's naming the order ZYX is the matrix $R_z(\\alpha)R_y(\\beta)R_x(\\gamma)$. Read from the left, it turns by $\\alpha$ about $z$ (yaw), then by $\\beta$ about the new $y$ (pitch), then by $\\gamma$ about the newest $x$ (roll): *intrinsic* turns, each about the axes as the turn before left them. Read from the right, the same product turns about the fixed axes $x$, then $y$, then $z$: *extrinsic* turns, in the opposite order. For the figures' world, with $z$ up, ZYX is the natural order. Its quaternion is the product of the three turns' quaternions, in the same order:",
         lock: "A gimbal builds exactly this product: three nested rings, each turning everything inside it. When the middle angle is $\\pm 90^\\circ$, the inner ring's axis lies along the outer ring's, so only the sum or the difference of the first and third angles matters: one degree of freedom is lost. This is **gimbal lock**. No turn of any ring moves the airplane about the third direction, and converting back to angles has no single answer (by convention the third angle is set to 0).",
@@ -343,8 +343,8 @@ export const en = {
       title: "One rotation, four forms",
       paragraphs: {
         intro:
-          "This section also goes beyond the lecture. A rotation can be written in four forms: an axis and an angle, a unit quaternion, a $3 \\times 3$ rotation matrix and three Euler angles. Engines and file formats each use one or more of them, so programmers convert between them all the time. From axis and angle to the quaternion is the lecture's $q = [\\cos\\tfrac12\\theta, \\sin\\tfrac12\\theta\\,\\hat{\\mathbf{v}}]$, and from the quaternion to the matrix is its matrix $R$.",
-        back: "The way back, from $R$ to $q$, reads the quaternion off the diagonal of $R$. Adding and subtracting the diagonal entries gives four times the square of each component:",
+          "A rotation can be written in four forms: an axis and an angle, a unit quaternion, a $3 \\times 3$ rotation matrix and three Euler angles. Engines and file formats each use one or more of them, so programmers convert between them all the time. From axis and angle to the quaternion is the lecture's $q = [\\cos\\tfrac12\\theta, \\sin\\tfrac12\\theta\\,\\hat{\\mathbf{v}}]$, and from the quaternion to the matrix is its matrix $R$.",
+        back: "The way back, from $R$ to $q$, reads the quaternion off the diagonal of $R$. One plus a signed sum of the diagonal entries gives four times the square of each component:",
         largest:
           "The four add up to 4, so the largest is at least 1. Take the square root of the largest; the other three components are sums or differences of the entries off the diagonal, divided by 4 times it. When the largest is $4s^2$:",
         why: "Why the largest? Near a half turn $s = \\cos\\tfrac12\\theta$ is close to 0, and dividing by a number close to 0 magnifies its rounding errors: the formula above loses every digit at 180°. Dividing by the largest of the four, which is never below 1, keeps them. This is Shepperd's method (1978). It gives $q$ or $-q$, the same rotation; the usual choice is $s \\ge 0$.",

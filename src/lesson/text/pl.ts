@@ -283,10 +283,10 @@ export const pl = {
       title: "Kąty Eulera i blokada przegubu",
       paragraphs: {
         intro:
-          "Ta i następna sekcja wykraczają poza wykład. W sekcji o slerpie padło, że interpolacja kątów Eulera daje nierówny ruch; tu wyjaśniamy, czym są kąty Eulera i dlaczego silniki przechowują zamiast nich kwaterniony. Kąty Eulera zapisują obrót jako trzy obroty wokół osi układu, w kolejności oznaczonej literami.",
+          "Także ta sekcja i dwie następne wykraczają poza wykład. W sekcji o slerpie padło, że interpolacja kątów Eulera daje nierówny ruch; tu wyjaśniamy, czym są kąty Eulera i dlaczego silniki przechowują zamiast nich kwaterniony. Kąty Eulera zapisują obrót jako trzy obroty wokół osi układu, w kolejności oznaczonej literami.",
         order:
           "W nazewnictwie three.js kolejność ZYX to macierz $R_z(\\alpha)R_y(\\beta)R_x(\\gamma)$. Czytana od lewej obraca o $\\alpha$ wokół $z$ (odchylenie), potem o $\\beta$ wokół nowej osi $y$ (pochylenie), potem o $\\gamma$ wokół najnowszej osi $x$ (przechylenie): to obroty *wewnętrzne*, każdy wokół osi ustawionych przez poprzedni. Czytany od prawej ten sam iloczyn obraca wokół nieruchomych osi $x$, potem $y$, potem $z$: to obroty *zewnętrzne*, w odwrotnej kolejności. W świecie ilustracji, z osią $z$ w górę, ZYX jest kolejnością naturalną. Jej kwaternion to iloczyn kwaternionów trzech obrotów, w tej samej kolejności:",
-        lock: "Przegub kardana (gimbal) buduje dokładnie ten iloczyn: trzy zagnieżdżone pierścienie, z których każdy obraca wszystko, co jest w nim. Gdy środkowy kąt wynosi $\\pm 90^\\circ$, oś pierścienia wewnętrznego leży wzdłuż osi zewnętrznego, więc liczy się tylko suma albo różnica pierwszego i trzeciego kąta: jeden stopień swobody przepada. To **blokada przegubu** (ang. *gimbal lock*). Żaden obrót żadnego pierścienia nie obróci samolotu wokół trzeciego kierunku, a przeliczenie z powrotem na kąty nie ma jednej odpowiedzi (umownie trzeci kąt ustawia się na 0).",
+        lock: "Zawieszenie kardanowe (gimbal) buduje dokładnie ten iloczyn: trzy zagnieżdżone pierścienie, z których każdy obraca wszystko, co jest w nim. Gdy środkowy kąt wynosi $\\pm 90^\\circ$, oś pierścienia wewnętrznego leży wzdłuż osi zewnętrznego, więc liczy się tylko suma albo różnica pierwszego i trzeciego kąta: jeden stopień swobody przepada. To **blokada przegubu** (ang. *gimbal lock*). Żaden obrót żadnego pierścienia nie obróci samolotu wokół trzeciego kierunku, a przeliczenie z powrotem na kąty nie ma jednej odpowiedzi (umownie trzeci kąt ustawia się na 0).",
         storage:
           "Kwaternion jednostkowy nie ma takiego punktu: każda orientacja to punkt na sferze kwaternionów jednostkowych, a każdy mały obrót wokół dowolnej osi to mały krok po niej. Dlatego silniki przechowują orientacje jako kwaterniony, interpolują je slerpem, a kąty Eulera udostępniają tylko do edycji przez człowieka.",
       },
@@ -295,11 +295,11 @@ export const pl = {
       title: "Jeden obrót, cztery postacie",
       paragraphs: {
         intro:
-          "Także ta sekcja wykracza poza wykład. Obrót można zapisać w czterech postaciach: jako oś i kąt, kwaternion jednostkowy, macierz obrotu $3 \\times 3$ i trzy kąty Eulera. Silniki i formaty plików używają jednej lub kilku z nich, więc programista ciągle przelicza jedną na drugą. Od osi i kąta do kwaternionu prowadzi wzór z wykładu $q = [\\cos\\tfrac12\\theta, \\sin\\tfrac12\\theta\\,\\hat{\\mathbf{v}}]$, a od kwaternionu do macierzy jego macierz $R$.",
-        back: "Droga powrotna, od $R$ do $q$, odczytuje kwaternion z przekątnej $R$. Dodając i odejmując wyrazy przekątnej, dostajemy czterokrotność kwadratu każdej składowej:",
+          "Obrót można zapisać w czterech postaciach: jako oś i kąt, kwaternion jednostkowy, macierz obrotu $3 \\times 3$ i trzy kąty Eulera. Silniki i formaty plików używają jednej lub kilku z nich, więc programista ciągle przelicza jedną na drugą. Od osi i kąta do kwaternionu prowadzi wzór z wykładu $q = [\\cos\\tfrac12\\theta, \\sin\\tfrac12\\theta\\,\\hat{\\mathbf{v}}]$, a od kwaternionu do macierzy jego macierz $R$.",
+        back: "Droga powrotna, od $R$ do $q$, odczytuje kwaternion z przekątnej $R$. Jeden plus suma wyrazów przekątnej ze znakami daje czterokrotność kwadratu każdej składowej:",
         largest:
           "Te cztery liczby sumują się do 4, więc największa wynosi co najmniej 1. Bierzemy pierwiastek z największej; pozostałe trzy składowe to sumy lub różnice wyrazów spoza przekątnej podzielone przez jej czterokrotność. Gdy największa jest $4s^2$:",
-        why: "Dlaczego największa? W pobliżu obrotu o pół pełnego kąta $s = \\cos\\tfrac12\\theta$ jest bliskie 0, a dzielenie przez liczbę bliską 0 powiększa jej błędy zaokrągleń: powyższy wzór przy 180° gubi wszystkie cyfry. Dzielenie przez największą z czterech, nigdy mniejszą niż 1, je zachowuje. To metoda Shepperda (1978). Daje $q$ albo $-q$, czyli ten sam obrót; zwykle wybiera się $s \\ge 0$.",
+        why: "Dlaczego największa? W pobliżu obrotu o 180° $s = \\cos\\tfrac12\\theta$ jest bliskie 0, a dzielenie przez liczbę bliską 0 powiększa jej błędy zaokrągleń: powyższy wzór przy 180° gubi wszystkie cyfry. Dzielenie przez największą z czterech, nigdy mniejszą niż 1, je zachowuje. To metoda Shepperda (1978). Daje $q$ albo $-q$, czyli ten sam obrót; zwykle wybiera się $s \\ge 0$.",
         engines:
           "Silniki różnią się też tym, jak zapisują kwaternion i jak ustawiony jest ich świat. three.js, gl-matrix i glTF stawiają skalar na końcu, $[x, y, z, w]$; konstruktory GLM i Eigen przyjmują najpierw $w$. glTF i Unity ustalają oś $y$ w górę, a świat Unity jest lewoskrętny. Ilustracja zapisuje obrót dla każdego z nich, przeliczony tam, gdzie jego świat różni się od prawoskrętnego świata tej strony z osią $z$ w górę.",
       },
@@ -356,9 +356,9 @@ export const pl = {
         "Wybierz dwie orientacje i przesuwaj $t$ od 0 do 1, aby zobaczyć obrót ze stałą prędkością. Zmień znak $q_b$: obrót się nie zmienia, ale bez reguły krótszego łuku droga wiodłaby dłuższą stroną.",
     },
     euler: {
-      title: "Przegub kardana",
+      title: "Zawieszenie kardanowe (gimbal)",
       caption:
-        "Zmieniaj trzy kąty i patrz, jak każdy pierścień obraca wszystko, co jest w nim. Ustaw środkowy kąt na 90° (albo −90°): pierścienie wewnętrzny i zewnętrzny ustawiają się w jednej płaszczyźnie, a „Wypróbuj” pokazuje, że ich obroty dają teraz to samo. Zmień kolejność, aby zobaczyć pięć pozostałych przegubów.",
+        "Zmieniaj trzy kąty i patrz, jak każdy pierścień obraca wszystko, co jest w nim. Ustaw środkowy kąt na 90° (albo −90°): pierścienie wewnętrzny i zewnętrzny ustawiają się w jednej płaszczyźnie, a „Wypróbuj” pokazuje, że ich obroty dają teraz to samo. Zmień kolejność, aby zobaczyć pięć pozostałych zawieszeń.",
     },
     interpolation: {
       title: "Kąty a slerp",

@@ -11,7 +11,7 @@ const dot = (b: string): string => `q_a \\cdot ${b} = ${slot("dot")} ${relationS
 const formula = (near: string): string =>
   `q(t) = \\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}\\,q_a + \\frac{\\sin(t\\Omega)}{\\sin\\Omega}\\,${near}`;
 
-const power = (near: string): string => `q_a,(q_a^{-1}${near})^{${slot("t")}} = ${group("power")}`;
+const power = (near: string): string => `q_a\\,(q_a^{-1}${near})^{${slot("t")}} = ${group("power")}`;
 
 export default {
   qa: { tex: `q_a = ${group("qa")}` },

@@ -31,7 +31,7 @@ export const TEXT: Bilingual<Text> = {
     opposite: "Point b straight back (−a)",
     numbersHeading: "The shortest rotation from a to b",
     turn: (angle, axis) => `The nose turns by ${angle}° about ${axis}, in the plane of a and b.`,
-    same: "b points the same way as a: the rotation is none at all, q = 1.",
+    same: "b points the same way as a: there is no rotation, q = 1.",
     oppositeNote: (axis) =>
       `b points straight back: a × b = 0, and every axis perpendicular to a gives a half turn onto b. No one of them is the shortest, so a choice is made: the module takes a × e for the coordinate axis e least aligned with a, here ${axis}.`,
     sentence: (target, angle, axis, q) =>
@@ -52,7 +52,7 @@ export const TEXT: Bilingual<Text> = {
     turn: (angle, axis) => `Dziób obraca się o ${angle}° wokół osi ${axis}, w płaszczyźnie a i b.`,
     same: "b wskazuje ten sam kierunek co a: obrotu nie ma, q = 1.",
     oppositeNote: (axis) =>
-      `b wskazuje dokładnie do tyłu: a × b = 0, a każda oś prostopadła do a daje obrót o 180° na b. Żadna nie jest krótsza od innych, więc trzeba wybrać: moduł bierze a × e dla osi układu e najmniej zgodnej z a, tutaj ${axis}.`,
+      `b wskazuje dokładnie do tyłu: a × b = 0, a każda oś prostopadła do a daje obrót o 180° na b. Żadna nie jest krótsza od innych, więc trzeba wybrać: moduł bierze a × e dla osi układu e najmniej równoległej do a, tutaj ${axis}.`,
     sentence: (target, angle, axis, q) =>
       `Od a = (1, 0, 0) do b = ${target}: obrót o ${angle}° wokół osi ${axis}, q = ${q}.`,
   },

@@ -79,7 +79,7 @@ export const TEXT: Bilingual<Text> = {
     eulerAngle: (n, axis) => `${GREEK[n]} about ${axis} (°)`,
     normalised: (norm) => `|q| was ${norm}: the figure uses q/|q|, the same rotation.`,
     locked: (order, first, third, sign) =>
-      `Gimbal lock: the middle angle is ±90°, so in the order ${order} the turns about ${first} and ${third} are now turns about the same axis. Only ${sign === "+" ? "their sum" : "their difference"} matters; one degree of freedom is lost, so the third angle is set to 0.`,
+      `Gimbal lock: the middle angle is ±90°, so in the order ${order} the turns about ${first} and ${third} are now turns about the same axis. Only ${sign === "+" ? "their sum" : "their difference"} matters: one degree of freedom is lost, and angles read back from q have no single answer.`,
     numbersHeading: "From the matrix back to the quaternion",
     squaresIntro:
       "Each of 4s², 4x², 4y², 4z² is 1 plus a signed sum of the diagonal of R. They add up to 4, so the largest is at least 1:",
@@ -90,21 +90,22 @@ export const TEXT: Bilingual<Text> = {
       `A rotation by ${angle}° about ${axis}: q = ${q}; Euler angles in the order ${order}: ${euler}.`,
     copyHeading: "Copy for your engine",
     copyIntro:
-      "This site's world is right-handed with z up. Each line builds this rotation in a library or format, converted where it fixes another world:",
+      "This site's world is right-handed with z up. Each line builds this rotation in a library or format; glTF and Unity fix a world of their own, so for them the rotation is converted:",
     copy: "Copy",
     lineRegion: "Line of code (scrolls sideways)",
     copyFor: (engine) => `Copy the line for ${engine}`,
     copied: (engine) => `Copied the line for ${engine}.`,
     copyFailed: "The browser did not allow copying: the line is selected, press Ctrl+C (⌘C on a Mac).",
     engineNotes: {
-      three: "three.js fixes no up axis; this site's figures are three.js with camera.up = (0, 0, 1).",
+      three:
+        "three.js has y up by default (Object3D.DEFAULT_UP); this site's figures are three.js with z up, so the numbers carry over as they are.",
       "gl-matrix": "The same numbers, in gl-matrix's order [x, y, z, w].",
       gltf: "glTF is right-handed with +y up: this site's (x, y, z) is glTF's (x, z, −y).",
       glm: "GLM's constructor takes w first.",
       eigen: "Eigen's constructor takes w first (it stores x, y, z, w).",
       unity:
         "Unity is left-handed with +y up: this site's (x, y, z) is Unity's (x, z, y). That swap is a mirror, and a mirror turns every rotation the other way, so x, y and z also change sign.",
-      css: "CSS's axes: x right, y down, z toward you. With y down, a positive angle about z turns clockwise on screen.",
+      css: "The same numbers, not converted, read in CSS's axes: x right, y down, z toward you. So this site's up axis z becomes the axis toward you, and with y down a positive angle about it turns clockwise on screen.",
     },
     conventionsHeading: "Conventions of the engines",
     conventionsColumns: ["Library", "Components", "World", "a·b", "First q₁, then q₂"],
@@ -155,7 +156,7 @@ export const TEXT: Bilingual<Text> = {
   },
   pl: {
     canvasLabel:
-      "Widok 3D: samolot obrócony przez obrót, z osią obrotu narysowaną linią przerywaną przez początek układu. Ten sam obrót jest zapisany poniżej w czterech postaciach.",
+      "Widok 3D: samolot obrócony tym obrotem, z osią obrotu narysowaną linią przerywaną przez początek układu. Ten sam obrót jest zapisany poniżej w czterech postaciach.",
     legendAxis: "oś obrotu v̂ (przerywana)",
     formsHeading: "Cztery postacie: zmień dowolną",
     axisAngle: "Oś i kąt",
@@ -166,9 +167,9 @@ export const TEXT: Bilingual<Text> = {
     matrix: "Macierz obrotu R",
     euler: "Kąty Eulera",
     eulerAngle: (n, axis) => `${GREEK[n]} wokół ${axis} (°)`,
-    normalised: (norm) => `|q| wynosiło ${norm}: ilustracja używa q/|q|, to ten sam obrót.`,
+    normalised: (norm) => `|q| wynosił ${norm}: ilustracja używa q/|q|, to ten sam obrót.`,
     locked: (order, first, third, sign) =>
-      `Blokada przegubu (gimbal lock): środkowy kąt wynosi ±90°, więc w kolejności ${order} obroty wokół ${first} i wokół ${third} są teraz obrotami wokół tej samej osi. Liczy się tylko ${sign === "+" ? "ich suma" : "ich różnica"}; jeden stopień swobody przepadł, dlatego trzeci kąt ustawiono na 0.`,
+      `Blokada przegubu (gimbal lock): środkowy kąt wynosi ±90°, więc w kolejności ${order} obroty wokół ${first} i wokół ${third} są teraz obrotami wokół tej samej osi. Liczy się tylko ${sign === "+" ? "ich suma" : "ich różnica"}: jeden stopień swobody przepadł, a kąty odczytane z q nie są jednoznaczne.`,
     numbersHeading: "Z macierzy z powrotem do kwaternionu",
     squaresIntro:
       "Każda z liczb 4s², 4x², 4y², 4z² to 1 plus suma wyrazów przekątnej R ze znakami. Razem dają 4, więc największa wynosi co najmniej 1:",
@@ -179,21 +180,22 @@ export const TEXT: Bilingual<Text> = {
       `Obrót o ${angle}° wokół osi ${axis}: q = ${q}; kąty Eulera w kolejności ${order}: ${euler}.`,
     copyHeading: "Skopiuj do swojego silnika",
     copyIntro:
-      "Świat tej strony jest prawoskrętny, z osią z w górę. Każdy wiersz tworzy ten obrót w bibliotece lub formacie, przeliczony tam, gdzie obowiązuje inny świat:",
+      "Świat tej strony jest prawoskrętny, z osią z w górę. Każdy wiersz tworzy ten obrót w bibliotece lub formacie; glTF i Unity mają własny świat, więc dla nich obrót jest przeliczony:",
     copy: "Kopiuj",
     lineRegion: "Wiersz kodu (przewijany w bok)",
     copyFor: (engine) => `Skopiuj wiersz dla ${engine}`,
     copied: (engine) => `Skopiowano wiersz dla ${engine}.`,
     copyFailed: "Przeglądarka nie pozwoliła skopiować: wiersz jest zaznaczony, naciśnij Ctrl+C (⌘C na Macu).",
     engineNotes: {
-      three: "three.js nie ustala osi w górę; ilustracje tej strony to three.js z camera.up = (0, 0, 1).",
+      three:
+        "three.js ma domyślnie oś y w górę (Object3D.DEFAULT_UP); ilustracje tej strony to three.js z osią z w górę, więc liczby przechodzą bez zmian.",
       "gl-matrix": "Te same liczby, w kolejności gl-matrix [x, y, z, w].",
       gltf: "glTF jest prawoskrętny, z osią +y w górę: (x, y, z) tej strony to (x, z, −y) w glTF.",
       glm: "Konstruktor GLM przyjmuje najpierw w.",
-      eigen: "Konstruktor Eigen przyjmuje najpierw w (przechowuje x, y, z, w).",
+      eigen: "Konstruktor w Eigen przyjmuje najpierw w (przechowuje x, y, z, w).",
       unity:
-        "Unity jest lewoskrętne, z osią +y w górę: (x, y, z) tej strony to (x, z, y) w Unity. Taka zamiana to odbicie lustrzane, a odbicie odwraca kierunek każdego obrotu, więc x, y i z zmieniają też znak.",
-      css: "Osie CSS: x w prawo, y w dół, z w stronę patrzącego. Ponieważ y wskazuje w dół, dodatni kąt wokół z obraca na ekranie zgodnie z ruchem wskazówek zegara.",
+        "Świat Unity jest lewoskrętny, z osią +y w górę: (x, y, z) tej strony to (x, z, y) w Unity. Taka zamiana to odbicie lustrzane, a odbicie odwraca kierunek każdego obrotu, więc x, y i z zmieniają też znak.",
+      css: "Te same liczby, bez przeliczania, czytane w osiach CSS: x w prawo, y w dół, z w stronę patrzącego. Oś z tej strony (w górę) staje się więc osią w stronę patrzącego, a ponieważ y wskazuje w dół, dodatni kąt wokół niej obraca na ekranie zgodnie z ruchem wskazówek zegara.",
     },
     conventionsHeading: "Konwencje silników",
     conventionsColumns: ["Biblioteka", "Składowe", "Świat", "a·b", "Najpierw q₁, potem q₂"],

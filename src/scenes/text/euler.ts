@@ -57,7 +57,7 @@ export const TEXT: Bilingual<Text> = {
     ring: (n, axis) => `pierścień ${RING_PL[n]}: ${GREEK[n]} wokół ${axis}`,
     legendLost: "oś utracona przy blokadzie przegubu (przerywana)",
     lostLabel: "utracona oś",
-    legendNose: "droga dzioba",
+    legendNose: "droga dziobu",
     order: "Kolejność",
     angle: (n, axis) => `${GREEK[n]}: pierścień ${RING_PL[n]}, wokół ${axis}`,
     anglesHeading: "Trzy kąty",

@@ -15,6 +15,8 @@ export interface Text {
   /** How far each turns in all (degrees), and the angles' fastest eighth over their slowest. */
   comparison(anglesTurn: string, slerpTurn: string, anglesSpeed: string | undefined): string;
   same: string;
+  /** When the angles' way is slerp's (one angle changes, or two about a fixed axis). */
+  coincide(turn: string): string;
   sentence(from: string, to: string, t: string, anglesLength: string, slerpLength: string): string;
 }
 
@@ -34,24 +36,28 @@ export const TEXT: Bilingual<Text> = {
     comparison: (anglesTurn, slerpTurn, anglesSpeed) =>
       `Interpolating the angles, the airplane turns through ${anglesTurn}° in all, about an axis that keeps changing${anglesSpeed ? `, and its fastest eighth turns ${anglesSpeed} times as far as its slowest` : ""}. Slerp turns through ${slerpTurn}°, the least any path from A to B can, about one axis at a constant speed: its path is a great-circle arc on the sphere of unit quaternions.`,
     same: "The two orientations are the same: there is nothing to interpolate.",
+    coincide: (turn) =>
+      `Here the two ways are the same: the angles turn the airplane about one fixed axis, by ${turn}°, at a constant speed, exactly as slerp does. Change a second angle to see them part.`,
     sentence: (from, to, t, anglesTurn, slerpTurn) =>
       `From ${from} to ${to}, shown at t = ${t}: interpolating the angles turns the airplane through ${anglesTurn}° in all, slerp through ${slerpTurn}°.`,
   },
   pl: {
     canvasLabel:
-      "Widok 3D w dwóch połowach: po lewej samolot obracany przez interpolację trzech kątów Eulera (ZYX), po prawej przez slerp między tymi samymi dwiema orientacjami. Każda połowa rysuje drogę dzioba, z kropką co ósmą część drogi.",
+      "Widok 3D w dwóch połowach: po lewej samolot obracany przez interpolację trzech kątów Eulera (ZYX), po prawej przez slerp między tymi samymi dwiema orientacjami. Każda połowa rysuje drogę dziobu, z kropką co ósmą część drogi.",
     captions: ["interpolacja kątów Eulera", "slerp"],
-    legendPath: "droga dzioba",
-    legendTicks: "kropki: dziób co ósmą część t",
+    legendPath: "droga dziobu",
+    legendTicks: "kropki: położenie dziobu co 1/8 zakresu t",
     from: "Orientacja A (ZYX)",
     to: "Orientacja B (ZYX)",
     eulerAngle: (n, axis) => `${["α", "β", "γ"][n]} wokół ${axis} (°)`,
     t: "t",
     play: "▶ Odtwórz od A do B",
-    numbersHeading: "Dwie drogi dzioba",
+    numbersHeading: "Dwie drogi dziobu",
     comparison: (anglesTurn, slerpTurn, anglesSpeed) =>
-      `Przy interpolacji kątów samolot obraca się łącznie o ${anglesTurn}°, wokół osi, która ciągle się zmienia${anglesSpeed ? `, a jego najszybsza ósma część drogi obraca go ${anglesSpeed} razy dalej niż najwolniejsza` : ""}. Slerp obraca o ${slerpTurn}°, najmniej, ile może jakakolwiek droga od A do B, wokół jednej osi ze stałą prędkością: jego droga to łuk koła wielkiego na sferze kwaternionów jednostkowych.`,
+      `Przy interpolacji kątów samolot obraca się łącznie o ${anglesTurn}°, wokół osi, która ciągle się zmienia${anglesSpeed ? `, a w najszybszej ósmej części drogi obraca się ${anglesSpeed} razy dalej niż w najwolniejszej` : ""}. Slerp obraca go o ${slerpTurn}°, najmniej, jak się da na drodze od A do B, wokół jednej osi ze stałą prędkością: jego droga to łuk koła wielkiego na sferze kwaternionów jednostkowych.`,
     same: "Obie orientacje są takie same: nie ma czego interpolować.",
+    coincide: (turn) =>
+      `Tutaj obie drogi są takie same: kąty obracają samolot wokół jednej nieruchomej osi, o ${turn}°, ze stałą prędkością, dokładnie jak slerp. Zmień drugi kąt, aby zobaczyć, jak się rozchodzą.`,
     sentence: (from, to, t, anglesTurn, slerpTurn) =>
       `Od ${from} do ${to}, pokazane dla t = ${t}: przy interpolacji kątów samolot obraca się łącznie o ${anglesTurn}°, przy slerpie o ${slerpTurn}°.`,
   },
