@@ -17,8 +17,6 @@ import { detectLang, isLang, type Lang } from "./i18n/lang";
 import { addFigureTools } from "./page/figure-tools";
 import { type MountedScenes, mountScenes } from "./scenes/mount";
 import { isSceneId, type SceneId } from "./scenes/registry";
-import { sceneQuery } from "./url/links";
-import { readSceneParams } from "./url/scene-params";
 
 const root = document.getElementById("lesson") as HTMLElement;
 let mounted: MountedScenes | undefined;
@@ -28,12 +26,17 @@ function template(lang: Lang): HTMLTemplateElement {
   return document.querySelector(`template[data-lang="${lang}"]`) as HTMLTemplateElement;
 }
 
-/** The address for "this figure in this state", replacing the current history entry. */
+/**
+ * The address for "this figure in this state", replacing the current history entry. The URL
+ * layer is loaded with the first change, not with the first view (changes resolve in order).
+ */
 function rememberState(scene: SceneId, state: object, lang: Lang): void {
-  const url = new URL(location.href);
-  url.search = sceneQuery(scene, state, lang).toString();
-  url.hash = `scene-${scene}`;
-  history.replaceState(null, "", url);
+  void import("./url/links").then(({ sceneQuery }) => {
+    const url = new URL(location.href);
+    url.search = sceneQuery(scene, state, lang).toString();
+    url.hash = `scene-${scene}`;
+    history.replaceState(null, "", url);
+  });
 }
 
 /** A URL parameter that could not be read: say so beside the figure it was meant for. */
@@ -109,6 +112,8 @@ const linked = params.get("scene");
 const initial = new Map<SceneId, object>();
 let errors: string[] = [];
 if (isSceneId(linked)) {
+  // Only a linked figure needs its parameters read before the lesson is shown.
+  const { readSceneParams } = await import("./url/scene-params");
   const result = readSceneParams(linked, params, lang);
   initial.set(linked, result.patch);
   errors = result.errors;

@@ -7,9 +7,7 @@
 
 import type { Bilingual, Lang } from "../i18n/lang";
 import type { SceneId } from "../scenes/registry";
-import { SCENE_TITLES } from "../scenes/titles";
 import { button, el } from "../ui/dom";
-import { embedUrl, iframeSnippet, lessonUrl } from "../url/links";
 import "./figure-tools.css";
 
 const TEXT: Bilingual<{ embed: string; link: string; copied: string; copyByHand: string; label: string }> = {
@@ -28,6 +26,18 @@ const TEXT: Bilingual<{ embed: string; link: string; copied: string; copyByHand:
     label: "Share this figure",
   },
 };
+
+/**
+ * The URL layer and the figures' titles, loaded on the first press: the lesson's first view
+ * carries no code for writing addresses (the clipboard accepts a write for a few seconds after
+ * the press, long enough for a chunk that is usually already cached by then).
+ */
+function loadLinks() {
+  return Promise.all([import("../url/links"), import("../scenes/titles")]).then(([links, titles]) => ({
+    links,
+    titles,
+  }));
+}
 
 export function addFigureTools(
   figure: HTMLElement,
@@ -66,10 +76,25 @@ export function addFigureTools(
   const tools = el(
     "div",
     { class: "figure-tools", role: "group", "aria-label": t.label },
-    button(t.embed, () =>
-      copy(iframeSnippet(embedUrl(location.href, scene, currentState(), lang), SCENE_TITLES[lang][scene])),
+    button(
+      t.embed,
+      () =>
+        void loadLinks().then(({ links, titles }) =>
+          copy(
+            links.iframeSnippet(
+              links.embedUrl(location.href, scene, currentState(), lang),
+              titles.SCENE_TITLES[lang][scene],
+            ),
+          ),
+        ),
     ),
-    button(t.link, () => copy(lessonUrl(location.href, scene, currentState(), lang))),
+    button(
+      t.link,
+      () =>
+        void loadLinks().then(({ links }) =>
+          copy(links.lessonUrl(location.href, scene, currentState(), lang)),
+        ),
+    ),
     status,
     manual,
   );

@@ -9,7 +9,8 @@
  * nearby orientations): slerp's is the angle from A to B, the least any way can turn; the
  * angles' is never less, and its steps are not equal.
  */
-import { Mesh, MeshBasicMaterial, SphereGeometry } from "three";
+import { BufferGeometry, Mesh, MeshBasicMaterial, SphereGeometry } from "three";
+import { mergeGeometries } from "three/addons/utils/BufferGeometryUtils.js";
 import type { Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, degToRad, isAngle, roundTo } from "../input/domain";
 import { roundedNumber } from "../math/notation";
@@ -123,15 +124,36 @@ export function mergeInterpolationState(
   return { from: readAngles(patch.from, base.from), to: readAngles(patch.to, base.to), t };
 }
 
+/**
+ * The dots on a path: one mesh of small balls merged into one geometry, so the dots cost one
+ * draw call per view however many there are (nine separate balls were 18 draw calls a frame).
+ */
+class Dots extends Mesh<BufferGeometry, MeshBasicMaterial> {
+  constructor() {
+    super(new BufferGeometry(), new MeshBasicMaterial({ color: TICK_COLOUR }));
+  }
+
+  setPoints(points: readonly Vec3[]): void {
+    const ball = new SphereGeometry(0.045, 12, 8);
+    const placed = points.map((p) => ball.clone().translate(p[0], p[1], p[2]));
+    const old = this.geometry;
+    this.geometry = mergeGeometries(placed) ?? new BufferGeometry();
+    for (const geometry of [old, ball, ...placed]) geometry.dispose();
+  }
+
+  override dispose(): void {
+    super.dispose();
+    this.geometry.dispose();
+    this.material.dispose();
+  }
+}
+
 /** One half of the figure: an airplane, its nose's whole path faint, the part travelled, and the dots. */
 class Way {
   readonly airplane = new Airplane();
   readonly path = new Polyline({ colour: PALETTE.result, opacity: 0.35, capacity: SAMPLES + 1 });
   readonly trail = new Trail({ colour: PALETTE.result, radius: 0.018 });
-  /** Small dark balls sharing one geometry and material (the view frees both with the rest). */
-  private readonly tickGeometry = new SphereGeometry(0.045, 12, 8);
-  private readonly tickMaterial = new MeshBasicMaterial({ color: TICK_COLOUR });
-  readonly ticks = Array.from({ length: TICKS + 1 }, () => new Mesh(this.tickGeometry, this.tickMaterial));
+  readonly dots = new Dots();
 
   constructor(private readonly at: (t: number) => Quaternion) {}
 
@@ -139,9 +161,7 @@ class Way {
     const points = nosePath(this.at, SAMPLES);
     this.path.setPoints(points);
     this.trail.setPath(points);
-    nosePath(this.at, TICKS).forEach((p, k) => {
-      this.ticks[k].position.set(...p);
-    });
+    this.dots.setPoints(nosePath(this.at, TICKS));
   }
 
   show(t: number): void {
@@ -150,7 +170,7 @@ class Way {
   }
 
   get objects() {
-    return [this.airplane, this.path, this.trail, ...this.ticks];
+    return [this.airplane, this.path, this.trail, this.dots];
   }
 }
 

@@ -35,3 +35,27 @@ test("a bad parameter in a lesson link is reported beside its figure in the page
   await expect(page.locator('[role="alert"]').filter({ hasText: "Parametr" })).toBeVisible();
   expect(problems.list).toEqual([]);
 });
+
+test("the figure's Link and Embed code buttons copy the figure in its current state", async ({
+  page,
+  context,
+  baseURL,
+  problems,
+}) => {
+  await context.grantPermissions(["clipboard-read", "clipboard-write"], { origin: baseURL });
+  await page.goto("./?lang=en&scene=rotation&angle=45#scene-rotation");
+  const figure = page.locator('[data-scene="rotation"]');
+  await expect(figure).toHaveAttribute("data-mounted", "true");
+  const tools = page.locator("figure:has([data-scene='rotation']) .figure-tools");
+  await tools.getByRole("button", { name: "Link to this view" }).click();
+  await expect(tools.locator('[role="status"]')).toHaveText("Copied to the clipboard.");
+  const link = await page.evaluate(() => navigator.clipboard.readText());
+  expect(link).toMatch(/index\.html\?scene=rotation&.*angle=45.*#scene-rotation$/);
+  await tools.getByRole("button", { name: "Embed code (iframe)" }).click();
+  await expect
+    .poll(() => page.evaluate(() => navigator.clipboard.readText()))
+    .toMatch(
+      /^<iframe src="[^"]*embed\.html\?scene=rotation&[^"]*angle=45[^"]*" title="Rotating a vector: q p q⁻¹"/,
+    );
+  expect(problems.list).toEqual([]);
+});
