@@ -21,7 +21,13 @@ import {
   unitProductKind,
   vectorPart,
 } from "./kinds/basics";
-import { betweenQuaternion, eulerQuaternion, gimbalLock, matrixQuaternion } from "./kinds/beyond";
+import {
+  betweenQuaternion,
+  eulerQuaternion,
+  gimbalLock,
+  matrixQuaternion,
+  quaternionPower,
+} from "./kinds/beyond";
 import { conjugate, inverse, normalise, normKind, pureOrUnit, pureSplit } from "./kinds/properties";
 import { composition, inverseRotation, matrixEntry, rotateVector, rotationQ } from "./kinds/rotations";
 import { Random } from "./random";
@@ -49,6 +55,7 @@ const DEFINITIONS = [
   matrixEntry,
   composition,
   // Beyond the lecture, in the lesson's order.
+  quaternionPower,
   eulerQuaternion,
   gimbalLock,
   matrixQuaternion,

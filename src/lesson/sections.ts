@@ -390,6 +390,7 @@ const LAYOUT = [
   {
     id: "slerp",
     rows: [],
+    exercises: ["q-power"],
     body: [
       p("problem"),
       p("angle"),

@@ -110,6 +110,12 @@ export function expectedAnswers(kind: string, data: ProblemData): Answers {
     case "gimbal-lock":
       // Only the middle angle locks, at ±90°.
       return { locked: Math.abs((data.angles as number[])[1]) === 90 };
+    case "q-power":
+      return {
+        power: rotation(data)
+          .pow((data.tNumerator as number) / (data.tDenominator as number))
+          .toArray(),
+      };
     case "between-q":
       return { q: Quaternion.fromUnitVectors(vec(data, "a"), vec(data, "b")).toArray() };
     case "matrix-quaternion":

@@ -388,3 +388,101 @@ export const betweenQuaternion: KindDefinition<"between-q"> = {
     };
   },
 };
+
+// ------------------------------------------------------------------ powers
+
+const POWER_TEXT = {
+  en: {
+    prompt: (words: Inline[], t: string): Inline[] => [
+      "Let q be the rotation ",
+      ...words,
+      ". Write ",
+      { tex: `q^{${t}}` },
+      ", the unit quaternion of ",
+      { tex: t },
+      " of that rotation.",
+    ],
+    how: (t: string): Inline[] => [
+      "A power of a unit quaternion turns about the same axis by the angle times ",
+      { tex: t },
+      ": ",
+      { tex: String.raw`q^t = [\cos\tfrac12 t\theta,\ \sin\tfrac12 t\theta\,\hat{\mathbf{v}}]` },
+      ".",
+    ],
+  },
+  pl: {
+    prompt: (words: Inline[], t: string): Inline[] => [
+      "Niech q będzie obrotem ",
+      ...words,
+      ". Zapisz ",
+      { tex: `q^{${t}}` },
+      ", kwaternion jednostkowy ",
+      { tex: t },
+      " tego obrotu.",
+    ],
+    how: (t: string): Inline[] => [
+      "Potęga kwaternionu jednostkowego obraca wokół tej samej osi o kąt razy ",
+      { tex: t },
+      ": ",
+      { tex: String.raw`q^t = [\cos\tfrac12 t\theta,\ \sin\tfrac12 t\theta\,\hat{\mathbf{v}}]` },
+      ".",
+    ],
+  },
+} satisfies Record<Lang, unknown>;
+
+/** (θ, t as a fraction) with tθ among 60°, 90°, 120°, 180°: every component stays nice. */
+const POWERS: readonly { angleDeg: number; t: [number, number] }[] = [
+  { angleDeg: 180, t: [1, 2] },
+  { angleDeg: 120, t: [1, 2] },
+  { angleDeg: 180, t: [1, 3] },
+  { angleDeg: 90, t: [2, 1] },
+  { angleDeg: 240, t: [1, 2] },
+  { angleDeg: 180, t: [2, 3] },
+  { angleDeg: 60, t: [3, 2] },
+  { angleDeg: 90, t: [4, 3] },
+];
+
+const texFraction = ([n, d]: [number, number]): string => (d === 1 ? `${n}` : `\\tfrac{${n}}{${d}}`);
+
+export const quaternionPower: KindDefinition<"q-power"> = {
+  id: "q-power",
+  rows: [],
+  title: { en: "A power of a rotation", pl: "Potęga obrotu" },
+  generate(random) {
+    const { angleDeg, t } = random.pick(POWERS);
+    const axis = random.pick([...COORDINATE_AXES, [1, 1, 1], [-1, 1, 1], [1, 1, 0]] as readonly Vec3[]);
+    const rotation = { axis, angleDeg };
+    const q = quaternionOf(rotation);
+    const power = q.pow(t[0] / t[1]);
+    const tex_t = texFraction(t);
+    return {
+      data: { axis: [...axis], angle: angleDeg, tNumerator: t[0], tDenominator: t[1] },
+      parts: [
+        {
+          id: "power",
+          shape: "quaternion",
+          expected: power.toArray(),
+          labelTex: `q^{${tex_t}} =`,
+          name: { en: "the power of q", pl: "potęga q" },
+        },
+      ],
+      statement: (lang) => [
+        {
+          p: POWER_TEXT[lang].prompt(
+            [
+              { tex: `\\theta = ${angleDeg}^\\circ` },
+              lang === "pl" ? " wokół osi " : " about ",
+              { tex: texTuple(axis) },
+            ],
+            tex_t,
+          ),
+        },
+      ],
+      solution: (lang) => [
+        { p: POWER_TEXT[lang].how(tex_t) },
+        ...rotationQuaternionBlocks(rotation),
+        ...rotationQuaternionBlocks({ axis, angleDeg: (angleDeg * t[0]) / t[1] }, `q^{${tex_t}}`),
+      ],
+    };
+  },
+};
