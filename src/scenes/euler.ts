@@ -47,6 +47,7 @@ const TRY_DEG = 45;
 const TRY_MS = 900;
 const HTML = eulerFormulas as Prerendered<typeof EULER_FORMULAS>;
 
+const UNIT = { X: "i", Y: "j", Z: "k" } as const;
 const BASIS: Record<string, Vec3> = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };
 /** Orders whose letters run x → y → z → x: at +90° their first and third angles add up. */
 const CYCLIC: ReadonlySet<EulerOrder> = new Set<EulerOrder>(["XYZ", "YZX", "ZXY"]);
@@ -321,10 +322,11 @@ export const eulerScene: SceneDefinition<EulerState> = {
       // The keys' hint under the button says K plays: only true while there is a button.
       const hint = container.querySelector<HTMLElement>(".key-hint");
       if (hint) hint.hidden = !n.locked;
-      showLiveFormula(formula, HTML[state.order], {
+      showLiveFormula(formula, HTML.product, {
         ...Object.fromEntries(
           state.angles.map((a, k) => [`h.${k}`, roundedNumber(a / 2, 2).replace("-", "−")]),
         ),
+        ...Object.fromEntries([...state.order].map((axis, k) => [`u.${k}`, UNIT[axis as keyof typeof UNIT]])),
         ...quaternionValues("q", n.q),
       });
       readout.textContent = describeEuler(state, lang);
