@@ -42,7 +42,57 @@ export interface ConvertState {
 export const DEFAULT_ORDER: EulerOrder = "ZYX";
 
 const HTML = convertFormulas as Prerendered<typeof CONVERT_FORMULAS>;
-const RECOVER = [HTML.recover0, HTML.recover1, HTML.recover2, HTML.recover3] as const;
+/**
+ * Shepperd's four cases as the recovery template shows them: for the largest square, the other
+ * three components in order, each with the entries of R (row and column, from 1) whose sum or
+ * difference over 4c gives it, as in `shepperdComponents`.
+ */
+export const RECOVERY: readonly (readonly [number, string, "+" | "−", string][])[] = [
+  [
+    [1, "32", "−", "23"],
+    [2, "13", "−", "31"],
+    [3, "21", "−", "12"],
+  ],
+  [
+    [0, "32", "−", "23"],
+    [2, "12", "+", "21"],
+    [3, "13", "+", "31"],
+  ],
+  [
+    [0, "13", "−", "31"],
+    [1, "12", "+", "21"],
+    [3, "23", "+", "32"],
+  ],
+  [
+    [0, "21", "−", "12"],
+    [1, "13", "+", "31"],
+    [2, "23", "+", "32"],
+  ],
+];
+
+/** The recovery template's slots for the case of the largest square. */
+function recoverValues(n: ConvertNumbers): Record<string, string> {
+  const big = COMPONENT_NAMES[n.largest];
+  const values: Record<string, string> = {
+    "row.0": big,
+    "big.0": big,
+    "val.0": numberValues("v", n.shepperd[n.largest]).v,
+  };
+  RECOVERY[n.largest].forEach(([component, plus, sign, minus], index) => {
+    const k = index + 1;
+    Object.assign(values, {
+      [`row.${k}`]: COMPONENT_NAMES[component],
+      [`big.${k}`]: big,
+      [`p.${k}.r`]: plus[0],
+      [`p.${k}.c`]: plus[1],
+      [`op.${k}`]: sign,
+      [`m.${k}.r`]: minus[0],
+      [`m.${k}.c`]: minus[1],
+      [`val.${k}`]: numberValues("v", n.shepperd[component]).v,
+    });
+  });
+  return { ...values, ...quaternionValues("q", n.fromMatrix) };
+}
 const COMPONENT_NAMES = ["s", "x", "y", "z"] as const;
 
 /** Orders whose letters run x → y → z → x: at +90° their first and third angles add up. */
@@ -387,10 +437,7 @@ export const convertScene: SceneDefinition<ConvertState> = {
         pick.dataset.chosen = String(pick.dataset.pick === String(n.largest));
       }
       largestNote.textContent = text.largest(COMPONENT_NAMES[n.largest], roundedNumber(n.squares[n.largest]));
-      showLiveFormula(formulas.recover, RECOVER[n.largest], {
-        ...Object.fromEntries(n.shepperd.map((v, k) => [`c.${k}`, numberValues("x", v).x])),
-        ...quaternionValues("q", n.fromMatrix),
-      });
+      showLiveFormula(formulas.recover, HTML.recover, recoverValues(n));
       for (const [engine, code] of lines) code.textContent = engineLine(engine, q);
       lineBoxes.refresh();
       readout.textContent = describeConvert(state, lang);

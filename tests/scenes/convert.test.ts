@@ -11,6 +11,7 @@ import {
   DEFAULT_ORDER,
   describeConvert,
   mergeConvertState,
+  RECOVERY,
 } from "../../src/scenes/convert";
 import { readSceneParams, writeSceneParams } from "../../src/url/scene-params";
 import { unitQuaternionArb } from "../test-utils";
@@ -64,6 +65,22 @@ describe("the numbers", () => {
         });
         const t = new ThreeQuaternion().setFromEuler(new Euler(byAxis.X, byAxis.Y, byAxis.Z, order));
         expect(Quaternion.fromArray([t.w, t.x, t.y, t.z]).sameRotation(q, 1e-9)).toBe(true);
+      }),
+    );
+  });
+
+  it("the recovery rows the figure shows compute Shepperd's components, in every case", () => {
+    fc.assert(
+      fc.property(unitQuaternionArb(), (q) => {
+        const n = convertNumbers(stateOf(q));
+        const m = n.matrix;
+        const r = (rc: string) => m[3 * (Number(rc[0]) - 1) + (Number(rc[1]) - 1)];
+        const big = n.shepperd[n.largest];
+        expect(big).toBeCloseTo(0.5 * Math.sqrt(n.squares[n.largest]), 12);
+        for (const [component, plus, sign, minus] of RECOVERY[n.largest]) {
+          const value = (sign === "+" ? r(plus) + r(minus) : r(plus) - r(minus)) / (4 * big);
+          expect(value).toBeCloseTo(n.shepperd[component], 12);
+        }
       }),
     );
   });
@@ -201,14 +218,20 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
       slotElement(container, name)?.closest<HTMLElement>("[data-pick]")?.dataset.chosen;
     expect(chosen("sq.1"), "4x² framed").toBe("true");
     expect(["sq.0", "sq.2", "sq.3"].map(chosen), "the others not").toEqual(["false", "false", "false"]);
-    // x's case: s = (r₃₂ − r₂₃)/4x = 0, x = ½√2, y = (r₁₂ + r₂₁)/4x = ½√2.
-    expect(formulas).toContain("4xr32−r23");
-    expect(["c.0", "c.1", "c.2", "c.3"].map((name) => slotElement(container, name)?.textContent)).toEqual([
-      "0",
-      "0.707",
-      "0.707",
-      "0",
+    // x's case: x = ½√(4x²) = ½√2 first, then s = (r₃₂ − r₂₃)/4x = 0, y = (r₁₂ + r₂₁)/4x = ½√2,
+    // z = (r₁₃ + r₃₁)/4x = 0.
+    const slots = (names: string[]) => names.map((name) => slotElement(container, name)?.textContent);
+    expect(slots(["row.0", "row.1", "row.2", "row.3"])).toEqual(["x", "s", "y", "z"]);
+    expect(slots(["val.0", "val.1", "val.2", "val.3"])).toEqual(["0.707", "0", "0.707", "0"]);
+    expect(slots(["p.1.r", "p.1.c", "op.1", "m.1.r", "m.1.c", "big.1"])).toEqual([
+      "3",
+      "2",
+      "−",
+      "2",
+      "3",
+      "x",
     ]);
+    expect(slots(["p.2.r", "p.2.c", "op.2", "m.2.r", "m.2.c"])).toEqual(["1", "2", "+", "2", "1"]);
   });
 
   it("a typed matrix turns the figure and rewrites the other forms", () => {

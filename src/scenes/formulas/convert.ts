@@ -1,7 +1,7 @@
 /**
  * The convert figure's live formulas (see ../live-tex.ts): q from axis and angle, the four
  * squares read off the diagonal of R (the largest framed by the figure), and the
- * quaternion recovered from that square (one variant for each of Shepperd's four cases).
+ * quaternion recovered from that square (one template for Shepperd's four cases).
  * Entries of R are numbered from 1, r₁₁ to r₃₃.
  */
 import { type LiveTemplate, quaternionSlots, slot, vectorSlots } from "../live-tex";
@@ -23,28 +23,32 @@ const squares: LiveTemplate = {
   display: true,
 };
 
-const NAMES = ["s", "x", "y", "z"] as const;
+/** A slot holding an operator sign, spaced as a binary operator. */
+const signSlot = (name: string): string => `\\htmlData{slot=${name}}{+}`;
+/** A slot holding a component's name (s, x, y, z), typeset as the math letter it starts as. */
+const letterSlot = (name: string): string => `\\htmlData{slot=${name}}{s}`;
+/** r with a two-digit subscript, both digits slots. */
+const entry = (name: string): string => `r_{${slot(`${name}.r`)}${slot(`${name}.c`)}}`;
 
-/** For each case, how the other three components follow from the largest one, c. */
-const OTHERS: readonly (readonly string[])[] = [
-  ["", "r_{32} - r_{23}", "r_{13} - r_{31}", "r_{21} - r_{12}"],
-  ["r_{32} - r_{23}", "", "r_{12} + r_{21}", "r_{13} + r_{31}"],
-  ["r_{13} - r_{31}", "r_{12} + r_{21}", "", "r_{23} + r_{32}"],
-  ["r_{21} - r_{12}", "r_{13} + r_{31}", "r_{23} + r_{32}", ""],
-];
-
-function recover(largest: number): LiveTemplate {
-  const c = NAMES[largest];
-  const rows = NAMES.map((name, n) =>
-    n === largest
-      ? `${name} &= \\tfrac12\\sqrt{4${c}^2} = ${slot(`c.${n}`)}`
-      : `${name} &= \\frac{${OTHERS[largest][n]}}{4${c}} = ${slot(`c.${n}`)}`,
-  );
-  return {
-    tex: `\\begin{aligned}${rows.join("\\\\")}\\\\q &= ${quaternionSlots("q")}\\end{aligned}`,
-    display: true,
-  };
-}
+/**
+ * How the quaternion comes back from the largest square, for whichever it is: one template
+ * with the component names, the entries' subscripts and the signs as slots. Row 0 is the
+ * component of the largest square, c = ½√(4c²); rows 1–3 are the other three, each a sum or
+ * difference of two entries off the diagonal over 4c. Filled by `recoverValues`.
+ */
+const recover: LiveTemplate = {
+  tex: [
+    "\\begin{aligned}",
+    `${letterSlot("row.0")} &= \\tfrac12\\sqrt{4${letterSlot("big.0")}^2} = ${slot("val.0")}\\\\`,
+    ...[1, 2, 3].map(
+      (k) =>
+        `${letterSlot(`row.${k}`)} &= \\frac{${entry(`p.${k}`)} ${signSlot(`op.${k}`)} ${entry(`m.${k}`)}}{4${letterSlot(`big.${k}`)}} = ${slot(`val.${k}`)}\\\\`,
+    ),
+    `q &= ${quaternionSlots("q")}`,
+    "\\end{aligned}",
+  ].join(""),
+  display: true,
+};
 
 export default {
   q: {
@@ -52,8 +56,5 @@ export default {
     display: true,
   },
   squares,
-  recover0: recover(0),
-  recover1: recover(1),
-  recover2: recover(2),
-  recover3: recover(3),
+  recover,
 } satisfies Record<string, LiveTemplate>;
