@@ -260,12 +260,22 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
       ),
     ]);
 
+    /** The t the slider last moved to while playing. */
+    let sliderT = Number.NaN;
+
     function play(): void {
+      sliderT = Number.NaN;
       figure.animate(
         PLAY_MS,
         (t) => {
           shownT = t;
-          tField.set(Math.round(t * 100) / 100);
+          // The slider follows at most every 0.05 of t (20 times a second): redrawing a form
+          // control every frame costs more than the two views themselves.
+          const step = Math.floor(t * 20) / 20;
+          if (step !== sliderT) {
+            sliderT = step;
+            tField.set(step);
+          }
           show();
         },
         () => {
