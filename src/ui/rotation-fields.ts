@@ -31,6 +31,25 @@ function readNumber(input: HTMLInputElement, detail: string, limit: number): num
 }
 
 /**
+ * Several inputs read as one value: each is checked on input, and a valid value clears the
+ * marks of all of them, not only of the one just edited. Returns their clear functions.
+ */
+function validatedGroup<T>(
+  inputs: readonly HTMLInputElement[],
+  message: HTMLElement,
+  read: () => T,
+  options: FieldOptions<T>,
+): (() => void)[] {
+  const valid = { ...options, onValid: (value: T) => allClear(value) };
+  const clears = inputs.map((input) => validatedInput(input, message, read, valid));
+  const allClear = (value: T): void => {
+    for (const clear of clears) clear();
+    options.onValid(value);
+  };
+  return clears;
+}
+
+/**
  * Nine number inputs, row by row, for a 3×3 rotation matrix (row-major, R·p = q p q⁻¹). Reports
  * the rotation's quaternion once all nine make a rotation; a matrix that is not orthonormal,
  * or a reflection, gets the module's message for it.
@@ -54,13 +73,7 @@ export function matrixField(options: FieldOptions<Quaternion>): Field<Quaternion
     Quaternion.fromMatrix3(
       inputs.map((input, n) => readNumber(input, `matrix entry ${n + 1}`, MAX_COMPONENT)),
     );
-  // A valid matrix clears the marks of all nine entries, not only of the one just edited.
-  const valid = { ...options, onValid: (q: Quaternion) => allClear(q) };
-  const clears = inputs.map((input) => validatedInput(input, message, read, valid));
-  const allClear = (q: Quaternion): void => {
-    for (const clear of clears) clear();
-    options.onValid(q);
-  };
+  const clears = validatedGroup(inputs, message, read, options);
   const show = (q: Quaternion): void => {
     q.toMatrix3().forEach((entry, n) => {
       inputs[n].value = String(Number(entry.toFixed(MATRIX_DIGITS)) || 0);
@@ -128,12 +141,7 @@ export function eulerField(
     const values = inputs.map((input, n) => readNumber(input, `angle ${n + 1}`, MAX_ANGLE_DEG));
     return { anglesDeg: [values[0], values[1], values[2]], order };
   };
-  const valid = { ...options, onValid: (value: EulerAngles) => allClear(value) };
-  const clears = inputs.map((input) => validatedInput(input, message, read, valid));
-  const allClear = (value: EulerAngles): void => {
-    for (const clear of clears) clear();
-    options.onValid(value);
-  };
+  const clears = validatedGroup(inputs, message, read, options);
   const show = (value: EulerAngles): void => {
     order = value.order;
     select.value = order;
