@@ -28,6 +28,25 @@ export const EULER_ORDERS: readonly EulerOrder[] = ["XYZ", "YXZ", "ZXY", "ZYX", 
  */
 export const GIMBAL_LOCK_COS = 1e-12;
 
+/** The unit vector of each axis letter, and the unit i, j or k that names it in [s, xi + yj + zk]. */
+export const AXIS_VECTORS: Readonly<Record<string, Vec3>> = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };
+export const AXIS_UNITS: Readonly<Record<string, string>> = { X: "i", Y: "j", Z: "k" };
+
+/**
+ * What is left of the first and third angles at gimbal lock (middle angle ±90°): "sum" when
+ * only a₀ + a₂ matters, "difference" when only a₀ − a₂ does. The sum for the cyclic orders
+ * (XYZ, YZX, ZXY) at +90° and the others at −90°; the difference otherwise.
+ */
+export function lockedCombination(order: EulerOrder, middle: number): "sum" | "difference" {
+  return parityOf(order) > 0 === middle > 0 ? "sum" : "difference";
+}
+
+/** +1 for the cyclic orders XYZ, YZX, ZXY; −1 for the others. */
+function parityOf(order: EulerOrder): 1 | -1 {
+  const [i, j] = eulerAxes(order);
+  return (j - i + 3) % 3 === 1 ? 1 : -1;
+}
+
 /** The axes of an order as indices 0, 1, 2 for x, y, z. */
 function eulerAxes(order: EulerOrder): [number, number, number] {
   return [axisIndex(order[0]), axisIndex(order[1]), axisIndex(order[2])];
@@ -63,8 +82,7 @@ export function fromEulerAngles(angles: Vec3, order: EulerOrder): [number, numbe
  */
 export function toEulerAngles(u: readonly number[], order: EulerOrder): Vec3 {
   const [i, j, k] = eulerAxes(order);
-  // +1 for the cyclic orders XYZ, YZX, ZXY; −1 for the others.
-  const parity = (j - i + 3) % 3 === 1 ? 1 : -1;
+  const parity = parityOf(order);
   const m = (row: number, column: number) => matrixEntry(u, row, column);
   const cosMiddle = Math.hypot(m(i, i), m(i, j));
   const middle = Math.atan2(parity * m(i, k), cosMiddle);

@@ -39,7 +39,14 @@ export {
   stepRotationInto,
 } from "./arrays";
 export { QuaternionError, type QuaternionErrorCode } from "./errors";
-export { EULER_ORDERS, type EulerOrder, GIMBAL_LOCK_COS } from "./euler";
+export {
+  AXIS_UNITS,
+  AXIS_VECTORS,
+  EULER_ORDERS,
+  type EulerOrder,
+  GIMBAL_LOCK_COS,
+  lockedCombination,
+} from "./euler";
 export { ORTHONORMAL_TOLERANCE } from "./rotation-matrix";
 export type { Vec3 } from "./vec3";
 

@@ -12,7 +12,7 @@ import type { Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, type AxisAngle, degToRad, radToDeg, roundTo, VECTOR_DIGITS } from "../input/domain";
 import { ENGINES, type Engine, engineLine } from "../math/engines";
 import { type Components, formatRounded, formatVector, roundedNumber } from "../math/notation";
-import { EULER_ORDERS, type EulerOrder, Quaternion, type Vec3 } from "../math/quaternion";
+import { EULER_ORDERS, type EulerOrder, lockedCombination, Quaternion, type Vec3 } from "../math/quaternion";
 import { largestSquare, shepperdComponents, squaresOfMatrix3 } from "../math/rotation-matrix";
 import { quaternionField } from "../ui/controls";
 import { button, el } from "../ui/dom";
@@ -95,9 +95,6 @@ function recoverValues(n: ConvertNumbers): Record<string, string> {
 }
 const COMPONENT_NAMES = ["s", "x", "y", "z"] as const;
 
-/** Orders whose letters run x → y → z → x: at +90° their first and third angles add up. */
-const CYCLIC: ReadonlySet<EulerOrder> = new Set<EulerOrder>(["XYZ", "YZX", "ZXY"]);
-
 export interface ConvertNumbers {
   q: Quaternion;
   axisAngle: AxisAngle;
@@ -107,8 +104,8 @@ export interface ConvertNumbers {
   eulerDeg: Vec3;
   /** The middle angle shows as ±90°: the first and third axes coincide. */
   locked: boolean;
-  /** At the lock, whether the first and third angles add ("+") or subtract ("-"). */
-  lockSign: "+" | "-";
+  /** At the lock, whether only the sum or only the difference of the outer angles matters. */
+  lock: "sum" | "difference";
   /** [4s², 4x², 4y², 4z²] read off the diagonal of R. */
   squares: [number, number, number, number];
   largest: 0 | 1 | 2 | 3;
@@ -132,7 +129,7 @@ export function convertNumbers(state: ConvertState): ConvertNumbers {
     matrix,
     eulerDeg,
     locked,
-    lockSign: CYCLIC.has(state.order) === eulerDeg[1] > 0 ? "+" : "-",
+    lock: lockedCombination(state.order, euler[1]),
     squares,
     largest: largestSquare(squares),
     shepperd: shepperdComponents(matrix),
@@ -419,7 +416,7 @@ export const convertScene: SceneDefinition<ConvertState> = {
         euler.set({ anglesDeg: [shownDeg(a), shownDeg(b), shownDeg(c)], order: state.order });
       }
       const [first, , third] = state.order;
-      lockNote.textContent = n.locked ? text.locked(state.order, first, third, n.lockSign) : "";
+      lockNote.textContent = n.locked ? text.locked(state.order, first, third, n.lock) : "";
       lockNote.dataset.locked = String(n.locked);
 
       const half = n.axisAngle.angleDeg / 2;

@@ -13,8 +13,17 @@
 import type { Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, degToRad, roundTo } from "../input/domain";
 import { formatRounded, roundedNumber } from "../math/notation";
-import { EULER_ORDERS, type EulerOrder, Quaternion, type Vec3 } from "../math/quaternion";
+import {
+  AXIS_UNITS,
+  AXIS_VECTORS,
+  EULER_ORDERS,
+  type EulerOrder,
+  lockedCombination,
+  Quaternion,
+  type Vec3,
+} from "../math/quaternion";
 import { cross3, norm3 } from "../math/vec3";
+import { toXYZW } from "../math/xyzw";
 import { slider } from "../ui/controls";
 import { el, hideKeepingFocus, uniqueId } from "../ui/dom";
 import type EULER_FORMULAS from "./formulas/euler";
@@ -47,11 +56,6 @@ const TRY_DEG = 45;
 const TRY_MS = 900;
 const HTML = eulerFormulas as Prerendered<typeof EULER_FORMULAS>;
 
-const UNIT = { X: "i", Y: "j", Z: "k" } as const;
-const BASIS: Record<string, Vec3> = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };
-/** Orders whose letters run x → y → z → x: at +90° their first and third angles add up. */
-const CYCLIC: ReadonlySet<EulerOrder> = new Set<EulerOrder>(["XYZ", "YZX", "ZXY"]);
-
 export interface EulerNumbers {
   /** The orientation: q_A(α) q_B(β) q_C(γ). */
   q: Quaternion;
@@ -61,14 +65,14 @@ export interface EulerNumbers {
   axes: [Vec3, Vec3, Vec3];
   /** The middle angle shows as ±90°. */
   locked: boolean;
-  /** At the lock, whether α and γ add ("+") or subtract ("-"). */
-  lockSign: "+" | "-";
+  /** At the lock, whether only α + γ or only α − γ matters. */
+  lock: "sum" | "difference";
   /** The direction no ring turns about at the lock: outer axis × middle axis. */
   lostAxis: Vec3;
 }
 
 function turn(axis: string, deg: number): Quaternion {
-  return Quaternion.fromAxisAngle(BASIS[axis], degToRad(deg));
+  return Quaternion.fromAxisAngle(AXIS_VECTORS[axis], degToRad(deg));
 }
 
 export function eulerNumbers(state: EulerState): EulerNumbers {
@@ -77,7 +81,11 @@ export function eulerNumbers(state: EulerState): EulerNumbers {
   const outer = turn(a, alpha);
   const middle = outer.mul(turn(b, beta));
   const inner = middle.mul(turn(c, gamma));
-  const axes: [Vec3, Vec3, Vec3] = [BASIS[a], outer.rotate(BASIS[b]), middle.rotate(BASIS[c])];
+  const axes: [Vec3, Vec3, Vec3] = [
+    AXIS_VECTORS[a],
+    outer.rotate(AXIS_VECTORS[b]),
+    middle.rotate(AXIS_VECTORS[c]),
+  ];
   const lost = cross3(axes[0], axes[1]);
   const length = norm3(lost);
   return {
@@ -85,7 +93,7 @@ export function eulerNumbers(state: EulerState): EulerNumbers {
     rings: [outer, middle, inner],
     axes,
     locked: roundedNumber(Math.abs(beta), ANGLE_DIGITS) === String(MIDDLE_LIMIT),
-    lockSign: CYCLIC.has(state.order) === beta > 0 ? "+" : "-",
+    lock: lockedCombination(state.order, beta),
     lostAxis: [lost[0] / length, lost[1] / length, lost[2] / length],
   };
 }
@@ -119,6 +127,10 @@ export function mergeEulerState(base: EulerState, patch: Partial<EulerState>): E
 class Ring {
   readonly tube: Trail;
   readonly label: Label;
+  private letter = "";
+  private colour = "";
+  /** Where the ring meets the next coordinate axis, before any turn. */
+  private start: Vec3 = [0, 0, 0];
   constructor(
     private readonly radius: number,
     name: string,
@@ -127,15 +139,25 @@ class Ring {
     this.label = new Label(name, { colour: "#1b1f24", pixelHeight: 18 });
   }
 
-  /** The ring of axis `axisLetter` turned by `orientation`, in `colour`. */
+  /**
+   * The ring of axis `axisLetter` turned by `orientation`, in `colour`. The tube is built once
+   * for its axis (again only for a new order) and then only turned, so dragging a slider or
+   * playing "try it" rebuilds no geometry.
+   */
   set(orientation: Quaternion, axisLetter: string, colour: string): void {
-    const axis = orientation.rotate(BASIS[axisLetter]);
-    // The point where the ring meets the next coordinate axis, carried by the ring's turn.
-    const next = { X: BASIS.Y, Y: BASIS.Z, Z: BASIS.X }[axisLetter as "X" | "Y" | "Z"];
-    const start = orientation.rotate([next[0] * this.radius, next[1] * this.radius, next[2] * this.radius]);
-    this.tube.setPath(circleAbout(axis, start, 96));
-    this.tube.material.color.set(colour);
-    this.label.position.set(start[0] * 1.08, start[1] * 1.08, start[2] * 1.08);
+    if (axisLetter !== this.letter) {
+      this.letter = axisLetter;
+      const next = AXIS_VECTORS["YZX"["XYZ".indexOf(axisLetter)]];
+      this.start = [next[0] * this.radius, next[1] * this.radius, next[2] * this.radius];
+      this.tube.setPath(circleAbout(AXIS_VECTORS[axisLetter], this.start, 96));
+    }
+    this.tube.quaternion.set(...toXYZW(orientation));
+    if (colour !== this.colour) {
+      this.colour = colour;
+      this.tube.material.color.set(colour);
+    }
+    const at = orientation.rotate(this.start);
+    this.label.position.set(at[0] * 1.08, at[1] * 1.08, at[2] * 1.08);
   }
 
   get objects(): [Trail, Label] {
@@ -316,7 +338,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
       const n = eulerNumbers(state);
       const [first, second, third] = state.order;
       intrinsicNote.textContent = text.intrinsic(state.order, first, second, third);
-      lockNote.textContent = n.locked ? text.locked(first, third, n.lockSign) : text.free;
+      lockNote.textContent = n.locked ? text.locked(first, third, n.lock) : text.free;
       lockNote.dataset.locked = String(n.locked);
       hideKeepingFocus(tryButton, !n.locked, () => sliders[1].element.querySelector("input"));
       // The keys' hint under the button says K plays: only true while there is a button.
@@ -326,7 +348,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
         ...Object.fromEntries(
           state.angles.map((a, k) => [`h.${k}`, roundedNumber(a / 2, 2).replace("-", "−")]),
         ),
-        ...Object.fromEntries([...state.order].map((axis, k) => [`u.${k}`, UNIT[axis as keyof typeof UNIT]])),
+        ...Object.fromEntries([...state.order].map((axis, k) => [`u.${k}`, AXIS_UNITS[axis]])),
         ...quaternionValues("q", n.q),
       });
       readout.textContent = describeEuler(state, lang);

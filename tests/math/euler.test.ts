@@ -8,6 +8,7 @@ import {
   EULER_ORDERS,
   type EulerOrder,
   GIMBAL_LOCK_COS,
+  lockedCombination,
   Quaternion,
   type Vec3,
 } from "../../src/math/quaternion";
@@ -224,5 +225,27 @@ describe("toEuler", () => {
 
   it("refuses the zero quaternion", () => {
     expectQuaternionError(() => new Quaternion(0, 0, 0, 0).toEuler("ZYX"), "zero-quaternion", "toEuler");
+  });
+});
+
+describe("lockedCombination", () => {
+  it("names what is left at the lock: moving a₀ and a₂ so that it stays keeps the rotation", () => {
+    fc.assert(
+      fc.property(
+        fc.constantFrom(...EULER_ORDERS),
+        fc.constantFrom(Math.PI / 2, -Math.PI / 2),
+        fc.double({ min: -3, max: 3, noNaN: true }),
+        fc.double({ min: -3, max: 3, noNaN: true }),
+        fc.double({ min: -1, max: 1, noNaN: true }),
+        (order, middle, a, c, shift) => {
+          const q = Quaternion.fromEuler([a, middle, c], order);
+          const third = lockedCombination(order, middle) === "sum" ? c - shift : c + shift;
+          expect(Quaternion.fromEuler([a + shift, middle, third], order).sameRotation(q, 1e-12)).toBe(true);
+        },
+      ),
+    );
+    expect(lockedCombination("XYZ", Math.PI / 2)).toBe("sum");
+    expect(lockedCombination("ZYX", Math.PI / 2)).toBe("difference");
+    expect(lockedCombination("ZYX", -Math.PI / 2)).toBe("sum");
   });
 });

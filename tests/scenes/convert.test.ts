@@ -98,7 +98,7 @@ describe("the numbers", () => {
           const n = convertNumbers(stateOf(q, order));
           expect(n.locked).toBe(true);
           // Move the first angle by `shift` and the third so that the sum (or difference) stays.
-          const third = n.lockSign === "+" ? c - shift : c + shift;
+          const third = n.lock === "sum" ? c - shift : c + shift;
           const moved = Quaternion.fromEuler([(a + shift) * DEG, middle * DEG, third * DEG], order);
           expect(moved.sameRotation(q, 1e-9)).toBe(true);
         },

@@ -62,7 +62,7 @@ describe("the numbers", () => {
         expect(Math.abs(dot3(spanNormal, n.axes[2]))).toBeLessThan(1e-12);
         // The note's "α + γ" or "α − γ": moving both so that it stays gives the same orientation.
         const shift = 30;
-        const third = n.lockSign === "+" ? -40 - shift : -40 + shift;
+        const third = n.lock === "sum" ? -40 - shift : -40 + shift;
         const moved = eulerNumbers({ angles: [25 + shift, middle, third], order });
         expect(moved.q.sameRotation(n.q, 1e-12)).toBe(true);
       }

@@ -6,7 +6,14 @@
  */
 import type { Lang } from "../../i18n/lang";
 import { degToRad } from "../../input/domain";
-import { EULER_ORDERS, type EulerOrder, Quaternion } from "../../math/quaternion";
+import {
+  AXIS_UNITS,
+  AXIS_VECTORS,
+  EULER_ORDERS,
+  type EulerOrder,
+  lockedCombination,
+  Quaternion,
+} from "../../math/quaternion";
 import { largestSquare, shepperdComponents, squaresOfMatrix3 } from "../../math/rotation-matrix";
 import { cross3, dot3, norm3, type Vec3 } from "../../math/vec3";
 import { tex, texQuat, texTuple } from "../notation";
@@ -14,12 +21,10 @@ import type { Random } from "../random";
 import type { Block, Inline, KindDefinition } from "../types";
 import { COORDINATE_AXES, niceRotation, quaternionOf, rotationQuaternionBlocks } from "./common";
 
-const UNIT = { X: "i", Y: "j", Z: "k" } as const;
 const GREEK = ["\\alpha", "\\beta", "\\gamma"] as const;
 
 function turnOf(axis: string, deg: number): Quaternion {
-  const v = axis === "X" ? [1, 0, 0] : axis === "Y" ? [0, 1, 0] : [0, 0, 1];
-  return Quaternion.fromAxisAngle([v[0], v[1], v[2]], degToRad(deg));
+  return Quaternion.fromAxisAngle(AXIS_VECTORS[axis], degToRad(deg));
 }
 
 /** "α = 90°, β = 0°, γ = −90°" as TeX. */
@@ -92,7 +97,7 @@ export const eulerQuaternion: KindDefinition<"euler-quaternion"> = {
         const text = EULER_TEXT[lang];
         const factors = [...order].map(
           (axis, n) =>
-            String.raw`q_${axis.toLowerCase()}(${GREEK[n]}) &= [\cos ${tex(angles[n] / 2)}^\circ,\ \sin ${tex(angles[n] / 2)}^\circ\,${UNIT[axis as keyof typeof UNIT]}] = ${texQuat(turns[n])}`,
+            String.raw`q_${axis.toLowerCase()}(${GREEK[n]}) &= [\cos ${tex(angles[n] / 2)}^\circ,\ \sin ${tex(angles[n] / 2)}^\circ\,${AXIS_UNITS[axis]}] = ${texQuat(turns[n])}`,
         );
         const [a, b, c] = [...order].map((axis, n) => `q_${axis.toLowerCase()}(${GREEK[n]})`);
         return [
@@ -152,9 +157,6 @@ const LOCK_TEXT = {
   },
 } satisfies Record<Lang, unknown>;
 
-/** Orders whose letters run x → y → z → x: at +90° their first and third angles add up. */
-const CYCLIC: readonly EulerOrder[] = ["XYZ", "YZX", "ZXY"];
-
 export const gimbalLock: KindDefinition<"gimbal-lock"> = {
   id: "gimbal-lock",
   rows: [],
@@ -172,7 +174,7 @@ export const gimbalLock: KindDefinition<"gimbal-lock"> = {
           ? [90, random.pick([0, 30, 45, 60, -45]), other()]
           : [other(), random.pick([0, 30, 45, 60, -45]), 90]
         : [other(), random.pick([30, 45, 60, 80, -80]), other()];
-    const sum = CYCLIC.includes(order) === angles[1] > 0;
+    const sum = lockedCombination(order, angles[1]) === "sum";
     return {
       data: { angles, order: orderIndex },
       parts: [

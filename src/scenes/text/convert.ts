@@ -29,7 +29,7 @@ export interface Text {
   eulerAngle(n: number, axis: string): string;
   normalised(norm: string): string;
   /** Shown when the middle Euler angle is ±90°: which turns now do the same thing. */
-  locked(order: string, first: string, third: string, sign: "+" | "-"): string;
+  locked(order: string, first: string, third: string, lock: "sum" | "difference"): string;
   numbersHeading: string;
   squaresIntro: string;
   /** Why the largest square is the one to take the root of; `name` is s, x, y or z. */
@@ -78,8 +78,8 @@ export const TEXT: Bilingual<Text> = {
     euler: "Euler angles",
     eulerAngle: (n, axis) => `${GREEK[n]} about ${axis} (°)`,
     normalised: (norm) => `|q| was ${norm}: the figure uses q/|q|, the same rotation.`,
-    locked: (order, first, third, sign) =>
-      `Gimbal lock: the middle angle is ±90°, so in the order ${order} the turns about ${first} and ${third} are now turns about the same axis. Only ${sign === "+" ? "their sum" : "their difference"} matters: one degree of freedom is lost, and angles read back from q have no single answer.`,
+    locked: (order, first, third, lock) =>
+      `Gimbal lock: the middle angle is ±90°, so in the order ${order} the turns about ${first} and ${third} are now turns about the same axis. Only ${lock === "sum" ? "their sum" : "their difference"} matters: one degree of freedom is lost, and angles read back from q have no single answer.`,
     numbersHeading: "From the matrix back to the quaternion",
     squaresIntro:
       "Each of 4s², 4x², 4y², 4z² is 1 plus a signed sum of the diagonal of R. They add up to 4, so the largest is at least 1:",
@@ -168,8 +168,8 @@ export const TEXT: Bilingual<Text> = {
     euler: "Kąty Eulera",
     eulerAngle: (n, axis) => `${GREEK[n]} wokół ${axis} (°)`,
     normalised: (norm) => `|q| wynosił ${norm}: ilustracja używa q/|q|, to ten sam obrót.`,
-    locked: (order, first, third, sign) =>
-      `Blokada przegubu (gimbal lock): środkowy kąt wynosi ±90°, więc w kolejności ${order} obroty wokół ${first} i wokół ${third} są teraz obrotami wokół tej samej osi. Liczy się tylko ${sign === "+" ? "ich suma" : "ich różnica"}: jeden stopień swobody przepadł, a kąty odczytane z q nie są jednoznaczne.`,
+    locked: (order, first, third, lock) =>
+      `Blokada przegubu (gimbal lock): środkowy kąt wynosi ±90°, więc w kolejności ${order} obroty wokół ${first} i wokół ${third} są teraz obrotami wokół tej samej osi. Liczy się tylko ${lock === "sum" ? "ich suma" : "ich różnica"}: jeden stopień swobody przepadł, a kąty odczytane z q nie są jednoznaczne.`,
     numbersHeading: "Z macierzy z powrotem do kwaternionu",
     squaresIntro:
       "Każda z liczb 4s², 4x², 4y², 4z² to 1 plus suma wyrazów przekątnej R ze znakami. Razem dają 4, więc największa wynosi co najmniej 1:",

@@ -15,7 +15,7 @@ export interface Text {
   anglesHeading: string;
   numbersHeading: string;
   /** Shown at the lock: which turns now do the same thing. */
-  locked(first: string, third: string, sign: "+" | "-"): string;
+  locked(first: string, third: string, lock: "sum" | "difference"): string;
   free: string;
   tryIt: string;
   tryDone(first: string, third: string): string;
@@ -40,8 +40,8 @@ export const TEXT: Bilingual<Text> = {
     angle: (n, axis) => `${GREEK[n]}: ${RING_EN[n]} ring, about ${axis}`,
     anglesHeading: "The three angles",
     numbersHeading: "The same orientation as a quaternion",
-    locked: (first, third, sign) =>
-      `Gimbal lock: the middle ring stands at ±90°, so the inner ring's axis now lies along the outer ring's. Turning the outer ring (about ${first}) and turning the inner ring (about ${third}) do the same thing: only ${sign === "+" ? "α + γ" : "α − γ"} matters. No ring can turn the airplane about the dashed red axis.`,
+    locked: (first, third, lock) =>
+      `Gimbal lock: the middle ring stands at ±90°, so the inner ring's axis now lies along the outer ring's. Turning the outer ring (about ${first}) and turning the inner ring (about ${third}) do the same thing: only ${lock === "sum" ? "α + γ" : "α − γ"} matters. No ring can turn the airplane about the dashed red axis.`,
     free: "The three ring axes point in three different directions: the rings can turn the airplane any way.",
     tryIt: "Try it: turn the outer ring, then the inner ring",
     tryDone: (first, third) =>
@@ -62,8 +62,8 @@ export const TEXT: Bilingual<Text> = {
     angle: (n, axis) => `${GREEK[n]}: pierścień ${RING_PL[n]}, wokół ${axis}`,
     anglesHeading: "Trzy kąty",
     numbersHeading: "Ta sama orientacja jako kwaternion",
-    locked: (first, third, sign) =>
-      `Blokada przegubu (gimbal lock): pierścień środkowy stoi pod kątem ±90°, więc oś pierścienia wewnętrznego leży teraz wzdłuż osi zewnętrznego. Obrót pierścienia zewnętrznego (wokół ${first}) i obrót wewnętrznego (wokół ${third}) dają to samo: liczy się tylko ${sign === "+" ? "α + γ" : "α − γ"}. Żaden pierścień nie obróci samolotu wokół czerwonej przerywanej osi.`,
+    locked: (first, third, lock) =>
+      `Blokada przegubu (gimbal lock): pierścień środkowy stoi pod kątem ±90°, więc oś pierścienia wewnętrznego leży teraz wzdłuż osi zewnętrznego. Obrót pierścienia zewnętrznego (wokół ${first}) i obrót wewnętrznego (wokół ${third}) dają to samo: liczy się tylko ${lock === "sum" ? "α + γ" : "α − γ"}. Żaden pierścień nie obróci samolotu wokół czerwonej przerywanej osi.`,
     free: "Osie trzech pierścieni wskazują trzy różne kierunki: pierścienie mogą obrócić samolot w dowolny sposób.",
     tryIt: "Wypróbuj: obróć pierścień zewnętrzny, a potem wewnętrzny",
     tryDone: (first, third) =>
