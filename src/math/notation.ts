@@ -67,6 +67,11 @@ export function formatRounded(s: number, x: number, y: number, z: number, digits
   return `[${roundedNumber(s, digits)}, ${vector}]`;
 }
 
+/** `(90°, 0°, -12.5°)`: angles in degrees for reading, such as Euler angles. */
+export function formatDegrees(angles: readonly number[], digits = 1): string {
+  return `(${angles.map((a) => `${roundedNumber(a, digits)}°`).join(", ")})`;
+}
+
 /** `(0.707, 0, 1)`: a vector for reading, rounded like every number on screen. */
 export function formatVector(v: readonly number[], digits = 3): string {
   return `(${v.map((c) => roundedNumber(c, digits)).join(", ")})`;

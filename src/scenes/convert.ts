@@ -11,7 +11,7 @@
 import type { Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, type AxisAngle, degToRad, radToDeg, roundTo, VECTOR_DIGITS } from "../input/domain";
 import { ENGINES, type Engine, engineLine } from "../math/engines";
-import { type Components, formatRounded, formatVector, roundedNumber } from "../math/notation";
+import { type Components, formatDegrees, formatRounded, formatVector, roundedNumber } from "../math/notation";
 import { EULER_ORDERS, type EulerOrder, lockedCombination, Quaternion, type Vec3 } from "../math/quaternion";
 import { largestSquare, shepperdComponents, squaresOfMatrix3 } from "../math/rotation-matrix";
 import { quaternionField } from "../ui/controls";
@@ -137,19 +137,16 @@ export function convertNumbers(state: ConvertState): ConvertNumbers {
   };
 }
 
-const angleText = (deg: number): string => roundedNumber(deg, ANGLE_DIGITS);
-const eulerText = (deg: Vec3): string => `(${deg.map((a) => `${angleText(a)}°`).join(", ")})`;
-
 /** The readout: the rotation in words, its quaternion and its Euler angles. */
 export function describeConvert(state: ConvertState, lang: Lang): string {
   const n = convertNumbers(state);
   const { q } = n;
   return TEXT[lang].sentence(
-    angleText(n.axisAngle.angleDeg),
+    roundedNumber(n.axisAngle.angleDeg, ANGLE_DIGITS),
     formatVector(n.axisAngle.axis),
     formatRounded(q.s, q.x, q.y, q.z),
     state.order,
-    eulerText(n.eulerDeg),
+    formatDegrees(n.eulerDeg, ANGLE_DIGITS),
   );
 }
 

@@ -12,7 +12,7 @@
  */
 import type { Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, degToRad, roundTo } from "../input/domain";
-import { formatRounded, roundedNumber } from "../math/notation";
+import { formatDegrees, formatRounded, roundedNumber } from "../math/notation";
 import {
   AXIS_UNITS,
   AXIS_VECTORS,
@@ -98,13 +98,14 @@ export function eulerNumbers(state: EulerState): EulerNumbers {
   };
 }
 
-const anglesText = (angles: Vec3): string =>
-  `(${angles.map((a) => `${roundedNumber(a, ANGLE_DIGITS)}°`).join(", ")})`;
-
 export function describeEuler(state: EulerState, lang: Lang): string {
   const text = TEXT[lang];
   const { q, locked } = eulerNumbers(state);
-  const sentence = text.sentence(state.order, anglesText(state.angles), formatRounded(q.s, q.x, q.y, q.z));
+  const sentence = text.sentence(
+    state.order,
+    formatDegrees(state.angles, ANGLE_DIGITS),
+    formatRounded(q.s, q.x, q.y, q.z),
+  );
   return locked ? sentence + text.sentenceLocked(state.order[0], state.order[2]) : sentence;
 }
 
@@ -341,9 +342,6 @@ export const eulerScene: SceneDefinition<EulerState> = {
       lockNote.textContent = n.locked ? text.locked(first, third, n.lock) : text.free;
       lockNote.dataset.locked = String(n.locked);
       hideKeepingFocus(tryButton, !n.locked, () => sliders[1].element.querySelector("input"));
-      // The keys' hint under the button says K plays: only true while there is a button.
-      const hint = container.querySelector<HTMLElement>(".key-hint");
-      if (hint) hint.hidden = !n.locked;
       showLiveFormula(formula, HTML.product, {
         ...Object.fromEntries(
           state.angles.map((a, k) => [`h.${k}`, roundedNumber(a / 2, 2).replace("-", "−")]),

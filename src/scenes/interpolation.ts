@@ -13,7 +13,7 @@ import { BufferGeometry, Mesh, MeshBasicMaterial, SphereGeometry } from "three";
 import { mergeGeometries } from "three/addons/utils/BufferGeometryUtils.js";
 import type { Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, degToRad, isAngle, roundTo } from "../input/domain";
-import { roundedNumber } from "../math/notation";
+import { formatDegrees, roundedNumber } from "../math/notation";
 import { type EulerOrder, Quaternion, type Vec3 } from "../math/quaternion";
 import { slider } from "../ui/controls";
 import { el } from "../ui/dom";
@@ -97,14 +97,18 @@ export function interpolationNumbers(state: InterpolationState): InterpolationNu
   };
 }
 
-const anglesText = (angles: Vec3): string =>
-  `(${angles.map((a) => `${roundedNumber(a, ANGLE_DIGITS)}°`).join(", ")})`;
-
-export function describeInterpolation(state: InterpolationState, lang: Lang): string {
-  const n = interpolationNumbers(state);
+/**
+ * The readout. `numbers` may be passed when already computed: they do not depend on t, and
+ * they cost a thousand slerps, so the figure computes them once per change of A or B.
+ */
+export function describeInterpolation(
+  state: InterpolationState,
+  lang: Lang,
+  n: InterpolationNumbers = interpolationNumbers(state),
+): string {
   return TEXT[lang].sentence(
-    anglesText(state.from),
-    anglesText(state.to),
+    formatDegrees(state.from, ANGLE_DIGITS),
+    formatDegrees(state.to, ANGLE_DIGITS),
     roundedNumber(state.t, 2),
     roundedNumber(n.anglesTurnDeg, 1),
     roundedNumber(n.slerpTurnDeg, 1),
@@ -185,6 +189,8 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
     const text = TEXT[lang];
     let state = mergeInterpolationState(interpolationScene.defaultState(), initial);
     let shownT = state.t;
+    /** The totals of the two ways for the current A and B (they do not depend on t). */
+    let numbersNow: InterpolationNumbers;
 
     // ------------------------------------------------------------------ the 3D view
     const split = new SplitViews(text.captions);
@@ -299,6 +305,7 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
       shownT = state.t;
       show();
       const n = interpolationNumbers(state);
+      numbersNow = n;
       comparison.textContent = n.same
         ? text.same
         : n.anglesTurnDeg - n.slerpTurnDeg < 0.05
@@ -327,7 +334,7 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
         ...quaternionValues("qe", anglesAt(state, state.t)),
         ...quaternionValues("qs", slerpAt(state, state.t)),
       });
-      readout.textContent = describeInterpolation(state, lang);
+      readout.textContent = describeInterpolation(state, lang, numbersNow);
       math.refresh();
     }
 
@@ -347,7 +354,7 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
         update();
       },
       getState,
-      describe: () => describeInterpolation(state, lang),
+      describe: () => describeInterpolation(state, lang, numbersNow),
       render: () => view.requestRender(),
       dispose: () => figure.dispose(),
     };
