@@ -12,10 +12,34 @@ export default defineConfig({
     target: "es2022",
     // Fonts stay files: an inlined data: font would need font-src data: in the CSP.
     assetsInlineLimit: (file) => (/\.(woff2?|ttf)$/.test(file) ? false : undefined),
+    // Every browser the site supports has <link rel="modulepreload">.
+    modulePreload: { polyfill: false },
     rollupOptions: {
       input: {
         index: resolve(import.meta.dirname, "index.html"),
         embed: resolve(import.meta.dirname, "embed.html"),
+      },
+      output: {
+        // Two shared chunks instead of a dozen small ones: an embed loaded 17 to 20 files, and
+        // each file compresses on its own, so the split cost 3 to 4 kB of gzip per figure.
+        // Nothing here is in the lesson's first view (its entry, the registry, dom.ts and
+        // lang.ts), and only what a figure needs is matched: not the lazy parts (orbit
+        // controls, the composition's timing) nor KaTeX.
+        codeSplitting: {
+          includeDependenciesRecursively: false,
+          groups: [
+            {
+              name: "figure",
+              test: /node_modules\/three\/build\/|src\/scenes\/three\/|src\/scenes\/(live-tex|palette|text\/common)\.ts/,
+              priority: 2,
+            },
+            {
+              name: "shared",
+              test: /src\/(math|input|url)\/|src\/ui\/(controls|rotation-fields|math-boxes)\.ts|src\/i18n\/errors|src\/scenes\/(titles|axis-angle|rotation-state)\.ts/,
+              priority: 1,
+            },
+          ],
+        },
       },
     },
   },

@@ -10,7 +10,6 @@
  * angles' is never less, and its steps are not equal.
  */
 import { BufferGeometry, Mesh, MeshBasicMaterial, SphereGeometry } from "three";
-import { mergeGeometries } from "three/addons/utils/BufferGeometryUtils.js";
 import type { Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, degToRad, isAngle, roundTo } from "../input/domain";
 import { formatDegrees, roundedNumber } from "../math/notation";
@@ -26,7 +25,7 @@ import type { SceneDefinition } from "./scene";
 import { TEXT } from "./text/interpolation";
 import { Airplane, airplaneLegendItems, airplaneLights, nosePath } from "./three/airplane";
 import { Figure3D, figureButton, playbackGroup } from "./three/figure";
-import { Axes, Polyline, Trail } from "./three/helpers";
+import { Axes, mergeIndexed, Polyline, Trail } from "./three/helpers";
 import { axisLegendItems } from "./three/legend";
 import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./three/split-views";
 
@@ -141,7 +140,7 @@ class Dots extends Mesh<BufferGeometry, MeshBasicMaterial> {
     const ball = new SphereGeometry(0.045, 12, 8);
     const placed = points.map((p) => ball.clone().translate(p[0], p[1], p[2]));
     const old = this.geometry;
-    this.geometry = mergeGeometries(placed) ?? new BufferGeometry();
+    this.geometry = mergeIndexed(placed);
     for (const geometry of [old, ball, ...placed]) geometry.dispose();
   }
 
@@ -266,22 +265,13 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
       ),
     ]);
 
-    /** The t the slider last moved to while playing. */
-    let sliderT = Number.NaN;
-
     function play(): void {
-      sliderT = Number.NaN;
+      // The slider stays where it is until the end, as in slerp: a form control redrawn while
+      // the views play costs more than the views themselves.
       figure.animate(
         PLAY_MS,
         (t) => {
           shownT = t;
-          // The slider follows at most every 0.05 of t (20 times a second): redrawing a form
-          // control every frame costs more than the two views themselves.
-          const step = Math.floor(t * 20) / 20;
-          if (step !== sliderT) {
-            sliderT = step;
-            tField.set(step);
-          }
           show();
         },
         () => {

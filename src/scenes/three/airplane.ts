@@ -26,10 +26,10 @@ import {
   MeshLambertMaterial,
   SRGBColorSpace,
 } from "three";
-import { mergeGeometries } from "three/addons/utils/BufferGeometryUtils.js";
 import type { Bilingual, Lang } from "../../i18n/lang";
 import type { Quaternion, Vec3 } from "../../math/quaternion";
 import { toXYZW } from "../../math/xyzw";
+import { mergeIndexed } from "./helpers";
 import type { LegendItem } from "./legend";
 
 export const AIRPLANE_COLOURS = {
@@ -113,7 +113,7 @@ function outlineFrame(geometry: BufferGeometry, outline: Outline): BufferAttribu
 
 /**
  * The parts as one geometry (positions, normals for the light, a colour per vertex, the
- * outline frame), by three.js's own merge. Frees the parts.
+ * outline frame). Frees the parts.
  */
 function mergeParts(parts: readonly Part[]): BufferGeometry {
   const placed = parts.map(({ geometry, colour, outline, at }) => {
@@ -127,7 +127,7 @@ function mergeParts(parts: readonly Part[]): BufferGeometry {
     geometry.setAttribute("outlineFrame", outlineFrame(geometry, outline));
     return geometry;
   });
-  const surface = mergeGeometries(placed);
+  const surface = mergeIndexed(placed);
   for (const geometry of placed) geometry.dispose();
   return surface;
 }

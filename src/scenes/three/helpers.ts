@@ -478,6 +478,39 @@ const binormal = new Vector3();
 const offset = new Vector3();
 
 /**
+ * Indexed geometries as one, with the attributes of the first (every part must have them,
+ * with the same item sizes) and the indices shifted past the vertices before them. Groups,
+ * morphs and non-indexed parts are not handled: the figures' parts (boxes, cones, spheres)
+ * never have them. The parts are left as they were: free them yourself.
+ *
+ * Why not three.js's `mergeGeometries`: it handles every case, and its module costs every 3D
+ * page 1.5 kB of gzip JS for the two merges the figures need.
+ */
+export function mergeIndexed(parts: readonly BufferGeometry[]): BufferGeometry {
+  const merged = new BufferGeometry();
+  if (parts.length === 0) return merged;
+  for (const [name, first] of Object.entries(parts[0].attributes)) {
+    const arrays = parts.map((part) => part.getAttribute(name).array as Float32Array);
+    const array = new Float32Array(arrays.reduce((total, a) => total + a.length, 0));
+    let at = 0;
+    for (const a of arrays) {
+      array.set(a, at);
+      at += a.length;
+    }
+    merged.setAttribute(name, new BufferAttribute(array, first.itemSize, first.normalized));
+  }
+  const indices: number[] = [];
+  let offset = 0;
+  for (const part of parts) {
+    const index = part.index as BufferAttribute;
+    for (let n = 0; n < index.count; n++) indices.push(index.getX(n) + offset);
+    offset += part.getAttribute("position").count;
+  }
+  merged.setIndex(indices);
+  return merged;
+}
+
+/**
  * A tube along the polyline `points`: a ring of `sides` vertices at `radius` around each point,
  * perpendicular to the path there, and `sides` × 2 triangles for each step, step after step in
  * the index, so a draw range of the first k × sides × 6 indices shows the first k steps. No

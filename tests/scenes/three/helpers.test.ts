@@ -1,14 +1,18 @@
 // @vitest-environment happy-dom
 import {
+  BoxGeometry,
   type BufferAttribute,
   Color,
+  ConeGeometry,
   type Material,
   Mesh,
   MeshBasicMaterial,
   type Object3D,
+  SphereGeometry,
   Texture,
   Vector3,
 } from "three";
+import { mergeGeometries } from "three/addons/utils/BufferGeometryUtils.js";
 import { describe, expect, it } from "vitest";
 import { Quaternion } from "../../../src/math/quaternion";
 import { PALETTE } from "../../../src/scenes/palette";
@@ -16,6 +20,7 @@ import {
   Arrow,
   Axes,
   circleAbout,
+  mergeIndexed,
   Polyline,
   THIN_SIDES,
   Trail,
@@ -393,6 +398,40 @@ describe("tubeGeometry", () => {
         0.01,
       ),
     ).toBeUndefined();
+  });
+});
+
+describe("mergeIndexed", () => {
+  const parts = () => [
+    new BoxGeometry(1.3, 0.26, 0.26).translate(0.2, 0, 0),
+    new ConeGeometry(0.17, 0.45, 16).rotateZ(-Math.PI / 2),
+    new SphereGeometry(0.05, 12, 8).translate(1, 2, 3),
+  ];
+
+  it("gives what three.js's mergeGeometries gives for the figures' parts (the oracle)", () => {
+    const ours = mergeIndexed(parts());
+    const theirs = mergeGeometries(parts());
+    if (!theirs) throw new Error("three.js could not merge the parts");
+    expect(Object.keys(ours.attributes).sort()).toEqual(Object.keys(theirs.attributes).sort());
+    for (const name of Object.keys(theirs.attributes)) {
+      expect(ours.getAttribute(name).itemSize).toBe(theirs.getAttribute(name).itemSize);
+      expect([...ours.getAttribute(name).array]).toEqual([...theirs.getAttribute(name).array]);
+    }
+    expect([...(ours.index?.array ?? [])]).toEqual([...(theirs.index?.array ?? [])]);
+  });
+
+  it("shifts each part's indices past the vertices before it", () => {
+    const [a, b] = [new BoxGeometry(), new BoxGeometry()];
+    const merged = mergeIndexed([a, b]);
+    const count = a.getAttribute("position").count;
+    const index = merged.index?.array ?? [];
+    expect(index.length).toBe(2 * (a.index?.count ?? 0));
+    expect(Math.min(...[...index].slice(a.index?.count))).toBe(count);
+    expect(Math.max(...index)).toBe(2 * count - 1);
+  });
+
+  it("gives an empty geometry for no parts", () => {
+    expect(Object.keys(mergeIndexed([]).attributes)).toEqual([]);
   });
 });
 
