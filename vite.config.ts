@@ -18,6 +18,7 @@ export default defineConfig({
       input: {
         index: resolve(import.meta.dirname, "index.html"),
         embed: resolve(import.meta.dirname, "embed.html"),
+        worksheet: resolve(import.meta.dirname, "worksheet.html"),
       },
       output: {
         // Two shared chunks instead of a dozen small ones: an embed loaded 17 to 20 files, and
@@ -35,7 +36,7 @@ export default defineConfig({
             },
             {
               name: "shared",
-              test: /src\/(math|input|url)\/|src\/ui\/(controls|rotation-fields|math-boxes)\.ts|src\/i18n\/errors|src\/scenes\/(titles|axis-angle|rotation-state)\.ts/,
+              test: /src\/(math|input)\/|src\/url\/(links|scene-params)\.ts|src\/embed\/protocol\.ts|src\/ui\/(controls|rotation-fields|math-boxes)\.ts|src\/i18n\/errors|src\/scenes\/(titles|axis-angle|rotation-state)\.ts/,
               priority: 1,
             },
           ],

@@ -14,7 +14,7 @@ import "./styles/lesson.css";
 import "./ui/controls.css";
 import { type LazyExercises, mountExercisesWhenNear } from "./exercises/lazy";
 import { detectLang, isLang, type Lang } from "./i18n/lang";
-import { addFigureTools } from "./page/figure-tools";
+import { addFigureTools, exerciseTools } from "./page/share-tools";
 import { type MountedScenes, mountScenes } from "./scenes/mount";
 import { isSceneId, type SceneId } from "./scenes/registry";
 
@@ -75,7 +75,10 @@ function show(
     onStateChange: (id, state) => rememberState(id, state, lang),
   });
   mounted = current;
-  exercises = mountExercisesWhenNear(root, lang, exerciseParams, seeds ? { seeds } : {});
+  exercises = mountExercisesWhenNear(root, lang, exerciseParams, {
+    ...(seeds ? { seeds } : {}),
+    tools: exerciseTools(lang),
+  });
   for (const figure of root.querySelectorAll<HTMLElement>("[data-scene]")) {
     const id = figure.dataset.scene;
     if (isSceneId(id))

@@ -1,7 +1,12 @@
 /**
- * embed.html?scene=ID&…: one figure for an instructor's iframe, with minimal chrome, its
- * state from the query, a link to the full lesson at that figure, and a message to the
- * parent window on every change so a course page can react.
+ * embed.html: one figure or one exercise for an instructor's iframe, with minimal chrome and
+ * a link to the full lesson.
+ *
+ *   ?scene=ID&…      a figure, its state from the query (src/url/scene-params.ts)
+ *   ?exercise=KIND&seed=N&…   one problem, with the instructor's rules (./exercise.ts)
+ *
+ * It tells the parent window what happens (./protocol.ts): its content's height, a figure's
+ * state on every change, and every checked answer.
  */
 import "katex/dist/katex.min.css";
 import "../styles/base.css";
@@ -9,10 +14,11 @@ import "../ui/controls.css";
 import "./embed.css";
 import { type Bilingual, detectLang } from "../i18n/lang";
 import { mountScenes } from "../scenes/mount";
-import { isSceneId } from "../scenes/registry";
+import { isSceneId, SCENE_IDS } from "../scenes/registry";
 import { SCENE_TITLES } from "../scenes/titles";
 import { lessonUrl } from "../url/links";
 import { readSceneParams } from "../url/scene-params";
+import { MESSAGE, postHeightChanges, postToParent } from "./protocol";
 
 const params = new URLSearchParams(location.search);
 const lang = detectLang(location.search, navigator.languages);
@@ -20,35 +26,53 @@ document.documentElement.lang = lang;
 
 const container = document.getElementById("embed-scene") as HTMLElement;
 const messages = document.getElementById("embed-messages") as HTMLElement;
+const title = document.getElementById("embed-title") as HTMLElement;
 const lessonLink = document.getElementById("embed-lesson-link") as HTMLAnchorElement;
-const scene = params.get("scene") ?? "";
-container.dataset.scene = scene;
 
-const LESSON_LINK: Bilingual<string> = {
-  pl: "Otwórz całą lekcję o kwaternionach ↗",
-  en: "Open the full quaternion lesson ↗",
+const TEXT: Bilingual<{ lesson: string; nothing: (scenes: string) => string }> = {
+  pl: {
+    lesson: "Otwórz całą lekcję o kwaternionach ↗",
+    nothing: (scenes) =>
+      `Adres nie wskazuje ani ilustracji (parametr „scene”), ani zadania (parametry „exercise” i „seed”). Dostępne ilustracje: ${scenes}.`,
+  },
+  en: {
+    lesson: "Open the full quaternion lesson ↗",
+    nothing: (scenes) =>
+      `The address names neither a figure (the “scene” parameter) nor an exercise (the “exercise” and “seed” parameters). Available figures: ${scenes}.`,
+  },
 };
-lessonLink.textContent = LESSON_LINK[lang];
+lessonLink.textContent = TEXT[lang].lesson;
+lessonLink.href = new URL(`index.html?lang=${lang}`, location.href).toString();
 
-function announceState(state: object): void {
-  if (!isSceneId(scene)) return;
-  lessonLink.href = lessonUrl(location.href, scene, state, lang);
-  if (window.parent !== window) {
-    window.parent.postMessage({ type: "quaternion-explainer:state", scene, state }, "*");
-  }
+/** A message above the figure or exercise: plain text, never HTML. */
+export function showMessage(text: string): void {
+  const line = document.createElement("p");
+  line.className = "scene-error";
+  line.textContent = text;
+  messages.append(line);
 }
 
-if (isSceneId(scene)) {
-  const title = SCENE_TITLES[lang][scene];
-  document.title = `${title} — Kwaterniony`;
-  (document.getElementById("embed-title") as HTMLElement).textContent = title;
+postHeightChanges(document.body);
+
+const scene = params.get("scene") ?? "";
+if (params.has("exercise")) {
+  container.classList.remove("figure");
+  import("./exercise")
+    .then(({ mountExerciseEmbed }) => mountExerciseEmbed({ container, title, lang, params, showMessage }))
+    .catch(() =>
+      showMessage(lang === "pl" ? "Nie udało się wczytać zadania." : "The exercise could not be loaded."),
+    );
+} else if (isSceneId(scene)) {
+  container.dataset.scene = scene;
+  const announceState = (state: object): void => {
+    lessonLink.href = lessonUrl(location.href, scene, state, lang);
+    postToParent({ type: MESSAGE.state, scene, state });
+  };
+  const sceneTitle = SCENE_TITLES[lang][scene];
+  document.title = `${sceneTitle} — Kwaterniony`;
+  title.textContent = sceneTitle;
   const { patch, errors } = readSceneParams(scene, params, lang);
-  for (const error of errors) {
-    const line = document.createElement("p");
-    line.className = "scene-error";
-    line.textContent = error;
-    messages.append(line);
-  }
+  for (const error of errors) showMessage(error);
   const mounted = mountScenes(document, {
     lang,
     eager: true,
@@ -59,7 +83,10 @@ if (isSceneId(scene)) {
     const state = mounted.instance(scene)?.getState();
     if (state) announceState(state);
   });
-} else {
-  lessonLink.href = new URL("index.html", location.href).toString();
+} else if (scene !== "") {
+  // A mistyped id: the registry's own message names it and lists the figures.
+  container.dataset.scene = scene;
   mountScenes(document, { lang, eager: true });
+} else {
+  showMessage(TEXT[lang].nothing(SCENE_IDS.join(", ")));
 }

@@ -29,7 +29,11 @@ export function mountExercisesWhenNear(
   params: URLSearchParams,
   options: MountExercisesOptions = {},
 ): LazyExercises {
-  const placeholders = [...root.querySelectorAll<HTMLElement>("[data-exercise], [data-exercise-progress]")];
+  const placeholders = [
+    ...root.querySelectorAll<HTMLElement>(
+      "[data-exercise], [data-exercise-progress], [data-worksheet-builder]",
+    ),
+  ];
   let mounted: MountedExercises | undefined;
   let disposed = false;
   let observer: IntersectionObserver | undefined;

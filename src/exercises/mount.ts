@@ -2,7 +2,8 @@
  * Puts self-study exercises into the page: every `[data-exercise="KIND"]` under a root becomes
  * a problem the student answers in the page and checks at once, with feedback per component,
  * a worked solution laid out like the slides, and progress counts that survive a reload.
- * Every `[data-exercise-progress]` becomes a summary of the progress with a reset button.
+ * Every `[data-exercise-progress]` becomes a summary of the progress with a reset button, and
+ * every `[data-worksheet-builder]` the instructors' worksheet builder (./worksheet-builder.ts).
  *
  * `?exercise=KIND&seed=N` opens problem N of that kind in its first placeholder, scrolled into
  * view with the answer field focused. "New problem" picks a new seed and writes it into the
@@ -16,15 +17,18 @@
 import "./exercises.css";
 import type { Lang } from "../i18n/lang";
 import { el, markScrollable, uniqueId } from "../ui/dom";
-import { texToHtml } from "../ui/tex";
+import type { SolutionRule } from "../url/exercise-params";
 import { describeReadProblem } from "./answer";
+import { type CheckCounter, openCheckCounter } from "./attempts";
 import { type CheckOutcome, checkAnswers, type PartAnswer, type PartVerdict } from "./check";
 import { generateProblem, isKindId, KIND_IDS, type KindId, kindInfo, type Problem } from "./kinds";
 import { textList, textQuat } from "./notation";
 import { availableStorage, openProgress, type Progress } from "./progress";
 import { freshSeed, parseSeed } from "./random";
+import { inlineMath, renderBlocks } from "./render";
 import { type ExerciseText, TEXT } from "./text";
-import type { Block, Inline, PartSpec } from "./types";
+import type { PartSpec } from "./types";
+import { mountWorksheetBuilder } from "./worksheet-builder";
 
 export interface MountExercisesOptions {
   /** Seeds to start each kind with (e.g. kept across a language switch); otherwise fresh ones. */
@@ -33,6 +37,42 @@ export interface MountExercisesOptions {
   readonly newSeed?: () => number;
   /** The storage for progress; default localStorage when it works; null for memory only. */
   readonly storage?: Storage | null;
+  /** How the exercises behave in an instructor's embed; the lesson's rules without it. */
+  readonly rules?: ExerciseRules;
+  /** Extra controls under each exercise (the lesson's "Embed code"), given its kind and seed. */
+  readonly tools?: (kind: KindId, seed: () => number) => HTMLElement;
+}
+
+/**
+ * An instructor's rules for an embedded exercise (embed.html?exercise=…). Without them an
+ * exercise behaves as in the lesson: "New problem", unlimited checks, the solution after any
+ * check, and the progress line.
+ */
+export interface ExerciseRules {
+  /** Whether "New problem" is offered. */
+  readonly newProblem: boolean;
+  /** When the worked solution may be opened. */
+  readonly solution: SolutionRule;
+  /** The checks allowed for each problem, or undefined for no limit. */
+  readonly attempts: number | undefined;
+  /** Called after every check of a readable answer (unreadable ones get a message instead). */
+  readonly onCheck?: (report: CheckReport) => void;
+  /** Where the checks made are counted (tests pass their own); default localStorage. */
+  readonly counter?: CheckCounter;
+}
+
+/** One check, as a course page learns of it. */
+export interface CheckReport {
+  readonly kind: KindId;
+  readonly seed: number;
+  /** Checks made of this problem so far, this one included. */
+  readonly attempts: number;
+  /** This answer was right. */
+  readonly solved: boolean;
+  /** The text as typed (yes/no for a choice); the parts' answers joined by " | " when there are several. */
+  readonly answer: string;
+  /** Each part's answer as typed, by part id. */
+  readonly answers: Readonly<Record<string, string>>;
 }
 
 export interface MountedExercises {
@@ -53,6 +93,7 @@ export function mountExercises(
   const newSeed = options.newSeed ?? freshSeed;
   const cleanups: (() => void)[] = [];
   const widgets = new Map<KindId, Widget>();
+  const counter = options.rules ? (options.rules.counter ?? openCheckCounter()) : undefined;
 
   const linkedKind = params.get("exercise");
   const linkedSeedText = params.get("seed");
@@ -77,8 +118,14 @@ export function mountExercises(
     const linked = kind === linkedKind && !widgets.has(kind);
     const linkedSeed = linked ? parseSeed(linkedSeedText) : undefined;
     const seed = linkedSeed ?? (widgets.has(kind) ? undefined : options.seeds?.get(kind)) ?? newSeed();
-    const showsProgress = sectionOf(placeholders[n + 1]) !== sectionOf(container);
-    const widget = createWidget(container, kind, seed, { lang, text, progress, newSeed }, showsProgress);
+    const showsProgress = !options.rules && sectionOf(placeholders[n + 1]) !== sectionOf(container);
+    const widget = createWidget(
+      container,
+      kind,
+      seed,
+      { lang, text, progress, newSeed, rules: options.rules, counter, tools: options.tools },
+      showsProgress,
+    );
     if (linked && linkedSeedText !== null && linkedSeed === undefined)
       widget.note(text.badSeed(linkedSeedText));
     if (linked) linkedWidget = widget;
@@ -91,6 +138,9 @@ export function mountExercises(
     const dispose = createProgressPanel(panel, text, progress, sections);
     cleanups.push(dispose);
   }
+
+  for (const panel of root.querySelectorAll<HTMLElement>("[data-worksheet-builder]"))
+    cleanups.push(mountWorksheetBuilder(panel, lang));
 
   if (linkedKind !== null && !isKindId(linkedKind) && placeholders.length > 0) {
     // A mistyped link: say so once, above the first exercise on the page.
@@ -130,6 +180,9 @@ interface Context {
   readonly text: ExerciseText;
   readonly progress: Progress;
   readonly newSeed: () => number;
+  readonly rules: ExerciseRules | undefined;
+  readonly counter: CheckCounter | undefined;
+  readonly tools: MountExercisesOptions["tools"];
 }
 
 interface Widget {
@@ -158,7 +211,7 @@ function createWidget(
   context: Context,
   showsProgress: boolean,
 ): Widget {
-  const { lang, text, progress } = context;
+  const { lang, text, progress, rules, counter } = context;
   const info = kindInfo(kind);
   const section = sectionOfPlaceholder(container);
   const titleId = uniqueId("exercise-title");
@@ -168,13 +221,18 @@ function createWidget(
   const partsBox = el("div", { class: "exercise-parts" });
   const checkButton = el("button", { type: "submit", class: "exercise-button exercise-check" }, text.check);
   const newButton = el("button", { type: "button", class: "exercise-button exercise-new" }, text.newProblem);
+  newButton.hidden = rules?.newProblem === false;
   const tolerance = el("p", { class: "exercise-tolerance" }, text.tolerance);
+  const checksLine = el("p", { class: "exercise-checks" });
+  checksLine.hidden = true;
+  const actions = el("div", { class: "exercise-actions" }, checkButton, newButton);
   const form = el(
     "form",
     { class: "exercise-form", novalidate: "", "aria-labelledby": titleId },
     partsBox,
     tolerance,
-    el("div", { class: "exercise-actions" }, checkButton, newButton),
+    checksLine,
+    actions,
   );
   const feedback = el("div", { class: "exercise-feedback", role: "status" });
   const solutionBody = el("div", { class: "exercise-solution-body" });
@@ -185,6 +243,7 @@ function createWidget(
 
   container.classList.add("exercise");
   container.replaceChildren(title, notes, statement, form, feedback, solution);
+  if (context.tools) container.append(context.tools(kind, () => problem.seed));
   if (footer) container.append(footer.element);
 
   let problem: Problem;
@@ -207,9 +266,36 @@ function createWidget(
     solution.open = false;
     solutionBody.replaceChildren();
     solutionShown = false;
+    if (rules?.solution === "always") revealSolution(false);
+    showChecksLeft();
+  };
+
+  /** The checks made of the problem shown, in an embed that limits them. */
+  const checksMade = (): number => counter?.count(`${kind}:${problem.seed}`) ?? 0;
+  const outOfChecks = (): boolean => rules?.attempts !== undefined && checksMade() >= rules.attempts;
+  const showChecksLeft = (): void => {
+    if (rules?.attempts === undefined) return;
+    const left = Math.max(0, rules.attempts - checksMade());
+    checksLine.hidden = false;
+    checksLine.textContent = left > 0 ? text.checksLeft(left, rules.attempts) : text.noChecksLeft;
+    checkButton.disabled = left === 0;
+    for (const part of parts) for (const input of part.inputs) input.readOnly = left === 0;
+    for (const part of parts)
+      for (const input of part.inputs) if (input.type === "radio") input.disabled = left === 0;
+  };
+
+  /** Puts the worked solution under the problem (open when `open`). */
+  const revealSolution = (open: boolean): void => {
+    if (!solutionShown) {
+      solutionBody.replaceChildren(...renderBlocks(problem.solution(lang)));
+      solutionShown = true;
+    }
+    solution.hidden = false;
+    if (open) solution.open = true;
   };
 
   const check = (): void => {
+    if (outOfChecks()) return;
     const answers: Record<string, PartAnswer> = {};
     for (const part of parts) answers[part.spec.id] = part.read();
     const outcome = checkAnswers(problem.parts, answers);
@@ -233,6 +319,28 @@ function createWidget(
     }
     progress.record(`${kind}:${problem.seed}`, section, outcome.verdict.correct);
     showVerdict(outcome);
+    if (rules && counter) {
+      const attempts = counter.add(`${kind}:${problem.seed}`);
+      showChecksLeft();
+      const typed = Object.fromEntries(parts.map((part) => [part.spec.id, typedText(part)]));
+      rules.onCheck?.({
+        kind,
+        seed: problem.seed,
+        attempts,
+        solved: outcome.verdict.correct,
+        answer: Object.values(typed).join(" | "),
+        answers: typed,
+      });
+    }
+  };
+
+  /** After a wrong answer: whether another check and the solution are still on offer. */
+  const nextStep = (): "retry-or-solution" | "retry" | "none" => {
+    // This check is not counted yet when the verdict is shown.
+    const left = rules?.attempts === undefined ? Infinity : rules.attempts - checksMade() - 1;
+    const solutionNow = !rules || rules.solution === "always";
+    if (left <= 0) return "none";
+    return solutionNow ? "retry-or-solution" : "retry";
   };
 
   const showVerdict = (outcome: Extract<CheckOutcome, { readable: true }>): void => {
@@ -245,7 +353,9 @@ function createWidget(
       el(
         "p",
         { class: `exercise-verdict ${verdict.correct ? "is-correct" : "is-incorrect"}` },
-        verdict.correct ? `✓ ${text.correct}` : `✗ ${text.incorrect(right, verdict.parts.length)}`,
+        verdict.correct
+          ? `✓ ${text.correct}`
+          : `✗ ${text.incorrect(right, verdict.parts.length, nextStep())}`,
       ),
     ];
     if (verdict.parts.some((p) => p.negated))
@@ -253,13 +363,10 @@ function createWidget(
     feedback.replaceChildren(...lines);
     feedback.dataset.verdict = verdict.correct ? "correct" : "incorrect";
     container.dataset.state = verdict.correct ? "correct" : "incorrect";
-    if (!solutionShown) {
-      solutionBody.replaceChildren(...renderBlocks(problem.solution(lang)));
-      solutionShown = true;
-    }
-    solution.hidden = false;
+    const rule = rules?.solution;
+    if (rule === "never" || (rule === "after-solved" && !verdict.correct)) return;
+    revealSolution(verdict.correct);
     solutionSummary.textContent = verdict.correct ? text.solution : text.showSolution;
-    if (verdict.correct) solution.open = true;
   };
 
   const onSubmit = (event: Event): void => {
@@ -280,7 +387,7 @@ function createWidget(
     if (seed === problem.seed) seed = context.newSeed();
     notes.replaceChildren();
     show(seed);
-    rememberInAddress(kind, seed);
+    rememberInAddress(kind, seed, rules !== undefined);
     parts[0]?.inputs[0]?.focus();
   };
   form.addEventListener("submit", onSubmit);
@@ -324,18 +431,28 @@ function createWidget(
   };
 }
 
+/** What the student typed into a part, or chose ("yes", "no", "" for nothing). */
+function typedText(part: PartView): string {
+  if (part.spec.shape !== "choice") return part.inputs[0]?.value ?? "";
+  return part.inputs.find((input) => input.checked)?.value ?? "";
+}
+
 function clearError(part: PartView): void {
   part.error.textContent = "";
   part.error.hidden = true;
   for (const input of part.inputs) input.removeAttribute("aria-invalid");
 }
 
-/** Writes `?exercise=KIND&seed=N` (keeping `lang`) into the address without a new history entry. */
-function rememberInAddress(kind: KindId, seed: number): void {
+/**
+ * Writes `?exercise=KIND&seed=N` into the address without a new history entry. The lesson's
+ * address keeps only `lang` besides (a figure's parameters would name another place); an
+ * embed's keeps the instructor's rules.
+ */
+function rememberInAddress(kind: KindId, seed: number, keepOthers: boolean): void {
   try {
     const url = new URL(location.href);
     const lang = url.searchParams.get("lang");
-    url.search = "";
+    if (!keepOthers) url.search = "";
     if (lang !== null) url.searchParams.set("lang", lang);
     url.searchParams.set("exercise", kind);
     url.searchParams.set("seed", String(seed));
@@ -478,28 +595,6 @@ function renderPartVerdict(
   }
   part.verdict.replaceChildren(...children);
   part.element.dataset.verdict = verdict.correct ? "correct" : "incorrect";
-}
-
-// ---------------------------------------------------------------- text and formulas
-
-function inlineMath(tex: string, attributes: Record<string, string> = {}): HTMLElement {
-  const span = el("span", { class: "exercise-inline-math", ...attributes });
-  // TeX built by the kinds from numbers, never from typed text.
-  span.innerHTML = texToHtml(tex);
-  return span;
-}
-
-function renderInline(pieces: readonly Inline[]): (Node | string)[] {
-  return pieces.map((piece) => (typeof piece === "string" ? piece : inlineMath(piece.tex)));
-}
-
-function renderBlocks(blocks: readonly Block[]): HTMLElement[] {
-  return blocks.map((block) => {
-    if ("p" in block) return el("p", {}, ...renderInline(block.p));
-    const box = el("div", { class: "exercise-math" });
-    box.innerHTML = texToHtml(block.math, true);
-    return box;
-  });
 }
 
 // ---------------------------------------------------------------- progress

@@ -20,7 +20,8 @@ export interface ExerciseText {
   answerFor: (name: string) => string;
   chooseOne: string;
   correct: string;
-  incorrect: (right: number, total: number) => string;
+  /** `next`: what the student can do now (try again and open the solution, only try again, or nothing). */
+  incorrect: (right: number, total: number, next: "retry-or-solution" | "retry" | "none") => string;
   right: string;
   wrong: string;
   componentNames: { quaternion: readonly string[]; vector: readonly string[]; row: readonly string[] };
@@ -43,6 +44,9 @@ export interface ExerciseText {
   badSeed: (seed: string) => string;
   unknownLinked: (kind: string) => string;
   couldNotShow: string;
+  /** Under an embedded exercise that limits checks. */
+  checksLeft: (left: number, total: number) => string;
+  noChecksLeft: string;
 }
 
 export const TEXT: Bilingual<ExerciseText> = {
@@ -64,8 +68,14 @@ export const TEXT: Bilingual<ExerciseText> = {
     answerFor: (name) => `Answer: ${name}`,
     chooseOne: "Choose yes or no.",
     correct: "Correct!",
-    incorrect: (right, total) =>
-      `Not yet: ${right} of ${total} ${total === 1 ? "answer is" : "answers are"} right. Try again, or open the worked solution.`,
+    incorrect: (right, total, next) =>
+      `Not yet: ${right} of ${total} ${total === 1 ? "answer is" : "answers are"} right.${
+        next === "retry-or-solution"
+          ? " Try again, or open the worked solution."
+          : next === "retry"
+            ? " Try again."
+            : ""
+      }`,
     right: "right",
     wrong: "wrong",
     componentNames: {
@@ -93,6 +103,8 @@ export const TEXT: Bilingual<ExerciseText> = {
       `The problem number “${seed}” in the address could not be read, so here is a new problem.`,
     unknownLinked: (kind) => `The address asks for an exercise called “${kind}”, which does not exist.`,
     couldNotShow: "This exercise could not be shown.",
+    checksLeft: (left, total) => `Checks left: ${left} of ${total}.`,
+    noChecksLeft: "You have used all your checks for this problem.",
   },
   pl: {
     exercise: "Zadanie",
@@ -112,8 +124,14 @@ export const TEXT: Bilingual<ExerciseText> = {
     answerFor: (name) => `Odpowiedź: ${name}`,
     chooseOne: "Wybierz „tak” lub „nie”.",
     correct: "Dobrze!",
-    incorrect: (right, total) =>
-      `Jeszcze nie: dobrze ${right} z ${total}. Spróbuj jeszcze raz albo otwórz rozwiązanie krok po kroku.`,
+    incorrect: (right, total, next) =>
+      `Jeszcze nie: dobrze ${right} z ${total}.${
+        next === "retry-or-solution"
+          ? " Spróbuj jeszcze raz albo otwórz rozwiązanie krok po kroku."
+          : next === "retry"
+            ? " Spróbuj jeszcze raz."
+            : ""
+      }`,
     right: "dobrze",
     wrong: "źle",
     componentNames: {
@@ -141,5 +159,7 @@ export const TEXT: Bilingual<ExerciseText> = {
     badSeed: (seed) => `Nie można odczytać numeru zadania „${seed}” z adresu, więc oto nowe zadanie.`,
     unknownLinked: (kind) => `Adres wskazuje zadanie o nazwie „${kind}”, które nie istnieje.`,
     couldNotShow: "Nie udało się wyświetlić tego zadania.",
+    checksLeft: (left, total) => `Pozostało sprawdzeń: ${left} z ${total}.`,
+    noChecksLeft: "Wykorzystano już wszystkie sprawdzenia tego zadania.",
   },
 };

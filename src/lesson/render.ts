@@ -51,6 +51,7 @@ export function renderLessonHtml(lang: Lang): string {
     ...SECTIONS.map((section) => page.section(section)),
     // The exercises fill these in the browser (src/exercises/lazy.ts); the panel brings its own heading.
     `<div class="lesson-progress" data-exercise-progress></div>`,
+    `<div class="lesson-worksheet" id="worksheet-builder" data-worksheet-builder></div>`,
     `</main>`,
     `<footer class="lesson-footer"><p>${page.inline(chrome.credit)}</p></footer>`,
     `</div>`,

@@ -2,6 +2,7 @@
  * Links between the lesson and the embeds, built from a scene's state. Relative to the page
  * the reader is on, so they keep working when the site lives under a sub-path.
  */
+import { RESIZE_SCRIPT } from "../embed/protocol";
 import type { Lang } from "../i18n/lang";
 import type { SceneId } from "../scenes/registry";
 import { type SceneStates, writeSceneParams } from "./scene-params";
@@ -34,9 +35,20 @@ export function lessonUrl(base: string, scene: SceneId, state: object | undefine
   return url.toString();
 }
 
-/** A ready <iframe> for a course page. Attribute values are escaped: the title comes from our tables, the URL from the state. */
+/** The embed page for one exercise's problem, with the embed's default rules. */
+export function exerciseEmbedUrl(base: string, kind: string, seed: number, lang: Lang): string {
+  const url = new URL("embed.html", base);
+  url.search = new URLSearchParams({ exercise: kind, seed: String(seed), lang }).toString();
+  return url.toString();
+}
+
+/**
+ * A ready <iframe> for a course page, and the script that sizes it. Attribute values are
+ * escaped: the title comes from our tables, the URL from the state.
+ */
 export function iframeSnippet(src: string, title: string): string {
   const attr = (text: string): string =>
     text.replace(/&/g, "&amp;").replace(/"/g, "&quot;").replace(/</g, "&lt;");
-  return `<iframe src="${attr(src)}" title="${attr(title)}" width="100%" height="600" style="border:0;max-width:100%" loading="lazy" allow="clipboard-write"></iframe>`;
+  return `<iframe src="${attr(src)}" title="${attr(title)}" width="100%" height="600" style="border:0;max-width:100%;display:block" loading="lazy" allow="clipboard-write"></iframe>
+${RESIZE_SCRIPT}`;
 }

@@ -1,0 +1,65 @@
+/**
+ * What an embed tells the page around it, by window.postMessage (to any origin: a course
+ * page may live anywhere, and nothing sent is private):
+ *
+ *   { type: "quaternion-explainer:state", scene, state }    a figure's state, on every change
+ *   { type: "quaternion-explainer:resize", height }         the content's height in CSS px
+ *   { type: "quaternion-explainer:exercise", kind, seed, attempts, solved, answer, answers }
+ *                                                          after every check of an answer
+ */
+export const MESSAGE = {
+  state: "quaternion-explainer:state",
+  resize: "quaternion-explainer:resize",
+  exercise: "quaternion-explainer:exercise",
+} as const;
+
+/** Sends `data` to the parent window, when there is one. */
+export function postToParent(data: { type: string } & Record<string, unknown>): void {
+  if (window.parent !== window) window.parent.postMessage(data, "*");
+}
+
+/** At most this often (ms) while the height keeps changing; the last change is always sent. */
+const RESIZE_INTERVAL_MS = 100;
+
+/**
+ * Posts the height of `content` (the embed's body) on load and whenever it changes by a
+ * pixel or more, at most every RESIZE_INTERVAL_MS. The body is measured, not the document:
+ * the document is never shorter than the frame, so a frame could then grow but never shrink.
+ */
+export function postHeightChanges(content: HTMLElement): () => void {
+  if (window.parent === window || typeof ResizeObserver === "undefined") return () => {};
+  let sent = 0;
+  let lastSentAt = -Infinity;
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  const send = (): void => {
+    timer = undefined;
+    const height = Math.ceil(content.getBoundingClientRect().height);
+    if (Math.abs(height - sent) < 1) return;
+    sent = height;
+    lastSentAt = performance.now();
+    postToParent({ type: MESSAGE.resize, height });
+  };
+  const schedule = (): void => {
+    if (timer !== undefined) return;
+    timer = setTimeout(send, Math.max(0, lastSentAt + RESIZE_INTERVAL_MS - performance.now()));
+  };
+  const observer = new ResizeObserver(schedule);
+  observer.observe(content);
+  return () => {
+    observer.disconnect();
+    if (timer !== undefined) clearTimeout(timer);
+  };
+}
+
+/**
+ * The optional script of the copied snippet: it sets each of our iframes to the height its
+ * content posts, so that the course page scrolls and the frame never does. Without it (a
+ * course page that allows no inline script) the iframe keeps its height attribute.
+ */
+export const RESIZE_SCRIPT = `<script>
+addEventListener("message", (event) => {
+  if (event.data?.type !== "${MESSAGE.resize}" || !(event.data.height > 0)) return;
+  for (const frame of document.querySelectorAll("iframe"))
+    if (frame.contentWindow === event.source) frame.style.height = Math.ceil(event.data.height) + "px";
+});
+</script>`;

@@ -1,0 +1,135 @@
+/**
+ * The lesson's worksheet builder, for instructors: pick the kinds and how many problems of
+ * each, and get the links to the worksheet and to its answer key (worksheet.html). The
+ * sheet's seed is shown and can be typed, so a sheet can be made again, or varied.
+ */
+import type { Bilingual, Lang } from "../i18n/lang";
+import { el, uniqueId } from "../ui/dom";
+import { MAX_COUNT, MAX_WORKSHEET_PROBLEMS, readWorksheet, worksheetQuery } from "../url/exercise-params";
+import { KIND_IDS, type KindId, kindInfo } from "./kinds";
+import { freshSeed } from "./random";
+
+interface Words {
+  heading: string;
+  intro: string;
+  kinds: string;
+  count: string;
+  seed: string;
+  newSeed: string;
+  sheet: string;
+  key: string;
+}
+
+const WORDS: Bilingual<Words> = {
+  pl: {
+    heading: "Karta pracy do wydruku",
+    intro: `Dla prowadzących: wybierz rodzaje zadań i liczbę zadań każdego rodzaju (najwyżej ${MAX_COUNT}, razem ${MAX_WORKSHEET_PROBLEMS}). Ten sam numer karty daje zawsze te same zadania, a odpowiedzi pasują do karty.`,
+    kinds: "Rodzaje zadań",
+    count: "Zadań każdego rodzaju",
+    seed: "Numer karty",
+    newSeed: "Inne zadania",
+    sheet: "Karta pracy ↗",
+    key: "Odpowiedzi z rozwiązaniami ↗",
+  },
+  en: {
+    heading: "A worksheet to print",
+    intro: `For instructors: choose the kinds of problem and how many of each (at most ${MAX_COUNT}, ${MAX_WORKSHEET_PROBLEMS} in all). The same sheet number always gives the same problems, and the answer key matches the sheet.`,
+    kinds: "Kinds of problem",
+    count: "Problems of each kind",
+    seed: "Sheet number",
+    newSeed: "Other problems",
+    sheet: "The worksheet ↗",
+    key: "The answer key with solutions ↗",
+  },
+};
+
+const DEFAULT_KINDS: readonly KindId[] = ["product", "inverse", "rotate-vector"];
+
+export function mountWorksheetBuilder(panel: HTMLElement, lang: Lang): () => void {
+  const words = WORDS[lang];
+  const boxes = KIND_IDS.map((kind) => {
+    const id = uniqueId("sheet-kind");
+    const input = el("input", { type: "checkbox", id, value: kind });
+    input.checked = DEFAULT_KINDS.includes(kind);
+    return {
+      input,
+      element: el("label", { for: id, class: "sheet-kind" }, input, ` ${kindInfo(kind).title[lang]}`),
+    };
+  });
+  const countId = uniqueId("sheet-count");
+  const count = el("input", {
+    id: countId,
+    type: "number",
+    min: "1",
+    max: String(MAX_COUNT),
+    step: "1",
+    value: "2",
+  });
+  const seedId = uniqueId("sheet-seed");
+  const seed = el("input", { id: seedId, type: "text", inputmode: "numeric", value: String(freshSeed()) });
+  const again = el("button", { type: "button", class: "exercise-button" }, words.newSeed);
+  const errors = el("div", { class: "sheet-builder-errors", role: "alert" });
+  const sheetLink = el("a", { target: "_blank", rel: "noopener", "data-sheet": "problems" }, words.sheet);
+  const keyLink = el("a", { target: "_blank", rel: "noopener", "data-sheet": "key" }, words.key);
+  const links = el("p", { class: "sheet-builder-links" }, sheetLink, keyLink);
+
+  const update = (): void => {
+    const query = new URLSearchParams({
+      kinds: boxes
+        .filter((box) => box.input.checked)
+        .map((box) => box.input.value)
+        .join(","),
+      count: count.value.trim(),
+      seed: seed.value.trim(),
+    });
+    const { value, errors: problems } = readWorksheet(query, KIND_IDS, lang);
+    errors.replaceChildren(...problems.map((problem) => el("p", { class: "exercise-error" }, problem)));
+    links.hidden = !value;
+    if (!value) return;
+    for (const [link, key] of [
+      [sheetLink, false],
+      [keyLink, true],
+    ] as const) {
+      const url = new URL("worksheet.html", location.href);
+      url.search = worksheetQuery({ ...value, key }, lang).toString();
+      link.href = url.toString();
+    }
+  };
+  const onAgain = (): void => {
+    seed.value = String(freshSeed());
+    update();
+  };
+  panel.addEventListener("input", update);
+  again.addEventListener("click", onAgain);
+  panel.classList.add("sheet-builder");
+  panel.setAttribute("role", "region");
+  panel.setAttribute("aria-labelledby", "worksheet-builder-title");
+  panel.replaceChildren(
+    el("h2", { id: "worksheet-builder-title" }, words.heading),
+    el("p", {}, words.intro),
+    el(
+      "fieldset",
+      { class: "sheet-kinds" },
+      el("legend", {}, words.kinds),
+      ...boxes.map((box) => box.element),
+    ),
+    el(
+      "div",
+      { class: "sheet-builder-fields" },
+      el("label", { for: countId }, words.count, " ", count),
+      el("label", { for: seedId }, words.seed, " ", seed),
+      again,
+    ),
+    errors,
+    links,
+  );
+  update();
+  return () => {
+    panel.removeEventListener("input", update);
+    again.removeEventListener("click", onAgain);
+    panel.replaceChildren();
+    panel.classList.remove("sheet-builder");
+    panel.removeAttribute("role");
+    panel.removeAttribute("aria-labelledby");
+  };
+}

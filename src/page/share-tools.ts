@@ -1,0 +1,114 @@
+/**
+ * What the lesson adds under each figure and each exercise so that an instructor can hand it
+ * out: "Embed code" (an iframe with the figure's current state, or the exercise's current
+ * problem) and, for figures, "Link to this view". The lesson page adds these, not the scenes
+ * or the exercises: neither knows it sits in a lesson.
+ */
+
+import type { KindId } from "../exercises/kinds";
+import type { Bilingual, Lang } from "../i18n/lang";
+import type { SceneId } from "../scenes/registry";
+import { createCopier } from "../ui/copy";
+import { button, el } from "../ui/dom";
+import "./share-tools.css";
+
+const TEXT: Bilingual<{
+  embed: string;
+  link: string;
+  figure: string;
+  exercise: string;
+  exerciseTitle: string;
+}> = {
+  pl: {
+    embed: "Kod do osadzenia (iframe)",
+    link: "Link do tego widoku",
+    figure: "Udostępnij ilustrację",
+    exercise: "Udostępnij zadanie",
+    exerciseTitle: "Zadanie z lekcji o kwaternionach",
+  },
+  en: {
+    embed: "Embed code (iframe)",
+    link: "Link to this view",
+    figure: "Share this figure",
+    exercise: "Share this exercise",
+    exerciseTitle: "An exercise from the quaternion lesson",
+  },
+};
+
+/**
+ * The URL layer and the figures' titles, loaded on the first press: the lesson's first view
+ * carries no code for writing addresses (the clipboard accepts a write for a few seconds after
+ * the press, long enough for a chunk that is usually already cached by then).
+ */
+function loadLinks() {
+  return Promise.all([import("../url/links"), import("../scenes/titles")]).then(([links, titles]) => ({
+    links,
+    titles,
+  }));
+}
+
+function shareRow(
+  label: string,
+  lang: Lang,
+  buttons: (copy: (text: string) => void) => HTMLElement[],
+): HTMLElement {
+  const copier = createCopier(lang);
+  return el(
+    "div",
+    { class: "share-tools", role: "group", "aria-label": label },
+    ...buttons((text) => copier.copy(text)),
+    ...copier.elements,
+  );
+}
+
+export function addFigureTools(
+  figure: HTMLElement,
+  scene: SceneId,
+  lang: Lang,
+  currentState: () => object | undefined,
+): HTMLElement {
+  const t = TEXT[lang];
+  const tools = shareRow(t.figure, lang, (copy) => [
+    button(
+      t.embed,
+      () =>
+        void loadLinks().then(({ links, titles }) =>
+          copy(
+            links.iframeSnippet(
+              links.embedUrl(location.href, scene, currentState(), lang),
+              titles.SCENE_TITLES[lang][scene],
+            ),
+          ),
+        ),
+    ),
+    button(
+      t.link,
+      () =>
+        void loadLinks().then(({ links }) =>
+          copy(links.lessonUrl(location.href, scene, currentState(), lang)),
+        ),
+    ),
+  ]);
+  // At the foot of the lesson's <figure>, under the caption; beside the figure elsewhere.
+  const frame = figure.closest("figure");
+  if (frame) frame.append(tools);
+  else figure.after(tools);
+  return tools;
+}
+
+/** For the exercises' `tools` option: "Embed code" for the problem the exercise shows now. */
+export function exerciseTools(lang: Lang): (kind: KindId, seed: () => number) => HTMLElement {
+  const t = TEXT[lang];
+  return (kind, seed) =>
+    shareRow(t.exercise, lang, (copy) => [
+      button(
+        t.embed,
+        () =>
+          void import("../url/links").then((links) =>
+            copy(
+              links.iframeSnippet(links.exerciseEmbedUrl(location.href, kind, seed(), lang), t.exerciseTitle),
+            ),
+          ),
+      ),
+    ]);
+}
