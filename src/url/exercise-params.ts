@@ -128,13 +128,20 @@ function readKind<K extends string>(
   return undefined;
 }
 
-function readSeed(text: string | null, words: Words, errors: string[]): number | undefined {
+/** A required seed; its messages list the valid kinds too, so one message says all there is to fix. */
+function readSeed(
+  text: string | null,
+  valid: readonly string[],
+  words: Words,
+  errors: string[],
+): number | undefined {
+  const kinds = words.kinds(valid.join(", "));
   if (text === null || text === "") {
-    errors.push(words.missing("seed"));
+    errors.push(`${words.missing("seed")} ${kinds}`);
     return undefined;
   }
   const seed = parseSeed(text);
-  if (seed === undefined) errors.push(words.badSeed(quoted(text)));
+  if (seed === undefined) errors.push(`${words.badSeed(quoted(text))} ${kinds}`);
   return seed;
 }
 
@@ -161,7 +168,7 @@ export function readExerciseEmbed<K extends string>(
   const words = WORDS[lang];
   const errors: string[] = [];
   const kind = readKind("exercise", params.get("exercise"), validKinds, words, errors);
-  const seed = readSeed(params.get("seed"), words, errors);
+  const seed = readSeed(params.get("seed"), validKinds, words, errors);
 
   let newProblem = true;
   const newText = params.get("new");
@@ -230,7 +237,7 @@ export function readWorksheet<K extends string>(
     count = undefined;
   }
 
-  const seed = readSeed(params.get("seed"), words, errors);
+  const seed = readSeed(params.get("seed"), validKinds, words, errors);
 
   let key = false;
   const keyText = params.get("key");
