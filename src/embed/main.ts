@@ -29,14 +29,18 @@ const messages = document.getElementById("embed-messages") as HTMLElement;
 const title = document.getElementById("embed-title") as HTMLElement;
 const lessonLink = document.getElementById("embed-lesson-link") as HTMLAnchorElement;
 
-const TEXT: Bilingual<{ lesson: string; nothing: (scenes: string) => string }> = {
+const TEXT: Bilingual<{ lesson: string; show: string; hide: string; nothing: (scenes: string) => string }> = {
   pl: {
     lesson: "Otwórz całą lekcję o kwaternionach ↗",
+    show: "Pokaż wzory",
+    hide: "Ukryj wzory",
     nothing: (scenes) =>
       `Adres nie wskazuje ani ilustracji (parametr „scene”), ani zadania (parametry „exercise” i „seed”). Dostępne ilustracje: ${scenes}.`,
   },
   en: {
     lesson: "Open the full quaternion lesson ↗",
+    show: "Show formulas",
+    hide: "Hide formulas",
     nothing: (scenes) =>
       `The address names neither a figure (the “scene” parameter) nor an exercise (the “exercise” and “seed” parameters). Available figures: ${scenes}.`,
   },
@@ -50,6 +54,27 @@ export function showMessage(text: string): void {
   line.className = "scene-error";
   line.textContent = text;
   messages.append(line);
+}
+
+/**
+ * "Show formulas": in a short frame (embed.css) a 3D figure's formulas fold away so that the
+ * view and its controls fit; this button brings them back. Hidden in a tall frame, where
+ * they always show.
+ */
+function addFormulasToggle(): void {
+  const main = container.parentElement as HTMLElement;
+  const toggle = document.createElement("button");
+  toggle.type = "button";
+  toggle.className = "embed-formulas fig-button";
+  toggle.setAttribute("aria-expanded", "false");
+  toggle.textContent = TEXT[lang].show;
+  toggle.addEventListener("click", () => {
+    const shown = main.dataset.formulas !== "shown";
+    main.dataset.formulas = shown ? "shown" : "";
+    toggle.setAttribute("aria-expanded", String(shown));
+    toggle.textContent = shown ? TEXT[lang].hide : TEXT[lang].show;
+  });
+  container.after(toggle);
 }
 
 postHeightChanges(document.body);
@@ -82,6 +107,7 @@ if (params.has("exercise")) {
   mounted.ready.then(() => {
     const state = mounted.instance(scene)?.getState();
     if (state) announceState(state);
+    if (container.querySelector(".fig-numbers")) addFormulasToggle();
   });
 } else if (scene !== "") {
   // A mistyped id: the registry's own message names it and lists the figures.

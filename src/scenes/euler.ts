@@ -187,7 +187,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
       name: "eu",
       view: {
         label: text.canvasLabel,
-        camera: { position: [4.4, 6.6, 3.6], target: [0, 0, 0] },
+        camera: { position: [4.8, 7.2, 3.9], target: [0, 0, 0] },
         narrowAspect: 1,
         legend: [
           ...ringLegend(),

@@ -35,3 +35,63 @@ export async function screenshotStats(page: Page, target: Locator): Promise<Pixe
     return { colours: counts.size, drawn: (total - background) / total };
   }, png);
 }
+
+/**
+ * Pixels drawn near the edges of a 3D view, from a screenshot of its stage: those in a band
+ * from `inset` to `inset + band` pixels inside each edge (past the stage's border), leaving
+ * out the rounded corners. A label or an arrow cut off by the edge draws there; a view that
+ * frames its content leaves the band blank. Returns the count of pixels that differ from
+ * the most common colour of the band (the background) by more than anti-aliasing does.
+ */
+export async function edgePixels(
+  page: Page,
+  stage: Locator,
+  /** Views within the stage, as fractions [x, y, width, height] of it: a split figure has two. */
+  regions: readonly (readonly [number, number, number, number])[] = [[0, 0, 1, 1]],
+  inset = 3,
+  band = 4,
+): Promise<number> {
+  const png = (await stage.screenshot()).toString("base64");
+  return page.evaluate(
+    async ({ data, regions, inset, band }) => {
+      const image = new Image();
+      image.src = `data:image/png;base64,${data}`;
+      await image.decode();
+      const canvas = document.createElement("canvas");
+      canvas.width = image.naturalWidth;
+      canvas.height = image.naturalHeight;
+      const context = canvas.getContext("2d", { willReadFrequently: true });
+      if (!context) return Number.NaN;
+      context.drawImage(image, 0, 0);
+      const pixels = context.getImageData(0, 0, canvas.width, canvas.height).data;
+      const corner = 10;
+      let drawn = 0;
+      for (const [fx, fy, fw, fh] of regions) {
+        const [left, top] = [Math.round(fx * canvas.width), Math.round(fy * canvas.height)];
+        const [width, height] = [Math.round(fw * canvas.width), Math.round(fh * canvas.height)];
+        const samples: number[] = [];
+        for (let y = 0; y < height; y++) {
+          for (let x = 0; x < width; x++) {
+            const inBand =
+              (x >= inset && x < inset + band) ||
+              (x < width - inset && x >= width - inset - band) ||
+              (y >= inset && y < inset + band) ||
+              (y < height - inset && y >= height - inset - band);
+            const inside = x >= inset && x < width - inset && y >= inset && y < height - inset;
+            const nearCorner = (x < corner || x >= width - corner) && (y < corner || y >= height - corner);
+            if (inBand && inside && !nearCorner) samples.push(4 * ((top + y) * canvas.width + left + x));
+          }
+        }
+        const [r, g, b] = [0, 1, 2].map((c) => {
+          const values = samples.map((n) => pixels[n + c]).sort((p, q) => p - q);
+          return values[values.length >> 1];
+        });
+        drawn += samples.filter(
+          (n) => Math.abs(pixels[n] - r) + Math.abs(pixels[n + 1] - g) + Math.abs(pixels[n + 2] - b) > 60,
+        ).length;
+      }
+      return drawn;
+    },
+    { data: png, regions, inset, band },
+  );
+}

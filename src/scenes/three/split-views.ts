@@ -14,7 +14,7 @@
 import type { Object3D, WebGLRenderer } from "three";
 import { el } from "../../ui/dom";
 import { isPixelSized } from "./labels";
-import type { ThreeView } from "./view";
+import { fieldOfView, type ThreeView } from "./view";
 import "./split-views.css";
 
 /** For ThreeViewOptions: two square views side by side, or stacked on a phone. */
@@ -101,6 +101,8 @@ export class SplitViews {
         ];
     const camera = view.camera;
     camera.aspect = w / h;
+    // Each view is designed square (SPLIT_ASPECT 2): a narrower one widens its angle to match.
+    camera.fov = fieldOfView(view.baseFov, camera.aspect, 1);
     camera.updateProjectionMatrix();
     // The view sizes labels for a viewport as tall as the stage; stacked views are half as
     // tall, so a pixel spans twice as much of the world there.

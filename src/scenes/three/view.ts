@@ -87,6 +87,17 @@ export interface ThreeViewOptions {
  * - "unavailable": no WebGL on this page, the explanation is shown;
  * - "disposed".
  */
+/**
+ * The camera's vertical field of view for a view of `aspect` (width / height): `fov` itself
+ * when the view is as wide as designed (`designAspect`) or wider, and wider when it is
+ * narrower, so that what fits across the designed view still fits across this one. A fixed
+ * vertical angle would crop the sides of a figure on a phone or in a narrow frame.
+ */
+export function fieldOfView(fov: number, aspect: number, designAspect: number): number {
+  if (!(aspect > 0) || aspect >= designAspect) return fov;
+  return (360 / Math.PI) * Math.atan((Math.tan((fov * Math.PI) / 360) * designAspect) / aspect);
+}
+
 export type ViewStatus = "waiting" | "live" | "lost" | "unavailable" | "disposed";
 
 const DEFAULT_CAMERA_POSITION: Vec3 = [5.4, 3.2, 2.9];
@@ -105,6 +116,9 @@ export class ThreeView {
   readonly element: HTMLDivElement;
   readonly scene = new Scene();
   readonly camera: PerspectiveCamera;
+  /** The field of view the figure asked for, at the aspect it was designed for (see fieldOfView). */
+  readonly baseFov: number;
+  readonly designAspect: number;
   /** What the camera looks at and orbits about. */
   readonly target: Vector3;
   /** How near and far the camera may get, by mouse or keys, and where Home puts it. */
@@ -153,7 +167,9 @@ export class ThreeView {
     parent.append(this.root);
 
     const camera = options.camera ?? {};
-    this.camera = new PerspectiveCamera(camera.fov ?? 35, options.aspect ?? 4 / 3, 0.05, 100);
+    this.baseFov = camera.fov ?? 35;
+    this.designAspect = options.aspect ?? 4 / 3;
+    this.camera = new PerspectiveCamera(this.baseFov, this.designAspect, 0.05, 100);
     this.camera.up.set(...(camera.up ?? [0, 0, 1]));
     this.camera.position.set(...(camera.position ?? DEFAULT_CAMERA_POSITION));
     const target = new Vector3(...(camera.target ?? [0, 0, 0]));
@@ -532,6 +548,7 @@ export class ThreeView {
   private applySize(): void {
     if (this.width <= 0 || this.height <= 0) return;
     this.camera.aspect = this.width / this.height;
+    this.camera.fov = fieldOfView(this.baseFov, this.camera.aspect, this.designAspect);
     this.camera.updateProjectionMatrix();
     this.updatePixelScale();
     const renderer = this.currentRenderer;

@@ -1,0 +1,92 @@
+/**
+ * Every figure in the iframes instructors use: 380×520 (a phone-sized column), 640×480 and
+ * 1000×600. In each, the figure's view is on screen without scrolling, nothing is drawn cut
+ * off at its edges, the page does not scroll sideways, and every control can be reached and
+ * is not covered by anything.
+ */
+import { SCENE_IDS } from "../../src/scenes/registry";
+import { expect, test } from "./fixtures";
+import { edgePixels } from "./pixels";
+
+const FRAMES = [
+  { width: 380, height: 520 },
+  { width: 640, height: 480 },
+  { width: 1000, height: 600 },
+] as const;
+
+for (const frame of FRAMES) {
+  test.describe(`a ${frame.width}×${frame.height} frame`, () => {
+    for (const id of SCENE_IDS) {
+      test(`${id}: visible without scrolling, nothing clipped, every control reachable`, async ({
+        page,
+        problems,
+      }) => {
+        await page.setViewportSize(frame);
+        await page.emulateMedia({ reducedMotion: "reduce" });
+        await page.goto(`./embed.html?scene=${id}&lang=pl`);
+        const figure = page.locator(`[data-scene="${id}"]`);
+        await expect(figure).toHaveAttribute("data-mounted", "true");
+        const stage = figure.locator(".three-stage");
+        // A 3D figure's view, or an HTML figure's first field.
+        const shown = (await stage.count()) > 0 ? stage : figure.locator("input, textarea").first();
+        if ((await stage.count()) > 0)
+          await expect.poll(() => stage.locator("canvas").getAttribute("data-frames")).not.toBe("0");
+        const box = await shown.boundingBox();
+        expect(box, "the figure has a box").not.toBeNull();
+        expect(box?.y ?? -1).toBeGreaterThanOrEqual(0);
+        expect((box?.y ?? 0) + (box?.height ?? 0)).toBeLessThanOrEqual(frame.height);
+        expect(
+          await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth),
+        ).toBeLessThanOrEqual(0);
+        if ((await stage.count()) > 0) {
+          // A split figure's two views each have edges: along the divider too.
+          const split = figure.locator(".split-overlay");
+          const stacked =
+            (await split.count()) > 0 && (await split.getAttribute("class"))?.includes("split-stacked");
+          const regions =
+            (await split.count()) === 0
+              ? undefined
+              : stacked
+                ? ([
+                    [0, 0, 1, 0.5],
+                    [0, 0.5, 1, 0.5],
+                  ] as const)
+                : ([
+                    [0, 0, 0.5, 1],
+                    [0.5, 0, 0.5, 1],
+                  ] as const);
+          expect(await edgePixels(page, stage, regions), "pixels drawn at the view's edges").toBe(0);
+        }
+        const unreachable = await page.evaluate(() => {
+          const bad: string[] = [];
+          for (const control of document.querySelectorAll<HTMLElement>(
+            "#embed input, #embed button, #embed select, #embed textarea, #embed a",
+          )) {
+            if (control.closest("[hidden]") || control.getClientRects().length === 0) continue;
+            if (getComputedStyle(control).visibility === "hidden") continue;
+            control.scrollIntoView({ block: "center", inline: "center" });
+            const r = control.getBoundingClientRect();
+            const x = Math.min(Math.max(r.left + r.width / 2, 0), window.innerWidth - 1);
+            const y = Math.min(Math.max(r.top + r.height / 2, 0), window.innerHeight - 1);
+            const hit = document.elementFromPoint(x, y);
+            const label = control.id ? document.querySelector(`label[for="${control.id}"]`) : null;
+            const ok =
+              r.width > 0 &&
+              r.height > 0 &&
+              r.left >= -1 &&
+              r.right <= window.innerWidth + 1 &&
+              hit !== null &&
+              (control.contains(hit) || hit.contains(control) || (label?.contains(hit) ?? false));
+            if (!ok)
+              bad.push(
+                `${control.tagName.toLowerCase()} ${control.getAttribute("aria-label") ?? control.textContent?.trim().slice(0, 30) ?? ""}`,
+              );
+          }
+          return bad;
+        });
+        expect(unreachable, "controls that cannot be reached or are covered").toEqual([]);
+        expect(problems.list).toEqual([]);
+      });
+    }
+  });
+}
