@@ -46,7 +46,7 @@ test("the figure's Link and Embed code buttons copy the figure in its current st
   await page.goto("./?lang=en&scene=rotation&angle=45#scene-rotation");
   const figure = page.locator('[data-scene="rotation"]');
   await expect(figure).toHaveAttribute("data-mounted", "true");
-  const tools = page.locator("figure:has([data-scene='rotation']) .figure-tools");
+  const tools = page.locator("figure:has([data-scene='rotation']) .share-tools");
   await tools.getByRole("button", { name: "Link to this view" }).click();
   await expect(tools.locator('[role="status"]')).toHaveText("Copied to the clipboard.");
   const link = await page.evaluate(() => navigator.clipboard.readText());
