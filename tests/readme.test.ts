@@ -14,7 +14,7 @@ const README = readFileSync(new URL("../README.md", import.meta.url), "utf8");
 
 describe("README for instructors", () => {
   it("lists every exercise kind, in the site's order, and no other", () => {
-    const line = /Kinds: ([^]*?)\.\n/.exec(README)?.[1] ?? "";
+    const line = /Kinds: ([\s\S]*?)\.\n/.exec(README)?.[1] ?? "";
     expect([...line.matchAll(/`([a-z-]+)`/g)].map((m) => m[1])).toEqual([...KIND_IDS]);
   });
 

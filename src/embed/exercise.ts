@@ -31,9 +31,11 @@ export function mountExerciseEmbed(page: ExerciseEmbedPage): void {
   document.title = `${name} — Kwaterniony`;
   page.title.textContent = name;
   container.dataset.exercise = value.kind;
-  // Only this problem: the seed is the embed's, whatever the address says after "New problem".
+  // The problem of the address's seed ("New problem" writes its new seed there); the lesson's
+  // progress counts only the lesson's own exercises, so an embed keeps its progress in memory.
   mountExercises(container.parentElement ?? document, lang, new URLSearchParams(), {
     seeds: new Map([[value.kind, value.seed]]),
+    storage: null,
     rules: {
       newProblem: value.newProblem,
       solution: value.solution,

@@ -29,8 +29,15 @@ const messages = document.getElementById("embed-messages") as HTMLElement;
 const title = document.getElementById("embed-title") as HTMLElement;
 const lessonLink = document.getElementById("embed-lesson-link") as HTMLAnchorElement;
 
-const TEXT: Bilingual<{ lesson: string; show: string; hide: string; nothing: (scenes: string) => string }> = {
+const TEXT: Bilingual<{
+  lesson: string;
+  show: string;
+  hide: string;
+  noExercise: string;
+  nothing: (scenes: string) => string;
+}> = {
   pl: {
+    noExercise: "Nie udało się wczytać zadania. Sprawdź połączenie i odśwież stronę.",
     lesson: "Otwórz całą lekcję o kwaternionach ↗",
     show: "Pokaż wzory",
     hide: "Ukryj wzory",
@@ -38,6 +45,7 @@ const TEXT: Bilingual<{ lesson: string; show: string; hide: string; nothing: (sc
       `Adres nie wskazuje ani ilustracji (parametr „scene”), ani zadania (parametry „exercise” i „seed”). Dostępne ilustracje: ${scenes}.`,
   },
   en: {
+    noExercise: "The exercise could not be loaded. Check the connection and reload the page.",
     lesson: "Open the full quaternion lesson ↗",
     show: "Show formulas",
     hide: "Hide formulas",

@@ -39,8 +39,8 @@ export interface MountExercisesOptions {
   readonly storage?: Storage | null;
   /** How the exercises behave in an instructor's embed; the lesson's rules without it. */
   readonly rules?: ExerciseRules;
-  /** Extra controls under each exercise (the lesson's "Embed code"), given its kind and seed. */
-  readonly tools?: (kind: KindId, seed: () => number) => HTMLElement;
+  /** Extra controls under each exercise (the lesson's "Embed code"), given its kind, seed and title. */
+  readonly tools?: (kind: KindId, seed: () => number, title: string) => HTMLElement;
 }
 
 /**
@@ -223,7 +223,7 @@ function createWidget(
   const newButton = el("button", { type: "button", class: "exercise-button exercise-new" }, text.newProblem);
   newButton.hidden = rules?.newProblem === false;
   const tolerance = el("p", { class: "exercise-tolerance" }, text.tolerance);
-  const checksLine = el("p", { class: "exercise-checks" });
+  const checksLine = el("p", { class: "exercise-checks", tabindex: "-1" });
   checksLine.hidden = true;
   const actions = el("div", { class: "exercise-actions" }, checkButton, newButton);
   const form = el(
@@ -243,7 +243,7 @@ function createWidget(
 
   container.classList.add("exercise");
   container.replaceChildren(title, notes, statement, form, feedback, solution);
-  if (context.tools) container.append(context.tools(kind, () => problem.seed));
+  if (context.tools) container.append(context.tools(kind, () => problem.seed, title.textContent ?? ""));
   if (footer) container.append(footer.element);
 
   let problem: Problem;
@@ -266,7 +266,10 @@ function createWidget(
     solution.open = false;
     solutionBody.replaceChildren();
     solutionShown = false;
-    if (rules?.solution === "always") revealSolution(false);
+    solutionSummary.textContent = text.showSolution;
+    // An embed's solution stays open to whoever has solved the problem, after a reload too.
+    const earned = rules?.solution === "after-solved" && counter?.solved(`${kind}:${seed}`) === true;
+    if (rules?.solution === "always" || earned) revealSolution(false);
     showChecksLeft();
   };
 
@@ -278,10 +281,18 @@ function createWidget(
     const left = Math.max(0, rules.attempts - checksMade());
     checksLine.hidden = false;
     checksLine.textContent = left > 0 ? text.checksLeft(left, rules.attempts) : text.noChecksLeft;
+    const hadFocus = form.contains(document.activeElement);
     checkButton.disabled = left === 0;
-    for (const part of parts) for (const input of part.inputs) input.readOnly = left === 0;
-    for (const part of parts)
-      for (const input of part.inputs) if (input.type === "radio") input.disabled = left === 0;
+    for (const part of parts) {
+      for (const input of part.inputs) {
+        input.readOnly = left === 0;
+        if (input.type === "radio") input.disabled = left === 0;
+      }
+      for (const root of part.element.querySelectorAll<HTMLButtonElement>(".exercise-root"))
+        root.disabled = left === 0;
+    }
+    // Disabling the focused button would drop the keyboard's place to the top of the page.
+    if (left === 0 && hadFocus) checksLine.focus();
   };
 
   /** Puts the worked solution under the problem (open when `open`). */
@@ -320,7 +331,7 @@ function createWidget(
     progress.record(`${kind}:${problem.seed}`, section, outcome.verdict.correct);
     showVerdict(outcome);
     if (rules && counter) {
-      const attempts = counter.add(`${kind}:${problem.seed}`);
+      const attempts = counter.add(`${kind}:${problem.seed}`, outcome.verdict.correct);
       showChecksLeft();
       const typed = Object.fromEntries(parts.map((part) => [part.spec.id, typedText(part)]));
       rules.onCheck?.({

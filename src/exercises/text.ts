@@ -160,6 +160,6 @@ export const TEXT: Bilingual<ExerciseText> = {
     unknownLinked: (kind) => `Adres wskazuje zadanie o nazwie „${kind}”, które nie istnieje.`,
     couldNotShow: "Nie udało się wyświetlić tego zadania.",
     checksLeft: (left, total) => `Pozostało sprawdzeń: ${left} z ${total}.`,
-    noChecksLeft: "Wykorzystano już wszystkie sprawdzenia tego zadania.",
+    noChecksLeft: "Nie masz już prób sprawdzenia tego zadania.",
   },
 };

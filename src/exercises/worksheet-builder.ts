@@ -25,7 +25,7 @@ const WORDS: Bilingual<Words> = {
     heading: "Karta pracy do wydruku",
     intro: `Dla prowadzących: wybierz rodzaje zadań i liczbę zadań każdego rodzaju (najwyżej ${MAX_COUNT}, razem ${MAX_WORKSHEET_PROBLEMS}). Ten sam numer karty daje zawsze te same zadania, a odpowiedzi pasują do karty.`,
     kinds: "Rodzaje zadań",
-    count: "Zadań każdego rodzaju",
+    count: "Liczba zadań każdego rodzaju",
     seed: "Numer karty",
     newSeed: "Inne zadania",
     sheet: "Karta pracy ↗",
@@ -68,7 +68,8 @@ export function mountWorksheetBuilder(panel: HTMLElement, lang: Lang): () => voi
   const seedId = uniqueId("sheet-seed");
   const seed = el("input", { id: seedId, type: "text", inputmode: "numeric", value: String(freshSeed()) });
   const again = el("button", { type: "button", class: "exercise-button" }, words.newSeed);
-  const errors = el("div", { class: "sheet-builder-errors", role: "alert" });
+  const errors = el("div", { class: "sheet-builder-errors", role: "status" });
+  let shownErrors = "";
   const sheetLink = el("a", { target: "_blank", rel: "noopener", "data-sheet": "problems" }, words.sheet);
   const keyLink = el("a", { target: "_blank", rel: "noopener", "data-sheet": "key" }, words.key);
   const links = el("p", { class: "sheet-builder-links" }, sheetLink, keyLink);
@@ -83,7 +84,11 @@ export function mountWorksheetBuilder(panel: HTMLElement, lang: Lang): () => voi
       seed: seed.value.trim(),
     });
     const { value, errors: problems } = readWorksheet(query, KIND_IDS, lang);
-    errors.replaceChildren(...problems.map((problem) => el("p", { class: "exercise-error" }, problem)));
+    // Only when the messages change: a live region rebuilt on every keystroke is read out again.
+    if (problems.join("\n") !== shownErrors) {
+      shownErrors = problems.join("\n");
+      errors.replaceChildren(...problems.map((problem) => el("p", { class: "exercise-error" }, problem)));
+    }
     links.hidden = !value;
     if (!value) return;
     for (const [link, key] of [

@@ -17,21 +17,18 @@ const TEXT: Bilingual<{
   link: string;
   figure: string;
   exercise: string;
-  exerciseTitle: string;
 }> = {
   pl: {
     embed: "Kod do osadzenia (iframe)",
     link: "Link do tego widoku",
     figure: "Udostępnij ilustrację",
     exercise: "Udostępnij zadanie",
-    exerciseTitle: "Zadanie z lekcji o kwaternionach",
   },
   en: {
     embed: "Embed code (iframe)",
     link: "Link to this view",
     figure: "Share this figure",
     exercise: "Share this exercise",
-    exerciseTitle: "An exercise from the quaternion lesson",
   },
 };
 
@@ -97,17 +94,15 @@ export function addFigureTools(
 }
 
 /** For the exercises' `tools` option: "Embed code" for the problem the exercise shows now. */
-export function exerciseTools(lang: Lang): (kind: KindId, seed: () => number) => HTMLElement {
+export function exerciseTools(lang: Lang): (kind: KindId, seed: () => number, title: string) => HTMLElement {
   const t = TEXT[lang];
-  return (kind, seed) =>
+  return (kind, seed, title) =>
     shareRow(t.exercise, lang, (copy) => [
       button(
         t.embed,
         () =>
           void import("../url/links").then((links) =>
-            copy(
-              links.iframeSnippet(links.exerciseEmbedUrl(location.href, kind, seed(), lang), t.exerciseTitle),
-            ),
+            copy(links.iframeSnippet(links.exerciseEmbedUrl(location.href, kind, seed(), lang), title)),
           ),
       ),
     ]);

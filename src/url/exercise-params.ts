@@ -93,16 +93,16 @@ const WORDS: Bilingual<Words> = {
     badSeed: (text) =>
       `Parametr „seed” musi być liczbą całkowitą od 0 do ${MAX_SEED} (wybiera zadanie); „${text}” nią nie jest.`,
     badNew: (text) =>
-      `Parametr „new” to 0 (bez przycisku „Nowe zadanie”) albo 1; „${text}” nie jest żadnym z nich, więc przycisk zostaje.`,
+      `Parametr „new” to 0 (bez przycisku „Nowe zadanie”) albo 1; „${text}” nie jest żadną z tych wartości, więc przycisk zostaje.`,
     badSolution: (text, valid) =>
-      `Parametr „solution” to jedno z: ${valid}; „${text}” nim nie jest, więc rozwiązanie otwiera się po rozwiązaniu zadania.`,
+      `Parametr „solution” to jedno z: ${valid}; „${text}” nie jest żadną z tych wartości, więc rozwiązanie krok po kroku będzie dostępne po poprawnej odpowiedzi.`,
     badAttempts: (text) =>
       `Parametr „attempts” musi być liczbą całkowitą od 1 do ${MAX_ATTEMPTS}; „${text}” nią nie jest, więc liczba sprawdzeń nie jest ograniczona.`,
     badCount: (text) =>
       `Parametr „count” musi być liczbą całkowitą od 1 do ${MAX_COUNT} (zadań każdego rodzaju); „${text}” nią nie jest.`,
     tooMany: (total) =>
-      `Karta pracy mieści najwyżej ${MAX_WORKSHEET_PROBLEMS} zadań; ten adres prosi o ${total}.`,
-    badKey: (text) => `Parametr „key” to 1 (odpowiedzi) albo 0; „${text}” nie jest żadnym z nich.`,
+      `Karta pracy mieści najwyżej ${MAX_WORKSHEET_PROBLEMS} zadań; w adresie podano ${total}.`,
+    badKey: (text) => `Parametr „key” to 1 (odpowiedzi) albo 0; „${text}” nie jest żadną z tych wartości.`,
   },
 };
 

@@ -14,6 +14,15 @@ const FRAMES = [
   { width: 1000, height: 600 },
 ] as const;
 
+test("a tall frame shows the formulas and no Show formulas button", async ({ page, problems }) => {
+  await page.setViewportSize({ width: 1000, height: 900 });
+  await page.goto("./embed.html?scene=rotation&lang=en");
+  await expect(page.locator('[data-scene="rotation"]')).toHaveAttribute("data-mounted", "true");
+  await expect(page.locator(".fig-numbers").first()).toBeVisible();
+  await expect(page.getByRole("button", { name: "Show formulas" })).toBeHidden();
+  expect(problems.list).toEqual([]);
+});
+
 for (const frame of FRAMES) {
   test.describe(`a ${frame.width}×${frame.height} frame`, () => {
     for (const id of SCENE_IDS) {
@@ -88,5 +97,34 @@ for (const frame of FRAMES) {
         expect(problems.list).toEqual([]);
       });
     }
+
+    test("the layout of a short frame: formulas folded, views stacked when narrow, controls beside when wide", async ({
+      page,
+      problems,
+    }) => {
+      await page.setViewportSize(frame);
+      await page.goto("./embed.html?scene=noncommutative&lang=en");
+      const figure = page.locator('[data-scene="noncommutative"]');
+      await expect(figure).toHaveAttribute("data-mounted", "true");
+      const overlay = figure.locator(".split-overlay");
+      if (frame.width < 560) await expect(overlay).toHaveClass(/split-stacked/);
+      else await expect(overlay).not.toHaveClass(/split-stacked/);
+      const stage = await figure.locator(".three-stage").boundingBox();
+      const controls = await figure.locator(".fig-controls").first().boundingBox();
+      if (frame.width >= 760)
+        expect(controls?.x ?? 0).toBeGreaterThanOrEqual((stage?.x ?? 0) + (stage?.width ?? 0));
+      else expect(controls?.y ?? 0).toBeGreaterThanOrEqual((stage?.y ?? 0) + (stage?.height ?? 0));
+      const numbers = figure.locator(".fig-numbers").first();
+      const toggle = page.getByRole("button", { name: "Show formulas" });
+      await expect(numbers).toBeHidden();
+      await expect(toggle).toHaveAttribute("aria-expanded", "false");
+      await toggle.click();
+      await expect(numbers).toBeVisible();
+      await expect(page.getByRole("button", { name: "Hide formulas" })).toHaveAttribute(
+        "aria-expanded",
+        "true",
+      );
+      expect(problems.list).toEqual([]);
+    });
   });
 }

@@ -61,17 +61,20 @@ async function received(page: Page, type: string): Promise<Message[]> {
 }
 
 test.describe("embeds that fit their frame", () => {
-  for (const [what, path] of [
-    ["the rotation figure", "embed.html?scene=rotation&lang=en"],
-    ["the product calculator", "embed.html?scene=product&lang=pl"],
-    ["an exercise", "embed.html?exercise=product&seed=5&lang=pl"],
+  for (const [what, path, width] of [
+    ["the rotation figure", "embed.html?scene=rotation&lang=en", 420],
+    // Wide: the frame starts short (the compact layout, controls beside the view) and grows.
+    ["the rotation figure in a wide column", "embed.html?scene=rotation&lang=en", 1200],
+    ["the slerp figure in a wide column", "embed.html?scene=slerp&lang=pl", 1200],
+    ["the product calculator", "embed.html?scene=product&lang=pl", 420],
+    ["an exercise", "embed.html?exercise=product&seed=5&lang=pl", 420],
   ] as const) {
     test(`${what}: the height arrives and the snippet's script leaves no inner scroll bar`, async ({
       page,
       baseURL,
       problems,
     }) => {
-      await page.setViewportSize({ width: 420, height: 800 });
+      await page.setViewportSize({ width, height: 800 });
       await coursePage(page, baseURL, iframeSnippet(siteUrl(baseURL, path), "A figure"));
       const frame = page.frameLocator("iframe");
       await expect(frame.locator("#embed-lesson-link")).toBeVisible();
@@ -217,6 +220,30 @@ test.describe("an exercise as an embed", () => {
     await expect.poll(async () => (await received(page, "quaternion-explainer:exercise")).length).toBe(2);
     const [, last] = await received(page, "quaternion-explainer:exercise");
     expect(last).toMatchObject({ attempts: 2, solved: false, answer: "[0, 0i] | [0, 0i]" });
+    expect(problems.list).toEqual([]);
+  });
+
+  test("a solved problem keeps its solution open to the student after a reload", async ({
+    page,
+    problems,
+  }) => {
+    await page.goto("./embed.html?exercise=norm&seed=8&attempts=1&lang=en");
+    const box = page.locator("[data-exercise]");
+    const data = JSON.parse((await box.getAttribute("data-problem")) as string) as ProblemData;
+    await expect(box.locator(".exercise-solution")).toBeHidden();
+    await box
+      .locator('input[data-part="norm"]')
+      .fill(typedAnswer(expectedAnswers("norm", data).norm as number[], "number"));
+    await box.locator('input[data-part="norm"]').press("Enter");
+    await expect(box.locator(".exercise-solution")).toBeVisible();
+    // The last check: the keyboard's place moves to the line that says so.
+    await expect(box.locator(".exercise-checks")).toBeFocused();
+    await expect(box.locator(".exercise-root")).toBeDisabled();
+    await page.reload();
+    await expect(page.locator("[data-exercise] .exercise-solution")).toBeVisible();
+    await expect(page.locator("[data-exercise] .exercise-checks")).toHaveText(
+      "You have used all your checks for this problem.",
+    );
     expect(problems.list).toEqual([]);
   });
 
@@ -382,7 +409,7 @@ test.describe("worksheets", () => {
     );
     expect(await builder.locator("[data-sheet=key]").getAttribute("href")).toMatch(/seed=77&key=1&lang=en$/);
     await builder.getByLabel("Problems of each kind").fill("11");
-    await expect(builder.locator("[role=alert]")).toContainText("“count”");
+    await expect(builder.locator(".sheet-builder-errors")).toContainText("“count”");
     await expect(builder.locator(".sheet-builder-links")).toBeHidden();
     expect(KIND_IDS.length).toBe(await builder.locator("input[type=checkbox]").count());
     expect(problems.list).toEqual([]);

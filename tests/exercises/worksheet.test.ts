@@ -55,26 +55,52 @@ describe("openCheckCounter", () => {
     };
   }
 
-  it("counts the checks of each problem, and a reload keeps them", () => {
+  it("counts the checks of each problem and whether one was right, and a reload keeps both", () => {
     const storage = memoryStorage();
     const counter = openCheckCounter(storage);
-    expect(counter.add("product:5")).toBe(1);
-    expect(counter.add("product:5")).toBe(2);
-    expect(counter.add("inverse:5")).toBe(1);
+    expect(counter.add("product:5", false)).toBe(1);
+    expect(counter.solved("product:5")).toBe(false);
+    expect(counter.add("product:5", true)).toBe(2);
+    expect(counter.add("product:5", false)).toBe(3);
+    expect(counter.add("inverse:5", false)).toBe(1);
     const again = openCheckCounter(storage);
-    expect(again.count("product:5")).toBe(2);
+    expect(again.count("product:5")).toBe(3);
+    expect(again.solved("product:5")).toBe(true);
     expect(again.count("inverse:5")).toBe(1);
+    expect(again.solved("inverse:5")).toBe(false);
     expect(again.count("norm:1")).toBe(0);
   });
 
-  it.each(["not json", "[]", '{"product:5":-3}', '{"<b>:1":2}', '{"product:5":"2"}', "null"])(
-    "ignores what it cannot trust in storage (%s)",
-    (stored) => {
-      const counter = openCheckCounter(memoryStorage({ "kwaterniony:checks": stored }));
-      expect(counter.count("product:5")).toBe(0);
-      expect(counter.add("product:5")).toBe(1);
-    },
-  );
+  it("two frames of one course page count into the same storage without losing each other's checks", () => {
+    const storage = memoryStorage();
+    const [first, second] = [openCheckCounter(storage), openCheckCounter(storage)];
+    first.add("product:5", false);
+    second.add("norm:2", false);
+    first.add("product:5", false);
+    second.add("norm:2", true);
+    const reloaded = openCheckCounter(storage);
+    expect([reloaded.count("product:5"), reloaded.count("norm:2"), reloaded.solved("norm:2")]).toEqual([
+      2,
+      2,
+      true,
+    ]);
+    expect(first.count("norm:2")).toBe(2);
+  });
+
+  it.each([
+    "not json",
+    "[]",
+    '{"product:5":[-3,0]}',
+    '{"<b>:1":[2,0]}',
+    '{"product:5":["2",0]}',
+    '{"product:5":[2,7]}',
+    '{"product:5":2}',
+    "null",
+  ])("ignores what it cannot trust in storage (%s)", (stored) => {
+    const counter = openCheckCounter(memoryStorage({ "kwaterniony:checks": stored }));
+    expect(counter.count("product:5")).toBe(0);
+    expect(counter.add("product:5", false)).toBe(1);
+  });
 
   it("still counts without storage, or with a storage that refuses", () => {
     const refusing = memoryStorage();
@@ -82,8 +108,9 @@ describe("openCheckCounter", () => {
       throw new Error("quota");
     };
     for (const counter of [openCheckCounter(null), openCheckCounter(refusing)]) {
-      expect(counter.add("norm:1")).toBe(1);
-      expect(counter.add("norm:1")).toBe(2);
+      expect(counter.add("norm:1", false)).toBe(1);
+      expect(counter.add("norm:1", true)).toBe(2);
+      expect(counter.solved("norm:1")).toBe(true);
     }
   });
 });

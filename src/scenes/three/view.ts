@@ -81,13 +81,6 @@ export interface ThreeViewOptions {
 }
 
 /**
- * - "waiting": no renderer yet (off screen, or waiting for a context slot);
- * - "live": a renderer exists; it draws while the view is on screen;
- * - "lost": the browser took the WebGL context; waiting for it to come back;
- * - "unavailable": no WebGL on this page, the explanation is shown;
- * - "disposed".
- */
-/**
  * The camera's vertical field of view for a view of `aspect` (width / height): `fov` itself
  * when the view is as wide as designed (`designAspect`) or wider, and wider when it is
  * narrower, so that what fits across the designed view still fits across this one. A fixed
@@ -98,6 +91,13 @@ export function fieldOfView(fov: number, aspect: number, designAspect: number): 
   return (360 / Math.PI) * Math.atan((Math.tan((fov * Math.PI) / 360) * designAspect) / aspect);
 }
 
+/**
+ * - "waiting": no renderer yet (off screen, or waiting for a context slot);
+ * - "live": a renderer exists; it draws while the view is on screen;
+ * - "lost": the browser took the WebGL context; waiting for it to come back;
+ * - "unavailable": no WebGL on this page, the explanation is shown;
+ * - "disposed".
+ */
 export type ViewStatus = "waiting" | "live" | "lost" | "unavailable" | "disposed";
 
 const DEFAULT_CAMERA_POSITION: Vec3 = [5.4, 3.2, 2.9];

@@ -1,10 +1,12 @@
 // @vitest-environment happy-dom
+
+import fc from "fast-check";
 import { BoxGeometry, Mesh, MeshBasicMaterial, Vector3, type Vector4, type WebGLRenderer } from "three";
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import { KEYS_HINT, TILT_STEP, TURN_STEP, ZOOM_FACTOR } from "../../../src/scenes/three/keyboard-orbit";
 import { LabelBatch } from "../../../src/scenes/three/label-batch";
 import { Label } from "../../../src/scenes/three/labels";
-import { ThreeView, type ThreeViewOptions } from "../../../src/scenes/three/view";
+import { fieldOfView, ThreeView, type ThreeViewOptions } from "../../../src/scenes/three/view";
 import { fakeEnvironment } from "./fake-environment";
 
 const FALLBACK =
@@ -544,5 +546,36 @@ describe("ThreeView.dispose", () => {
     view.requestRender();
     expect(env.frames.queued).toBe(0);
     view.dispose();
+  });
+});
+
+describe("fieldOfView", () => {
+  const halfWidth = (fov: number, aspect: number) => Math.tan((fov * Math.PI) / 360) * aspect;
+
+  it("keeps the figure's angle when the view is as wide as designed or wider", () => {
+    expect(fieldOfView(35, 4 / 3, 4 / 3)).toBe(35);
+    expect(fieldOfView(35, 2.5, 4 / 3)).toBe(35);
+  });
+
+  it("widens it for a narrower view so that the designed width still fits across", () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: 10, max: 80, noNaN: true }),
+        fc.double({ min: 0.5, max: 3, noNaN: true }),
+        fc.double({ min: 0.1, max: 1, noNaN: true }),
+        (fov, design, shrink) => {
+          const aspect = design * shrink;
+          const wider = fieldOfView(fov, aspect, design);
+          expect(wider).toBeGreaterThanOrEqual(fov - 1e-9);
+          expect(wider).toBeLessThan(180);
+          expect(halfWidth(wider, aspect)).toBeCloseTo(halfWidth(fov, design), 9);
+        },
+      ),
+    );
+  });
+
+  it("is the figure's angle for a view with no size yet", () => {
+    expect(fieldOfView(35, 0, 4 / 3)).toBe(35);
+    expect(fieldOfView(35, Number.NaN, 4 / 3)).toBe(35);
   });
 });
