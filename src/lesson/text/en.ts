@@ -203,7 +203,7 @@ export const en = {
         definition:
           "The **norm** (length) of $q = [s, \\mathbf{v}]$ is the length of its four components, read as a vector of $\\mathbb{R}^4$:",
         properties:
-          "The previous section already showed the first of these properties; the others say that norms multiply:",
+          "The norm has three properties. The previous section already showed the first, $qq^* = |q|^2$; the other two say that norms multiply:",
         example: "In the worked example:",
         why: "The product rule is what makes unit quaternions work for rotations: if $|q_a| = |q_b| = 1$, then $|q_a q_b| = 1$, so combining rotations never leaves the unit quaternions.",
       },

@@ -155,7 +155,7 @@ export const pl = {
         definition:
           "**Norma** (długość) kwaternionu $q = [s, \\mathbf{v}]$ to długość jego czterech składowych traktowanych jak wektor z $\\mathbb{R}^4$:",
         properties:
-          "Pierwszą z tych własności pokazała już poprzednia sekcja; pozostałe mówią, że normy się mnożą:",
+          "Norma ma trzy własności. Pierwszą, $qq^* = |q|^2$, pokazała już poprzednia sekcja; dwie pozostałe mówią, że normy się mnożą:",
         example: "W przykładzie z wykładu:",
         why: "Ta reguła sprawia, że kwaterniony jednostkowe nadają się do obrotów: jeśli $|q_a| = |q_b| = 1$, to $|q_a q_b| = 1$, więc składanie obrotów nigdy nie wyprowadza poza kwaterniony jednostkowe.",
       },

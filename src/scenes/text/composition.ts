@@ -66,7 +66,7 @@ export const TEXT: Bilingual<Text> = {
     describe: (d) =>
       `p = ${d.p}. First q₁: rotation by ${d.q1}, then q₂: rotation by ${d.q2}. Step by step, q₁ takes p to ${d.afterFirst} and q₂ takes that to ${d.stepwise}. In one step, q₂q₁ = ${d.q2q1}, ${d.combined}, takes p to ${d.single}: ${d.agree ? "the same vector" : "a different vector, which should never happen"}. The other order, q₁q₂, takes p to ${d.wrong}${d.wrongDiffers ? ", a different vector: the order matters" : ", the same vector: these two rotations commute"}.`,
     zeroVector: "p is the zero vector, which every rotation leaves where it is.",
-    numbersHeading: "Step by step and in one step",
+    numbersHeading: "Two rotations in turn, and one composed rotation",
     agree: (d) => `The same vector both ways (largest difference ${d}, rounding only).`,
     agreeExactly: "Exactly the same vector both ways.",
     disagree: (d) => `The two ways differ by ${d}: this is a bug, please report it.`,
@@ -87,7 +87,7 @@ export const TEXT: Bilingual<Text> = {
       "× multiplications, + additions (subtractions count as additions), 2· doublings. Counted by running each formula on numbers that count every operation they take part in, not copied from a book.",
     timingHeading: "Measured in this browser",
     timingIntro: (n) =>
-      `The measurement chains ${n} random rotations each way: as quaternions with the module's multiplyInto, and as 3×3 matrices with a plain matrix product, in small interleaved rounds so the page stays responsive. Times follow the counts only roughly: a processor overlaps independent operations, and loads, stores and the loop cost time too.`,
+      `The measurement chains ${n} random rotations each way: as quaternions (Hamilton's product, computed in place without new objects) and as 3×3 matrices (a plain matrix product), in small interleaved rounds so the page stays responsive. Times follow the counts only roughly: a processor overlaps independent operations, and loads, stores and the loop cost time too.`,
     measure: "Measure",
     measuring: (percent) => `Measuring… ${percent} done.`,
     timingResult: (r) =>
@@ -112,7 +112,7 @@ export const TEXT: Bilingual<Text> = {
     describe: (d) =>
       `p = ${d.p}. Najpierw q₁: obrót o ${d.q1}, potem q₂: obrót o ${d.q2}. Krok po kroku: q₁ przenosi p na ${d.afterFirst}, a q₂ przenosi ten wektor na ${d.stepwise}. Jednym obrotem: q₂q₁ = ${d.q2q1}, ${d.combined}, przenosi p na ${d.single}: ${d.agree ? "ten sam wektor" : "inny wektor, co nie powinno się nigdy zdarzyć"}. Odwrotna kolejność, q₁q₂, przenosi p na ${d.wrong}${d.wrongDiffers ? ", inny wektor: kolejność ma znaczenie" : ", ten sam wektor: te dwa obroty są przemienne"}.`,
     zeroVector: "p jest wektorem zerowym, którego żaden obrót nie przesuwa.",
-    numbersHeading: "Krok po kroku i jednym obrotem",
+    numbersHeading: "Dwa obroty po kolei i jeden obrót złożony",
     agree: (d) => `Oba sposoby dają ten sam wektor (największa różnica ${d}, to tylko zaokrąglenia).`,
     agreeExactly: "Oba sposoby dają dokładnie ten sam wektor.",
     disagree: (d) => `Oba sposoby różnią się o ${d}: to błąd, prosimy o zgłoszenie.`,
@@ -133,7 +133,7 @@ export const TEXT: Bilingual<Text> = {
       "× mnożenia, + dodawania (odejmowania liczą się jako dodawania), 2· podwojenia. Policzone przez wykonanie każdego wzoru na liczbach, które zliczają każde działanie, w którym biorą udział, a nie przepisane z książki.",
     timingHeading: "Zmierzone w tej przeglądarce",
     timingIntro: (n) =>
-      `Pomiar składa ${n} losowych obrotów na dwa sposoby: jako kwaterniony funkcją multiplyInto z modułu i jako macierze 3×3 zwykłym iloczynem macierzy, w małych przeplatanych rundach, żeby strona nie przestała odpowiadać. Czas tylko z grubsza odpowiada liczbie działań: procesor wykonuje niezależne działania równocześnie, a odczyty, zapisy i sama pętla też zajmują czas.`,
+      `Pomiar składa ${n} losowych obrotów na dwa sposoby: jako kwaterniony (iloczyn Hamiltona liczony w miejscu, bez tworzenia nowych obiektów) i jako macierze 3×3 (zwykły iloczyn macierzy), w małych przeplatanych rundach, żeby strona nie przestała odpowiadać. Czas tylko z grubsza odpowiada liczbie działań: procesor wykonuje niezależne działania równocześnie, a odczyty, zapisy i sama pętla też zajmują czas.`,
     measure: "Zmierz",
     measuring: (percent) => `Trwa pomiar… ukończono ${percent}.`,
     timingResult: (r) =>

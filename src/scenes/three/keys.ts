@@ -13,11 +13,11 @@ import type { ThreeView } from "./view";
 const HINT: Bilingual<{ steps: string; play: string }> = {
   en: {
     play: "Keys: K plays, pauses and resumes.",
-    steps: "Keys: K plays, pauses and resumes; . and , step forward and back.",
+    steps: "Keys: K plays, pauses and resumes; full stop (.) steps forward, comma (,) steps back.",
   },
   pl: {
     play: "Klawisze: K odtwarza, wstrzymuje i wznawia.",
-    steps: "Klawisze: K odtwarza, wstrzymuje i wznawia; . i , to krok naprzód i wstecz.",
+    steps: "Klawisze: K odtwarza, wstrzymuje i wznawia; kropka (.) to krok naprzód, przecinek (,) – krok wstecz.",
   },
 };
 
