@@ -1,8 +1,10 @@
 /**
  * Finds every `[data-scene="id"]` under a root and mounts that figure into it, loading the
  * figure's module (and three.js with it) only when the placeholder comes near the viewport,
- * the way distill's d-figure wakes figures. The lesson page and the embed page both mount
- * through here; the scenes themselves never learn which page they are on.
+ * the way distill's d-figure wakes figures, or when the keyboard reaches it: until then each
+ * placeholder is a tab stop of its own, so Tab cannot pass a figure that has no controls yet
+ * (focus moves into the figure once it is there). The lesson page and the embed page both
+ * mount through here; the scenes themselves never learn which page they are on.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
 import { isSceneId, loadScene, SCENE_IDS, type SceneId } from "./registry";
@@ -33,7 +35,10 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
   const pending: Promise<void>[] = [];
   let disposed = false;
 
+  const started = new WeakSet<HTMLElement>();
   const mountOne = (element: HTMLElement): void => {
+    if (started.has(element)) return;
+    started.add(element);
     const id = element.dataset.scene;
     if (!isSceneId(id)) {
       showUnknownScene(element, id ?? "", options.lang);
@@ -51,8 +56,24 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
       if (outside && Object.keys(outside).length > 0) instance.setState(outside);
       instances.set(id, instance);
       element.dataset.mounted = "true";
+      const waitedWithFocus = document.activeElement === element;
+      stopWaiting(element);
+      if (waitedWithFocus) element.querySelector<HTMLElement>(FOCUSABLE)?.focus();
     });
     pending.push(job);
+  };
+  const onFocus = (event: FocusEvent): void => {
+    const element = event.currentTarget as HTMLElement;
+    observer?.unobserve(element);
+    mountOne(element);
+  };
+  const stopWaiting = (element: HTMLElement): void => {
+    element.removeEventListener("focus", onFocus);
+    if (element.dataset.waiting === undefined) return;
+    delete element.dataset.waiting;
+    element.removeAttribute("tabindex");
+    element.removeAttribute("role");
+    element.removeAttribute("aria-label");
   };
 
   const placeholders = [...root.querySelectorAll<HTMLElement>("[data-scene]")];
@@ -70,7 +91,14 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
       },
       { rootMargin: WAKE_MARGIN },
     );
-    for (const element of placeholders) observer.observe(element);
+    for (const element of placeholders) {
+      observer.observe(element);
+      element.dataset.waiting = "";
+      element.tabIndex = 0;
+      element.setAttribute("role", "group");
+      element.setAttribute("aria-label", WAITING[options.lang]);
+      element.addEventListener("focus", onFocus);
+    }
   }
 
   return {
@@ -81,11 +109,21 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
     dispose() {
       disposed = true;
       observer?.disconnect();
+      for (const element of placeholders) stopWaiting(element);
       for (const instance of instances.values()) instance.dispose();
       instances.clear();
     },
   };
 }
+
+/** What can take the focus inside a mounted figure (its view is first). */
+const FOCUSABLE = 'button, input, select, textarea, a[href], [tabindex]:not([tabindex="-1"])';
+
+/** A placeholder's name while its figure loads (the keyboard can reach it before it is there). */
+const WAITING: Bilingual<string> = {
+  pl: "Ilustracja: wczytywanie…",
+  en: "Figure: loading…",
+};
 
 /** An unknown id is a typo in someone's course page: say so, and list the ids that exist. */
 const UNKNOWN_SCENE: Bilingual<(id: string, ids: string) => string> = {

@@ -187,3 +187,25 @@ test("a link in Contents lands on its section, though figures and exercises grow
   }
   expect(problems.list).toEqual([]);
 });
+
+test("Tab from the top of the lesson reaches every figure, in the page's order", async ({
+  page,
+  problems,
+}) => {
+  await page.goto("./?lang=pl");
+  const order = await page
+    .locator("#lesson [data-scene]")
+    .evaluateAll((elements) => elements.map((element) => (element as HTMLElement).dataset.scene));
+  const reached: string[] = [];
+  // At a steady pace, without waiting for anything to load: a figure that mounts only after
+  // the focus has passed it would be skipped.
+  for (let n = 0; n < 1500 && reached.length < order.length; n++) {
+    await page.keyboard.press("Tab");
+    const scene = await page.evaluate(
+      () => document.activeElement?.closest<HTMLElement>("[data-scene]")?.dataset.scene ?? null,
+    );
+    if (scene && !reached.includes(scene)) reached.push(scene);
+  }
+  expect(reached).toEqual(order);
+  expect(problems.list).toEqual([]);
+});

@@ -17,7 +17,8 @@ const HINT: Bilingual<{ steps: string; play: string }> = {
   },
   pl: {
     play: "Klawisze: K odtwarza, wstrzymuje i wznawia.",
-    steps: "Klawisze: K odtwarza, wstrzymuje i wznawia; kropka (.) to krok naprzód, przecinek (,) – krok wstecz.",
+    steps:
+      "Klawisze: K odtwarza, wstrzymuje i wznawia; kropka (.) to krok naprzód, przecinek (,) – krok wstecz.",
   },
 };
 
