@@ -22,17 +22,9 @@ export function texFactor(n: number): string {
   return t.startsWith("-") ? `(${t})` : t;
 }
 
-/** The coefficient of a unit: 1 → "", −1 → "-", 0 → "0", else the number. */
-function coefficient(n: number): string {
-  const t = niceTex(n);
-  if (t === "1") return "";
-  if (t === "-1") return "-";
-  return t;
-}
-
 /** The vector part as terms, every unit present so the pattern xi + yj + zk shows: `-2i + 5j - 6k`. */
 export function texTerms(v: Vec3): string {
-  return signedTerms(v, UNITS, (c, unit) => `${coefficient(c)}${unit}`);
+  return signedTerms(v, UNITS, niceTex);
 }
 
 /** `[s, xi + yj + zk]` as TeX. */
@@ -47,7 +39,7 @@ export function texTuple(v: readonly number[]): string {
 
 /** Text for the answer field: `[√2/2, 0i + 0j + √2/2k]`, ASCII minus. */
 export function textQuat(q: readonly number[]): string {
-  return `[${niceText(q[0])}, ${signedTerms(q.slice(1, 4), UNITS, (c, unit) => `${niceText(c)}${unit}`)}]`;
+  return `[${niceText(q[0])}, ${signedTerms(q.slice(1, 4), UNITS, niceText)}]`;
 }
 
 /** Text for the answer field: `(1, -√3/2, 0)`. */

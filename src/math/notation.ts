@@ -35,18 +35,29 @@ const NUMBER = /^(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?/;
 const UNITS = ["i", "j", "k"] as const;
 
 /**
- * Terms joined with their signs, as the slides write a vector part: `-2i + 3j - 4k`. `term`
- * writes one term (a number and its unit, in whatever style); a term that starts with "-"
- * is joined as " - …", any other as " + …".
+ * One term of a vector part as the lecture writes it: the unit alone for a coefficient of 1
+ * (`i`, `-j`), else the number and the unit (`0k`, `2.5i`). `number` is the coefficient as
+ * it will be shown (rounded, or as TeX), so a coefficient shown as 1 is written as the unit.
+ */
+export function unitTerm(number: string, unit: string): string {
+  if (number === "1") return unit;
+  if (number === "-1") return `-${unit}`;
+  return `${number}${unit}`;
+}
+
+/**
+ * Terms joined with their signs, as the slides write a vector part: `-2i + 3j - k`. `number`
+ * writes each coefficient (in whatever style); unitTerm adds its unit. A term that starts with
+ * "-" is joined as " - …", any other as " + …".
  */
 export function signedTerms(
   values: readonly number[],
   units: readonly string[],
-  term: (n: number, unit: string) => string,
+  number: (n: number) => string,
 ): string {
   return values
     .map((n, index) => {
-      const t = term(n, units[index]);
+      const t = unitTerm(number(n), units[index]);
       if (index === 0) return t;
       return t.startsWith("-") ? ` - ${t.slice(1)}` : ` + ${t}`;
     })
@@ -55,7 +66,7 @@ export function signedTerms(
 
 /** `[s, xi + yj + zk]` with the shortest exact decimal for each number. */
 export function formatComponents(s: number, x: number, y: number, z: number): string {
-  return `[${formatNumber(s)}, ${signedTerms([x, y, z], UNITS, (n, unit) => `${formatNumber(n)}${unit}`)}]`;
+  return `[${formatNumber(s)}, ${signedTerms([x, y, z], UNITS, formatNumber)}]`;
 }
 
 /**
@@ -63,7 +74,7 @@ export function formatComponents(s: number, x: number, y: number, z: number): st
  * dropped, and no "-0" (a rounded −0.0001 is just 0). `[0.707, 0i + 0j + 0.707k]`.
  */
 export function formatRounded(s: number, x: number, y: number, z: number, digits = 3): string {
-  const vector = signedTerms([x, y, z], UNITS, (n, unit) => `${roundedNumber(n, digits)}${unit}`);
+  const vector = signedTerms([x, y, z], UNITS, (n) => roundedNumber(n, digits));
   return `[${roundedNumber(s, digits)}, ${vector}]`;
 }
 

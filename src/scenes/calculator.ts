@@ -51,7 +51,7 @@ const UNITS = ["i", "j", "k"];
 
 /** A vector part xi + yj + zk as TeX, every term present as on the slides: `-2i + 3j - 4k`. */
 export function texTerms(v: Vec3, digits = 3): string {
-  return signedTerms(v, UNITS, (n, unit) => `${texNum(n, digits)}${unit}`);
+  return signedTerms(v, UNITS, (n) => texNum(n, digits));
 }
 
 /** [s, xi + yj + zk] as TeX, with large components as powers of ten. */
@@ -61,7 +61,7 @@ export function texQ(q: Quaternion, digits = 3): string {
 
 /** [s, xi + yj + zk] as plain text for readouts. */
 export function plainQ(q: Quaternion): string {
-  return `[${plainNum(q.s)}, ${signedTerms(q.vector, UNITS, (n, unit) => `${plainNum(n)}${unit}`)}]`;
+  return `[${plainNum(q.s)}, ${signedTerms(q.vector, UNITS, plainNum)}]`;
 }
 
 /**

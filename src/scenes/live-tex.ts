@@ -85,17 +85,19 @@ export function quaternionValues(
   q: { s: number; x: number; y: number; z: number },
   digits = 3,
 ): SlotValues {
+  // A coefficient shown as 1 is not written, as the lecture writes i − 2j + k (unitTerm).
+  const coefficient = (text: string): string => (text === "1" ? "" : text === `${MINUS}1` ? MINUS : text);
   const signed = (n: number, part: "y" | "z"): SlotValues => {
     const text = numberText(n, digits);
     const negative = text.startsWith(MINUS);
     return {
       [`${name}.${part}±`]: negative ? MINUS : "+",
-      [`${name}.${part}`]: negative ? text.slice(1) : text,
+      [`${name}.${part}`]: coefficient(negative ? text.slice(1) : text),
     };
   };
   return {
     [`${name}.s`]: numberText(q.s, digits),
-    [`${name}.x`]: numberText(q.x, digits),
+    [`${name}.x`]: coefficient(numberText(q.x, digits)),
     ...signed(q.y, "y"),
     ...signed(q.z, "z"),
   };

@@ -159,7 +159,7 @@ test("the language switch changes the text and <html lang>, keeping the figures'
   const again = page.locator('[data-scene="product"]');
   await again.scrollIntoViewIfNeeded();
   await expect(again).toHaveAttribute("data-mounted", "true");
-  await expect(again.locator('input[type="text"]').first()).toHaveValue(/^\[3, 1i/);
+  await expect(again.locator('input[type="text"]').first()).toHaveValue("[3, i + 0j + 0k]");
   expect(problems.list).toEqual([]);
 });
 

@@ -283,13 +283,36 @@ describe("formatRounded and roundedNumber, for the screen", () => {
 });
 
 describe("the writers", () => {
-  it("join terms with their signs, every term present, whatever writes each term", () => {
+  it("join terms with their signs, every term present, whatever writes each number", () => {
     const units = ["i", "j", "k"];
-    expect(signedTerms([-2, 3, -4], units, (n, u) => `${n}${u}`)).toBe("-2i + 3j - 4k");
-    expect(signedTerms([0, -0.5, 0], units, (n, u) => `${n}${u}`)).toBe("0i - 0.5j + 0k");
-    // The term writer decides: here a coefficient of 1 is left out.
-    expect(signedTerms([1, -1, 2], units, (n, u) => `${n === 1 ? "" : n === -1 ? "-" : n}${u}`)).toBe(
-      "i - j + 2k",
+    expect(signedTerms([-2, 3, -4], units, String)).toBe("-2i + 3j - 4k");
+    expect(signedTerms([0, -0.5, 0], units, String)).toBe("0i - 0.5j + 0k");
+    expect(signedTerms([0.5, 2, 3], units, (n) => `\\frac{${n}}{7}`)).toBe(
+      "\\frac{0.5}{7}i + \\frac{2}{7}j + \\frac{3}{7}k",
+    );
+  });
+
+  it("write a coefficient shown as 1 as the unit alone, as the lecture does (i - 2j + k)", () => {
+    const units = ["i", "j", "k"];
+    expect(signedTerms([1, -2, 1], units, String)).toBe("i - 2j + k");
+    expect(signedTerms([-1, 0, -1], units, String)).toBe("-i + 0j - k");
+    // What decides is the number as shown: 0.9999 rounded to three decimals is 1.
+    expect(signedTerms([0.9999, 1.0004, -0.99995], units, (n) => roundedNumber(n, 3))).toBe("i + j - k");
+    expect(signedTerms([1.5, 10, -11], units, String)).toBe("1.5i + 10j - 11k");
+    expect(formatComponents(0, 1, -1, 0)).toBe("[0, i - j + 0k]");
+    expect(formatRounded(0.5, 1, -1, 0.5)).toBe("[0.5, i - j + 0.5k]");
+  });
+
+  it("read back what they write, coefficients of 1 included", () => {
+    fc.assert(
+      fc.property(
+        fc.constantFrom(-1, 0, 1, 2, -0.5),
+        fc.constantFrom(-1, 0, 1, 3),
+        fc.constantFrom(-1, 1, 0.25),
+        (x, y, z) => {
+          expect(parseComponents(formatComponents(1, x, y, z))).toEqual([1, x, y, z]);
+        },
+      ),
     );
   });
 

@@ -82,9 +82,11 @@ export function shownQuaternion(q: readonly number[], digits = 3): string {
     const t = Number(v.toFixed(digits)).toString();
     return t === "-0" ? "0" : t;
   };
+  // As the lecture writes a coefficient of 1: i, -j (written out here, not with the site's writer).
+  const coefficient = (v: number): string => (n(v) === "1" ? "" : n(v) === "-1" ? "-" : n(v));
   const term = (v: number, unit: string): string =>
-    n(v).startsWith("-") ? `${n(v)}${unit}` : `+${n(v)}${unit}`;
-  return `[${n(q[0])},${n(q[1])}i${term(q[2], "j")}${term(q[3], "k")}]`;
+    n(v).startsWith("-") ? `${coefficient(v)}${unit}` : `+${coefficient(v)}${unit}`;
+  return `[${n(q[0])},${coefficient(q[1])}i${term(q[2], "j")}${term(q[3], "k")}]`;
 }
 
 export function readout(container: HTMLElement): string {

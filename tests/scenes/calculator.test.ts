@@ -42,7 +42,10 @@ describe("numbers for reading", () => {
     const q = new Quaternion(2, -2, 3, -4);
     expect(texQ(q)).toBe("[2,\\ -2i + 3j - 4k]");
     expect(plainQ(q)).toBe("[2, -2i + 3j - 4k]");
-    expect(plainQ(new Quaternion(0, 0, 0, 1))).toBe("[0, 0i + 0j + 1k]");
+    expect(plainQ(new Quaternion(0, 0, 0, 1))).toBe("[0, 0i + 0j + k]");
+    // A coefficient of 1 is the unit alone, as the lecture writes i − 2j + k.
+    expect(plainQ(new Quaternion(3, 1, -2, 1))).toBe("[3, i - 2j + k]");
+    expect(texQ(new Quaternion(0, -1, 1, 0.5))).toBe("[0,\\ -i + j + 0.5k]");
   });
 
   it("tells rounded values from exact ones", () => {

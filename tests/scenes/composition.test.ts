@@ -237,11 +237,11 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     const numbers = container.querySelector(".fig-numbers")?.textContent ?? "";
     const math = formulaText(container).split("\n");
     expect(math).toContain("q1=[0.707,0i+0j+0.707k]");
-    expect(math).toContain("q1pq1−1=[0,0i+1j+0k]");
-    expect(math).toContain("q2(q1pq1−1)q2−1=[0,0i+0j+1k]");
+    expect(math).toContain("q1pq1−1=[0,0i+j+0k]");
+    expect(math).toContain("q2(q1pq1−1)q2−1=[0,0i+0j+k]");
     expect(math).toContain("q2q1=[0.5,0.5i−0.5j+0.5k](θ=120∘)");
-    expect(math).toContain("(q2q1)p(q2q1)−1=[0,0i+0j+1k]");
-    expect(math).toContain("(q1q2)p(q1q2)−1=[0,0i+1j+0k]");
+    expect(math).toContain("(q2q1)p(q2q1)−1=[0,0i+0j+k]");
+    expect(math).toContain("(q1q2)p(q1q2)−1=[0,0i+j+0k]");
     expect(math).toContain("(q1q2)p(q1q2)−1≠(q2q1)p(q2q1)−1");
     expect(numbers).toContain("Exactly the same vector both ways.");
   });

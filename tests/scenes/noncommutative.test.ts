@@ -121,7 +121,7 @@ describe("the readout", () => {
     expect(text).toContain("q₂q₁ = [0.5, 0.5i + 0.5j - 0.5k]");
     expect(text).toContain("q₁q₂ = [0.5, 0.5i + 0.5j + 0.5k]");
     expect(text).toContain("q₂q₁ ≠ q₁q₂");
-    expect(text).toContain("[0, 0i + 0j - 1k]");
+    expect(text).toContain("[0, 0i + 0j - k]");
     expect(text).toContain("after both rotations");
   });
 
@@ -186,7 +186,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     expect(math).toContain("q2q1=[0.5,0.5i+0.5j−0.5k]");
     expect(math).toContain("q1q2=[0.5,0.5i+0.5j+0.5k]");
     expect(math).toContain("q2q1≠q1q2");
-    expect(math).toContain("=[0,0i+0j−1k]");
+    expect(math).toContain("=[0,0i+0j−k]");
   });
 
   it("shows = when the rotations commute (one axis)", () => {

@@ -222,8 +222,8 @@ describe("product scene", { timeout: 30_000 }, () => {
   it("setState shows outside text in the fields and refuses bad text the same way", () => {
     const { container, scene, changes } = mount(productScene, "en");
     scene.setState({ b: "[0, i]" });
-    expect(scene.getState().b).toBe("[0, 1i + 0j + 0k]");
-    expect(fields(container).b.value).toBe("[0, 1i + 0j + 0k]");
+    expect(scene.getState().b).toBe("[0, i + 0j + 0k]");
+    expect(fields(container).b.value).toBe("[0, i + 0j + 0k]");
     expect(shownMath(container)).toContain(`qaqb=${shownQuaternion(oracleProduct(QA, [0, 1, 0, 0]))}`);
     scene.setState({ a: "[1, 2" });
     expect(scene.getState().a).toBe("[2, -2i + 3j - 4k]");

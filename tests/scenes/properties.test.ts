@@ -201,8 +201,8 @@ describe("properties scene", { timeout: 30_000 }, () => {
   it("setState applies valid text and refuses bad text next to the field", () => {
     const { container, scene, changes } = mount(propertiesScene, "en");
     scene.setState({ b: "1 + i" });
-    expect(scene.getState().b).toBe("[1, 1i + 0j + 0k]");
-    expect(fields(container).b.value).toBe("[1, 1i + 0j + 0k]");
+    expect(scene.getState().b).toBe("[1, i + 0j + 0k]");
+    expect(fields(container).b.value).toBe("[1, i + 0j + 0k]");
     scene.setState({ a: "abc" });
     expect(scene.getState().a).toBe("[2, -2i + 3j - 4k]");
     expect(fields(container).a.value).toBe("abc");

@@ -81,7 +81,7 @@ describe("units scene", { timeout: 30_000 }, () => {
     expect(math).toContain("i·j=k");
     expect(math).toContain("j·i=-k");
     // In the [s, v] form: [0, i][0, j] = [0, k].
-    expect(math).toContain("[0,1i+0j+0k][0,0i+1j+0k]=[0,0i+0j+1k]");
+    expect(math).toContain("[0,i+0j+0k][0,0i+j+0k]=[0,0i+0j+k]");
     const text = readout(container);
     expect(text).toContain("i · j = k");
     expect(text).toContain("along the cycle i → j → k → i");
