@@ -28,6 +28,7 @@ import { freshSeed, parseSeed } from "./random";
 import { inlineMath, renderBlocks } from "./render";
 import { type ExerciseText, TEXT } from "./text";
 import type { PartSpec } from "./types";
+import { openWork, type WorkStore } from "./work";
 import { mountWorksheetBuilder } from "./worksheet-builder";
 
 export interface MountExercisesOptions {
@@ -89,7 +90,10 @@ export function mountExercises(
   options: MountExercisesOptions = {},
 ): MountedExercises {
   const text = TEXT[lang];
-  const progress = openProgress(options.storage === undefined ? availableStorage() : options.storage);
+  const storage = options.storage === undefined ? availableStorage() : options.storage;
+  const progress = openProgress(storage);
+  // The lesson keeps each exercise's work across reloads; an embed's problem is the instructor's.
+  const work = options.rules ? undefined : openWork(storage);
   const newSeed = options.newSeed ?? freshSeed;
   const cleanups: (() => void)[] = [];
   const widgets = new Map<KindId, Widget>();
@@ -117,13 +121,15 @@ export function mountExercises(
     }
     const linked = kind === linkedKind && !widgets.has(kind);
     const linkedSeed = linked ? parseSeed(linkedSeedText) : undefined;
-    const seed = linkedSeed ?? (widgets.has(kind) ? undefined : options.seeds?.get(kind)) ?? newSeed();
+    const first = !widgets.has(kind);
+    const seed =
+      linkedSeed ?? (first ? (options.seeds?.get(kind) ?? work?.get(kind)?.seed) : undefined) ?? newSeed();
     const showsProgress = !options.rules && sectionOf(placeholders[n + 1]) !== sectionOf(container);
     const widget = createWidget(
       container,
       kind,
       seed,
-      { lang, text, progress, newSeed, rules: options.rules, counter, tools: options.tools },
+      { lang, text, progress, newSeed, rules: options.rules, counter, tools: options.tools, work: first ? work : undefined },
       showsProgress,
     );
     if (linked && linkedSeedText !== null && linkedSeed === undefined)
@@ -135,7 +141,7 @@ export function mountExercises(
 
   for (const panel of root.querySelectorAll<HTMLElement>("[data-exercise-progress]")) {
     const sections = [...new Set(placeholders.map(sectionOfPlaceholder))];
-    const dispose = createProgressPanel(panel, text, progress, sections);
+    const dispose = createProgressPanel(panel, text, progress, sections, () => work?.clear());
     cleanups.push(dispose);
   }
 
@@ -183,6 +189,8 @@ interface Context {
   readonly rules: ExerciseRules | undefined;
   readonly counter: CheckCounter | undefined;
   readonly tools: MountExercisesOptions["tools"];
+  /** Where this exercise keeps the student's work (the first placeholder of each kind only). */
+  readonly work: WorkStore | undefined;
 }
 
 interface Widget {
@@ -239,7 +247,9 @@ function createWidget(
   const solutionSummary = el("summary", {}, text.showSolution);
   const solution = el("details", { class: "exercise-solution" }, solutionSummary, solutionBody);
   solution.hidden = true;
-  const footer = showsProgress ? createProgressLine(text, progress, section) : undefined;
+  const footer = showsProgress
+    ? createProgressLine(text, progress, section, () => context.work?.clear())
+    : undefined;
 
   container.classList.add("exercise");
   container.replaceChildren(title, notes, statement, form, feedback, solution);
@@ -330,6 +340,7 @@ function createWidget(
     }
     progress.record(`${kind}:${problem.seed}`, section, outcome.verdict.correct);
     showVerdict(outcome);
+    saveWork(true);
     if (rules && counter) {
       const attempts = counter.add(`${kind}:${problem.seed}`, outcome.verdict.correct);
       showChecksLeft();
@@ -344,6 +355,31 @@ function createWidget(
       });
     }
   };
+
+  /** What is typed in every part, kept for a reload (the lesson's exercises only). */
+  function saveWork(checked: boolean): void {
+    context.work?.set(kind, {
+      seed: problem.seed,
+      answers: Object.fromEntries(parts.map((part) => [part.spec.id, typedText(part)])),
+      checked,
+    });
+  }
+
+  /** The work kept for this problem, typed back in, and checked again if it was checked. */
+  function restoreWork(): void {
+    const saved = context.work?.get(kind);
+    if (!saved || saved.seed !== problem.seed) return;
+    for (const part of parts) {
+      const answer = saved.answers[part.spec.id];
+      if (answer === undefined) continue;
+      if (part.spec.shape === "choice") {
+        for (const input of part.inputs) input.checked = input.value === answer;
+      } else if (part.inputs[0]) {
+        part.inputs[0].value = answer;
+      }
+    }
+    if (saved.checked) check();
+  }
 
   /** After a wrong answer: whether another check and the solution are still on offer. */
   const nextStep = (): "retry-or-solution" | "retry" | "none" => {
@@ -398,14 +434,18 @@ function createWidget(
     if (seed === problem.seed) seed = context.newSeed();
     notes.replaceChildren();
     show(seed);
+    saveWork(false);
     rememberInAddress(kind, seed, rules !== undefined);
     parts[0]?.inputs[0]?.focus();
   };
+  const onInput = (): void => saveWork(false);
   form.addEventListener("submit", onSubmit);
   form.addEventListener("keydown", onKeydown);
+  form.addEventListener("input", onInput);
   newButton.addEventListener("click", onNew);
 
   show(initialSeed);
+  restoreWork();
 
   // Formulas wider than a phone scroll sideways in their box; those that do get a tab stop
   // and a name, so keyboard users can scroll them too. Checked whenever the box changes size
@@ -433,6 +473,7 @@ function createWidget(
       solution.removeEventListener("toggle", markWide);
       form.removeEventListener("submit", onSubmit);
       form.removeEventListener("keydown", onKeydown);
+      form.removeEventListener("input", onInput);
       newButton.removeEventListener("click", onNew);
       footer?.dispose();
       container.replaceChildren();
@@ -619,11 +660,12 @@ function createProgressLine(
   text: ExerciseText,
   progress: Progress,
   section: string,
+  afterReset: () => void,
 ): { element: HTMLElement; dispose(): void } {
   const sectionLine = el("span", { class: "exercise-progress-section" });
   const totalLine = el("span", { class: "exercise-progress-total" });
   const note = el("span", { class: "exercise-progress-note" });
-  const reset = createResetButton(text, progress);
+  const reset = createResetButton(text, progress, afterReset);
   const element = el(
     "div",
     { class: "exercise-progress" },
@@ -655,6 +697,8 @@ function createProgressLine(
 function createResetButton(
   text: ExerciseText,
   progress: Progress,
+  /** Also forgets what the lesson kept beside the counts (the work on each exercise). */
+  afterReset: () => void,
 ): { element: HTMLElement; dispose(): void } {
   const button = el("button", { type: "button", class: "exercise-button exercise-reset" }, text.reset);
   const announce = el("span", { class: "visually-hidden", role: "status" });
@@ -669,6 +713,7 @@ function createResetButton(
     if (button.dataset.armed === "true") {
       disarm();
       progress.reset();
+      afterReset();
       announce.textContent = text.resetDone;
       return;
     }
@@ -699,11 +744,12 @@ function createProgressPanel(
   text: ExerciseText,
   progress: Progress,
   sections: readonly string[],
+  afterReset: () => void,
 ): () => void {
   const list = el("ul", { class: "exercise-summary-list" });
   const total = el("p", { class: "exercise-summary-total" });
   const note = el("p", { class: "exercise-progress-note" });
-  const reset = createResetButton(text, progress);
+  const reset = createResetButton(text, progress, afterReset);
   panel.classList.add("exercise-summary");
   panel.replaceChildren(el("h2", {}, text.progressHeading), total, list, note, reset.element);
   const update = (): void => {

@@ -162,3 +162,33 @@ test("on a 360px phone the exercises and their worked solutions never scroll the
   }
   expect(problems.list).toEqual([]);
 });
+
+test("a reload keeps every exercise's problem, its typed answer and its verdict", async ({
+  page,
+  problems,
+}) => {
+  await page.goto("./?lang=pl");
+  const box = page.locator('[data-exercise="norm"]');
+  await box.scrollIntoViewIfNeeded();
+  await expect(box).toHaveAttribute("data-seed", /\d+/);
+  const seed = await box.getAttribute("data-seed");
+  await box.locator('input[data-part="norm"]').fill("7");
+  await box.locator('input[data-part="norm"]').press("Enter");
+  await expect(box.locator(".exercise-feedback")).toHaveAttribute("data-verdict", /correct|incorrect/);
+  const shown = await box.locator(".exercise-feedback").getAttribute("data-verdict");
+  const other = page.locator('[data-exercise="inverse"]');
+  await other.scrollIntoViewIfNeeded();
+  await other.locator('input[data-part="inverse"]').fill("[1/2, i]");
+  const otherSeed = await other.getAttribute("data-seed");
+  await page.reload();
+  const again = page.locator('[data-exercise="norm"]');
+  await again.scrollIntoViewIfNeeded();
+  await expect(again).toHaveAttribute("data-seed", seed ?? "");
+  await expect(again.locator('input[data-part="norm"]')).toHaveValue("7");
+  await expect(again.locator(".exercise-feedback")).toHaveAttribute("data-verdict", shown ?? "");
+  const otherAgain = page.locator('[data-exercise="inverse"]');
+  await otherAgain.scrollIntoViewIfNeeded();
+  await expect(otherAgain).toHaveAttribute("data-seed", otherSeed ?? "");
+  await expect(otherAgain.locator('input[data-part="inverse"]')).toHaveValue("[1/2, i]");
+  expect(problems.list).toEqual([]);
+});

@@ -563,6 +563,91 @@ describe("new problem", () => {
   });
 });
 
+describe("work kept across a reload", () => {
+  it("keeps the problem, the typed answer and the verdict, and checks it again", () => {
+    const root = page(["norm"]);
+    const first = mount(root);
+    const box = exercise(root, "norm");
+    const seed = box.dataset.seed;
+    textInput(box, "norm").value = "7";
+    pressEnter(textInput(box, "norm"));
+    expect(verdict(box)).toBe("incorrect");
+    first.dispose();
+    // A reload: a fresh mount, whose new seeds would be other problems.
+    mount(root, "en", "", { newSeed: seeds(500) });
+    const again = exercise(root, "norm");
+    expect(again.dataset.seed).toBe(seed);
+    expect(textInput(again, "norm").value).toBe("7");
+    expect(verdict(again)).toBe("incorrect");
+  });
+
+  it("keeps what is typed but not yet checked, unchecked", () => {
+    const root = page(["pure-or-unit", "inverse"]);
+    const first = mount(root);
+    const inverse = exercise(root, "inverse");
+    textInput(inverse, "inverse").value = "[1/2, i]";
+    textInput(inverse, "inverse").dispatchEvent(new Event("input", { bubbles: true }));
+    const choice = exercise(root, "pure-or-unit").querySelector<HTMLInputElement>('input[value="yes"]');
+    if (!choice) throw new Error("no yes/no part");
+    choice.checked = true;
+    choice.dispatchEvent(new Event("input", { bubbles: true }));
+    first.dispose();
+    mount(root, "en", "", { newSeed: seeds(500) });
+    expect(textInput(exercise(root, "inverse"), "inverse").value).toBe("[1/2, i]");
+    expect(verdict(exercise(root, "inverse"))).toBeUndefined();
+    const part = exercise(root, "pure-or-unit").querySelector<HTMLElement>(".exercise-part");
+    expect(part?.querySelector<HTMLInputElement>('input[value="yes"]')?.checked).toBe(true);
+  });
+
+  it("is forgotten by New problem and by resetting the progress", () => {
+    const root = page(["norm"], true);
+    const first = mount(root);
+    const box = exercise(root, "norm");
+    textInput(box, "norm").value = "7";
+    pressEnter(textInput(box, "norm"));
+    (box.querySelector(".exercise-new") as HTMLButtonElement).click();
+    const newSeed = box.dataset.seed;
+    first.dispose();
+    mount(root, "en", "", { newSeed: seeds(500) });
+    expect(exercise(root, "norm").dataset.seed).toBe(newSeed);
+    expect(textInput(exercise(root, "norm"), "norm").value).toBe("");
+    const reset = root.querySelector("[data-exercise-progress] .exercise-reset") as HTMLButtonElement;
+    reset.click();
+    reset.click();
+    for (const m of mounted.splice(0)) m.dispose();
+    mount(root, "en", "", { newSeed: seeds(500) });
+    expect(exercise(root, "norm").dataset.seed).toBe("501");
+  });
+
+  it("lives in memory for the page when there is no storage", () => {
+    const root = page(["norm"]);
+    const first = mount(root, "en", "", { storage: null });
+    textInput(exercise(root, "norm"), "norm").value = "3";
+    textInput(exercise(root, "norm"), "norm").dispatchEvent(new Event("input", { bubbles: true }));
+    const seed = exercise(root, "norm").dataset.seed;
+    first.dispose();
+    mount(root, "pl", "", { storage: null, newSeed: seeds(500) });
+    expect(exercise(root, "norm").dataset.seed).toBe(seed);
+    expect(textInput(exercise(root, "norm"), "norm").value).toBe("3");
+    expect(localStorage.getItem("kwaterniony:work")).toBeNull();
+  });
+
+  it("ignores stored work it cannot trust", () => {
+    for (const bad of [
+      "{",
+      '{"norm":{"seed":-1,"answers":{},"checked":false}}',
+      '{"norm":{"seed":5,"answers":{"norm":7},"checked":false}}',
+    ]) {
+      localStorage.setItem("kwaterniony:work", bad);
+      const root = page(["norm"]);
+      const m = mount(root, "en", "", { newSeed: seeds(700) });
+      expect(exercise(root, "norm").dataset.seed).toBe("701");
+      m.dispose();
+      document.body.replaceChildren();
+    }
+  });
+});
+
 describe("dispose", () => {
   it("empties the placeholders and stops listening", () => {
     const root = page(["norm"], true);
