@@ -129,7 +129,16 @@ export function mountExercises(
       container,
       kind,
       seed,
-      { lang, text, progress, newSeed, rules: options.rules, counter, tools: options.tools, work: first ? work : undefined },
+      {
+        lang,
+        text,
+        progress,
+        newSeed,
+        rules: options.rules,
+        counter,
+        tools: options.tools,
+        work: first ? work : undefined,
+      },
       showsProgress,
     );
     if (linked && linkedSeedText !== null && linkedSeed === undefined)
@@ -267,6 +276,7 @@ function createWidget(
     delete container.dataset.state;
     statement.replaceChildren(...renderBlocks(problem.statement(lang)));
     parts = problem.parts.map((spec) => createPart(spec, context));
+    shareHints(parts);
     partsBox.replaceChildren(...parts.map((part) => part.element));
     // Decimals only matter where something is typed.
     tolerance.hidden = problem.parts.every((part) => part.shape === "choice");
@@ -481,6 +491,25 @@ function createWidget(
       for (const name of ["seed", "problem", "state"]) delete container.dataset[name];
     },
   };
+}
+
+/**
+ * How to type an answer is said once per shape in an exercise: a second quaternion field
+ * points at the first one's hint (aria-describedby) instead of repeating it.
+ */
+function shareHints(parts: readonly PartView[]): void {
+  const firstHint = new Map<string, string>();
+  for (const part of parts) {
+    const hint = part.element.querySelector<HTMLElement>(".exercise-hint");
+    if (!hint) continue;
+    const shown = firstHint.get(part.spec.shape);
+    if (shown === undefined) {
+      firstHint.set(part.spec.shape, hint.id);
+      continue;
+    }
+    hint.remove();
+    for (const input of part.inputs) input.setAttribute("aria-describedby", `${shown} ${input.id}-error`);
+  }
 }
 
 /** What the student typed into a part, or chose ("yes", "no", "" for nothing). */

@@ -64,7 +64,8 @@ export const TEXT: Bilingual<ExerciseText> = {
       number: "For example 3, -1/2 or 2√3.",
       row: "Four numbers, for example (2, 2, -3, 4).",
     },
-    tolerance: "Decimals are fine too, to three places.",
+    tolerance:
+      "Decimals are fine too: an answer is right when it is within one thousandth of the exact value (for numbers larger than 1, within one thousandth of the value), so 0.707 is right for √2/2.",
     answerFor: (name) => `Answer: ${name}`,
     chooseOne: "Choose yes or no.",
     correct: "Correct!",
@@ -120,7 +121,8 @@ export const TEXT: Bilingual<ExerciseText> = {
       number: "Na przykład 3, -1/2 lub 2√3.",
       row: "Cztery liczby, na przykład (2, 2, -3, 4).",
     },
-    tolerance: "Można też podać ułamki dziesiętne, z dokładnością do trzech miejsc po przecinku.",
+    tolerance:
+      "Można też podać ułamki dziesiętne, z kropką (0.707), bo przecinek oddziela s od v w [s, v]. Odpowiedź jest dobra, gdy różni się od dokładnej najwyżej o jedną tysięczną (dla liczb większych od 1: o jedną tysięczną ich wartości), więc 0.707 jest dobrą odpowiedzią dla √2/2.",
     answerFor: (name) => `Odpowiedź: ${name}`,
     chooseOne: "Wybierz „tak” lub „nie”.",
     correct: "Dobrze!",

@@ -15,6 +15,7 @@ import {
   readAs,
 } from "../../src/exercises/answer";
 import { checkAnswers, checkPart, TOLERANCE } from "../../src/exercises/check";
+import { TEXT as EXERCISE_TEXT } from "../../src/exercises/text";
 import type { PartSpec } from "../../src/exercises/types";
 import { Quaternion } from "../../src/math/quaternion";
 
@@ -192,6 +193,24 @@ describe("checking against the expected answer", () => {
     const big = part([-41], "number");
     expect(checkPart(big, [-41 + 0.9 * TOLERANCE * 41]).correct).toBe(true);
     expect(checkPart(big, [-41 + 1.1 * TOLERANCE * 41]).correct).toBe(false);
+  });
+
+  it("does what its hint says: right within one thousandth, of the value above 1 (both edges)", () => {
+    // The hint under every answer says "one thousandth" in both languages.
+    expect(TOLERANCE).toBe(1e-3);
+    expect(EXERCISE_TEXT.en.tolerance).toContain("within one thousandth of the exact value");
+    expect(EXERCISE_TEXT.pl.tolerance).toContain("najwyżej o jedną tysięczną");
+    // √45 = 6.7082…: right from 6.7015 to 6.7149, not 6.703 to 6.713 "to three places".
+    const root = part([Math.sqrt(45)], "number");
+    const at = (n: number) => checkPart(root, [n]).correct;
+    expect(at(Math.sqrt(45) + 0.999 * TOLERANCE * Math.sqrt(45))).toBe(true);
+    expect(at(Math.sqrt(45) - 0.999 * TOLERANCE * Math.sqrt(45))).toBe(true);
+    expect(at(Math.sqrt(45) + 1.001 * TOLERANCE * Math.sqrt(45))).toBe(false);
+    expect(at(Math.sqrt(45) - 1.001 * TOLERANCE * Math.sqrt(45))).toBe(false);
+    // Below 1, one thousandth of 1: √2/2 = 0.70711 is right from 0.70611 to 0.70811.
+    const half = part([Math.SQRT1_2], "number");
+    expect(checkPart(half, [Math.SQRT1_2 + 0.999 * TOLERANCE]).correct).toBe(true);
+    expect(checkPart(half, [Math.SQRT1_2 - 1.001 * TOLERANCE]).correct).toBe(false);
   });
 
   it("judges each component on its own", () => {

@@ -674,3 +674,17 @@ describe("dispose", () => {
     expect(reset.textContent).toBe("Reset progress");
   });
 });
+
+describe("hints", () => {
+  it("say how to type each shape of answer once per exercise, every field still pointing at it", () => {
+    const root = page(["conjugate"]);
+    mount(root);
+    const box = exercise(root, "conjugate");
+    const hints = box.querySelectorAll(".exercise-hint");
+    const inputs = [...box.querySelectorAll<HTMLInputElement>('input[type="text"]')];
+    expect(inputs.length).toBe(2);
+    expect(hints.length).toBe(1);
+    for (const input of inputs) expect(input.getAttribute("aria-describedby")).toContain(hints[0].id);
+    for (const input of inputs) expect(input.getAttribute("aria-describedby")).toContain(`${input.id}-error`);
+  });
+});
