@@ -231,6 +231,7 @@ export function createMatrixScene(
     pArrow.setVector(state.p);
     rpArrow.setVector(n.matrixTimesP);
     grab.setPoint(state.p);
+    view.frameContent([state.p, n.matrixTimesP, scale3(unitAxis, 1.6), scale3(unitAxis, -1.4)]);
     view.requestRender();
 
     const { s, x, y, z } = n.q;

@@ -321,6 +321,14 @@ export function createRotationScene(
     resultArrow.label?.setText(resultName());
     pArrow.setVector(state.p);
     grab.setPoint(state.p);
+    // Long vectors (p = (10, 0, 0)) and tilted axes must stay in view, labels and arc too.
+    view.frameContent([
+      state.p,
+      numbers.rotated,
+      scale3(unitAxis, AXIS_FRONT),
+      scale3(unitAxis, -AXIS_BACK),
+      ...(turns ? circleAbout(unitAxis, state.p, 24) : []),
+    ]);
   }
 
   /** Places what moves with the animation: the turning vector, the trail, the ghost. */

@@ -128,3 +128,32 @@ for (const frame of FRAMES) {
     });
   });
 }
+
+test.describe("long vectors stay in view", () => {
+  for (const query of [
+    "scene=rotation&axis=0,1,1&angle=60&p=1,2,3",
+    "scene=rotation&p=10,0,0",
+    "scene=matrix&p=10,0,0",
+  ]) {
+    for (const size of [
+      { width: 360, height: 740 },
+      { width: 1000, height: 900 },
+    ]) {
+      test(`${query} at ${size.width}×${size.height}: nothing drawn at the view's edges`, async ({
+        page,
+        problems,
+      }) => {
+        await page.setViewportSize(size);
+        await page.emulateMedia({ reducedMotion: "reduce" });
+        await page.goto(`./embed.html?${query}&lang=en`);
+        const id = /scene=(\w+)/.exec(query)?.[1] ?? "";
+        const figure = page.locator(`[data-scene="${id}"]`);
+        await expect(figure).toHaveAttribute("data-mounted", "true");
+        const stage = figure.locator(".three-stage");
+        await expect.poll(() => stage.locator("canvas").getAttribute("data-frames")).not.toBe("0");
+        expect(await edgePixels(page, stage), "pixels drawn at the view's edges").toBe(0);
+        expect(problems.list).toEqual([]);
+      });
+    }
+  }
+});

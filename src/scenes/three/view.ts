@@ -104,6 +104,16 @@ const DEFAULT_CAMERA_POSITION: Vec3 = [5.4, 3.2, 2.9];
 /** How near and far the camera may get, as multiples of its first distance (mouse and keys). */
 const MIN_DISTANCE = 0.4;
 const MAX_DISTANCE = 2.5;
+/**
+ * Room kept around framed content, in CSS pixels on each side: the height of a label's pill
+ * and then some above and below, and the width of a long one ("q p q⁻¹", drawn beside the
+ * tip it names) left and right.
+ */
+const FRAME_MARGIN_X_PX = 90;
+const FRAME_MARGIN_Y_PX = 44;
+/** Framing moves the camera only for a change of distance larger than this fraction. */
+const FRAME_THRESHOLD = 0.04;
+const FRAME_MS = 350;
 const MAX_PIXEL_RATIO = 2;
 
 /** Like `animate`, but the step gets Infinity: the state an animation must jump to. */
@@ -123,6 +133,13 @@ export class ThreeView {
   readonly target: Vector3;
   /** How near and far the camera may get, by mouse or keys, and where Home puts it. */
   private readonly limits: OrbitLimits;
+  /** The figure's own camera offset from the target: framing only ever moves further out along it. */
+  private readonly designedOffset: Vector3;
+  /** What the figure asked to keep in view (frameContent), framed again on a resize. */
+  private framed: readonly Vec3[] = [];
+  /** The reader turned or zoomed the view since it was last framed: framing leaves it alone. */
+  private readerMoved = false;
+  private framing: AnimationHandle | undefined;
   /** Loaded on the first gesture that needs it (see above); undefined until then. */
   controls: OrbitControls | undefined;
   readonly resources = new ResourceTracker();
@@ -191,10 +208,14 @@ export class ThreeView {
       maxDistance: distance * MAX_DISTANCE,
       home: this.camera.position.clone(),
     };
+    this.designedOffset = this.camera.position.clone().sub(target);
     const onKey = (event: KeyboardEvent): void => {
       if (event.target !== this.element || event.altKey || event.ctrlKey || event.metaKey) return;
       if (this.state === "unavailable" || this.state === "disposed") return;
+      this.framing?.cancel();
       if (!orbitByKey(event.key, this.camera, this.target, this.limits)) return;
+      // Home is the framed view again; any other key is the reader's own view.
+      this.readerMoved = event.key !== "Home";
       event.preventDefault(); // the arrows would scroll the page
       this.controls?.update();
       this.updatePixelScale();
@@ -494,6 +515,10 @@ export class ThreeView {
       controls.minDistance = this.limits.minDistance;
       controls.maxDistance = this.limits.maxDistance;
       controls.update();
+      controls.addEventListener("start", () => {
+        this.framing?.cancel();
+        this.readerMoved = true;
+      });
       controls.addEventListener("change", () => {
         // A zoom changes how big a pixel is at the target; a turn does not, but is as cheap.
         this.updatePixelScale();
@@ -525,7 +550,71 @@ export class ThreeView {
     this.width = width;
     this.height = height;
     this.applySize();
+    if (this.framed.length > 0) this.frameContent(this.framed, false);
     this.requestRender();
+  }
+
+  /**
+   * Keeps `points` (world coordinates: the tips of the figure's vectors, its paths, where its
+   * labels sit) inside the view with room to spare for the labels, by moving the camera out along
+   * the figure's own direction of view, never nearer than the figure placed it. Call it on
+   * every change of state; the view also frames again when it is resized. The camera moves
+   * only for a change of more than FRAME_THRESHOLD, in a short eased move (at once with
+   * `animate` false or under reduced motion), and not at all once the reader has turned or
+   * zoomed the view: Home returns to the framed view.
+   */
+  frameContent(points: readonly Vec3[], animate = true): void {
+    this.framed = points;
+    const distance = this.distanceToFrame(points);
+    const home = this.designedOffset.clone().setLength(distance).add(this.target);
+    this.limits.home.copy(home);
+    this.limits.maxDistance = Math.max(this.limits.maxDistance, distance * 1.5);
+    if (this.controls) this.controls.maxDistance = this.limits.maxDistance;
+    if (this.readerMoved) return;
+    const from = this.camera.position.distanceTo(this.target);
+    if (Math.abs(distance - from) <= FRAME_THRESHOLD * from) return;
+    this.framing?.cancel();
+    const start = this.camera.position.clone();
+    const move = (t: number): void => {
+      const eased = t * t * (3 - 2 * t);
+      this.camera.position.lerpVectors(start, home, eased);
+      this.camera.lookAt(this.target);
+      this.updatePixelScale();
+    };
+    if (!animate || this.width <= 0) {
+      move(1);
+      this.requestRender();
+      return;
+    }
+    this.framing = this.tween(FRAME_MS, move, () => {
+      this.framing = undefined;
+    });
+  }
+
+  /** How far along the figure's direction of view the camera must be to show `points`. */
+  private distanceToFrame(points: readonly Vec3[]): number {
+    const designed = this.designedOffset.length();
+    if (this.width <= 0 || this.height <= 0) return designed;
+    const back = this.designedOffset.clone().normalize();
+    const right = new Vector3().crossVectors(this.camera.up, back).normalize();
+    const up = new Vector3().crossVectors(back, right);
+    const tanV = Math.tan((this.camera.fov * Math.PI) / 360);
+    const tanH = tanV * (this.width / this.height);
+    // The share of each half-extent that content may use, the margin left for the labels.
+    const keepX = Math.max(0.3, 1 - (2 * FRAME_MARGIN_X_PX) / this.width);
+    const keepY = Math.max(0.3, 1 - (2 * FRAME_MARGIN_Y_PX) / this.height);
+    let needed = designed;
+    const p = new Vector3();
+    for (const point of points) {
+      p.set(point[0], point[1], point[2]).sub(this.target);
+      const along = p.dot(back);
+      needed = Math.max(
+        needed,
+        along + Math.abs(p.dot(right)) / (tanH * keepX),
+        along + Math.abs(p.dot(up)) / (tanV * keepY),
+      );
+    }
+    return needed;
   }
 
   /**

@@ -579,3 +579,78 @@ describe("fieldOfView", () => {
     expect(fieldOfView(35, Number.NaN, 4 / 3)).toBe(35);
   });
 });
+
+describe("ThreeView: framing its content", () => {
+  const key = (view: ThreeView, name: string): void => {
+    view.element.dispatchEvent(new KeyboardEvent("keydown", { key: name, bubbles: true, cancelable: true }));
+  };
+  /** The content's points projected to the view, as fractions of its half-width and half-height. */
+  function projected(view: ThreeView, points: readonly [number, number, number][]): number[] {
+    view.camera.updateMatrixWorld();
+    return points.flatMap(([x, y, z]) => {
+      const p = new Vector3(x, y, z).project(view.camera);
+      return [Math.abs(p.x), Math.abs(p.y)];
+    });
+  }
+
+  it("moves out along its own direction until far points fit, never nearer than designed", () => {
+    const env = fakeEnvironment({ reducedMotion: true });
+    const view = makeView(env, { camera: { position: [4, 3, 2], target: [0, 0, 0] } });
+    env.resize(view.element, 640, 480);
+    const designed = view.camera.position.clone();
+    view.frameContent([[0.5, 0, 0]]);
+    expect(view.camera.position.distanceTo(designed)).toBeLessThan(1e-12);
+    const far: [number, number, number][] = [
+      [10, 0, 0],
+      [0, 10, 0],
+      [0, 0, -6],
+    ];
+    view.frameContent(far);
+    const moved = view.camera.position.clone();
+    expect(moved.length()).toBeGreaterThan(designed.length() * 1.5);
+    expect(moved.clone().normalize().angleTo(designed.clone().normalize())).toBeLessThan(1e-9);
+    for (const share of projected(view, far)) expect(share).toBeLessThan(1);
+    // The margin for labels: the farthest point stays clear of the edge.
+    expect(Math.max(...projected(view, far))).toBeLessThan(1 - 80 / 640);
+    // Back to a small content: back to the designed view.
+    view.frameContent([[0.5, 0, 0]]);
+    expect(view.camera.position.distanceTo(designed)).toBeLessThan(1e-9);
+  });
+
+  it("eases the move over a few frames, or jumps under reduced motion", () => {
+    const env = fakeEnvironment();
+    const view = makeView(env, { camera: { position: [4, 0, 0], target: [0, 0, 0] } });
+    env.resize(view.element, 400, 300);
+    env.setVisible(view.element, true);
+    view.frameContent([[0, 12, 0]]);
+    const start = view.camera.position.length();
+    env.frames.runAll();
+    expect(view.camera.position.length()).toBeGreaterThan(start);
+  });
+
+  it("leaves a view the reader has turned alone; Home goes to the framed view", () => {
+    const env = fakeEnvironment({ reducedMotion: true });
+    const view = makeView(env, { camera: { position: [4, 0, 0], target: [0, 0, 0] } });
+    env.resize(view.element, 640, 480);
+    key(view, "ArrowLeft");
+    const turned = view.camera.position.clone();
+    view.frameContent([[0, 12, 0]]);
+    expect(view.camera.position.distanceTo(turned)).toBeLessThan(1e-12);
+    key(view, "Home");
+    expect(view.camera.position.length()).toBeGreaterThan(4 * 1.5);
+    expect(view.camera.position.y).toBeCloseTo(0, 9);
+    // Home makes it the framed view again: the next change of content frames it.
+    view.frameContent([[0.5, 0, 0]]);
+    expect(view.camera.position.toArray().map((c) => Number(c.toFixed(9)))).toEqual([4, 0, 0]);
+  });
+
+  it("frames again for its new shape when resized", () => {
+    const env = fakeEnvironment({ reducedMotion: true });
+    const view = makeView(env, { camera: { position: [4, 0, 0], target: [0, 0, 0] } });
+    env.resize(view.element, 640, 480);
+    view.frameContent([[0, 6, 0]]);
+    const wide = view.camera.position.length();
+    env.resize(view.element, 240, 480);
+    expect(view.camera.position.length()).toBeGreaterThan(wide);
+  });
+});
