@@ -60,6 +60,7 @@ export function axisAngleControls(options: {
     value: current.angleDeg,
     unit: "°",
     digits: ANGLE_DIGITS,
+    lang: options.lang,
     onInput: (angleDeg) => {
       current = { axis: current.axis, angleDeg };
       options.onChange(current);
@@ -117,6 +118,7 @@ export function axisAnglePFields(options: {
     value: value.angleDeg,
     unit: "°",
     digits: ANGLE_DIGITS,
+    lang,
     onInput: (angleDeg) => onChange({ angleDeg }),
   });
   const p = vectorField({ label: words.vector, value: value.p, lang, onValid: (v) => onChange({ p: v }) });

@@ -221,6 +221,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
         value: state.angles[n],
         unit: "°",
         digits: ANGLE_DIGITS,
+        lang,
         onInput: (value) => {
           figure.stopAnimation();
           const [a, b, c] = state.angles.map((old, k) => (k === n ? value : old));

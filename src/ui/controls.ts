@@ -7,7 +7,7 @@
  * aria-invalid on the field) and the scene keeps its last valid state.
  */
 import { describeError } from "../i18n/errors";
-import type { Lang } from "../i18n/lang";
+import type { Bilingual, Lang } from "../i18n/lang";
 import { MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
 import { roundedNumber } from "../math/notation";
 import { Quaternion, QuaternionError, type Vec3 } from "../math/quaternion";
@@ -153,6 +153,18 @@ export function vectorField(options: FieldOptions<Vec3> & { nonZero?: boolean; s
  * which snaps to `step`: a URL's angle=12.3 shows "12.3°" as the readouts do, not "12°".
  * `digits` decimals are shown (default: as many as `step` has). Arrow keys move it by `step`.
  */
+/** The number field beside an angle slider: what it says when it cannot take what was typed. */
+const BETWEEN: Bilingual<(min: string, max: string) => string> = {
+  pl: (min, max) => `Wpisz liczbę od ${min} do ${max}, np. 45 albo 12,5.`,
+  en: (min, max) => `Type a number from ${min} to ${max}, e.g. 45 or 12.5.`,
+};
+
+/**
+ * A slider with its value beside it. With `lang`, the value is a number field kept in step
+ * with the slider (an angle can be typed exactly, not only dragged to): what is typed moves
+ * the slider when it is a number within [min, max] (a decimal comma is fine on either page);
+ * anything else gets a message in the page's language and changes nothing.
+ */
 export function slider(options: {
   label: string;
   min: number;
@@ -161,9 +173,11 @@ export function slider(options: {
   value: number;
   unit?: string;
   digits?: number;
+  lang?: Lang;
   onInput: (value: number) => void;
 }): Field<number> {
   const digits = options.digits ?? String(options.step).split(".")[1]?.length ?? 0;
+  const unit = options.unit ?? "";
   const id = uniqueId("s");
   const input = el("input", {
     id,
@@ -177,25 +191,71 @@ export function slider(options: {
   // One text node, rewritten in place: while a figure plays, the slider moves every frame, and
   // replacing the node (textContent) would also make the page restyle it each time.
   const shown = document.createTextNode("");
-  const output = el("output", { for: id }, shown);
+  const lang = options.lang;
+  const number = lang
+    ? el("input", {
+        type: "text",
+        inputmode: "decimal",
+        class: "slider-number",
+        autocomplete: "off",
+        "aria-label": options.label,
+        "aria-describedby": `${id}-error`,
+      })
+    : undefined;
+  const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
+  message.hidden = true;
   const show = (): void => {
-    const text = `${roundedNumber(current, digits)}${options.unit ?? ""}`;
+    const text = `${roundedNumber(current, digits)}${unit}`;
+    if (number && document.activeElement !== number) number.value = roundedNumber(current, digits);
     if (text === shown.data) return;
     shown.data = text;
     input.setAttribute("aria-valuetext", text);
   };
+  const clearMessage = (): void => {
+    message.hidden = true;
+    message.textContent = "";
+    number?.removeAttribute("aria-invalid");
+  };
   show();
   input.addEventListener("input", () => {
     current = Number(input.value);
+    clearMessage();
     show();
     options.onInput(current);
   });
+  number?.addEventListener("input", () => {
+    const typed = number.value
+      .trim()
+      .replace(/^([+-−]?\d*),(\d+)$/, "$1.$2")
+      .replace("−", "-");
+    const value = /^[+-]?(\d+\.?\d*|\.\d+)$/.test(typed) ? Number(typed) : Number.NaN;
+    if (!(value >= options.min && value <= options.max)) {
+      const bound = (n: number): string => `${roundedNumber(n, digits)}${unit}`;
+      message.textContent = BETWEEN[lang ?? "en"](bound(options.min), bound(options.max));
+      message.hidden = false;
+      number.setAttribute("aria-invalid", "true");
+      return;
+    }
+    clearMessage();
+    current = Number(value.toFixed(digits));
+    input.value = String(current);
+    show();
+    options.onInput(current);
+  });
+  // Leaving the field shows the value as the slider holds it (rounded, or the last valid one).
+  number?.addEventListener("blur", () => {
+    if (message.hidden) number.value = roundedNumber(current, digits);
+  });
+  const value = number
+    ? el("span", { class: "slider-value" }, number, unit ? el("span", { "aria-hidden": "true" }, unit) : "")
+    : el("output", { for: id }, shown);
   const element = el(
     "div",
     { class: "field slider-field" },
     el("label", { for: id }, options.label),
     input,
-    output,
+    value,
+    message,
   );
   return {
     element,
@@ -205,6 +265,7 @@ export function slider(options: {
       if (value === current) return;
       current = value;
       input.value = String(value);
+      clearMessage();
       show();
     },
   };

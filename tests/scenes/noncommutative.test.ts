@@ -220,7 +220,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
       type(y, "0");
       type(z, "0");
       expect(y.getAttribute("aria-invalid")).toBe("true");
-      const alert = container.querySelectorAll('[role="alert"]')[1];
+      const alert = y.closest(".vector-field")?.querySelector('[role="alert"]');
       expect(alert?.textContent).toContain(message);
       expect(instance.getState()).toEqual(before);
       type(y, "<script>alert(1)</script>");

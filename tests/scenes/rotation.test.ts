@@ -249,14 +249,44 @@ describe("the scene without WebGL", () => {
     expect(readout?.textContent).toBe("p = (1, 0, 0) obrócony o 90° wokół osi (0, 0, 1) daje (0, 1, 0)");
   });
 
-  it("the slider shows the angle the readout states, also one between its steps", () => {
+  it("the angle's number field shows the angle the readout states, also one between the slider's steps", () => {
     const { scene, readout } = mount("en", { angleDeg: 12.3 });
-    const output = container.querySelector(".slider-field output");
-    expect(output?.textContent).toBe("12.3°");
+    const number = container.querySelector<HTMLInputElement>(".slider-field input.slider-number");
+    expect(number?.value).toBe("12.3");
     expect(container.querySelector('input[type="range"]')?.getAttribute("aria-valuetext")).toBe("12.3°");
     expect(readout?.textContent).toContain("rotated by 12.3°");
     scene.setState({ angleDeg: 45 });
-    expect(output?.textContent).toBe("45°");
+    expect(number?.value).toBe("45");
+  });
+
+  it("an angle typed into the number field moves the slider and the figure; a bad one is refused", () => {
+    const { scene, readout } = mount("pl");
+    const number = container.querySelector<HTMLInputElement>(".slider-field input.slider-number");
+    const range = container.querySelector<HTMLInputElement>('.slider-field input[type="range"]');
+    if (!number || !range) throw new Error("no angle field");
+    const type = (text: string) => {
+      number.value = text;
+      number.dispatchEvent(new Event("input", { bubbles: true }));
+    };
+    type("60");
+    expect(scene.getState().angleDeg).toBe(60);
+    expect(range.value).toBe("60");
+    expect(readout?.textContent).toContain("o 60°");
+    type("12,5");
+    expect(scene.getState().angleDeg).toBe(12.5);
+    const message = container.querySelector<HTMLElement>(".slider-field .field-error");
+    for (const bad of ["abc", "400", "", "1e3", "<b>5</b>"]) {
+      type(bad);
+      expect(scene.getState().angleDeg).toBe(12.5);
+      expect(message?.hidden).toBe(false);
+      expect(message?.textContent).toMatch(/^Wpisz liczbę od -\d+° do \d+°/);
+      expect(number.getAttribute("aria-invalid")).toBe("true");
+    }
+    expect(container.querySelector("b")).toBeNull();
+    range.value = "30";
+    range.dispatchEvent(new Event("input", { bubbles: true }));
+    expect(message?.hidden).toBe(true);
+    expect(number.value).toBe("30");
   });
 
   it("the angle slider, the fields and the toggle change state, numbers and readout", () => {
