@@ -22,7 +22,7 @@ import { describeReadProblem } from "./answer";
 import { type CheckCounter, openCheckCounter } from "./attempts";
 import { type CheckOutcome, checkAnswers, type PartAnswer, type PartVerdict } from "./check";
 import { generateProblem, isKindId, KIND_IDS, type KindId, kindInfo, type Problem } from "./kinds";
-import { textList, textQuat } from "./notation";
+import { textList, textQuat, writerLike } from "./notation";
 import { availableStorage, openProgress, type Progress } from "./progress";
 import { freshSeed, parseSeed } from "./random";
 import { inlineMath, renderBlocks } from "./render";
@@ -665,7 +665,9 @@ function renderPartVerdict(
     children.push(item);
   });
   if (shape !== "choice") {
-    const read = shape === "quaternion" ? textQuat(values) : textList(values);
+    // Echoed in the form it was typed: decimals as decimals, fractions and roots as such.
+    const writer = writerLike(part.inputs[0]?.value ?? "");
+    const read = shape === "quaternion" ? textQuat(values, writer) : textList(values, writer);
     children.push(
       el(
         "span",

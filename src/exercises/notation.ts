@@ -4,7 +4,7 @@
  * as text a student could type into the answer field (`[√2/2, 0i + 0j + √2/2k]`), which the
  * answer reader reads back to the same values.
  */
-import { signedTerms } from "../math/notation";
+import { roundedNumber, signedTerms } from "../math/notation";
 import type { Vec3 } from "../math/vec3";
 import { niceTex, niceText } from "./nice";
 import type { PartSpec } from "./types";
@@ -37,14 +37,22 @@ export function texTuple(v: readonly number[]): string {
   return `(${v.map(tex).join(", ")})`;
 }
 
-/** Text for the answer field: `[√2/2, 0i + 0j + √2/2k]`, ASCII minus. */
-export function textQuat(q: readonly number[]): string {
-  return `[${niceText(q[0])}, ${signedTerms(q.slice(1, 4), UNITS, niceText)}]`;
+/** Text for the answer field: `[√2/2, 0i + 0j + √2/2k]`, ASCII minus; `number` writes each number. */
+export function textQuat(q: readonly number[], number: (n: number) => string = niceText): string {
+  return `[${number(q[0])}, ${signedTerms(q.slice(1, 4), UNITS, number)}]`;
 }
 
 /** Text for the answer field: `(1, -√3/2, 0)`. */
-export function textList(values: readonly number[]): string {
-  return `(${values.map(niceText).join(", ")})`;
+export function textList(values: readonly number[], number: (n: number) => string = niceText): string {
+  return `(${values.map(number).join(", ")})`;
+}
+
+/**
+ * How to write back what was read from `typed`: as decimals when the student typed no
+ * fraction or root (6.72 stays 6.72, not 168/25), else in the nice forms (√2/2, 1/3).
+ */
+export function writerLike(typed: string): (n: number) => string {
+  return /[/√]|sqrt/i.test(typed) ? niceText : (n) => roundedNumber(n, 6);
 }
 
 /**

@@ -688,3 +688,23 @@ describe("hints", () => {
     for (const input of inputs) expect(input.getAttribute("aria-describedby")).toContain(`${input.id}-error`);
   });
 });
+
+describe("what was read, echoed", () => {
+  function readLine(root: HTMLElement, kind: string, part: string, typed: string): string {
+    const box = exercise(root, kind);
+    textInput(box, part).value = typed;
+    pressEnter(textInput(box, part));
+    return box.querySelector(`[data-part="${part}"] .exercise-read`)?.textContent ?? "";
+  }
+
+  it("in the form it was typed: decimals as decimals, fractions and roots as such", () => {
+    const root = page(["norm", "inverse"]);
+    mount(root);
+    expect(readLine(root, "norm", "norm", "6.72")).toBe("Read as: 6.72");
+    expect(readLine(root, "norm", "norm", "-0.5")).toBe("Read as: -0.5");
+    expect(readLine(root, "norm", "norm", "1/2")).toBe("Read as: 1/2");
+    expect(readLine(root, "norm", "norm", "sqrt(45)")).toBe("Read as: 3√5");
+    expect(readLine(root, "inverse", "inverse", "[0.25, 0.5i - j]")).toBe("Read as: [0.25, 0.5i - j + 0k]");
+    expect(readLine(root, "inverse", "inverse", "[1/4, √2/2 i]")).toBe("Read as: [1/4, √2/2i + 0j + 0k]");
+  });
+});
