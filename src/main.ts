@@ -17,6 +17,7 @@ import { detectLang, isLang, type Lang } from "./i18n/lang";
 import { addFigureTools, exerciseTools } from "./page/share-tools";
 import { type MountedScenes, mountScenes } from "./scenes/mount";
 import { isSceneId, type SceneId } from "./scenes/registry";
+import { markScrollable } from "./ui/dom";
 
 const root = document.getElementById("lesson") as HTMLElement;
 let mounted: MountedScenes | undefined;
@@ -64,6 +65,7 @@ function show(
   mounted?.dispose();
   exercises?.dispose();
   root.replaceChildren(source.content.cloneNode(true));
+  watchWideFormulas();
   document.documentElement.lang = lang;
   document.title = source.dataset.title ?? document.title;
   document
@@ -84,6 +86,24 @@ function show(
     if (isSceneId(id))
       addFigureTools(figure, id, lang, () => current.instance(id)?.getState() ?? states.get(id));
   }
+}
+
+let formulaSizes: ResizeObserver | undefined;
+
+/**
+ * A formula wider than its box scrolls inside it, with a scroll shadow (CSS); this gives it a
+ * tab stop and a name too, so the keyboard can scroll it, whenever the page's width makes it
+ * scroll, and takes them away when it fits again.
+ */
+function watchWideFormulas(): void {
+  formulaSizes?.disconnect();
+  if (typeof ResizeObserver === "undefined") return;
+  const label = root.querySelector<HTMLElement>(".lesson")?.dataset.wideFormula ?? "";
+  const boxes = [...root.querySelectorAll<HTMLElement>(".lesson-formula")];
+  formulaSizes = new ResizeObserver(() => {
+    for (const box of boxes) markScrollable(box, label);
+  });
+  formulaSizes.observe(root);
 }
 
 /** Switches language in place, keeping every figure's state and the reader's place. */

@@ -41,7 +41,8 @@ export function renderLessonHtml(lang: Lang): string {
   const page = new PageWriter(lang);
   const { chrome } = page.text;
   return [
-    `<div class="lesson">`,
+    // The name main.ts gives any formula that turns out wider than its box (a phone).
+    `<div class="lesson" data-wide-formula="${escapeHtml(chrome.wideFormula)}">`,
     `<a class="lesson-skip" href="#${LESSON_MAIN_ID}">${page.plain(chrome.skipLink)}</a>`,
     page.header(),
     `<main id="${LESSON_MAIN_ID}" class="lesson-main" tabindex="-1">`,
