@@ -200,6 +200,8 @@ test.describe("an exercise as an embed", () => {
   /** Fills every answer field of the problem (the conjugate asks for q* and q q*) and checks. */
   async function answerWrong(exercise: ReturnType<Page["locator"]>): Promise<void> {
     const inputs = exercise.locator("input.exercise-input");
+    // Counting does not wait: wait for the mounted exercise's fields first.
+    await expect(inputs.first()).toBeVisible();
     for (let n = 0; n < (await inputs.count()); n++) await inputs.nth(n).fill("[0, 0i]");
     await inputs.first().press("Enter");
   }
@@ -252,6 +254,7 @@ test.describe("an exercise as an embed", () => {
     // third-party storage): the README tells instructors to count the checks' messages.
     await page.goto("./embed.html?exercise=conjugate&seed=12&attempts=2&lang=en");
     const box = page.locator("[data-exercise]");
+    await expect(box).toHaveAttribute("data-seed", "12");
     await answerWrong(box);
     await expect(box.locator(".exercise-checks")).toHaveText("Checks left: 1 of 2.");
     await page.reload();
