@@ -100,7 +100,12 @@ function watchWideFormulas(): void {
   if (typeof ResizeObserver === "undefined") return;
   const label = root.querySelector<HTMLElement>(".lesson")?.dataset.wideFormula ?? "";
   const boxes = [...root.querySelectorAll<HTMLElement>(".lesson-formula")];
-  formulaSizes = new ResizeObserver(() => {
+  // Only a change of width can make a formula scroll or fit; the page grows in height all the
+  // time as figures and exercises mount, and that must not walk a hundred boxes each time.
+  let width = -1;
+  formulaSizes = new ResizeObserver(([entry]) => {
+    if (entry.contentRect.width === width) return;
+    width = entry.contentRect.width;
     for (const box of boxes) markScrollable(box, label);
   });
   formulaSizes.observe(root);

@@ -57,7 +57,7 @@ lessonLink.textContent = TEXT[lang].lesson;
 lessonLink.href = new URL(`index.html?lang=${lang}`, location.href).toString();
 
 /** A message above the figure or exercise: plain text, never HTML. */
-export function showMessage(text: string): void {
+function showMessage(text: string): void {
   const line = document.createElement("p");
   line.className = "scene-error";
   line.textContent = text;

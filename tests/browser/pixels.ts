@@ -3,7 +3,24 @@
  * composited page (a WebGL canvas needs no preserveDrawingBuffer for that), and the PNG is
  * decoded by the browser itself so the tests need no image library.
  */
-import type { Locator, Page } from "@playwright/test";
+import type { JSHandle, Locator, Page } from "@playwright/test";
+
+/** A screenshot of `target`, decoded in the page into its pixels (an ImageData handle). */
+async function screenshotPixels(page: Page, target: Locator): Promise<JSHandle<ImageData>> {
+  const png = (await target.screenshot()).toString("base64");
+  return page.evaluateHandle(async (data) => {
+    const image = new Image();
+    image.src = `data:image/png;base64,${data}`;
+    await image.decode();
+    const canvas = document.createElement("canvas");
+    canvas.width = image.naturalWidth;
+    canvas.height = image.naturalHeight;
+    const context = canvas.getContext("2d", { willReadFrequently: true });
+    if (!context) throw new Error("no 2D canvas to decode the screenshot");
+    context.drawImage(image, 0, 0);
+    return context.getImageData(0, 0, canvas.width, canvas.height);
+  }, png);
+}
 
 export interface PixelStats {
   /** Distinct colours after quantising each channel to 32 levels. */
@@ -13,18 +30,7 @@ export interface PixelStats {
 }
 
 export async function screenshotStats(page: Page, target: Locator): Promise<PixelStats> {
-  const png = (await target.screenshot()).toString("base64");
-  return page.evaluate(async (data) => {
-    const image = new Image();
-    image.src = `data:image/png;base64,${data}`;
-    await image.decode();
-    const canvas = document.createElement("canvas");
-    canvas.width = image.naturalWidth;
-    canvas.height = image.naturalHeight;
-    const context = canvas.getContext("2d", { willReadFrequently: true });
-    if (!context) return { colours: 0, drawn: 0 };
-    context.drawImage(image, 0, 0);
-    const pixels = context.getImageData(0, 0, canvas.width, canvas.height).data;
+  return (await screenshotPixels(page, target)).evaluate(({ data: pixels }) => {
     const counts = new Map<number, number>();
     for (let n = 0; n < pixels.length; n += 4) {
       const key = ((pixels[n] >> 3) << 10) | ((pixels[n + 1] >> 3) << 5) | (pixels[n + 2] >> 3);
@@ -33,7 +39,7 @@ export async function screenshotStats(page: Page, target: Locator): Promise<Pixe
     const total = pixels.length / 4;
     const background = Math.max(...counts.values());
     return { colours: counts.size, drawn: (total - background) / total };
-  }, png);
+  });
 }
 
 /**
@@ -51,19 +57,9 @@ export async function edgePixels(
   inset = 3,
   band = 4,
 ): Promise<number> {
-  const png = (await stage.screenshot()).toString("base64");
-  return page.evaluate(
-    async ({ data, regions, inset, band }) => {
-      const image = new Image();
-      image.src = `data:image/png;base64,${data}`;
-      await image.decode();
-      const canvas = document.createElement("canvas");
-      canvas.width = image.naturalWidth;
-      canvas.height = image.naturalHeight;
-      const context = canvas.getContext("2d", { willReadFrequently: true });
-      if (!context) return Number.NaN;
-      context.drawImage(image, 0, 0);
-      const pixels = context.getImageData(0, 0, canvas.width, canvas.height).data;
+  return (await screenshotPixels(page, stage)).evaluate(
+    (canvas, { regions, inset, band }) => {
+      const pixels = canvas.data;
       const corner = 10;
       let drawn = 0;
       for (const [fx, fy, fw, fh] of regions) {
@@ -92,6 +88,6 @@ export async function edgePixels(
       }
       return drawn;
     },
-    { data: png, regions, inset, band },
+    { regions, inset, band },
   );
 }
