@@ -1,5 +1,6 @@
 import { resolve } from "node:path";
 import { defineConfig } from "vite";
+import { katexWoff2Only } from "./build/katex-fonts.ts";
 import { lessonPages } from "./build/lesson-pages.ts";
 import { liveFormulas } from "./build/live-formulas.ts";
 
@@ -7,7 +8,7 @@ import { liveFormulas } from "./build/live-formulas.ts";
 // (a course server's /course/quaternions/) and from a plain static file server.
 export default defineConfig({
   base: "./",
-  plugins: [lessonPages(), liveFormulas()],
+  plugins: [lessonPages(), liveFormulas(), katexWoff2Only()],
   build: {
     target: "es2022",
     // Fonts stay files: an inlined data: font would need font-src data: in the CSP.
@@ -17,6 +18,8 @@ export default defineConfig({
     rollupOptions: {
       input: {
         index: resolve(import.meta.dirname, "index.html"),
+        pl: resolve(import.meta.dirname, "pl/index.html"),
+        en: resolve(import.meta.dirname, "en/index.html"),
         embed: resolve(import.meta.dirname, "embed.html"),
         worksheet: resolve(import.meta.dirname, "worksheet.html"),
       },

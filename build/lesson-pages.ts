@@ -1,10 +1,13 @@
 /**
- * Renders the lesson text and its formulas when the site is built (and on every dev-server
- * request), so a reader sees text and formulas without downloading KaTeX or three.js.
+ * Renders the lesson, text and formulas, into its pages when the site is built (and on every
+ * dev-server request), so a reader sees text and formulas without downloading KaTeX or
+ * three.js, and reads them with JavaScript off.
  *
- * Both languages go into index.html as <template data-lang="…"> elements: inert until
- * src/main.ts clones the reader's language into the page, so the copies share ids
- * (section anchors, figure ids) without clashing, and switching language needs no request.
+ * `pl/index.html` and `en/index.html` are the lesson in one language each. The root
+ * `index.html` holds the default language (Polish, the lecture's) inside <noscript>, for
+ * readers without JavaScript; with it, src/choose-language.ts sends the reader on to a
+ * language's page. Each source page names its language in `<html lang>` and marks where the
+ * head's tags and the lesson go.
  *
  * The renderer is loaded through Vite's module runner rather than imported by the config:
  * the dev server then shows edits to the lesson text on reload, without a restart.
@@ -16,24 +19,29 @@ import { loadModule } from "./load-module.ts";
 type Renderer = typeof import("../src/lesson/render");
 type Langs = typeof import("../src/i18n/lang");
 
-const MARKER = "<!--lesson-->";
+const HEAD = "<!--lesson-head-->";
+const BODY = "<!--lesson-->";
 const SOURCE = resolve(import.meta.dirname, "../src");
 
-function escapeAttribute(text: string): string {
-  return text.replace(/&/g, "&amp;").replace(/"/g, "&quot;").replace(/</g, "&lt;");
-}
+// The same policy as embed.html and worksheet.html, and the one the README promises.
+const CSP =
+  "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; font-src 'self'; connect-src 'self'; object-src 'none'; base-uri 'self'; form-action 'self'";
 
 const load = <T>(file: string): Promise<T> => loadModule<T>(resolve(SOURCE, file));
 
-export async function lessonTemplates(): Promise<string> {
-  const [{ lessonDescription, lessonTitle, renderLessonHtml }, { LANGS }] = await Promise.all([
-    load<Renderer>("lesson/render.ts"),
-    load<Langs>("i18n/lang.ts"),
-  ]);
-  return LANGS.map(
-    (lang) =>
-      `<template data-lang="${lang}" data-title="${escapeAttribute(lessonTitle(lang))}" data-description="${escapeAttribute(lessonDescription(lang))}">${renderLessonHtml(lang)}</template>`,
-  ).join("\n");
+/**
+ * KaTeX keeps each formula's TeX source in its MathML as an <annotation>: a second copy of
+ * every formula that no reader sees (screen readers read the MathML itself), a tenth of the
+ * page's compressed size. The pages leave it out, and with it the <semantics> wrapper that
+ * paired the two, and the MathML namespace, which HTML does not need.
+ */
+export function compactMath(html: string): string {
+  return html
+    .replace(
+      /<semantics>(.*?)<annotation encoding="application\/x-tex">[^<]*<\/annotation><\/semantics>/gs,
+      "$1",
+    )
+    .replaceAll(' xmlns="http://www.w3.org/1998/Math/MathML"', "");
 }
 
 export function lessonPages(): Plugin {
@@ -41,9 +49,24 @@ export function lessonPages(): Plugin {
     name: "kwaterniony:lesson-pages",
     transformIndexHtml: {
       order: "pre",
-      async handler(html) {
-        if (!html.includes(MARKER)) return html;
-        return html.replace(MARKER, await lessonTemplates());
+      async handler(html, context) {
+        if (!html.includes(BODY)) return html;
+        const [render, { isLang }] = await Promise.all([
+          load<Renderer>("lesson/render.ts"),
+          load<Langs>("i18n/lang.ts"),
+        ]);
+        const lang = /<html lang="([a-z]+)"/.exec(html)?.[1];
+        if (!isLang(lang)) throw new Error(`${context.path}: <html lang> names no language of the lesson`);
+        const atRoot = !/\/(pl|en)\/(index\.html)?$/.test(context.path);
+        const place = atRoot ? render.ROOT_COPY : render.LANGUAGE_PAGE;
+        const head = [
+          `<meta charset="utf-8" />`,
+          `<meta name="viewport" content="width=device-width, initial-scale=1" />`,
+          `<meta http-equiv="Content-Security-Policy" content="${CSP}" />`,
+          render.renderLessonHead(lang, place),
+          `<link rel="icon" href="/favicon.svg" type="image/svg+xml" />`,
+        ].join("\n");
+        return html.replace(HEAD, head).replace(BODY, compactMath(render.renderLessonHtml(lang, place)));
       },
     },
   };

@@ -26,6 +26,8 @@ const LOADS = QUICK ? 1 : 3;
 const FRAMES = QUICK ? { rounds: 4, roundMs: 1000 } : { rounds: 12, roundMs: 1500 };
 
 const LESSON_JS_BUDGET = 40_000;
+/** A language's page: its HTML, CSS and JS before its first text and formula. */
+const LESSON_PAGE_BUDGET = 60_000;
 const EMBED_JS_RATIO = 1.25;
 const FRAME_RATIO = 1.5;
 
@@ -66,7 +68,7 @@ async function lessonLoads(
   figures = true,
 ): Promise<PageRow> {
   const loads: LoadResult[] = [];
-  const name = `lesson ?lang=${lang}`;
+  const name = `lesson ${lang}/`;
   for (let n = 0; n < LOADS; n += 1) {
     const open = await openPage(browser);
     try {
@@ -75,7 +77,7 @@ async function lessonLoads(
         if (first)
           idle.push({ name: `${name}, top`, motion: "no-preference", result: await idleDraws(open.page) });
       };
-      loads.push(await loadLesson(open, `${origin}/index.html?lang=${lang}`, { atTop, figures }));
+      loads.push(await loadLesson(open, `${origin}/${lang}/`, { atTop, figures }));
       if (first) {
         await scrollToEnd(open.page);
         idle.push({ name: `${name}, end`, motion: "no-preference", result: await idleDraws(open.page) });
@@ -96,12 +98,12 @@ async function lessonIdleReduced(
   idle: IdleRow[],
 ): Promise<void> {
   const open = await openPage(browser, { reducedMotion: "reduce" });
-  const name = `lesson ?lang=${lang}`;
+  const name = `lesson ${lang}/`;
   try {
     const atTop = async (): Promise<void> => {
       idle.push({ name: `${name}, top`, motion: "reduce", result: await idleDraws(open.page) });
     };
-    await loadLesson(open, `${origin}/index.html?lang=${lang}`, { atTop });
+    await loadLesson(open, `${origin}/${lang}/`, { atTop });
     await scrollToEnd(open.page);
     idle.push({ name: `${name}, end`, motion: "reduce", result: await idleDraws(open.page) });
     collect(`${name} (reduced motion)`, open.problems);
@@ -342,6 +344,12 @@ function report(
       measured: `${kB(load.before.js)} kB`,
       pass: load.before.js <= LESSON_JS_BUDGET,
     });
+    const page = load.before.html + load.before.css + load.before.js;
+    lines.push({
+      name: `${name}: ≤ ${kB(LESSON_PAGE_BUDGET)} kB of HTML, CSS and JS before the first text and formula`,
+      measured: `${kB(page)} kB (HTML ${kB(load.before.html)}, CSS ${kB(load.before.css)}, JS ${kB(load.before.js)})`,
+      pass: page <= LESSON_PAGE_BUDGET,
+    });
   }
   for (const { name, loads } of embeds) {
     const js = loads[0].total.js;
@@ -411,7 +419,7 @@ async function main(): Promise<void> {
     const bare = await loadBare(bareOpen, `${origin}/${BARE_PATH}`).finally(() => bareOpen.close());
     step(`weak network (${(WEAK_NETWORK.download * 8e-6).toFixed(1)} Mbit/s, ${WEAK_NETWORK.latency} ms)`);
     const weak = [
-      await weakLoad(browser, "lesson ?lang=en, weak network", `${origin}/index.html?lang=en`),
+      await weakLoad(browser, "lesson en/, weak network", `${origin}/en/`),
       await weakLoad(
         browser,
         `embed ${webgl[0]}, weak network`,

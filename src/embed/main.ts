@@ -16,7 +16,7 @@ import { type Bilingual, detectLang } from "../i18n/lang";
 import { mountScenes } from "../scenes/mount";
 import { isSceneId, SCENE_IDS } from "../scenes/registry";
 import { SCENE_TITLES } from "../scenes/titles";
-import { lessonUrl } from "../url/links";
+import { lessonPageUrl, lessonUrl } from "../url/links";
 import { readSceneParams } from "../url/scene-params";
 import { MESSAGE, postHeightChanges, postToParent } from "./protocol";
 
@@ -54,7 +54,7 @@ const TEXT: Bilingual<{
   },
 };
 lessonLink.textContent = TEXT[lang].lesson;
-lessonLink.href = new URL(`index.html?lang=${lang}`, location.href).toString();
+lessonLink.href = lessonPageUrl(location.href, lang);
 
 /** A message above the figure or exercise: plain text, never HTML. */
 function showMessage(text: string): void {

@@ -526,15 +526,13 @@ function clearError(part: PartView): void {
 
 /**
  * Writes `?exercise=KIND&seed=N` into the address without a new history entry. The lesson's
- * address keeps only `lang` besides (a figure's parameters would name another place); an
- * embed's keeps the instructor's rules.
+ * address keeps nothing besides (a figure's parameters would name another place; its path
+ * names the language); an embed's keeps the instructor's rules and `lang`.
  */
 function rememberInAddress(kind: KindId, seed: number, keepOthers: boolean): void {
   try {
     const url = new URL(location.href);
-    const lang = url.searchParams.get("lang");
     if (!keepOthers) url.search = "";
-    if (lang !== null) url.searchParams.set("lang", lang);
     url.searchParams.set("exercise", kind);
     url.searchParams.set("seed", String(seed));
     url.hash = "";

@@ -47,6 +47,8 @@ export interface ExerciseText {
   /** Under an embedded exercise that limits checks. */
   checksLeft: (left: number, total: number) => string;
   noChecksLeft: string;
+  /** Under the first problem, printed into the page for readers without JavaScript. */
+  needsScript: string;
 }
 
 export const TEXT: Bilingual<ExerciseText> = {
@@ -106,6 +108,8 @@ export const TEXT: Bilingual<ExerciseText> = {
     couldNotShow: "This exercise could not be shown.",
     checksLeft: (left, total) => `Checks left: ${left} of ${total}.`,
     noChecksLeft: "You have used all your checks for this problem.",
+    needsScript:
+      "Work it out on paper: typing and checking an answer, the worked solution and new problems need JavaScript.",
   },
   pl: {
     exercise: "Zadanie",
@@ -163,5 +167,7 @@ export const TEXT: Bilingual<ExerciseText> = {
     couldNotShow: "Nie udało się wyświetlić tego zadania.",
     checksLeft: (left, total) => `Pozostało sprawdzeń: ${left} z ${total}.`,
     noChecksLeft: "Nie masz już prób sprawdzenia tego zadania.",
+    needsScript:
+      "Rozwiąż je na kartce: wpisanie i sprawdzenie odpowiedzi, rozwiązanie krok po kroku i nowe zadania wymagają JavaScriptu.",
   },
 };

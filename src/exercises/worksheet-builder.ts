@@ -6,6 +6,7 @@
 import type { Bilingual, Lang } from "../i18n/lang";
 import { el, uniqueId } from "../ui/dom";
 import { MAX_COUNT, MAX_WORKSHEET_PROBLEMS, readWorksheet, worksheetQuery } from "../url/exercise-params";
+import { siteRoot } from "../url/links";
 import { KIND_IDS, type KindId, kindInfo } from "./kinds";
 import { freshSeed } from "./random";
 
@@ -95,7 +96,7 @@ export function mountWorksheetBuilder(panel: HTMLElement, lang: Lang): () => voi
       [sheetLink, false],
       [keyLink, true],
     ] as const) {
-      const url = new URL("worksheet.html", location.href);
+      const url = new URL("worksheet.html", siteRoot());
       url.search = worksheetQuery({ ...value, key }, lang).toString();
       link.href = url.toString();
     }

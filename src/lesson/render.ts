@@ -3,14 +3,22 @@
  * in Node alike and the page can be prerendered. All text is escaped; the only markup that
  * passes through is KaTeX's output for TeX written in this repository.
  *
- * The figures are empty placeholders, `<div class="figure" data-scene="ID" id="scene-ID">`,
- * which the page's own code mounts later; the text around each one stands without it.
+ * The figures are placeholders, `<div class="figure" data-scene="ID" id="scene-ID">`, which
+ * the page's own code mounts later; the text around each one stands without it. Each exercise
+ * shows a first problem as text, which the page's code replaces with the working exercise.
+ *
+ * Each language is its own page, `pl/` and `en/`, one folder below the site's root (which
+ * holds the embeds, the worksheets, and a copy of the default language for readers without
+ * JavaScript: src/choose-language.ts).
  */
 
+import { generateProblem, isKindId, kindInfo } from "../exercises/kinds";
+import { TEXT as EXERCISE_TEXT } from "../exercises/text";
+import type { Block as ExerciseBlock, Inline } from "../exercises/types";
 import type { Bilingual, Lang } from "../i18n/lang";
 import { LANGS } from "../i18n/lang";
 import type { SceneId } from "../scenes/registry";
-import { texToHtml } from "../ui/tex";
+import { texToHtml, texToMathml } from "../ui/tex";
 import { escapeHtml, inlineToHtml, typeset } from "./inline";
 import { type Block, FORMULAS, type LessonSection, SECTIONS, WIDE_FORMULAS } from "./sections";
 import { en, type LessonText } from "./text/en";
@@ -36,9 +44,52 @@ export function figureNeedsWebGLText(lang: Lang): string {
 /** The id of the element that wraps the lesson (the skip link's target). */
 export const LESSON_MAIN_ID = "lesson-main";
 
+/** Where a copy of the lesson is, which decides its links and what it may contain. */
+export interface LessonPlace {
+  /** From this page to the site's root: "../" for the language pages, "" for the root. */
+  readonly root: string;
+  /**
+   * The root's copy lies inside a <noscript> of its own (readers with JavaScript are sent on
+   * to their language's page): it cannot hold <noscript> elements, so its notes are plain.
+   */
+  readonly insideNoscript: boolean;
+}
+
+/** A language's own page, `pl/` or `en/`. */
+export const LANGUAGE_PAGE: LessonPlace = { root: "../", insideNoscript: false };
+/** The copy at the site's root, for readers without JavaScript. */
+export const ROOT_COPY: LessonPlace = { root: "", insideNoscript: true };
+
+/** The folder of a language's page, relative to the site's root. */
+export function lessonFolder(lang: Lang): string {
+  return `${lang}/`;
+}
+
+/** The seed of the problem each exercise shows as text before its code arrives (or without it). */
+export const FIRST_SEED = 1;
+
+/**
+ * The tags of the page's <head> that depend on the language: title, description, the
+ * canonical address and the alternates in each language (x-default: the site's root, which
+ * picks one). Relative addresses: the site may live under any path.
+ */
+export function renderLessonHead(lang: Lang, place: LessonPlace = LANGUAGE_PAGE): string {
+  const href = (path: string): string => escapeHtml(place.root + path || "./");
+  const alternates = LANGS.map(
+    (other) => `<link rel="alternate" hreflang="${other}" href="${href(lessonFolder(other))}" vite-ignore />`,
+  );
+  return [
+    `<title>${escapeHtml(lessonTitle(lang))}</title>`,
+    `<meta name="description" content="${escapeHtml(lessonDescription(lang))}" />`,
+    `<link rel="canonical" href="${href(lessonFolder(lang))}" vite-ignore />`,
+    ...alternates,
+    `<link rel="alternate" hreflang="x-default" href="${href("")}" vite-ignore />`,
+  ].join("\n");
+}
+
 /** The whole page body: skip link, header, main (heading, contents, sections), footer. */
-export function renderLessonHtml(lang: Lang): string {
-  const page = new PageWriter(lang);
+export function renderLessonHtml(lang: Lang, place: LessonPlace = LANGUAGE_PAGE): string {
+  const page = new PageWriter(lang, place);
   const { chrome } = page.text;
   return [
     // The name main.ts gives any formula that turns out wider than its box (a phone).
@@ -59,22 +110,41 @@ export function renderLessonHtml(lang: Lang): string {
   ].join("\n");
 }
 
-/** Where a section's exercises go: one placeholder per kind the layout places there. */
-function exercisePlaceholders(section: LessonSection): string {
-  if (section.exercises.length === 0) return "";
-  const slots = section.exercises.map(
-    (kind) =>
-      `<div class="lesson-exercise" data-exercise="${kind}" data-section="${section.id}" id="exercise-${kind}"></div>`,
-  );
-  return `<div class="lesson-exercises">${slots.join("")}</div>`;
+function inlineExerciseHtml(pieces: readonly Inline[]): string {
+  return pieces
+    .map((piece) => (typeof piece === "string" ? escapeHtml(piece) : texToMathml(piece.tex)))
+    .join("");
+}
+
+/**
+ * A problem's statement as HTML: the blocks the exercises render as DOM (render.ts), with
+ * MathML formulas, which the browser typesets: the exercise replaces them with KaTeX's when
+ * it mounts, so the page does not carry both.
+ */
+function exerciseBlocksHtml(blocks: readonly ExerciseBlock[]): string {
+  return blocks
+    .map((block) =>
+      "p" in block
+        ? `<p>${inlineExerciseHtml(block.p)}</p>`
+        : `<div class="exercise-math">${texToMathml(block.math, true)}</div>`,
+    )
+    .join("");
 }
 
 /** The pieces of the page in one language. */
 class PageWriter {
   readonly text: LessonText;
 
-  constructor(readonly lang: Lang) {
+  constructor(
+    readonly lang: Lang,
+    readonly place: LessonPlace,
+  ) {
     this.text = LESSON_TEXT[lang];
+  }
+
+  /** A note for readers without JavaScript: in <noscript>, unless the copy is inside one. */
+  noscript(html: string): string {
+    return this.place.insideNoscript ? html : `<noscript>${html}</noscript>`;
   }
 
   /** Plain text for element content. */
@@ -91,7 +161,8 @@ class PageWriter {
     const links = LANGS.map((target) => {
       const name = LESSON_TEXT[target].chrome.languageName;
       const current = target === this.lang ? ` aria-current="page"` : "";
-      return `<li><a href="?lang=${target}" hreflang="${target}" lang="${target}"${current}>${escapeHtml(name)}</a></li>`;
+      const href = escapeHtml(this.place.root + lessonFolder(target));
+      return `<li><a href="${href}" hreflang="${target}" lang="${target}"${current}>${escapeHtml(name)}</a></li>`;
     });
     const { chrome } = this.text;
     return [
@@ -129,7 +200,7 @@ class PageWriter {
     }
     const paragraphs = words.paragraphs as Readonly<Record<string, string>>;
     for (const block of section.body) lines.push(this.block(block, paragraphs));
-    lines.push(exercisePlaceholders(section));
+    lines.push(this.exercises(section));
     lines.push(`</section>`);
     return lines.join("\n");
   }
@@ -154,9 +225,31 @@ class PageWriter {
     return [
       `<figure class="lesson-figure">`,
       `<div class="figure" data-scene="${scene}" id="scene-${scene}"></div>`,
-      `<noscript><p class="lesson-figure-note">${this.plain(this.text.chrome.figureNeedsScript)}</p></noscript>`,
+      this.noscript(`<p class="lesson-figure-note">${this.plain(this.text.chrome.figureNeedsScript)}</p>`),
       `<figcaption><span class="lesson-figure-title">${this.inline(title)}</span> ${this.inline(caption)}</figcaption>`,
       `</figure>`,
     ].join("\n");
+  }
+
+  /**
+   * Where a section's exercises go: one placeholder per kind the layout places there, each
+   * showing its first problem as text until the exercise replaces it.
+   */
+  exercises(section: LessonSection): string {
+    if (section.exercises.length === 0) return "";
+    const slots = section.exercises.map((kind) => {
+      if (!isKindId(kind)) throw new Error(`The lesson places an unknown exercise kind: ${kind}`);
+      const problem = generateProblem(kind, FIRST_SEED);
+      const words = EXERCISE_TEXT[this.lang];
+      const title = this.plain(`${words.exercise}: ${kindInfo(kind).title[this.lang]}`);
+      return [
+        `<div class="lesson-exercise" data-exercise="${kind}" data-section="${section.id}" id="exercise-${kind}">`,
+        `<h3 class="exercise-title">${title}</h3>`,
+        `<div class="exercise-statement">${exerciseBlocksHtml(problem.statement(this.lang))}</div>`,
+        this.noscript(`<p class="lesson-figure-note">${this.plain(words.needsScript)}</p>`),
+        `</div>`,
+      ].join("");
+    });
+    return `<div class="lesson-exercises">${slots.join("")}</div>`;
   }
 }

@@ -72,7 +72,7 @@ export function addFigureTools(
         void loadLinks().then(({ links, titles }) =>
           copy(
             links.iframeSnippet(
-              links.embedUrl(location.href, scene, currentState(), lang),
+              links.embedUrl(links.siteRoot(), scene, currentState(), lang),
               titles.SCENE_TITLES[lang][scene],
             ),
           ),
@@ -82,7 +82,7 @@ export function addFigureTools(
       t.link,
       () =>
         void loadLinks().then(({ links }) =>
-          copy(links.lessonUrl(location.href, scene, currentState(), lang)),
+          copy(links.lessonUrl(links.siteRoot(), scene, currentState(), lang)),
         ),
     ),
   ]);
@@ -102,7 +102,7 @@ export function exerciseTools(lang: Lang): (kind: KindId, seed: () => number, ti
         t.embed,
         () =>
           void import("../url/links").then((links) =>
-            copy(links.iframeSnippet(links.exerciseEmbedUrl(location.href, kind, seed(), lang), title)),
+            copy(links.iframeSnippet(links.exerciseEmbedUrl(links.siteRoot(), kind, seed(), lang), title)),
           ),
       ),
     ]);

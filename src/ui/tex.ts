@@ -12,6 +12,14 @@ export function texToHtml(tex: string, display = false): string {
   return katex.renderToString(tex, { ...OPTIONS, displayMode: display });
 }
 
+/**
+ * MathML alone, which browsers typeset themselves: a quarter of the bytes of texToHtml. For
+ * text that stands in until the page's code replaces it (an exercise's first problem).
+ */
+export function texToMathml(tex: string, display = false): string {
+  return katex.renderToString(tex, { ...OPTIONS, output: "mathml", displayMode: display });
+}
+
 /** Renders into `element`, replacing its content. Throws on invalid TeX. */
 export function renderTex(element: HTMLElement, tex: string, display = false): void {
   katex.render(tex, element, { ...OPTIONS, displayMode: display });

@@ -1,6 +1,8 @@
 /**
- * Links between the lesson and the embeds, built from a scene's state. Relative to the page
- * the reader is on, so they keep working when the site lives under a sub-path.
+ * Links between the lesson and the embeds, built from a scene's state. Relative to the site's
+ * root (siteRoot), so they keep working when the site lives under a sub-path. The lesson is
+ * one page per language, `pl/` and `en/`; the embeds and worksheets are at the root and take
+ * `lang=`.
  */
 import { RESIZE_SCRIPT } from "../embed/protocol";
 import type { Lang } from "../i18n/lang";
@@ -8,16 +10,30 @@ import type { SceneId } from "../scenes/registry";
 import { type SceneStates, writeSceneParams } from "./scene-params";
 
 /**
- * `scene=ID&…&lang=…`: a scene's state as a query. The state arrives untyped from a mounted
- * scene (the registry holds scenes of every state type); the scene's id says which it is.
+ * The site's root from the page the reader is on: a lesson page says where it is
+ * (`<html data-site-root="../">`); the embeds and worksheets are at the root.
  */
-export function sceneQuery(scene: SceneId, state: object | undefined, lang: Lang): URLSearchParams {
+export function siteRoot(): string {
+  return new URL(document.documentElement.dataset.siteRoot ?? "./", location.href).toString();
+}
+
+/**
+ * `scene=ID&…` (and `&lang=…` when given, for the embeds): a scene's state as a query. The
+ * state arrives untyped from a mounted scene (the registry holds scenes of every state type);
+ * the scene's id says which it is.
+ */
+export function sceneQuery(scene: SceneId, state: object | undefined, lang?: Lang): URLSearchParams {
   const params = new URLSearchParams({ scene });
   for (const [name, value] of writeSceneParams(scene, (state ?? {}) as Partial<SceneStates[SceneId]>)) {
     params.set(name, value);
   }
-  params.set("lang", lang);
+  if (lang) params.set("lang", lang);
   return params;
+}
+
+/** The lesson page in `lang`. */
+export function lessonPageUrl(base: string, lang: Lang): string {
+  return new URL(`${lang}/`, base).toString();
 }
 
 /** The embed page for one scene in this state. */
@@ -29,8 +45,8 @@ export function embedUrl(base: string, scene: SceneId, state: object | undefined
 
 /** The full lesson, scrolled to the scene's figure, in the same state. */
 export function lessonUrl(base: string, scene: SceneId, state: object | undefined, lang: Lang): string {
-  const url = new URL("index.html", base);
-  url.search = sceneQuery(scene, state, lang).toString();
+  const url = new URL(lessonPageUrl(base, lang));
+  url.search = sceneQuery(scene, state).toString();
   url.hash = `scene-${scene}`;
   return url.toString();
 }

@@ -79,7 +79,7 @@ const root = document.getElementById("worksheet") as HTMLElement;
 
 const { value: sheet, errors } = readWorksheet(params, KIND_IDS, lang);
 const messages = errors.map((error) => el("p", { class: "scene-error", role: "alert" }, error));
-const lessonLink = el("a", { href: `index.html?lang=${lang}#worksheet-builder` }, words.builder);
+const lessonLink = el("a", { href: `${lang}/#worksheet-builder` }, words.builder);
 if (sheet) {
   render(sheet);
 } else {

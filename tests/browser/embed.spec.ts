@@ -17,7 +17,7 @@ for (const lang of ["pl", "en"] as const) {
       await expect(figure).toHaveAttribute("data-mounted", "true");
       await expect(figure.locator('[role="status"]').first()).not.toBeEmpty();
       const link = page.locator("#embed-lesson-link");
-      await expect(link).toHaveAttribute("href", new RegExp(`index\\.html\\?scene=${id}.*#scene-${id}$`));
+      await expect(link).toHaveAttribute("href", new RegExp(`/${lang}/\\?scene=${id}.*#scene-${id}$`));
       const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
       expect(overflow, "no sideways scrolling in a 360px iframe").toBeLessThanOrEqual(0);
       const results = await new AxeBuilder({ page }).analyze();

@@ -16,7 +16,7 @@ type Shape = "quaternion" | "vector" | "number" | "row" | "choice";
 
 /** Opens a linked problem and waits until the lazily loaded exercise has mounted. */
 async function openExercise(page: Page, kind: string, seed: number, lang: "pl" | "en"): Promise<Locator> {
-  await page.goto(`./?exercise=${kind}&seed=${seed}&lang=${lang}`);
+  await page.goto(`./${lang}/?exercise=${kind}&seed=${seed}`);
   const box = page.locator(`[data-exercise="${kind}"]`).first();
   await expect(box).toHaveAttribute("data-seed", String(seed));
   return box;
@@ -120,7 +120,7 @@ test("new problem changes the seed and writes it into the address, keeping the l
   const url = new URL(page.url());
   expect(url.searchParams.get("exercise")).toBe("norm");
   expect(url.searchParams.get("seed")).toBe(seed);
-  expect(url.searchParams.get("lang")).toBe("pl");
+  expect(url.pathname).toMatch(/\/pl\/$/);
   // The address opens the same problem again.
   const data = await problemData(box);
   await page.reload();
@@ -131,7 +131,7 @@ test("new problem changes the seed and writes it into the address, keeping the l
 });
 
 test("progress survives a reload", async ({ page, problems }) => {
-  await page.goto("./?lang=en");
+  await page.goto("./en/");
   await page.evaluate(() => localStorage.clear());
   const box = await openExercise(page, "conjugate", 7, "en");
   await typeAnswers(box, expectedAnswers("conjugate", await problemData(box)));
@@ -167,7 +167,7 @@ test("a reload keeps every exercise's problem, its typed answer and its verdict"
   page,
   problems,
 }) => {
-  await page.goto("./?lang=pl");
+  await page.goto("./pl/");
   const box = page.locator('[data-exercise="norm"]');
   await box.scrollIntoViewIfNeeded();
   await expect(box).toHaveAttribute("data-seed", /\d+/);

@@ -9,7 +9,7 @@ export interface PageProblems {
   readonly list: string[];
 }
 
-function watch(page: Page): PageProblems {
+function watch(page: Page, scripts: boolean): PageProblems {
   const list: string[] = [];
   page.on("console", (message) => {
     if (message.type() === "error") list.push(`console.error: ${message.text()}`);
@@ -20,6 +20,8 @@ function watch(page: Page): PageProblems {
     // ERR_ABORTED is the browser cancelling a request itself, as a reload does with a favicon
     // fetch still in flight. A missing file still shows up below as an HTTP error status.
     if (reason === "net::ERR_ABORTED") return;
+    // With JavaScript off, Playwright blocks the page's scripts by a policy of its own.
+    if (!scripts && reason === "csp" && request.resourceType() === "script") return;
     list.push(`request failed: ${request.url()} ${reason}`);
   });
   // The site must need no other host: no CDN, no web fonts from elsewhere, no analytics.
@@ -35,9 +37,18 @@ function watch(page: Page): PageProblems {
   return { list };
 }
 
-export const test = base.extend<{ problems: PageProblems }>({
-  problems: async ({ page }, use) => {
-    const problems = watch(page);
+export const test = base.extend<{ problems: PageProblems; endRoutes: undefined }>({
+  // A route handler still fetching when a test ends (a frame's late request) would otherwise
+  // fail that test with "Fetch response has been disposed": stop the routes first.
+  endRoutes: [
+    async ({ page }, use) => {
+      await use(undefined);
+      await page.unrouteAll({ behavior: "ignoreErrors" });
+    },
+    { auto: true },
+  ],
+  problems: async ({ page, javaScriptEnabled }, use) => {
+    const problems = watch(page, javaScriptEnabled !== false);
     await use(problems);
     expect(problems.list, "the page logged errors or made failed requests").toEqual([]);
   },

@@ -396,7 +396,7 @@ test.describe("worksheets", () => {
     page,
     problems,
   }) => {
-    await page.goto("./?lang=en#worksheet-builder");
+    await page.goto("./en/#worksheet-builder");
     const builder = page.locator("#worksheet-builder");
     await builder.scrollIntoViewIfNeeded();
     await expect(builder.getByRole("heading", { name: "A worksheet to print" })).toBeVisible();
@@ -426,7 +426,7 @@ test("each exercise in the lesson has an Embed code button for the problem it sh
   problems,
 }) => {
   await context.grantPermissions(["clipboard-read", "clipboard-write"], { origin: baseURL });
-  await page.goto("./?exercise=inverse&seed=123&lang=en");
+  await page.goto("./en/?exercise=inverse&seed=123");
   const box = page.locator('[data-exercise="inverse"]');
   await expect(box).toHaveAttribute("data-seed", "123");
   await box

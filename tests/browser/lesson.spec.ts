@@ -58,7 +58,7 @@ for (const lang of LANGS) {
   test.describe(`lesson in ${lang}`, () => {
     test.beforeEach(async ({ page }) => {
       await page.emulateMedia({ reducedMotion: "reduce" });
-      await page.goto(`./?lang=${lang}`);
+      await page.goto(`./${lang}/`);
     });
 
     test("the page is in the requested language and every scene mounts", async ({ page, problems }) => {
@@ -143,23 +143,80 @@ for (const lang of LANGS) {
   });
 }
 
-test("the language switch changes the text and <html lang>, keeping the figures' state", async ({
+test("the language switch goes to the other page, keeping every figure's state and the reader's place", async ({
   page,
   problems,
 }) => {
-  await page.goto("./?lang=en");
-  const figure = page.locator('[data-scene="product"]');
-  await figure.scrollIntoViewIfNeeded();
-  await expect(figure).toHaveAttribute("data-mounted", "true");
-  const field = figure.locator('input[type="text"]').first();
-  await field.fill("[3, 1i + 0j + 0k]");
-  await page.locator('a[hreflang="pl"]').first().click();
+  await page.goto("./en/");
+  // Two figures changed: the address holds only the later one; the switch takes both along.
+  const product = page.locator('[data-scene="product"]');
+  await product.scrollIntoViewIfNeeded();
+  await expect(product).toHaveAttribute("data-mounted", "true");
+  await product.locator('input[type="text"]').first().fill("[3, 1i + 0j + 0k]");
+  const rotation = page.locator('[data-scene="rotation"]');
+  await rotation.scrollIntoViewIfNeeded();
+  await expect(rotation).toHaveAttribute("data-mounted", "true");
+  const slider = rotation.locator('input[type="range"]').first();
+  await slider.focus();
+  for (let n = 0; n < 4; n++) await slider.press("ArrowRight");
+  const angle = await slider.inputValue();
+  await expect(page).toHaveURL(/scene=rotation/);
+  // Reading 40% of the way into the section on the norm: the place is that section, the
+  // block of it (paragraph, formula, figure) at the foot of the header, and how far into it.
+  const readingAt = () =>
+    page.evaluate(() => {
+      const line = document.querySelector(".lesson-header")?.getBoundingClientRect().bottom ?? 0;
+      const above = (elements: Iterable<Element>) =>
+        [...elements]
+          .filter((e) => e.getBoundingClientRect().height > 0 && e.getBoundingClientRect().top <= line + 1)
+          .at(-1) as HTMLElement;
+      const section = above(document.querySelectorAll("section[id]"));
+      const block = above(section.children);
+      const box = block.getBoundingClientRect();
+      return {
+        id: section.id,
+        block: [...section.children].indexOf(block),
+        depth: (line - box.top) / box.height,
+      };
+    });
+  // Once the exercises have mounted (all at once), so the page no longer grows around the place.
+  await expect(page.locator('[data-exercise="norm"]')).toHaveAttribute("data-seed", /\d+/);
+  await page.evaluate(() => {
+    const section = document.getElementById("norm") as HTMLElement;
+    section.scrollIntoView({ behavior: "instant" });
+    window.scrollBy({ top: section.getBoundingClientRect().height * 0.4, behavior: "instant" });
+  });
+  const before = await readingAt();
+  expect(before.id).toBe("norm");
+
+  // Clicked where it is, at the top of the window (Playwright's own click would first scroll
+  // the page to where the header sits in the flow).
+  const box = await page.locator('.lesson-header a[hreflang="pl"]').boundingBox();
+  expect(box?.y).toBeGreaterThanOrEqual(0);
+  await page.mouse.click((box?.x ?? 0) + (box?.width ?? 0) / 2, (box?.y ?? 0) + (box?.height ?? 0) / 2);
+  await expect(page).toHaveURL(/\/pl\/\?scene=rotation&.*#norm$/);
   await expect(page.locator("html")).toHaveAttribute("lang", "pl");
-  await expect(page).toHaveURL(/lang=pl/);
+  await expect(page.locator("h1")).toHaveText("Kwaterniony i obroty w 3D");
+  // Held there while the figures and exercises above grow into their mounted height.
+  await expect(page.locator('[data-exercise="norm"]')).toHaveAttribute("data-seed", /\d+/);
+  await expect.poll(async () => (await readingAt()).id).toBe("norm");
+  await page.waitForTimeout(1000);
+  const after = await readingAt();
+  expect(after.id).toBe("norm");
+  expect(after.block).toBe(before.block);
+  expect(Math.abs(after.depth - before.depth)).toBeLessThan(0.1);
+
   const again = page.locator('[data-scene="product"]');
   await again.scrollIntoViewIfNeeded();
   await expect(again).toHaveAttribute("data-mounted", "true");
   await expect(again.locator('input[type="text"]').first()).toHaveValue("[3, i + 0j + 0k]");
+  const turned = page.locator('[data-scene="rotation"]');
+  await turned.scrollIntoViewIfNeeded();
+  await expect(turned).toHaveAttribute("data-mounted", "true");
+  await expect(turned.locator('input[type="range"]').first()).toHaveValue(angle);
+  // The choice is remembered: the site's root now sends this reader to the Polish page.
+  await page.goto("./");
+  await expect(page).toHaveURL(/\/pl\/$/);
   expect(problems.list).toEqual([]);
 });
 
@@ -170,7 +227,7 @@ test("a link in Contents lands on its section, though figures and exercises grow
   test.setTimeout(120_000);
   // Smooth scrolling allowed: the reader's default, and the case that went wrong.
   await page.emulateMedia({ reducedMotion: "no-preference" });
-  await page.goto("./?lang=en");
+  await page.goto("./en/");
   for (const id of ["rotation", "slerp"]) {
     await page.locator(`.lesson-toc a[href="#${id}"]`).click();
     // Until the page has stopped growing and scrolling: what was passed has mounted by then.
@@ -181,9 +238,16 @@ test("a link in Contents lands on its section, though figures and exercises grow
       if (now === last) break;
       last = now;
     }
-    const top = await page.locator(`#${id}`).evaluate((section) => section.getBoundingClientRect().top);
-    expect(top, `#${id} from the top of the window`).toBeGreaterThanOrEqual(0);
-    expect(top, `#${id} from the top of the window`).toBeLessThan(40);
+    // Just under the header, which stays at the top of the window and must not cover it.
+    const top = await page
+      .locator(`#${id}`)
+      .evaluate(
+        (section) =>
+          section.getBoundingClientRect().top -
+          (document.querySelector(".lesson-header")?.getBoundingClientRect().bottom ?? 0),
+      );
+    expect(top, `#${id} from the foot of the header`).toBeGreaterThanOrEqual(0);
+    expect(top, `#${id} from the foot of the header`).toBeLessThan(40);
   }
   expect(problems.list).toEqual([]);
 });
@@ -192,7 +256,7 @@ test("Tab from the top of the lesson reaches every figure, in the page's order",
   page,
   problems,
 }) => {
-  await page.goto("./?lang=pl");
+  await page.goto("./pl/");
   const order = await page
     .locator("#lesson [data-scene]")
     .evaluateAll((elements) => elements.map((element) => (element as HTMLElement).dataset.scene));

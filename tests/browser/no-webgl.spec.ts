@@ -10,7 +10,7 @@ for (const lang of ["pl", "en"] as const) {
     page,
     problems,
   }) => {
-    await page.goto(`./?lang=${lang}`);
+    await page.goto(`./${lang}/`);
     expect(await page.evaluate(() => !!document.createElement("canvas").getContext("webgl2"))).toBe(false);
     await expect(page.locator(".katex").first()).toBeVisible();
     for (const id of SCENE_IDS) {

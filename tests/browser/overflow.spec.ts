@@ -13,7 +13,7 @@ for (const width of [360, 1280]) {
     }) => {
       await page.setViewportSize({ width, height: 900 });
       await page.emulateMedia({ reducedMotion: "reduce" });
-      await page.goto(`./?lang=${lang}`);
+      await page.goto(`./${lang}/`);
       // Every figure and exercise mounted, as a reader scrolling down meets them.
       for (const figure of await page.locator("#lesson [data-scene]").all()) {
         await figure.scrollIntoViewIfNeeded();

@@ -21,17 +21,14 @@ test("the built site works from a sub-path, every request staying under it", asy
     url.pathname = url.pathname.slice(prefix.length);
     return route.continue({ url: url.toString() });
   });
-  await page.goto(`${origin}${prefix}/index.html?lang=en`);
+  await page.goto(`${origin}${prefix}/en/`);
   const figure = page.locator('[data-scene="rotation"]');
   await figure.scrollIntoViewIfNeeded();
   await expect(figure).toHaveAttribute("data-mounted", "true");
   await expect(figure.locator("canvas")).toBeVisible();
   await page.goto(`${origin}${prefix}/embed.html?scene=product&lang=pl`);
   await expect(page.locator('[data-scene="product"]')).toHaveAttribute("data-mounted", "true");
-  await expect(page.locator("#embed-lesson-link")).toHaveAttribute(
-    "href",
-    new RegExp(`${prefix}/index\\.html`),
-  );
+  await expect(page.locator("#embed-lesson-link")).toHaveAttribute("href", new RegExp(`${prefix}/pl/$`));
   expect(outside, "requests outside the sub-path").toEqual([]);
   expect(problems.list).toEqual([]);
 });

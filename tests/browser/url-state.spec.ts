@@ -5,7 +5,7 @@ test("changing a figure writes its state into the address without adding history
   page,
   problems,
 }) => {
-  await page.goto("./?lang=en");
+  await page.goto("./en/");
   const historyBefore = await page.evaluate(() => history.length);
   const figure = page.locator('[data-scene="rotation"]');
   await figure.scrollIntoViewIfNeeded();
@@ -29,7 +29,7 @@ test("a bad parameter in a lesson link is reported beside its figure in the page
   page,
   problems,
 }) => {
-  await page.goto("./?lang=pl&scene=product&a=[1,2i&b=[0,0]#scene-product");
+  await page.goto("./pl/?scene=product&a=[1,2i&b=[0,0]#scene-product");
   const figure = page.locator('[data-scene="product"]');
   await expect(figure).toHaveAttribute("data-mounted", "true");
   await expect(page.locator('[role="alert"]').filter({ hasText: "Parametr" })).toBeVisible();
@@ -43,14 +43,14 @@ test("the figure's Link and Embed code buttons copy the figure in its current st
   problems,
 }) => {
   await context.grantPermissions(["clipboard-read", "clipboard-write"], { origin: baseURL });
-  await page.goto("./?lang=en&scene=rotation&angle=45#scene-rotation");
+  await page.goto("./en/?scene=rotation&angle=45#scene-rotation");
   const figure = page.locator('[data-scene="rotation"]');
   await expect(figure).toHaveAttribute("data-mounted", "true");
   const tools = page.locator("figure:has([data-scene='rotation']) .share-tools");
   await tools.getByRole("button", { name: "Link to this view" }).click();
   await expect(tools.locator('[role="status"]')).toHaveText("Copied to the clipboard.");
   const link = await page.evaluate(() => navigator.clipboard.readText());
-  expect(link).toMatch(/index\.html\?scene=rotation&.*angle=45.*#scene-rotation$/);
+  expect(link).toMatch(/\/en\/\?scene=rotation&.*angle=45.*#scene-rotation$/);
   await tools.getByRole("button", { name: "Embed code (iframe)" }).click();
   await expect
     .poll(() => page.evaluate(() => navigator.clipboard.readText()))

@@ -534,8 +534,8 @@ describe("progress", () => {
 });
 
 describe("new problem", () => {
-  it("shows the next seed's problem and writes it into the address, keeping lang", () => {
-    history.replaceState(null, "", "/?lang=pl&scene=units&a=i#scene-units");
+  it("shows the next seed's problem and writes it into the address, keeping the page", () => {
+    history.replaceState(null, "", "/pl/?scene=units&a=i#scene-units");
     const before = history.length;
     const root = page(["inverse"]);
     mount(root, "pl", location.search);
@@ -549,8 +549,8 @@ describe("new problem", () => {
       JSON.parse(JSON.stringify(generateProblem("inverse", 102).data)),
     );
     const params = new URLSearchParams(location.search);
-    expect([...params.keys()].sort()).toEqual(["exercise", "lang", "seed"]);
-    expect(params.get("lang")).toBe("pl");
+    expect([...params.keys()].sort()).toEqual(["exercise", "seed"]);
+    expect(location.pathname).toBe("/pl/");
     expect(params.get("exercise")).toBe("inverse");
     expect(params.get("seed")).toBe("102");
     expect(location.hash).toBe("");

@@ -5,12 +5,18 @@
  */
 import { Window } from "happy-dom";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { generateProblem, KIND_IDS } from "../../src/exercises/kinds";
+import { TEXT as EXERCISE_TEXT } from "../../src/exercises/text";
 import type { Lang } from "../../src/i18n/lang";
 import {
+  FIRST_SEED,
   figureNeedsWebGLText,
+  LANGUAGE_PAGE,
   LESSON_MAIN_ID,
   lessonDescription,
   lessonTitle,
+  ROOT_COPY,
+  renderLessonHead,
   renderLessonHtml,
 } from "../../src/lesson/render";
 import { SECTION_IDS, SECTIONS, sectionOfScene } from "../../src/lesson/sections";
@@ -129,7 +135,8 @@ describe("renderLessonHtml", () => {
     "switches language with links marked by hreflang and aria-current (%s)",
     (lang) => {
       const links = [...parse(lang).querySelectorAll(".lesson-lang a")];
-      expect(links.map((a) => a.getAttribute("href"))).toEqual(["?lang=pl", "?lang=en"]);
+      // Each language is its own page, a folder below the site's root.
+      expect(links.map((a) => a.getAttribute("href"))).toEqual(["../pl/", "../en/"]);
       expect(links.map((a) => a.getAttribute("hreflang"))).toEqual(["pl", "en"]);
       expect(links.map((a) => a.getAttribute("lang"))).toEqual(["pl", "en"]);
       expect(links.map((a) => a.getAttribute("aria-current"))).toEqual(
@@ -170,5 +177,71 @@ describe("renderLessonHtml", () => {
     expect(lessonDescription("en").length).toBeGreaterThan(50);
     expect(figureNeedsWebGLText("pl")).toContain("WebGL");
     expect(figureNeedsWebGLText("en")).toContain("WebGL");
+  });
+
+  it.each(["pl", "en"] as const)(
+    "shows each exercise's first problem as text, before any script (%s)",
+    (lang) => {
+      const root = parse(lang);
+      const slots = [...root.querySelectorAll<HTMLElement>("[data-exercise]")];
+      expect(slots.map((slot) => slot.dataset.exercise).sort()).toEqual([...KIND_IDS].sort());
+      for (const slot of slots) {
+        const problem = generateProblem(slot.dataset.exercise as (typeof KIND_IDS)[number], FIRST_SEED);
+        expect(slot.querySelector("h3")?.textContent).toContain(EXERCISE_TEXT[lang].exercise);
+        const statement = slot.querySelector(".exercise-statement") as HTMLElement;
+        // The statement's words, and a formula for each formula of the problem's statement.
+        const blocks = problem.statement(lang);
+        const formulas = blocks.flatMap((block) =>
+          "math" in block
+            ? [block.math]
+            : block.p.flatMap((piece) => (typeof piece === "string" ? [] : [piece.tex])),
+        );
+        expect(statement.querySelectorAll("math").length).toBe(formulas.length);
+        const words = blocks.flatMap((block) =>
+          "p" in block ? block.p.flatMap((piece) => (typeof piece === "string" ? [piece] : [])) : [],
+        );
+        const read = (node: Element | null): string => (node?.textContent ?? "").replace(/\u00a0/g, " ");
+        for (const word of words) expect(read(statement)).toContain(word.trim());
+        expect(read(slot.querySelector("noscript"))).toContain(EXERCISE_TEXT[lang].needsScript);
+      }
+    },
+  );
+
+  it.each(["pl", "en"] as const)(
+    "names itself as canonical and the other language as its alternate (%s)",
+    (lang) => {
+      const page = new URL(`https://example.org/course/${lang}/`);
+      const head = window.document.createElement("head") as unknown as HTMLElement;
+      head.innerHTML = renderLessonHead(lang, LANGUAGE_PAGE);
+      const resolve = (selector: string): string | undefined => {
+        const href = head.querySelector(selector)?.getAttribute("href");
+        return href === null || href === undefined ? undefined : new URL(href, page).toString();
+      };
+      expect(head.querySelector("title")?.textContent).toBe(lessonTitle(lang));
+      expect(resolve('link[rel="canonical"]')).toBe(page.toString());
+      expect(resolve('link[hreflang="pl"]')).toBe("https://example.org/course/pl/");
+      expect(resolve('link[hreflang="en"]')).toBe("https://example.org/course/en/");
+      expect(resolve('link[hreflang="x-default"]')).toBe("https://example.org/course/");
+    },
+  );
+
+  it("the root's copy, for readers without JavaScript, points to the Polish page as canonical", () => {
+    const root = new URL("https://example.org/course/");
+    const head = window.document.createElement("head") as unknown as HTMLElement;
+    head.innerHTML = renderLessonHead("pl", ROOT_COPY);
+    const href = (selector: string) =>
+      new URL(head.querySelector(selector)?.getAttribute("href") ?? "", root).toString();
+    expect(href('link[rel="canonical"]')).toBe("https://example.org/course/pl/");
+    expect(href('link[hreflang="en"]')).toBe("https://example.org/course/en/");
+    expect(href('link[hreflang="x-default"]')).toBe(root.toString());
+    // The copy itself lies inside <noscript>, which cannot hold another.
+    const copy = renderLessonHtml("pl", ROOT_COPY);
+    expect(copy).not.toContain("<noscript");
+    const body = window.document.createElement("div") as unknown as HTMLElement;
+    body.innerHTML = copy;
+    expect([...body.querySelectorAll(".lesson-lang a")].map((a) => a.getAttribute("href"))).toEqual([
+      "pl/",
+      "en/",
+    ]);
   });
 });

@@ -1,0 +1,21 @@
+/**
+ * The site's root address: sends the reader on to a language's page (`pl/` or `en/`), chosen
+ * by chooseLang, with the address's parameters and fragment, so old links keep working.
+ * Readers without JavaScript stay, and read the Polish lesson the root holds in <noscript>;
+ * the stylesheets are imported here so that copy is styled.
+ */
+import "katex/dist/katex.min.css";
+import "./styles/base.css";
+import "./styles/lesson.css";
+import { CHOSEN_LANG_KEY, chooseLang, languagePageUrl } from "./i18n/lang";
+
+function storedChoice(): string | null {
+  try {
+    return localStorage.getItem(CHOSEN_LANG_KEY);
+  } catch {
+    return null; // storage refused (a sandboxed frame): the browser's preference decides
+  }
+}
+
+const lang = chooseLang(location.search, storedChoice(), navigator.languages);
+location.replace(languagePageUrl(location.href, `${lang}/`));
