@@ -18,6 +18,7 @@ import { loadModule } from "./load-module.ts";
 
 type Renderer = typeof import("../src/lesson/render");
 type Langs = typeof import("../src/i18n/lang");
+type Tex = typeof import("../src/ui/tex");
 
 const HEAD = "<!--lesson-head-->";
 const BODY = "<!--lesson-->";
@@ -29,21 +30,6 @@ const CSP =
 
 const load = <T>(file: string): Promise<T> => loadModule<T>(resolve(SOURCE, file));
 
-/**
- * KaTeX keeps each formula's TeX source in its MathML as an <annotation>: a second copy of
- * every formula that no reader sees (screen readers read the MathML itself), a tenth of the
- * page's compressed size. The pages leave it out, and with it the <semantics> wrapper that
- * paired the two, and the MathML namespace, which HTML does not need.
- */
-export function compactMath(html: string): string {
-  return html
-    .replace(
-      /<semantics>(.*?)<annotation encoding="application\/x-tex">[^<]*<\/annotation><\/semantics>/gs,
-      "$1",
-    )
-    .replaceAll(' xmlns="http://www.w3.org/1998/Math/MathML"', "");
-}
-
 export function lessonPages(): Plugin {
   return {
     name: "kwaterniony:lesson-pages",
@@ -51,13 +37,18 @@ export function lessonPages(): Plugin {
       order: "pre",
       async handler(html, context) {
         if (!html.includes(BODY)) return html;
-        const [render, { isLang }] = await Promise.all([
+        const [render, { isLang, LANGS, lessonFolder }, { compactMath }] = await Promise.all([
           load<Renderer>("lesson/render.ts"),
           load<Langs>("i18n/lang.ts"),
+          load<Tex>("ui/tex.ts"),
         ]);
         const lang = /<html lang="([a-z]+)"/.exec(html)?.[1];
         if (!isLang(lang)) throw new Error(`${context.path}: <html lang> names no language of the lesson`);
-        const atRoot = !/\/(pl|en)\/(index\.html)?$/.test(context.path);
+        const atRoot = !LANGS.some((page) =>
+          [`/${lessonFolder(page)}`, `/${lessonFolder(page)}index.html`].some((end) =>
+            context.path.endsWith(end),
+          ),
+        );
         const place = atRoot ? render.ROOT_COPY : render.LANGUAGE_PAGE;
         const head = [
           `<meta charset="utf-8" />`,

@@ -7,7 +7,7 @@
 import "katex/dist/katex.min.css";
 import "./styles/base.css";
 import "./styles/lesson.css";
-import { CHOSEN_LANG_KEY, chooseLang, languagePageUrl } from "./i18n/lang";
+import { CHOSEN_LANG_KEY, chooseLang, languagePageUrl, lessonFolder } from "./i18n/lang";
 
 function storedChoice(): string | null {
   try {
@@ -18,4 +18,4 @@ function storedChoice(): string | null {
 }
 
 const lang = chooseLang(location.search, storedChoice(), navigator.languages);
-location.replace(languagePageUrl(location.href, `${lang}/`));
+location.replace(languagePageUrl(location.href, lessonFolder(lang)));

@@ -15,18 +15,27 @@
 import "katex/dist/katex.min.css";
 import "./styles/base.css";
 import "./styles/lesson.css";
-import "./ui/controls.css";
 import { mountExercisesWhenNear } from "./exercises/lazy";
-import { isLang, type Lang, languagePageUrl } from "./i18n/lang";
+import { isLang, type Lang, languagePageUrl, lessonFolder } from "./i18n/lang";
 import { keepPlace } from "./page/keep-place";
-import { addFigureTools, exerciseTools } from "./page/share-tools";
 import { followSwitch, restorePlace, takeCarried } from "./page/switch";
 import { type MountedScenes, mountScenes } from "./scenes/mount";
 import { isSceneId, type SceneId } from "./scenes/registry";
 import { markScrollable } from "./ui/dom";
 
 const root = document.getElementById("lesson") as HTMLElement;
-const lang: Lang = document.documentElement.lang === "pl" ? "pl" : "en";
+const pageLang = document.documentElement.lang;
+const lang: Lang = isLang(pageLang) ? pageLang : "en";
+
+/** The element the address's #fragment names; none for a fragment that is not a valid id. */
+function fragmentTarget(): HTMLElement | null {
+  if (location.hash.length <= 1) return null;
+  try {
+    return document.getElementById(decodeURIComponent(location.hash.slice(1)));
+  } catch {
+    return null; // "#%": not an id of this page
+  }
+}
 
 /**
  * The address for "this figure in this state", replacing the current history entry. The URL
@@ -79,12 +88,27 @@ async function start(): Promise<void> {
   const params = new URLSearchParams(location.search);
   const asked = params.get("lang");
   if (isLang(asked) && asked !== lang) {
-    location.replace(languagePageUrl(location.href, `../${asked}/`));
+    location.replace(languagePageUrl(location.href, `../${lessonFolder(asked)}`));
     return;
   }
   if (asked !== null) history.replaceState(null, "", languagePageUrl(location.href, "./"));
 
   const carried = takeCarried(lang);
+  // A #fragment, from the address or from a link in the page, stays in place while the
+  // figures and exercises above it grow into their mounted height; from the start, so that
+  // the reader's own scrolling (while a linked figure's parameters load) stops it.
+  const holdFragment = (first: boolean): void => {
+    const target = fragmentTarget();
+    if (!target) return;
+    const align = (): void => {
+      if (!(first && carried && restorePlace(target, carried)))
+        target.scrollIntoView({ behavior: "instant" });
+    };
+    keepPlace(root, align, first);
+  };
+  holdFragment(true);
+  window.addEventListener("hashchange", () => holdFragment(false));
+
   const states = new Map<SceneId, object>(carried?.states);
   const linked = params.get("scene");
   let errors: string[] = [];
@@ -103,15 +127,19 @@ async function start(): Promise<void> {
     initialState: (id) => states.get(id),
     onStateChange: (id, state) => rememberState(id, state),
   });
+  // The share buttons are not needed for the first text: they arrive just after it.
+  const shareTools = import("./page/share-tools");
   const exercises = mountExercisesWhenNear(root, lang, params, {
     ...(carried ? { seeds: carried.seeds } : {}),
-    tools: exerciseTools(lang),
+    tools: () => shareTools.then(({ exerciseTools }) => exerciseTools(lang)),
   });
-  for (const figure of root.querySelectorAll<HTMLElement>("[data-scene]")) {
-    const id = figure.dataset.scene;
-    if (isSceneId(id))
-      addFigureTools(figure, id, lang, () => mounted?.instance(id)?.getState() ?? states.get(id));
-  }
+  void shareTools.then(({ addFigureTools }) => {
+    for (const figure of root.querySelectorAll<HTMLElement>("[data-scene]")) {
+      const id = figure.dataset.scene;
+      if (isSceneId(id))
+        addFigureTools(figure, id, lang, () => mounted?.instance(id)?.getState() ?? states.get(id));
+    }
+  });
   if (isSceneId(linked)) showParamErrors(linked, errors);
   followSwitch(root, lang, {
     states: () => {
@@ -125,20 +153,6 @@ async function start(): Promise<void> {
     },
     seeds: () => exercises.seeds(),
   });
-  // A #fragment, from the address or from a link in the page, stays in place while the
-  // figures and exercises above it grow into their mounted height.
-  const holdFragment = (first: boolean): void => {
-    const target =
-      location.hash.length > 1 && document.getElementById(decodeURIComponent(location.hash.slice(1)));
-    if (!target) return;
-    const align = (): void => {
-      if (!(first && carried && restorePlace(target, carried)))
-        target.scrollIntoView({ behavior: "instant" });
-    };
-    keepPlace(root, align, first);
-  };
-  holdFragment(true);
-  window.addEventListener("hashchange", () => holdFragment(false));
 }
 
 void start();

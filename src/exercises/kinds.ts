@@ -10,7 +10,7 @@
  * tests/lesson/placement.test.ts prints the whole map: each row of the lecture, the sections
  * that teach it, the figures that show it and the kinds that practise it.
  */
-import type { Bilingual } from "../i18n/lang";
+import type { Bilingual, Lang } from "../i18n/lang";
 import {
   product,
   productMatrix,
@@ -31,6 +31,7 @@ import {
 import { conjugate, inverse, normalise, normKind, pureOrUnit, pureSplit } from "./kinds/properties";
 import { composition, inverseRotation, matrixEntry, rotateVector, rotationQ } from "./kinds/rotations";
 import { Random } from "./random";
+import { TEXT } from "./text";
 import type { ProblemContent } from "./types";
 
 /** In the lecture's order: by the latest row each kind needs, the simpler kind first. */
@@ -84,6 +85,17 @@ export function kindInfo(id: KindId): KindInfo {
 export interface Problem extends ProblemContent {
   readonly kind: KindId;
   readonly seed: number;
+}
+
+/**
+ * The problem a lesson page prints for each kind (`data-first-seed`), readable before any
+ * script and kept when the exercise mounts, unless something names another.
+ */
+export const FIRST_SEED = 1;
+
+/** "Exercise: The norm", the heading of an exercise in the page's language. */
+export function exerciseHeading(kind: KindId, lang: Lang): string {
+  return `${TEXT[lang].exercise}: ${kindInfo(kind).title[lang]}`;
 }
 
 /** The problem of `kind` for `seed`: the same seed always gives the same problem. */

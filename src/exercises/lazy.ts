@@ -23,11 +23,16 @@ export interface LazyExercises {
   dispose(): void;
 }
 
+/** MountExercisesOptions, with the tools under each exercise loaded along with the exercises. */
+export interface LazyExerciseOptions extends Omit<MountExercisesOptions, "tools"> {
+  readonly tools?: () => Promise<MountExercisesOptions["tools"]>;
+}
+
 export function mountExercisesWhenNear(
   root: ParentNode,
   lang: Lang,
   params: URLSearchParams,
-  options: MountExercisesOptions = {},
+  { tools, ...options }: LazyExerciseOptions = {},
 ): LazyExercises {
   const placeholders = [
     ...root.querySelectorAll<HTMLElement>(
@@ -45,9 +50,9 @@ export function mountExercisesWhenNear(
   const load = (): void => {
     observer?.disconnect();
     observer = undefined;
-    import("./mount")
-      .then(({ mountExercises }) => {
-        if (!disposed) mounted = mountExercises(root, lang, params, options);
+    Promise.all([import("./mount"), tools?.()])
+      .then(([{ mountExercises }, withTools]) => {
+        if (!disposed) mounted = mountExercises(root, lang, params, { ...options, tools: withTools });
       })
       .catch(() => {
         // A chunk that did not arrive (offline, a deploy in between): say so where the

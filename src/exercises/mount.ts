@@ -21,10 +21,10 @@ import type { SolutionRule } from "../url/exercise-params";
 import { describeReadProblem } from "./answer";
 import { type CheckCounter, openCheckCounter } from "./attempts";
 import { type CheckOutcome, checkAnswers, type PartAnswer, type PartVerdict } from "./check";
-import { generateProblem, isKindId, KIND_IDS, type KindId, kindInfo, type Problem } from "./kinds";
+import { exerciseHeading, generateProblem, isKindId, KIND_IDS, type KindId, type Problem } from "./kinds";
 import { textList, textQuat, writerLike } from "./notation";
 import { availableStorage, openProgress, type Progress } from "./progress";
-import { freshSeed, parseSeed } from "./random";
+import { freshSeed, isSeed, parseSeed } from "./random";
 import { inlineMath, renderBlocks } from "./render";
 import { type ExerciseText, TEXT } from "./text";
 import type { PartSpec } from "./types";
@@ -122,8 +122,15 @@ export function mountExercises(
     const linked = kind === linkedKind && !widgets.has(kind);
     const linkedSeed = linked ? parseSeed(linkedSeedText) : undefined;
     const first = !widgets.has(kind);
+    // The problem the page already shows as text (data-first-seed, src/lesson/render.ts) is
+    // kept, unless the address, the other language's page or the kept work names another.
+    const outside = options.seeds?.get(kind);
+    const printed = first ? parseSeed(container.dataset.firstSeed) : undefined;
     const seed =
-      linkedSeed ?? (first ? (options.seeds?.get(kind) ?? work?.get(kind)?.seed) : undefined) ?? newSeed();
+      linkedSeed ??
+      (first ? ((isSeed(outside) ? outside : undefined) ?? work?.get(kind)?.seed) : undefined) ??
+      printed ??
+      newSeed();
     const showsProgress = !options.rules && sectionOf(placeholders[n + 1]) !== sectionOf(container);
     const widget = createWidget(
       container,
@@ -229,10 +236,9 @@ function createWidget(
   showsProgress: boolean,
 ): Widget {
   const { lang, text, progress, rules, counter } = context;
-  const info = kindInfo(kind);
   const section = sectionOfPlaceholder(container);
   const titleId = uniqueId("exercise-title");
-  const title = el("h3", { class: "exercise-title", id: titleId }, `${text.exercise}: ${info.title[lang]}`);
+  const title = el("h3", { class: "exercise-title", id: titleId }, exerciseHeading(kind, lang));
   const notes = el("div", { class: "exercise-notes" });
   const statement = el("div", { class: "exercise-statement" });
   const partsBox = el("div", { class: "exercise-parts" });

@@ -105,8 +105,8 @@ export function availableStorage(): Storage | null {
 }
 
 /**
- * Where the counts live when storage is not available: one copy per page, so switching the
- * language (which mounts the exercises again) keeps them for as long as the page is open.
+ * Where the counts live when storage is not available: one copy per page, for as long as the
+ * page is open (the other language is another page, which starts afresh).
  */
 let memory: Saved = empty();
 

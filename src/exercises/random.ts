@@ -84,6 +84,11 @@ export function parseSeed(text: string | null | undefined): number | undefined {
   return seed <= MAX_SEED ? seed : undefined;
 }
 
+/** A seed as the generators take it: a whole number in [0, MAX_SEED]. */
+export function isSeed(value: unknown): value is number {
+  return Number.isInteger(value) && (value as number) >= 0 && (value as number) <= MAX_SEED;
+}
+
 /**
  * A new seed for "new problem". Short (at most six digits) so the address stays readable.
  * This is the one place where real randomness is wanted: crypto when the browser has it.

@@ -27,3 +27,23 @@ export function renderBlocks(blocks: readonly Block[]): HTMLElement[] {
     return box;
   });
 }
+
+/**
+ * The same blocks as HTML text, for a page built before any script runs; `tex` writes each
+ * formula (the lesson's pages print MathML, which the browser typesets by itself).
+ */
+export function blocksHtml(
+  blocks: readonly Block[],
+  tex: (tex: string, display: boolean) => string,
+  escapeText: (text: string) => string,
+): string {
+  const inline = (pieces: readonly Inline[]): string =>
+    pieces.map((piece) => (typeof piece === "string" ? escapeText(piece) : tex(piece.tex, false))).join("");
+  return blocks
+    .map((block) =>
+      "p" in block
+        ? `<p>${inline(block.p)}</p>`
+        : `<div class="exercise-math">${tex(block.math, true)}</div>`,
+    )
+    .join("");
+}

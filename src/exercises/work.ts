@@ -6,10 +6,10 @@
  *
  * In localStorage under one key, as the progress is; untrusted when read back (anything of
  * the wrong shape is dropped), and kept in memory for the page when storage is not available
- * (private mode, a sandboxed frame), so a language switch still keeps it.
+ * (private mode, a sandboxed frame), for as long as the page is open.
  */
 import { availableStorage } from "./progress";
-import { MAX_SEED } from "./random";
+import { isSeed } from "./random";
 
 export const WORK_KEY = "kwaterniony:work";
 /** Longer text than any answer needs is not kept. */
@@ -35,7 +35,7 @@ let memory: Record<string, SavedWork> = {};
 function isWork(value: unknown): value is SavedWork {
   if (typeof value !== "object" || value === null) return false;
   const { seed, answers, checked } = value as Record<string, unknown>;
-  if (!Number.isInteger(seed) || (seed as number) < 0 || (seed as number) > MAX_SEED) return false;
+  if (!isSeed(seed)) return false;
   if (typeof checked !== "boolean" || typeof answers !== "object" || answers === null) return false;
   return Object.entries(answers).every(
     ([part, text]) => /^[a-z0-9-]{1,30}$/.test(part) && typeof text === "string" && text.length <= MAX_ANSWER,

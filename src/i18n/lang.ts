@@ -17,6 +17,14 @@ export function detectLang(search: string, languages: readonly string[]): Lang {
   return first === "pl" || first.startsWith("pl-") ? "pl" : "en";
 }
 
+/**
+ * The folder of a language's lesson page below the site's root (`pl/`, `en/`). The pages,
+ * the links to them and the root's choice all name it through this.
+ */
+export function lessonFolder(lang: Lang): string {
+  return `${lang}/`;
+}
+
 /** Where the language switch remembers the reader's choice, for the site's root address. */
 export const CHOSEN_LANG_KEY = "kwaterniony:lang";
 

@@ -12,11 +12,11 @@
  * JavaScript: src/choose-language.ts).
  */
 
-import { generateProblem, isKindId, kindInfo } from "../exercises/kinds";
+import { exerciseHeading, FIRST_SEED, generateProblem, isKindId } from "../exercises/kinds";
+import { blocksHtml } from "../exercises/render";
 import { TEXT as EXERCISE_TEXT } from "../exercises/text";
-import type { Block as ExerciseBlock, Inline } from "../exercises/types";
 import type { Bilingual, Lang } from "../i18n/lang";
-import { LANGS } from "../i18n/lang";
+import { LANGS, lessonFolder } from "../i18n/lang";
 import type { SceneId } from "../scenes/registry";
 import { texToHtml, texToMathml } from "../ui/tex";
 import { escapeHtml, inlineToHtml, typeset } from "./inline";
@@ -60,14 +60,6 @@ export const LANGUAGE_PAGE: LessonPlace = { root: "../", insideNoscript: false }
 /** The copy at the site's root, for readers without JavaScript. */
 export const ROOT_COPY: LessonPlace = { root: "", insideNoscript: true };
 
-/** The folder of a language's page, relative to the site's root. */
-export function lessonFolder(lang: Lang): string {
-  return `${lang}/`;
-}
-
-/** The seed of the problem each exercise shows as text before its code arrives (or without it). */
-export const FIRST_SEED = 1;
-
 /**
  * The tags of the page's <head> that depend on the language: title, description, the
  * canonical address and the alternates in each language (x-default: the site's root, which
@@ -110,27 +102,6 @@ export function renderLessonHtml(lang: Lang, place: LessonPlace = LANGUAGE_PAGE)
   ].join("\n");
 }
 
-function inlineExerciseHtml(pieces: readonly Inline[]): string {
-  return pieces
-    .map((piece) => (typeof piece === "string" ? escapeHtml(piece) : texToMathml(piece.tex)))
-    .join("");
-}
-
-/**
- * A problem's statement as HTML: the blocks the exercises render as DOM (render.ts), with
- * MathML formulas, which the browser typesets: the exercise replaces them with KaTeX's when
- * it mounts, so the page does not carry both.
- */
-function exerciseBlocksHtml(blocks: readonly ExerciseBlock[]): string {
-  return blocks
-    .map((block) =>
-      "p" in block
-        ? `<p>${inlineExerciseHtml(block.p)}</p>`
-        : `<div class="exercise-math">${texToMathml(block.math, true)}</div>`,
-    )
-    .join("");
-}
-
 /** The pieces of the page in one language. */
 class PageWriter {
   readonly text: LessonText;
@@ -140,6 +111,17 @@ class PageWriter {
     readonly place: LessonPlace,
   ) {
     this.text = LESSON_TEXT[lang];
+  }
+
+  /**
+   * What stands in a figure's place until it mounts (which replaces it): that it is on its
+   * way, or with JavaScript off that it needs it.
+   */
+  standIn(): string {
+    const { chrome } = this.text;
+    const needs = `<p class="lesson-figure-note">${this.plain(chrome.figureNeedsScript)}</p>`;
+    if (this.place.insideNoscript) return needs;
+    return `<p class="lesson-figure-note lesson-figure-waiting">${this.plain(chrome.figureLoading)}</p>${this.noscript(needs)}`;
   }
 
   /** A note for readers without JavaScript: in <noscript>, unless the copy is inside one. */
@@ -224,8 +206,7 @@ class PageWriter {
     const { title, caption } = this.text.figures[scene];
     return [
       `<figure class="lesson-figure">`,
-      `<div class="figure" data-scene="${scene}" id="scene-${scene}"></div>`,
-      this.noscript(`<p class="lesson-figure-note">${this.plain(this.text.chrome.figureNeedsScript)}</p>`),
+      `<div class="figure" data-scene="${scene}" id="scene-${scene}">${this.standIn()}</div>`,
       `<figcaption><span class="lesson-figure-title">${this.inline(title)}</span> ${this.inline(caption)}</figcaption>`,
       `</figure>`,
     ].join("\n");
@@ -239,14 +220,14 @@ class PageWriter {
     if (section.exercises.length === 0) return "";
     const slots = section.exercises.map((kind) => {
       if (!isKindId(kind)) throw new Error(`The lesson places an unknown exercise kind: ${kind}`);
-      const problem = generateProblem(kind, FIRST_SEED);
-      const words = EXERCISE_TEXT[this.lang];
-      const title = this.plain(`${words.exercise}: ${kindInfo(kind).title[this.lang]}`);
+      const statement = generateProblem(kind, FIRST_SEED).statement(this.lang);
       return [
-        `<div class="lesson-exercise" data-exercise="${kind}" data-section="${section.id}" id="exercise-${kind}">`,
-        `<h3 class="exercise-title">${title}</h3>`,
-        `<div class="exercise-statement">${exerciseBlocksHtml(problem.statement(this.lang))}</div>`,
-        this.noscript(`<p class="lesson-figure-note">${this.plain(words.needsScript)}</p>`),
+        `<div class="lesson-exercise" data-exercise="${kind}" data-section="${section.id}" id="exercise-${kind}" data-first-seed="${FIRST_SEED}">`,
+        `<h3 class="exercise-title">${this.plain(exerciseHeading(kind, this.lang))}</h3>`,
+        `<div class="exercise-statement">${blocksHtml(statement, texToMathml, escapeHtml)}</div>`,
+        this.noscript(
+          `<p class="lesson-figure-note">${this.plain(EXERCISE_TEXT[this.lang].needsScript)}</p>`,
+        ),
         `</div>`,
       ].join("");
     });

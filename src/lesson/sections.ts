@@ -154,7 +154,7 @@ const f = <I extends FormulaId>(id: I) => ({ kind: "formula", id }) as const;
 const figure = <S extends SceneId>(scene: S) => ({ kind: "figure", scene }) as const;
 
 interface SectionLayout {
-  /** Stable anchor (`index.html#product`), the same in both languages. */
+  /** Stable anchor (`pl/#product`, `en/#product`), the same in both languages. */
   readonly id: string;
   /** Rows of the lecture's record (docs/lecture.md) this section teaches; none beyond the lecture. */
   readonly rows: readonly number[];

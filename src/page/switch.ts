@@ -6,9 +6,8 @@
  * also remembers the choice, for the site's root address (src/choose-language.ts).
  *
  * What is taken along waits in sessionStorage for the next page, which takes it once. It is
- * read back as untrusted: the figures check states in setState, the seeds are checked here.
+ * read back as untrusted: the figures check states in setState, the exercises the seeds.
  */
-import { MAX_SEED } from "../exercises/random";
 import { CHOSEN_LANG_KEY, isLang, type Lang, languagePageUrl } from "../i18n/lang";
 import { isSceneId, type SceneId } from "../scenes/registry";
 
@@ -73,19 +72,19 @@ export function followSwitch(root: HTMLElement, lang: Lang, sources: SwitchSourc
     const place = placeInLesson(root);
     const url = new URL(languagePageUrl(location.href, link.getAttribute("href") ?? ""));
     url.hash = place.section;
+    // The problems go along below; a linked exercise in the address would be opened and
+    // scrolled to instead of the reader's place.
+    url.searchParams.delete("exercise");
+    url.searchParams.delete("seed");
+    // No storage (private mode, a sandboxed frame): the address still carries the figure
+    // changed last and the section.
     try {
       localStorage.setItem(CHOSEN_LANG_KEY, target);
-      const carried = {
-        lang: target,
-        states: [...sources.states()],
-        seeds: [...sources.seeds()],
-        ...place,
-      };
+    } catch {}
+    try {
+      const carried = { lang: target, states: [...sources.states()], seeds: [...sources.seeds()], ...place };
       sessionStorage.setItem(CARRY_KEY, JSON.stringify(carried));
-    } catch {
-      // No storage (private mode, a sandboxed frame): the address still carries the figure
-      // changed last and the section.
-    }
+    } catch {}
     location.assign(url);
   });
 }
@@ -114,10 +113,8 @@ export function takeCarried(lang: Lang): Carried | undefined {
   }
   const problemSeeds = new Map<string, number>();
   for (const entry of seeds) {
-    if (isEntry(entry) && typeof entry[0] === "string" && Number.isInteger(entry[1])) {
-      const seed = entry[1] as number;
-      if (seed >= 0 && seed <= MAX_SEED) problemSeeds.set(entry[0], seed);
-    }
+    if (isEntry(entry) && typeof entry[0] === "string" && typeof entry[1] === "number")
+      problemSeeds.set(entry[0], entry[1]);
   }
   return {
     lang,

@@ -46,6 +46,8 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
     }
     const job = loadScene(id).then((definition) => {
       if (disposed) return;
+      // The text that stood in for the figure (the lesson prints one) makes way for it.
+      element.replaceChildren();
       const instance = definition.create(element, definition.defaultState(), {
         lang: options.lang,
         onStateChange: (state: object) => options.onStateChange?.(id, state),

@@ -20,6 +20,21 @@ export function texToMathml(tex: string, display = false): string {
   return katex.renderToString(tex, { ...OPTIONS, output: "mathml", displayMode: display });
 }
 
+/**
+ * KaTeX keeps each formula's TeX source in its MathML as an <annotation>: a second copy of
+ * every formula that no reader sees (screen readers read the MathML itself), a tenth of a
+ * lesson page's compressed size. The prerendered pages leave it out, and with it the
+ * <semantics> wrapper that paired the two, and the MathML namespace, which HTML does not need.
+ */
+export function compactMath(html: string): string {
+  return html
+    .replace(
+      /<semantics>(.*?)<annotation encoding="application\/x-tex">[^<]*<\/annotation><\/semantics>/gs,
+      "$1",
+    )
+    .replaceAll(' xmlns="http://www.w3.org/1998/Math/MathML"', "");
+}
+
 /** Renders into `element`, replacing its content. Throws on invalid TeX. */
 export function renderTex(element: HTMLElement, tex: string, display = false): void {
   katex.render(tex, element, { ...OPTIONS, displayMode: display });

@@ -5,7 +5,7 @@
  * `lang=`.
  */
 import { RESIZE_SCRIPT } from "../embed/protocol";
-import type { Lang } from "../i18n/lang";
+import { type Lang, lessonFolder } from "../i18n/lang";
 import type { SceneId } from "../scenes/registry";
 import { type SceneStates, writeSceneParams } from "./scene-params";
 
@@ -33,7 +33,7 @@ export function sceneQuery(scene: SceneId, state: object | undefined, lang?: Lan
 
 /** The lesson page in `lang`. */
 export function lessonPageUrl(base: string, lang: Lang): string {
-  return new URL(`${lang}/`, base).toString();
+  return new URL(lessonFolder(lang), base).toString();
 }
 
 /** The embed page for one scene in this state. */

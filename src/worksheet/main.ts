@@ -13,7 +13,7 @@ import "./worksheet.css";
 import { KIND_IDS, type KindId, kindInfo } from "../exercises/kinds";
 import { renderBlocks } from "../exercises/render";
 import { worksheetProblems } from "../exercises/worksheet";
-import { type Bilingual, detectLang } from "../i18n/lang";
+import { type Bilingual, detectLang, lessonFolder } from "../i18n/lang";
 import { el } from "../ui/dom";
 import { texToHtml } from "../ui/tex";
 import { readWorksheet, type WorksheetParams, worksheetQuery } from "../url/exercise-params";
@@ -79,7 +79,7 @@ const root = document.getElementById("worksheet") as HTMLElement;
 
 const { value: sheet, errors } = readWorksheet(params, KIND_IDS, lang);
 const messages = errors.map((error) => el("p", { class: "scene-error", role: "alert" }, error));
-const lessonLink = el("a", { href: `${lang}/#worksheet-builder` }, words.builder);
+const lessonLink = el("a", { href: `${lessonFolder(lang)}#worksheet-builder` }, words.builder);
 if (sheet) {
   render(sheet);
 } else {

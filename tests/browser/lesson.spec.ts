@@ -148,6 +148,13 @@ test("the language switch goes to the other page, keeping every figure's state a
   problems,
 }) => {
   await page.goto("./en/");
+  // Another problem than the one printed in the page; the switch takes it along too.
+  const norm = page.locator('[data-exercise="norm"]');
+  await norm.scrollIntoViewIfNeeded();
+  await expect(norm).toHaveAttribute("data-seed", /\d+/);
+  await norm.locator(".exercise-new").click();
+  await expect(norm).not.toHaveAttribute("data-seed", "1");
+  const seed = (await norm.getAttribute("data-seed")) ?? "";
   // Two figures changed: the address holds only the later one; the switch takes both along.
   const product = page.locator('[data-scene="product"]');
   await product.scrollIntoViewIfNeeded();
@@ -198,7 +205,7 @@ test("the language switch goes to the other page, keeping every figure's state a
   await expect(page.locator("html")).toHaveAttribute("lang", "pl");
   await expect(page.locator("h1")).toHaveText("Kwaterniony i obroty w 3D");
   // Held there while the figures and exercises above grow into their mounted height.
-  await expect(page.locator('[data-exercise="norm"]')).toHaveAttribute("data-seed", /\d+/);
+  await expect(page.locator('[data-exercise="norm"]')).toHaveAttribute("data-seed", seed);
   await expect.poll(async () => (await readingAt()).id).toBe("norm");
   await page.waitForTimeout(1000);
   const after = await readingAt();

@@ -36,9 +36,7 @@ for (const lang of ["pl", "en"] as const) {
         const heading = page.locator(`#${section.id} h2`);
         await heading.scrollIntoViewIfNeeded();
         await expect(heading).toBeVisible();
-        await expect(heading).toHaveText(LESSON_TEXT[lang].sections[section.id].title.replace(/ /g, " "), {
-          useInnerText: true,
-        });
+        await expect(heading).toHaveText(LESSON_TEXT[lang].sections[section.id].title);
       }
       const formulas = await visibleFormulas(page);
       expect(formulas.length).toBeGreaterThanOrEqual(20);
@@ -50,7 +48,8 @@ for (const lang of ["pl", "en"] as const) {
       expect(example, "the worked example q_a q_b").toBeDefined();
       expect(example).toContain("[");
       // Each figure says why it is not there; each exercise shows its problem, to do on paper.
-      await expect(page.locator(".lesson-figure-note").first()).toBeVisible();
+      await expect(page.locator(".lesson-figure-note:not(.lesson-figure-waiting)").first()).toBeVisible();
+      await expect(page.locator(".lesson-figure-waiting").first()).toBeHidden();
       const exercise = page.locator("[data-exercise]").first();
       await exercise.scrollIntoViewIfNeeded();
       await expect(exercise.locator("h3")).toBeVisible();
@@ -109,6 +108,16 @@ test.describe("the site's root picks the reader's language", () => {
     await expect(page.locator('[data-exercise="norm"]').first()).toHaveAttribute("data-seed", "7");
     expect(problems.list).toEqual([]);
   });
+});
+
+test("a fragment that names no id, or cannot be decoded, is only ignored", async ({ page, problems }) => {
+  for (const fragment of ["#%", "#%E0%A4%A", "#no-such-section"]) {
+    await page.goto(`./en/${fragment}`);
+    await expect(page.locator("h1")).toHaveText(LESSON_TEXT.en.chrome.heading);
+    await page.evaluate(() => window.dispatchEvent(new HashChangeEvent("hashchange")));
+  }
+  await page.waitForTimeout(500);
+  expect(problems.list).toEqual([]);
 });
 
 test.describe("older addresses", () => {

@@ -28,7 +28,10 @@ test("the built site works from a sub-path, every request staying under it", asy
   await expect(figure.locator("canvas")).toBeVisible();
   await page.goto(`${origin}${prefix}/embed.html?scene=product&lang=pl`);
   await expect(page.locator('[data-scene="product"]')).toHaveAttribute("data-mounted", "true");
-  await expect(page.locator("#embed-lesson-link")).toHaveAttribute("href", new RegExp(`${prefix}/pl/$`));
+  await expect(page.locator("#embed-lesson-link")).toHaveAttribute(
+    "href",
+    new RegExp(`${prefix}/pl/\\?scene=product`),
+  );
   expect(outside, "requests outside the sub-path").toEqual([]);
   expect(problems.list).toEqual([]);
 });

@@ -164,6 +164,33 @@ describe("placeholders", () => {
     expect(Number(exercise(root, "norm").dataset.seed)).toBe(kept.get("norm"));
     expect(Number(exercise(root, "product").dataset.seed)).toBe(kept.get("product"));
   });
+
+  it("keep the problem the page printed (data-first-seed) when nothing else names one", () => {
+    const root = page(["norm", "product"]);
+    exercise(root, "norm").dataset.firstSeed = "1";
+    exercise(root, "product").dataset.firstSeed = "1x";
+    mount(root, "en");
+    expect(exercise(root, "norm").dataset.seed).toBe("1");
+    expect(JSON.parse(exercise(root, "norm").dataset.problem as string)).toEqual(
+      JSON.parse(JSON.stringify(generateProblem("norm", 1).data)),
+    );
+    // An unreadable printed seed is no seed: a fresh problem, from newSeed (100, 101, …).
+    expect(Number(exercise(root, "product").dataset.seed)).toBeGreaterThanOrEqual(100);
+  });
+
+  it("refuse seeds from outside that no generator takes, and start those afresh", () => {
+    const root = page(["norm", "product", "inverse"]);
+    mount(root, "en", "", {
+      seeds: new Map([
+        ["norm", -5],
+        ["product", 1.5],
+        ["inverse", 42],
+      ]),
+    });
+    expect(Number(exercise(root, "norm").dataset.seed)).toBeGreaterThanOrEqual(100);
+    expect(Number(exercise(root, "product").dataset.seed)).toBeGreaterThanOrEqual(100);
+    expect(exercise(root, "inverse").dataset.seed).toBe("42");
+  });
 });
 
 describe("?exercise=KIND&seed=N", () => {

@@ -5,14 +5,14 @@
  */
 import { Window } from "happy-dom";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { generateProblem, KIND_IDS } from "../../src/exercises/kinds";
+import { FIRST_SEED, generateProblem, KIND_IDS } from "../../src/exercises/kinds";
 import { TEXT as EXERCISE_TEXT } from "../../src/exercises/text";
 import type { Lang } from "../../src/i18n/lang";
 import {
-  FIRST_SEED,
   figureNeedsWebGLText,
   LANGUAGE_PAGE,
   LESSON_MAIN_ID,
+  LESSON_TEXT,
   lessonDescription,
   lessonTitle,
   ROOT_COPY,
@@ -27,6 +27,8 @@ const window = new Window();
 afterAll(() => window.happyDOM.close());
 
 const html: Record<Lang, string> = { pl: renderLessonHtml("pl"), en: renderLessonHtml("en") };
+// The root's copy, for readers without JavaScript (rendered here, outside any test's timeout).
+const rootCopy = renderLessonHtml("pl", ROOT_COPY);
 
 // Parsing the page (KaTeX makes it large) is the slow part, so each language is parsed once.
 const parsed = new Map<Lang, HTMLElement>();
@@ -84,7 +86,8 @@ describe("renderLessonHtml", () => {
       const id = placeholder.getAttribute("data-scene");
       expect(placeholder.id).toBe(`scene-${id}`);
       expect(placeholder.className).toBe("figure");
-      expect(placeholder.innerHTML).toBe("");
+      // Nothing but the notes that stand in for the figure until it mounts (tested below).
+      expect([...placeholder.children].map((child) => child.tagName)).toEqual(["P", "NOSCRIPT"]);
       const figure = placeholder.closest("figure");
       expect(figure?.querySelector("figcaption")?.textContent?.trim().length).toBeGreaterThan(40);
       expect(placeholder.closest("section")?.id).toBe(sectionOfScene(id as (typeof SCENE_IDS)[number]));
@@ -235,13 +238,27 @@ describe("renderLessonHtml", () => {
     expect(href('link[hreflang="en"]')).toBe("https://example.org/course/en/");
     expect(href('link[hreflang="x-default"]')).toBe(root.toString());
     // The copy itself lies inside <noscript>, which cannot hold another.
-    const copy = renderLessonHtml("pl", ROOT_COPY);
-    expect(copy).not.toContain("<noscript");
+    expect(rootCopy).not.toContain("<noscript");
+    expect(rootCopy.replace(/\u00a0/g, " ")).toContain(LESSON_TEXT.pl.chrome.figureNeedsScript);
+    const header = rootCopy.slice(rootCopy.indexOf("<header"), rootCopy.indexOf("</header>"));
     const body = window.document.createElement("div") as unknown as HTMLElement;
-    body.innerHTML = copy;
+    body.innerHTML = header;
     expect([...body.querySelectorAll(".lesson-lang a")].map((a) => a.getAttribute("href"))).toEqual([
       "pl/",
       "en/",
     ]);
   });
+
+  it.each(["pl", "en"] as const)(
+    "puts a note in each figure's place until it mounts, and one for readers without JavaScript (%s)",
+    (lang) => {
+      const { chrome } = LESSON_TEXT[lang];
+      for (const figure of parse(lang).querySelectorAll<HTMLElement>("[data-scene]")) {
+        const read = (selector: string) =>
+          figure.querySelector(selector)?.textContent?.replace(/\u00a0/g, " ");
+        expect(read(".lesson-figure-waiting"), figure.dataset.scene).toBe(chrome.figureLoading);
+        expect(read("noscript"), figure.dataset.scene).toContain(chrome.figureNeedsScript);
+      }
+    },
+  );
 });

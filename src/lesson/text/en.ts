@@ -37,6 +37,8 @@ export interface LessonText {
     readonly wideFormula: string;
     /** Plain. Shown instead of a figure when JavaScript is off. */
     readonly figureNeedsScript: string;
+    /** Plain. In a figure's place until it has loaded. */
+    readonly figureLoading: string;
     /** Plain. A generic note for a 3D figure that cannot get WebGL. */
     readonly figureNeedsWebGL: string;
     /** The footer: the lecture credit. */
@@ -70,6 +72,8 @@ export const en = {
     wideFormula: "Wide formula: scroll sideways to see all of it",
     figureNeedsScript:
       "This interactive figure needs JavaScript. The text and formulas around it explain the same idea.",
+    figureLoading:
+      "The interactive figure loads as you come to it. The text and formulas around it explain the same idea.",
     figureNeedsWebGL:
       "This 3D figure needs WebGL, which this browser does not provide. The text and formulas around it explain the same idea.",
     credit:

@@ -22,6 +22,8 @@ export const pl = {
     wideFormula: "Szeroki wzór: przewiń w bok, aby zobaczyć całość",
     figureNeedsScript:
       "Ta interaktywna ilustracja wymaga JavaScriptu. Tekst i wzory obok wyjaśniają to samo.",
+    figureLoading:
+      "Interaktywna ilustracja wczytuje się, gdy do niej dochodzisz. Tekst i wzory obok wyjaśniają to samo.",
     figureNeedsWebGL:
       "Ta trójwymiarowa ilustracja wymaga WebGL, którego ta przeglądarka nie udostępnia. Tekst i wzory obok wyjaśniają to samo.",
     credit:

@@ -20,6 +20,7 @@ import { FORMULA_REGION, NEEDS_WEBGL } from "../text/common";
 import { bindAnimationKeys } from "./keys";
 import type { AnimationHandle } from "./scheduler";
 import { ThreeView, type ThreeViewOptions } from "./view";
+import "../../ui/controls.css";
 import "./figure.css";
 
 export interface FigureOptions {

@@ -256,6 +256,34 @@ export class ThreeView {
     }
     this.cleanups.push(this.env.observeSize(this.element, (width, height) => this.resize(width, height)));
     this.cleanups.push(this.env.observeVisibility(this.element, (visible) => this.setVisible(visible)));
+    const onBeforePrint = (): void => this.printStill();
+    const onAfterPrint = (): void => this.element.querySelector(".three-still")?.remove();
+    window.addEventListener("beforeprint", onBeforePrint);
+    window.addEventListener("afterprint", onAfterPrint);
+    this.cleanups.push(() => {
+      window.removeEventListener("beforeprint", onBeforePrint);
+      window.removeEventListener("afterprint", onAfterPrint);
+    });
+  }
+
+  /**
+   * For printing: the view as it is now, as a picture in place of the canvas (a WebGL canvas
+   * prints blank). Drawn and read in one go, so the drawing buffer is still there to read. A
+   * view without a renderer (asleep, its context given to another) has no picture: print
+   * styles leave its stage out, and the figure prints its formulas and readout.
+   */
+  printStill(): void {
+    const canvas = this.currentCanvas;
+    if (!canvas || this.state !== "live") return;
+    this.drawNow();
+    let src: string;
+    try {
+      src = canvas.toDataURL("image/png");
+    } catch {
+      return;
+    }
+    this.element.querySelector(".three-still")?.remove();
+    this.element.append(el("img", { class: "three-still", src, alt: this.canvasLabel }));
   }
 
   get status(): ViewStatus {

@@ -1,0 +1,77 @@
+/**
+ * Printing the lesson: what is for the screen (controls, buttons, hints, answer fields) stays
+ * off the paper; each 3D figure that has a picture prints it in place of its canvas (which
+ * prints blank), taken on beforeprint; the exercises print their problems.
+ */
+
+import { LESSON_TEXT } from "../../src/lesson/render";
+import { SECTIONS } from "../../src/lesson/sections";
+import { expect, test } from "./fixtures";
+
+/** The titles of a PDF's outline (Chromium writes one entry per heading), decoded. */
+function outlineTitles(pdf: Buffer): string[] {
+  const text = pdf.toString("latin1");
+  const titles: string[] = [];
+  for (const match of text.matchAll(/\/Title\s*(<[0-9A-Fa-f\s]*>|\((?:\\.|[^\\)])*\))/g)) {
+    const raw = match[1];
+    if (raw.startsWith("<")) {
+      const hex = raw.slice(1, -1).replace(/\s/g, "");
+      const bytes = Buffer.from(hex, "hex");
+      // UTF-16BE with a byte-order mark.
+      const units: number[] = [];
+      for (let n = 2; n + 1 < bytes.length; n += 2) units.push(bytes.readUInt16BE(n));
+      titles.push(String.fromCharCode(...units));
+    } else {
+      titles.push(raw.slice(1, -1).replace(/\\(.)/g, "$1"));
+    }
+  }
+  return titles;
+}
+
+test("the printed lesson holds every section's heading, the figures' pictures and the problems, and no controls", async ({
+  page,
+  problems,
+}) => {
+  test.setTimeout(180_000);
+  await page.goto("./en/");
+  // The 3D figures the reader has scrolled past, each mounted with a view of its own.
+  const figures = page.locator("#lesson [data-scene]");
+  for (const figure of await figures.all()) {
+    await figure.scrollIntoViewIfNeeded();
+    await expect(figure).toHaveAttribute("data-mounted", "true");
+  }
+  await page.evaluate(() => window.scrollTo(0, 0));
+  // As a browser prints: beforeprint, then the print layout.
+  await page.evaluate(() => window.dispatchEvent(new Event("beforeprint")));
+  await page.emulateMedia({ media: "print" });
+
+  const stills = page.locator(".three-still");
+  const live = await page.locator(".three-view[data-status='live']").count();
+  expect(live).toBeGreaterThan(0);
+  await expect(stills).toHaveCount(live);
+  for (const still of await stills.all()) {
+    await expect(still).toBeVisible();
+    // A picture with something drawn: a PNG larger than an empty canvas's.
+    expect((await still.getAttribute("src"))?.length ?? 0).toBeGreaterThan(5_000);
+  }
+  // Nothing to press on paper; the problems are there, without their fields.
+  for (const selector of ["input", "button", ".fig-hint", ".key-hint", ".share-tools", ".exercise-form"]) {
+    const shown = await page
+      .locator(`#lesson ${selector}`)
+      .evaluateAll((elements) => elements.filter((e) => (e as HTMLElement).offsetParent !== null).length);
+    expect(shown, `${selector} printed`).toBe(0);
+  }
+  await expect(page.locator(".exercise-statement").first()).toBeVisible();
+
+  const pdf = await page.pdf({ format: "A4", outline: true, tagged: true, printBackground: true });
+  const titles = outlineTitles(pdf).map((title) => title.replace(/\s+/g, " ").trim());
+  for (const section of SECTIONS) {
+    expect(titles, section.id).toContain(LESSON_TEXT.en.sections[section.id].title);
+  }
+  const images = pdf.toString("latin1").match(/\/Subtype\s*\/Image/g)?.length ?? 0;
+  expect(images, "pictures in the PDF").toBeGreaterThanOrEqual(live);
+
+  await page.evaluate(() => window.dispatchEvent(new Event("afterprint")));
+  await expect(stills).toHaveCount(0);
+  expect(problems.list).toEqual([]);
+});
