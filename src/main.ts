@@ -84,6 +84,23 @@ function watchWideFormulas(): void {
   }).observe(root);
 }
 
+/**
+ * On paper nothing can be opened: the explanations folded in <details> ("Why the
+ * difference?") print open, and fold again afterwards. The exercises' worked solutions stay
+ * off the paper (print styles), so the printout keeps the problems to solve.
+ */
+function openDetailsForPrint(): void {
+  let opened: HTMLDetailsElement[] = [];
+  window.addEventListener("beforeprint", () => {
+    opened = [...root.querySelectorAll<HTMLDetailsElement>("details:not([open])")];
+    for (const details of opened) details.open = true;
+  });
+  window.addEventListener("afterprint", () => {
+    for (const details of opened) details.open = false;
+    opened = [];
+  });
+}
+
 async function start(): Promise<void> {
   const params = new URLSearchParams(location.search);
   const asked = params.get("lang");
@@ -121,6 +138,7 @@ async function start(): Promise<void> {
   }
 
   watchWideFormulas();
+  openDetailsForPrint();
   let mounted: MountedScenes | undefined;
   mounted = mountScenes(root, {
     lang,

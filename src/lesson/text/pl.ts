@@ -294,7 +294,7 @@ export const pl = {
       },
     },
     forms: {
-      title: "Jeden obrót, cztery postacie",
+      title: "Jeden obrót, cztery postaci",
       paragraphs: {
         intro:
           "Obrót można zapisać w czterech postaciach: jako oś i kąt, kwaternion jednostkowy, macierz obrotu $3 \\times 3$ i trzy kąty Eulera. Silniki i formaty plików używają jednej lub kilku z nich, więc programista ciągle przelicza jedną na drugą. Od osi i kąta do kwaternionu prowadzi wzór z wykładu $q = [\\cos\\tfrac12\\theta, \\sin\\tfrac12\\theta\\,\\hat{\\mathbf{v}}]$, a od kwaternionu do macierzy jego macierz $R$.",
@@ -368,7 +368,7 @@ export const pl = {
         "Te same dwie orientacje połączone na dwa sposoby: każdy kąt Eulera zmienia się w stałym tempie (po lewej) i slerp (po prawej). Naciśnij Odtwórz i porównaj kropki, po jednej co ósmą część czasu: kąty raz się zagęszczają, raz rozrzedzają, a kropki slerpa leżą równo na jednym łuku.",
     },
     convert: {
-      title: "Jeden obrót, cztery postacie",
+      title: "Jeden obrót, cztery postaci",
       caption:
         "Zmień dowolną postać: oś i kąt, kwaternion, macierz albo kąty Eulera, i zobacz, jak pozostałe trzy nadążają. Ustaw środkowy kąt Eulera na 90°, aby zobaczyć blokadę przegubu, wpisz macierz, która nie jest obrotem, i skopiuj obrót do swojego silnika.",
     },

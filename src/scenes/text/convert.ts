@@ -158,7 +158,7 @@ export const TEXT: Bilingual<Text> = {
     canvasLabel:
       "Widok 3D: samolot obrócony tym obrotem, z osią obrotu narysowaną linią przerywaną przez początek układu. Ten sam obrót jest zapisany poniżej w czterech postaciach.",
     legendAxis: "oś obrotu v̂ (przerywana)",
-    formsHeading: "Cztery postacie: zmień dowolną",
+    formsHeading: "Cztery postaci: zmień dowolną",
     axisAngle: "Oś i kąt",
     axis: "Oś v̂",
     angle: "Kąt θ",
