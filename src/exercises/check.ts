@@ -4,7 +4,7 @@
  * √2/2) is right and one who is off in the second decimal is not. Rotation quaternions also
  * accept −q, the other quaternion of the same rotation.
  */
-import { type ReadProblem, readAs } from "./answer";
+import { type ReadProblem, readAs } from "../input/reader";
 import type { PartSpec } from "./types";
 
 /** Answers within 0.001 (relative, for numbers above 1) of the exact value are right. */

@@ -16,9 +16,9 @@
  */
 import "./exercises.css";
 import type { Lang } from "../i18n/lang";
+import { describeReadProblem } from "../input/reader";
 import { el, markScrollable, uniqueId } from "../ui/dom";
 import type { SolutionRule } from "../url/exercise-params";
-import { describeReadProblem } from "./answer";
 import { type CheckCounter, openCheckCounter } from "./attempts";
 import { type CheckOutcome, checkAnswers, type PartAnswer, type PartVerdict } from "./check";
 import { exerciseHeading, generateProblem, isKindId, KIND_IDS, type KindId, type Problem } from "./kinds";

@@ -3,7 +3,7 @@
  * with their kinds). Polish uses the lecture's terms.
  */
 import type { Bilingual } from "../i18n/lang";
-import type { AnswerShape } from "./answer";
+import type { AnswerShape } from "../input/reader";
 
 export interface ExerciseText {
   /** Before the kind's title: "Exercise: The norm". */

@@ -5,7 +5,7 @@
  * kinds from numbers only, never from anything a student typed.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
-import type { AnswerShape } from "./answer";
+import type { AnswerShape } from "../input/reader";
 import type { Random } from "./random";
 
 /** A run of text with inline formulas: strings are text, `{ tex }` is inline math. */

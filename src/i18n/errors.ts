@@ -4,6 +4,7 @@
  */
 
 import { MAX_COMPONENT, MIN_AXIS_COMPONENT } from "../input/domain";
+import { describeFieldProblem, ReadError } from "../input/reader";
 import { QuaternionError } from "../math/errors";
 // From their own modules, not quaternion.ts: this file is on every page, the class is not.
 import { EULER_ORDERS } from "../math/euler";
@@ -35,6 +36,7 @@ function wrongLength(detail: string, lang: Lang): string {
 }
 
 export function describeError(error: unknown, lang: Lang): string {
+  if (error instanceof ReadError) return describeFieldProblem(error.problem, lang);
   if (!(error instanceof QuaternionError)) {
     return lang === "pl" ? "Nie udało się obliczyć wyniku." : "The result could not be computed.";
   }

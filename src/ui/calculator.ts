@@ -6,6 +6,7 @@
  */
 import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
+import { readQuaternionText } from "../input/reader";
 import { Quaternion, QuaternionError } from "../math/quaternion";
 import { quaternionField } from "./controls";
 import { el, uniqueId } from "./dom";
@@ -125,7 +126,7 @@ export function textQuaternionField(options: {
     set: (value) => field.set(value),
     showText(text) {
       try {
-        const value = Quaternion.parse(text);
+        const value = new Quaternion(...readQuaternionText(text));
         field.set(value);
         return value;
       } catch (error) {

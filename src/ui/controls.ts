@@ -9,6 +9,7 @@
 import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
 import { MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
+import { readQuaternionText } from "../input/reader";
 import { roundedNumber } from "../math/notation";
 import { Quaternion, QuaternionError, type Vec3 } from "../math/quaternion";
 import { el, uniqueId } from "./dom";
@@ -75,7 +76,7 @@ export function quaternionField(
   const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
   message.hidden = true;
   const read = (): Quaternion => {
-    const q = Quaternion.parse(input.value);
+    const q = new Quaternion(...readQuaternionText(input.value));
     if (options.nonZero && q.norm() === 0) {
       throw new QuaternionError("zero-quaternion", "rotation", "The zero quaternion is no rotation");
     }

@@ -19,9 +19,10 @@ import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
 import type { AxisAngle } from "../input/domain";
 import { ANGLE_DIGITS, MAX_ANGLE_DEG, MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
+import { readQuaternionText } from "../input/reader";
 import { QuaternionError } from "../math/errors";
 import { EULER_ORDERS, type EulerOrder } from "../math/euler";
-import { type Components, formatComponents, parseComponents, roundedNumber } from "../math/notation";
+import { type Components, formatComponents, roundedNumber } from "../math/notation";
 import type { Vec3 } from "../math/vec3";
 import type { BetweenState } from "../scenes/between";
 import type { CompositionState } from "../scenes/composition";
@@ -190,12 +191,12 @@ const quaternionText: Reader<string> = (text, lang) => {
 };
 
 /**
- * The quaternion `text` in the lecture's notation as `Quaternion.parse(text).toString()`
- * writes it, without loading the class on pages that only read addresses (the parser itself
- * refuses a number too large to be finite).
+ * The quaternion `text`, read as every field of the site reads one (fractions and roots too),
+ * in the lecture's notation as `Quaternion.toString()` writes it, without loading the class
+ * on pages that only read addresses.
  */
 function notation(text: string): string {
-  return formatComponents(...parseComponents(text));
+  return formatComponents(...readQuaternionText(text));
 }
 
 function numberIn(min: number, max: number, digits?: number): Reader<number> {
@@ -216,7 +217,7 @@ function numberIn(min: number, max: number, digits?: number): Reader<number> {
  * normalises it): `q=[0.5,0.5i+0.5j+0.5k]`.
  */
 const rotationQuaternion: Reader<Components> = (text, lang) => {
-  const [s, x, y, z] = parseComponents(quaternionText(text, lang));
+  const [s, x, y, z] = readQuaternionText(quaternionText(text, lang));
   if (s === 0 && x === 0 && y === 0 && z === 0) {
     throw new ParamError(describeError(new QuaternionError("zero-quaternion", "rotation", "zero"), lang));
   }

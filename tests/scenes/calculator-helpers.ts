@@ -97,3 +97,12 @@ export function readout(container: HTMLElement): string {
 
 /** Bad texts every quaternion field must refuse without harm. */
 export const BAD_QUATERNION_TEXTS = ["", "abc", "[1, 2", "<script>alert(1)</script>", "1e400"] as const;
+
+/** What a field says for each of BAD_QUATERNION_TEXTS, in English: the reader's sentence for it. */
+export const BAD_QUATERNION_MESSAGES: Readonly<Record<(typeof BAD_QUATERNION_TEXTS)[number], RegExp>> = {
+  "": /^Type a quaternion, e\.g\. \[2, -2i \+ 3j - 4k\]\.$/,
+  abc: /^“abc” is not a number or one of the units i, j, k\.$/,
+  "[1, 2": /^The bracket “\[” is never closed\.$/,
+  "<script>alert(1)</script>": /^Cannot read a quaternion at “<script>alert\(1\)<\/script>”\./,
+  "1e400": /^“1e400” is too large/,
+};

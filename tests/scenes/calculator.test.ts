@@ -108,7 +108,7 @@ describe("fields", () => {
     expect(field.showText("<b>bold</b>")).toBeUndefined();
     expect(input.value).toBe("<b>bold</b>");
     expect(field.element.querySelector("b")).toBeNull();
-    expect(message.textContent).toMatch(/^Cannot read a quaternion/);
+    expect(message.textContent).toMatch(/^Cannot read a quaternion at “<b>bold<\/b>”/);
     field.showError("Too large.");
     expect(message.textContent).toBe("Too large.");
     expect(input.getAttribute("aria-invalid")).toBe("true");

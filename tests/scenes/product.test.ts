@@ -1,8 +1,11 @@
 // @vitest-environment happy-dom
+
 import { quat } from "gl-matrix";
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
+import { Quaternion } from "../../src/math/quaternion";
 import { productScene } from "../../src/scenes/product";
 import {
+  BAD_QUATERNION_MESSAGES,
   BAD_QUATERNION_TEXTS,
   inputLabelled,
   messageOf,
@@ -163,7 +166,7 @@ describe("product scene", { timeout: 30_000 }, () => {
       const message = messageOf(container, input);
       expect(message.getAttribute("role")).toBe("alert");
       expect(message.hidden).toBe(false);
-      expect(message.textContent).toMatch(/^Cannot read a quaternion/);
+      expect(message.textContent).toMatch(BAD_QUATERNION_MESSAGES[bad]);
       expect(input.getAttribute("aria-invalid")).toBe("true");
       expect(input.value).toBe(bad);
       expect(scene.getState().a).toBe("[2, -2i + 3j - 4k]");
@@ -178,25 +181,43 @@ describe("product scene", { timeout: 30_000 }, () => {
     });
   }
 
-  it("a product that overflows is refused with a message; no NaN or Infinity reaches the screen", () => {
+  it("numbers too large to multiply safely are refused as typed; no NaN or Infinity reaches the screen", () => {
     const { container, scene } = mount(productScene, "pl");
     const { a, b } = fields(container);
-    // 1e200 alone is fine: the product with q_b is about 1e201.
-    type(a, "[1e200, 1e200i + 1e200j + 1e200k]");
-    expect(scene.getState().a).toBe("[1e+200, 1e+200i + 1e+200j + 1e+200k]");
+    // The largest numbers a field takes multiply well within the doubles.
+    type(a, "[1e9, 1e9i + 1e9j + 1e9k]");
+    expect(scene.getState().a).toBe("[1000000000, 1000000000i + 1000000000j + 1000000000k]");
     expect(a.hasAttribute("aria-invalid")).toBe(false);
     const before = readout(container);
-    // Two of them multiply to 1e400: beyond the doubles.
+    // 1e200 would: two of them multiply to 1e400, beyond the doubles.
     type(b, "[1e200, 1e200i + 1e200j + 1e200k]");
     const message = messageOf(container, b);
     expect(message.hidden).toBe(false);
-    expect(message.textContent).toContain("poza zakres liczb zmiennoprzecinkowych");
+    expect(message.textContent).toBe(
+      "„1e200” to za duża liczba: każda może mieć co najwyżej 1\u00a0000\u00a0000\u00a0000.",
+    );
     expect(b.getAttribute("aria-invalid")).toBe("true");
     expect(scene.getState().b).toBe("[1, -2i + 5j - 6k]");
     expect(readout(container)).toBe(before);
     // The message may mention NaN (it says numbers must not be NaN); the results must not.
     expect(shownMath(container)).not.toMatch(/NaN|Infinity|∞/);
     expect(readout(container)).not.toMatch(/NaN|Infinity|∞/);
+  });
+
+  it("reads what an exercise's answer field reads: fractions, roots, and [s, x, y, z]", () => {
+    const { container, scene } = mount(productScene, "en");
+    const { a, b } = fields(container);
+    type(a, "[1/2, √2 i]");
+    expect(a.hasAttribute("aria-invalid")).toBe(false);
+    expect(Quaternion.parse(scene.getState().a).equals(new Quaternion(0.5, Math.SQRT2, 0, 0), 1e-12)).toBe(
+      true,
+    );
+    type(b, "[3, 1, -2, 1]");
+    expect(b.hasAttribute("aria-invalid")).toBe(false);
+    expect(scene.getState().b).toBe("[3, i - 2j + k]");
+    // And the product of the two, computed from what was read.
+    const ab = new Quaternion(0.5, Math.SQRT2, 0, 0).mul(new Quaternion(3, 1, -2, 1));
+    expect(shownMath(container)).toContain(`qaqb=${shownQuaternion(ab.toArray())}`);
   });
 
   it("λ takes numbers and refuses the rest", () => {

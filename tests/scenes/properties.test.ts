@@ -3,6 +3,7 @@ import { quat } from "gl-matrix";
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import { propertiesScene } from "../../src/scenes/properties";
 import {
+  BAD_QUATERNION_MESSAGES,
   BAD_QUATERNION_TEXTS,
   inputLabelled,
   messageOf,
@@ -175,7 +176,7 @@ describe("properties scene", { timeout: 30_000 }, () => {
       const message = messageOf(container, input);
       expect(message.getAttribute("role")).toBe("alert");
       expect(message.hidden).toBe(false);
-      expect(message.textContent).toMatch(/^Cannot read a quaternion/);
+      expect(message.textContent).toMatch(BAD_QUATERNION_MESSAGES[bad]);
       expect(input.getAttribute("aria-invalid")).toBe("true");
       expect(scene.getState().b).toBe("[1, -2i + 5j - 6k]");
       expect(changes).toEqual([]);
@@ -184,14 +185,16 @@ describe("properties scene", { timeout: 30_000 }, () => {
     });
   }
 
-  it("a q whose |q|² overflows is refused with a message and the last result stays", () => {
+  it("a q whose |q|² would overflow is refused as typed, and the last result stays", () => {
     const { container, scene } = mount(propertiesScene, "en");
     const before = readout(container);
     const input = fields(container).a;
     type(input, "[1e200, 1e200i]");
     const message = messageOf(container, input);
     expect(message.hidden).toBe(false);
-    expect(message.textContent).toContain("beyond the range of floating-point numbers");
+    expect(message.textContent).toBe(
+      "“1e200” is too large: each number can be at most 1,000,000,000 in size.",
+    );
     expect(input.getAttribute("aria-invalid")).toBe("true");
     expect(scene.getState().a).toBe("[2, -2i + 3j - 4k]");
     expect(readout(container)).toBe(before);

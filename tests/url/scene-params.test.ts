@@ -26,6 +26,16 @@ describe("reading the documented examples", () => {
     expect(patch.lambda).toBe(-1.5);
   });
 
+  test("a quaternion is read as a field reads it: fractions, roots, the four components", () => {
+    const query = `a=${encodeURIComponent("[1/2, √2 i]")}&b=${encodeURIComponent("[3, 1, -2, 1]")}`;
+    const { patch, errors } = read("product", query);
+    expect(errors).toEqual([]);
+    expect(Quaternion.parse(patch.a as string).equals(new Quaternion(0.5, Math.SQRT2, 0, 0), 1e-15)).toBe(
+      true,
+    );
+    expect(patch.b).toBe("[3, i - 2j + k]");
+  });
+
   test("noncommutative and composition: q1=AXIS,ANGLE", () => {
     const { patch, errors } = read("composition", "q1=1,0,0,90&q2=0,1,0,-45&p=(1, 2, 3)");
     expect(errors).toEqual([]);

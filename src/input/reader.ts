@@ -1,9 +1,11 @@
 /**
- * Reads what a student types as an answer, in the lecture's notation:
+ * Reads what a reader types, in the lecture's notation: the answers to the exercises, the
+ * calculators' fields and the quaternions written in addresses, all alike:
  *
  * - quaternions `[s, xi + yj + zk]` (the slides' form) or `s + xi + yj + zk` (Hamilton's), terms
  *   in any order, missing terms meaning 0, `[s, 0]` for a zero vector part, and a scalar in
- *   front of either, `1/33 [2, 2i - 3j + 4k]`, as the lesson writes inverses;
+ *   front of either, `1/33 [2, 2i - 3j + 4k]`, as the lesson writes inverses; also the four
+ *   components as a list, `[s, x, y, z]`, where a quaternion is asked for;
  * - vectors `(x, y, z)` (also `[x, y, z]`, and a pure quaternion `[0, p]` or `2i - j`, since
  *   the lecture carries a vector p as the pure quaternion [0, p]);
  * - plain numbers.
@@ -19,7 +21,7 @@
  * strict Content-Security-Policy). It never throws for any input; it returns a value or a
  * problem whose `fragment` names the part of the text it could not read.
  */
-import type { Bilingual, Lang } from "../i18n/lang";
+import { type Bilingual, type Lang, LOCALES } from "../i18n/lang";
 
 export type Components = [s: number, x: number, y: number, z: number];
 
@@ -480,6 +482,8 @@ export function readAs(text: string, shape: AnswerShape): ShapedResult {
     case "quaternion":
       if (value.type === "real") return { ok: true, values: [value.value, 0, 0, 0], value };
       if (value.type === "quaternion") return { ok: true, values: [...value.q], value };
+      if (value.type === "list" && value.values.length === 4)
+        return { ok: true, values: [...value.values], value };
       return refuse("expected-quaternion");
     case "vector":
     case "row": {
@@ -585,4 +589,58 @@ function polishNumbers(n: number): string {
 /** The reader-facing sentence for a problem, in the page's language. */
 export function describeReadProblem(problem: ReadProblem, lang: Lang): string {
   return MESSAGES[lang][problem.code](problem.fragment);
+}
+
+// ---------------------------------------------------------------- fields and addresses
+
+/** What readQuaternionText throws; describeError (src/i18n/errors.ts) puts it into words. */
+export class ReadError extends Error {
+  constructor(readonly problem: ReadProblem) {
+    super(`Cannot read the text: ${problem.code} at "${problem.fragment}"`);
+    this.name = "ReadError";
+  }
+}
+
+/**
+ * A quaternion typed into a calculator's field or written in an address, read exactly as an
+ * exercise's answer is. Throws ReadError.
+ */
+export function readQuaternionText(text: string): Components {
+  const read = readAs(text, "quaternion");
+  if (!read.ok) throw new ReadError(read.problem);
+  const [s, x, y, z] = read.values;
+  return [s, x, y, z];
+}
+
+const limit = (lang: Lang): string => MAX_MAGNITUDE.toLocaleString(LOCALES[lang]);
+
+/** The problems whose sentence speaks of "the answer": a field has no answer, only text. */
+const FIELD_MESSAGES: Bilingual<Partial<Messages>> = {
+  en: {
+    empty: () => "Type a quaternion, e.g. [2, -2i + 3j - 4k].",
+    "too-long": () => `The text is too long (more than ${MAX_ANSWER_LENGTH} characters).`,
+    "too-deep": () => "The text has too many nested brackets or roots.",
+    unexpected: (f) =>
+      `Cannot read a quaternion at “${f}”. Expected e.g. [2, -2i + 3j - 4k] or 2 - 2i + 3j - 4k.`,
+    "missing-term": (f) =>
+      f === ""
+        ? "Something is missing: expected e.g. [2, -2i + 3j - 4k]."
+        : `Something is missing after “${f}”.`,
+    "too-large": (f) => `“${f}” is too large: each number can be at most ${limit("en")} in size.`,
+  },
+  pl: {
+    empty: () => "Wpisz kwaternion, np. [2, -2i + 3j - 4k].",
+    "too-long": () => `Tekst jest za długi (ponad ${MAX_ANSWER_LENGTH} znaków).`,
+    "too-deep": () => "Tekst ma zbyt wiele zagnieżdżonych nawiasów lub pierwiastków.",
+    unexpected: (f) =>
+      `Nie można odczytać kwaternionu przy „${f}”. Oczekiwano np. [2, -2i + 3j - 4k] lub 2 - 2i + 3j - 4k.`,
+    "missing-term": (f) =>
+      f === "" ? "Czegoś brakuje: oczekiwano np. [2, -2i + 3j - 4k]." : `Po „${f}” czegoś brakuje.`,
+    "too-large": (f) => `„${f}” to za duża liczba: każda może mieć co najwyżej ${limit("pl")}.`,
+  },
+};
+
+/** The sentence for a problem in a field or an address, in the page's language. */
+export function describeFieldProblem(problem: ReadProblem, lang: Lang): string {
+  return (FIELD_MESSAGES[lang][problem.code] ?? MESSAGES[lang][problem.code])(problem.fragment);
 }

@@ -7,16 +7,19 @@
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
+import { checkAnswers, checkPart, TOLERANCE } from "../../src/exercises/check";
+import { TEXT as EXERCISE_TEXT } from "../../src/exercises/text";
+import type { PartSpec } from "../../src/exercises/types";
+import { describeError } from "../../src/i18n/errors";
 import {
   type AnswerShape,
   describeReadProblem,
   MAX_ANSWER_LENGTH,
+  ReadError,
   readAnswer,
   readAs,
-} from "../../src/exercises/answer";
-import { checkAnswers, checkPart, TOLERANCE } from "../../src/exercises/check";
-import { TEXT as EXERCISE_TEXT } from "../../src/exercises/text";
-import type { PartSpec } from "../../src/exercises/types";
+  readQuaternionText,
+} from "../../src/input/reader";
 import { Quaternion } from "../../src/math/quaternion";
 
 const SHAPES: readonly AnswerShape[] = ["quaternion", "vector", "number", "row"];
@@ -304,7 +307,8 @@ describe("unreadable answers", () => {
   it("says what shape was expected when the answer reads but does not fit the question", () => {
     expect(problemOf("(1, 2)", "vector")).toMatchObject({ code: "wrong-count" });
     expect(describeReadProblem(problemOf("(1, 2)", "vector"), "en")).toContain("3");
-    expect(problemOf("[1, 2, 3, 4]", "quaternion").code).toBe("expected-quaternion");
+    expect(problemOf("(1, 2, 3)", "quaternion").code).toBe("expected-quaternion");
+    expect(problemOf("[1, 2, 3, 4, 5]", "quaternion").code).toBe("expected-quaternion");
     expect(problemOf("1 + i", "number").code).toBe("expected-number");
     expect(problemOf("[1, i]", "vector").code).toBe("expected-vector");
     expect(problemOf("7", "row").code).toBe("expected-row");
@@ -373,5 +377,37 @@ describe("fuzz: any text gives a value or a message, never an exception", () => 
       }),
       { numRuns: 2000 },
     );
+  });
+});
+
+describe("fields and addresses", () => {
+  it("read a quaternion in every form an answer may take, and the four components [s, x, y, z]", () => {
+    expect(readQuaternionText("[3, 1, -2, 1]")).toEqual([3, 1, -2, 1]);
+    expect(readQuaternionText("[1/2, √2 i]")).toEqual([0.5, Math.SQRT2, 0, 0]);
+    expect(readQuaternionText("3 + i - 2j + k")).toEqual([3, 1, -2, 1]);
+    expect(readQuaternionText("[2, -2i + 3j - 4k]")).toEqual([2, -2, 3, -4]);
+    expect(readQuaternionText("−0.5")).toEqual([-0.5, 0, 0, 0]);
+  });
+
+  it("throw a ReadError that describeError words for a field, in each language", () => {
+    const problem = (text: string): ReadError => {
+      try {
+        readQuaternionText(text);
+      } catch (error) {
+        if (error instanceof ReadError) return error;
+      }
+      throw new Error(`${text} was read`);
+    };
+    expect(describeError(problem(""), "en")).toBe("Type a quaternion, e.g. [2, -2i + 3j - 4k].");
+    expect(describeError(problem(""), "pl")).toBe("Wpisz kwaternion, np. [2, -2i + 3j - 4k].");
+    expect(describeError(problem("[1, 2"), "pl")).toBe("Nawias „[” nie został zamknięty.");
+    expect(describeError(problem("2 +"), "en")).toMatch(/^Something is missing/);
+    expect(describeError(problem("1e400"), "en")).toBe(
+      "“1e400” is too large: each number can be at most 1,000,000,000 in size.",
+    );
+    expect(describeError(problem("<b>"), "en")).toBe(
+      "Cannot read a quaternion at “<b>”. Expected e.g. [2, -2i + 3j - 4k] or 2 - 2i + 3j - 4k.",
+    );
+    expect(describeError(problem("(1, 2, 3)"), "pl")).toMatch(/^Tu oczekiwany jest kwaternion/);
   });
 });
