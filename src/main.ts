@@ -92,8 +92,13 @@ function watchWideFormulas(): void {
 function openDetailsForPrint(): void {
   let opened: HTMLDetailsElement[] = [];
   window.addEventListener("beforeprint", () => {
-    opened = [...root.querySelectorAll<HTMLDetailsElement>("details:not([open])")];
-    for (const details of opened) details.open = true;
+    // Not an exercise's solution: opening it counts as the student having looked. Added to,
+    // not replaced: a second beforeprint before the afterprint must not forget the first's.
+    const closed = root.querySelectorAll<HTMLDetailsElement>("details:not([open]):not(.exercise-solution)");
+    for (const details of closed) {
+      details.open = true;
+      opened.push(details);
+    }
   });
   window.addEventListener("afterprint", () => {
     for (const details of opened) details.open = false;

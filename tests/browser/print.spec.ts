@@ -41,6 +41,12 @@ test("the printed lesson holds every section's heading, the figures' pictures an
     await expect(figure).toHaveAttribute("data-mounted", "true");
   }
   await page.evaluate(() => window.scrollTo(0, 0));
+  const openBefore = () =>
+    page
+      .locator("#lesson details:not(.exercise-solution)")
+      .evaluateAll((all) => all.map((d) => (d as HTMLDetailsElement).open));
+  const before = await openBefore();
+  expect(before.includes(false)).toBe(true);
   // As a browser prints: beforeprint, then the print layout.
   await page.evaluate(() => window.dispatchEvent(new Event("beforeprint")));
   await page.emulateMedia({ media: "print" });
@@ -55,13 +61,28 @@ test("the printed lesson holds every section's heading, the figures' pictures an
     expect((await still.getAttribute("src"))?.length ?? 0).toBeGreaterThan(5_000);
   }
   // Nothing to press on paper; the problems are there, without their fields.
-  for (const selector of ["input", "button", ".fig-hint", ".key-hint", ".share-tools", ".exercise-form"]) {
+  // The multiplication table's cells are buttons on the screen and the table itself on paper.
+  for (const selector of [
+    "input",
+    "button:not(.units-cell)",
+    ".fig-hint",
+    ".key-hint",
+    ".calc-hint",
+    ".share-tools",
+    ".exercise-form",
+  ]) {
     const shown = await page
       .locator(`#lesson ${selector}`)
       .evaluateAll((elements) => elements.filter((e) => (e as HTMLElement).offsetParent !== null).length);
     expect(shown, `${selector} printed`).toBe(0);
   }
   await expect(page.locator(".exercise-statement").first()).toBeVisible();
+  const cells = page.locator(".units-cell");
+  expect(await cells.count()).toBe(16);
+  for (const cell of await cells.all()) await expect(cell).not.toBeEmpty();
+  await expect(cells.first()).toBeVisible();
+  // Folded explanations print open, and fold again after printing.
+  expect(await openBefore()).toEqual(before.map(() => true));
 
   const pdf = await page.pdf({ format: "A4", outline: true, tagged: true, printBackground: true });
   const titles = outlineTitles(pdf).map((title) => title.replace(/\s+/g, " ").trim());
@@ -73,5 +94,6 @@ test("the printed lesson holds every section's heading, the figures' pictures an
 
   await page.evaluate(() => window.dispatchEvent(new Event("afterprint")));
   await expect(stills).toHaveCount(0);
+  expect(await openBefore()).toEqual(before);
   expect(problems.list).toEqual([]);
 });
