@@ -131,7 +131,7 @@ export const TEXT: Bilingual<ExerciseText> = {
     chooseOne: "Wybierz „tak” lub „nie”.",
     correct: "Dobrze!",
     incorrect: (right, total, next) =>
-      `Jeszcze nie: dobrze ${right} z ${total}.${
+      `Jeszcze nie. Dobre odpowiedzi: ${right} z ${total}.${
         next === "retry-or-solution"
           ? " Spróbuj jeszcze raz albo otwórz rozwiązanie krok po kroku."
           : next === "retry"
@@ -150,7 +150,8 @@ export const TEXT: Bilingual<ExerciseText> = {
       "Podano −q zamiast q. Obie odpowiedzi są dobre: (−q)p(−q)⁻¹ = qpq⁻¹, więc q i −q obracają każdy wektor tak samo (każdy obrót ma dwa kwaterniony).",
     solution: "Rozwiązanie krok po kroku",
     showSolution: "Pokaż rozwiązanie krok po kroku",
-    counts: (solved, attempted) => `rozwiązano ${solved} z ${attempted} podjętych`,
+    counts: (solved, attempted) =>
+      attempted === 0 ? "jeszcze nic nie rozpoczęto" : `rozwiązane ${solved} z ${attempted} rozpoczętych`,
     sectionLabel: "Ta sekcja",
     totalLabel: "Wszystkie zadania",
     wideFormula: "Szeroki wzór: przewiń w bok, aby zobaczyć całość",

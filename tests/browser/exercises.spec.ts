@@ -90,7 +90,7 @@ test("an unreadable answer is named in Polish beside the field and is not an att
   await expect(alert).toHaveText("„q” nie jest liczbą ani jedną z jednostek i, j, k.");
   await expect(input).toHaveAttribute("aria-invalid", "true");
   await expect(box.locator(".exercise-progress-section")).toHaveText(
-    "Ta sekcja: rozwiązano 0 z 0 podjętych.",
+    "Ta sekcja: jeszcze nic nie rozpoczęto.",
   );
   expect(problems.list).toEqual([]);
 });

@@ -285,10 +285,12 @@ describe("checking", () => {
     const box = exercise(root, "norm");
     textInput(box, "norm").value = "1000";
     pressEnter(textInput(box, "norm"));
-    expect(box.querySelector(".exercise-verdict")?.textContent).toMatch(/^✗ Jeszcze nie: dobrze 0 z 1/);
+    expect(box.querySelector(".exercise-verdict")?.textContent).toMatch(
+      /^✗ Jeszcze nie\. Dobre odpowiedzi: 0 z 1\./,
+    );
     expect(box.querySelector(".exercise-part-verdict")?.textContent).toContain("✗ źle");
     expect(box.querySelector("summary")?.textContent).toBe("Pokaż rozwiązanie krok po kroku");
-    expect(sectionCounts(box)).toBe("Ta sekcja: rozwiązano 0 z 1 podjętych.");
+    expect(sectionCounts(box)).toBe("Ta sekcja: rozwiązane 0 z 1 rozpoczętych.");
   });
 
   it("accepts −q for a rotation quaternion and explains the double cover", () => {
@@ -533,10 +535,10 @@ describe("progress", () => {
     );
     solve(root, "norm");
     expect(verdict(box)).toBe("correct");
-    expect(sectionCounts(box)).toBe("Ta sekcja: rozwiązano 1 z 1 podjętych.");
+    expect(sectionCounts(box)).toBe("Ta sekcja: rozwiązane 1 z 1 rozpoczętych.");
     (box.querySelector(".exercise-reset") as HTMLButtonElement).click();
     (box.querySelector(".exercise-reset") as HTMLButtonElement).click();
-    expect(sectionCounts(box)).toBe("Ta sekcja: rozwiązano 0 z 0 podjętych.");
+    expect(sectionCounts(box)).toBe("Ta sekcja: jeszcze nic nie rozpoczęto.");
   });
 
   it("keeps working when setItem throws (a full quota), and then says it does not remember", () => {
