@@ -25,9 +25,7 @@ try {
   }
   const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
   const page = await browser.newPage({ viewport: { width: 1280, height: 1000 }, reducedMotion: "reduce" });
-  await page.goto(
-    `http://127.0.0.1:${PORT}/en/?scene=rotation&axis=1,1,1&angle=120&p=1,0,0#scene-rotation`,
-  );
+  await page.goto(`http://127.0.0.1:${PORT}/en/?scene=rotation&axis=1,1,1&angle=120&p=1,0,0#scene-rotation`);
   const figure = page.locator('[data-scene="rotation"]');
   await figure.scrollIntoViewIfNeeded();
   await figure.locator("canvas").waitFor();
