@@ -19,7 +19,7 @@ import { mountExercisesWhenNear } from "./exercises/lazy";
 import { isLang, type Lang, languagePageUrl, lessonFolder } from "./i18n/lang";
 import { keepPlace } from "./page/keep-place";
 import { followSwitch, restorePlace, takeCarried } from "./page/switch";
-import { type MountedScenes, mountScenes } from "./scenes/mount";
+import { mountScenes } from "./scenes/mount";
 import { isSceneId, type SceneId } from "./scenes/registry";
 import { markScrollable } from "./ui/dom";
 
@@ -144,8 +144,7 @@ async function start(): Promise<void> {
 
   watchWideFormulas();
   openDetailsForPrint();
-  let mounted: MountedScenes | undefined;
-  mounted = mountScenes(root, {
+  const mounted = mountScenes(root, {
     lang,
     initialState: (id) => states.get(id),
     onStateChange: (id, state) => rememberState(id, state),
@@ -156,21 +155,22 @@ async function start(): Promise<void> {
     ...(carried ? { seeds: carried.seeds } : {}),
     tools: () => shareTools.then(({ exerciseTools }) => exerciseTools(lang)),
   });
+  // A figure's state now: its own once mounted, else what it will start from.
+  const stateOf = (id: SceneId): object | undefined => mounted.instance(id)?.getState() ?? states.get(id);
+  const figures = [...root.querySelectorAll<HTMLElement>("[data-scene]")].flatMap((element) => {
+    const id = element.dataset.scene;
+    return isSceneId(id) ? [{ element, id }] : [];
+  });
   void shareTools.then(({ addFigureTools }) => {
-    for (const figure of root.querySelectorAll<HTMLElement>("[data-scene]")) {
-      const id = figure.dataset.scene;
-      if (isSceneId(id))
-        addFigureTools(figure, id, lang, () => mounted?.instance(id)?.getState() ?? states.get(id));
-    }
+    for (const { element, id } of figures) addFigureTools(element, id, lang, () => stateOf(id));
   });
   if (isSceneId(linked)) showParamErrors(linked, errors);
   followSwitch(root, lang, {
     states: () => {
       const now = new Map<SceneId, object>();
-      for (const element of root.querySelectorAll<HTMLElement>("[data-scene]")) {
-        const id = element.dataset.scene;
-        const state = isSceneId(id) ? (mounted?.instance(id)?.getState() ?? states.get(id)) : undefined;
-        if (isSceneId(id) && state) now.set(id, state);
+      for (const { id } of figures) {
+        const state = stateOf(id);
+        if (state) now.set(id, state);
       }
       return now;
     },
