@@ -1,6 +1,6 @@
 import { resolve } from "node:path";
 import { defineConfig } from "vite";
-import { katexWoff2Only } from "./build/katex-fonts.ts";
+import { katexStylesheet } from "./build/katex-stylesheet.ts";
 import { lessonPages } from "./build/lesson-pages.ts";
 import { liveFormulas } from "./build/live-formulas.ts";
 
@@ -8,7 +8,7 @@ import { liveFormulas } from "./build/live-formulas.ts";
 // (a course server's /course/quaternions/) and from a plain static file server.
 export default defineConfig({
   base: "./",
-  plugins: [lessonPages(), liveFormulas(), katexWoff2Only()],
+  plugins: [lessonPages(), liveFormulas(), katexStylesheet()],
   build: {
     target: "es2022",
     // Fonts stay files: an inlined data: font would need font-src data: in the CSP.

@@ -14,11 +14,11 @@
  */
 import { resolve } from "node:path";
 import type { Plugin } from "vite";
+import { lessonMarkup } from "./lesson-markup.ts";
 import { loadModule } from "./load-module.ts";
 
 type Renderer = typeof import("../src/lesson/render");
 type Langs = typeof import("../src/i18n/lang");
-type Tex = typeof import("../src/ui/tex");
 
 const HEAD = "<!--lesson-head-->";
 const BODY = "<!--lesson-->";
@@ -37,10 +37,10 @@ export function lessonPages(): Plugin {
       order: "pre",
       async handler(html, context) {
         if (!html.includes(BODY)) return html;
-        const [render, { isLang, LANGS, lessonFolder }, { compactMath }] = await Promise.all([
+        const [render, { isLang, LANGS, lessonFolder }, markup] = await Promise.all([
           load<Renderer>("lesson/render.ts"),
           load<Langs>("i18n/lang.ts"),
-          load<Tex>("ui/tex.ts"),
+          lessonMarkup(),
         ]);
         const lang = /<html lang="([a-z]+)"/.exec(html)?.[1];
         if (!isLang(lang)) throw new Error(`${context.path}: <html lang> names no language of the lesson`);
@@ -57,7 +57,7 @@ export function lessonPages(): Plugin {
           render.renderLessonHead(lang, place),
           `<link rel="icon" href="/favicon.svg" type="image/svg+xml" />`,
         ].join("\n");
-        return html.replace(HEAD, head).replace(BODY, compactMath(render.renderLessonHtml(lang, place)));
+        return html.replace(HEAD, head).replace(BODY, markup.page(lang, place));
       },
     },
   };

@@ -4,7 +4,7 @@
  * Readers without JavaScript stay, and read the Polish lesson the root holds in <noscript>;
  * the stylesheets are imported here so that copy is styled.
  */
-import "katex/dist/katex.min.css";
+import "katex/dist/katex.min.css?lesson";
 import "./styles/base.css";
 import "./styles/lesson.css";
 import { CHOSEN_LANG_KEY, chooseLang, languagePageUrl, lessonFolder } from "./i18n/lang";

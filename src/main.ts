@@ -12,7 +12,7 @@
  * The language switch is a link to the other page; with JavaScript it takes along every
  * figure's state, the problems shown and the reader's place (see src/page/switch.ts).
  */
-import "katex/dist/katex.min.css";
+import "katex/dist/katex.min.css?lesson";
 import "./styles/base.css";
 import "./styles/lesson.css";
 import { mountExercisesWhenNear } from "./exercises/lazy";

@@ -14,6 +14,8 @@
  *
  * Numbers only ever reach the page as text nodes: nothing a reader types becomes HTML.
  */
+// The whole of KaTeX's stylesheet: a lesson page links only the rules of its own formulas.
+import "katex/dist/katex.min.css";
 import { roundedNumber } from "../math/notation";
 import type { Vec3 } from "../math/vec3";
 

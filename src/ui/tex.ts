@@ -1,8 +1,10 @@
 /**
  * The one module that talks to KaTeX. Every formula on the site goes through here, with
  * throwOnError so that a formula that does not parse fails the tests instead of showing
- * red text to a student.
+ * red text to a student. It brings KaTeX's whole stylesheet: a lesson page links only the
+ * rules of its own prerendered formulas (build/katex-stylesheet.ts).
  */
+import "katex/dist/katex.min.css";
 import katex from "katex";
 
 const OPTIONS = { throwOnError: true, strict: "error", output: "htmlAndMathml" } as const;
