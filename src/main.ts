@@ -149,8 +149,9 @@ async function start(): Promise<void> {
     initialState: (id) => states.get(id),
     onStateChange: (id, state) => rememberState(id, state),
   });
-  // The share buttons are not needed for the first text: they arrive just after it.
-  const shareTools = import("./page/share-tools");
+  // The share buttons are not needed to read: they load once the first formulas' fonts have,
+  // so that on a slow connection they do not take the fonts' bandwidth.
+  const shareTools = document.fonts.ready.then(() => import("./page/share-tools"));
   const exercises = mountExercisesWhenNear(root, lang, params, {
     ...(carried ? { seeds: carried.seeds } : {}),
     tools: () => shareTools.then(({ exerciseTools }) => exerciseTools(lang)),
