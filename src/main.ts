@@ -162,8 +162,10 @@ async function start(): Promise<void> {
     const id = element.dataset.scene;
     return isSceneId(id) ? [{ element, id }] : [];
   });
-  void shareTools.then(({ addFigureTools }) => {
+  void shareTools.then(({ addFigureTools, addPrintButton }) => {
     for (const { element, id } of figures) addFigureTools(element, id, lang, () => stateOf(id));
+    const contents = root.querySelector<HTMLElement>(".lesson-toc");
+    if (contents) addPrintButton(contents, lang, () => mounted.mountAll());
   });
   if (isSceneId(linked)) showParamErrors(linked, errors);
   followSwitch(root, lang, {

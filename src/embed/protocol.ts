@@ -22,8 +22,8 @@ export function postToParent(data: { type: string } & Record<string, unknown>): 
 const RESIZE_INTERVAL_MS = 100;
 
 /**
- * Posts the height of `content` (the embed's body) on load and whenever it changes by a
- * pixel or more, at most every RESIZE_INTERVAL_MS. The body is measured, not the document:
+ * Posts the height of `content` (the embed's body) once the page has loaded and whenever it
+ * changes by a pixel or more, at most every RESIZE_INTERVAL_MS. The body is measured, not the document:
  * the document is never shorter than the frame, so a frame could then grow but never shrink.
  */
 export function postHeightChanges(content: HTMLElement): () => void {
@@ -44,8 +44,13 @@ export function postHeightChanges(content: HTMLElement): () => void {
     timer = setTimeout(send, Math.max(0, lastSentAt + RESIZE_INTERVAL_MS - performance.now()));
   };
   const observer = new ResizeObserver(schedule);
-  observer.observe(content);
+  // Measured before the page's stylesheets apply, the content can be thousands of pixels tall
+  // for a moment, and a sized frame would jump to that: heights are sent once it has loaded.
+  const start = (): void => observer.observe(content);
+  if (document.readyState === "complete") start();
+  else window.addEventListener("load", start, { once: true });
   return () => {
+    window.removeEventListener("load", start);
     observer.disconnect();
     if (timer !== undefined) clearTimeout(timer);
   };

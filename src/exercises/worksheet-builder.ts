@@ -5,10 +5,16 @@
  */
 import type { Bilingual, Lang } from "../i18n/lang";
 import { el, uniqueId } from "../ui/dom";
-import { MAX_COUNT, MAX_WORKSHEET_PROBLEMS, readWorksheet, worksheetQuery } from "../url/exercise-params";
+import {
+  MAX_COUNT,
+  MAX_WORKSHEET_PROBLEMS,
+  readCount,
+  readWorksheet,
+  worksheetQuery,
+} from "../url/exercise-params";
 import { siteRoot } from "../url/links";
 import { KIND_IDS, type KindId, kindInfo } from "./kinds";
-import { freshSeed } from "./random";
+import { freshSeed, MAX_SEED, parseSeed } from "./random";
 
 interface Words {
   heading: string;
@@ -19,6 +25,10 @@ interface Words {
   newSeed: string;
   sheet: string;
   key: string;
+  noKind: string;
+  badCount: string;
+  tooMany: (total: number) => string;
+  badSeed: string;
 }
 
 const WORDS: Bilingual<Words> = {
@@ -31,6 +41,11 @@ const WORDS: Bilingual<Words> = {
     newSeed: "Inne zadania",
     sheet: "Karta pracy ↗",
     key: "Odpowiedzi z rozwiązaniami ↗",
+    noKind: "Zaznacz co najmniej jeden rodzaj zadań.",
+    badCount: `Liczba zadań każdego rodzaju to liczba całkowita od 1 do ${MAX_COUNT}.`,
+    tooMany: (total) =>
+      `Razem byłoby ${total} zadań, a karta mieści najwyżej ${MAX_WORKSHEET_PROBLEMS}: zaznacz mniej rodzajów albo zmniejsz liczbę zadań.`,
+    badSeed: `Numer karty to liczba całkowita od 0 do ${MAX_SEED}.`,
   },
   en: {
     heading: "A worksheet to print",
@@ -41,6 +56,11 @@ const WORDS: Bilingual<Words> = {
     newSeed: "Other problems",
     sheet: "The worksheet ↗",
     key: "The answer key with solutions ↗",
+    noKind: "Choose at least one kind of problem.",
+    badCount: `The number of problems of each kind is a whole number from 1 to ${MAX_COUNT}.`,
+    tooMany: (total) =>
+      `That would be ${total} problems, and a sheet holds at most ${MAX_WORKSHEET_PROBLEMS}: choose fewer kinds or fewer problems.`,
+    badSeed: `The sheet number is a whole number from 0 to ${MAX_SEED}.`,
   },
 };
 
@@ -75,16 +95,25 @@ export function mountWorksheetBuilder(panel: HTMLElement, lang: Lang): () => voi
   const keyLink = el("a", { target: "_blank", rel: "noopener", "data-sheet": "key" }, words.key);
   const links = el("p", { class: "sheet-builder-links" }, sheetLink, keyLink);
 
+  // The form's own messages, about its fields (the worksheet page's speak of its address).
+  const problemsOf = (kinds: number, countText: string, seedText: string): string[] => {
+    const problems: string[] = [];
+    if (kinds === 0) problems.push(words.noKind);
+    const perKind = readCount(countText, MAX_COUNT);
+    if (perKind === undefined) problems.push(words.badCount);
+    else if (kinds * perKind > MAX_WORKSHEET_PROBLEMS) problems.push(words.tooMany(kinds * perKind));
+    if (parseSeed(seedText) === undefined) problems.push(words.badSeed);
+    return problems;
+  };
   const update = (): void => {
+    const kinds = boxes.filter((box) => box.input.checked).map((box) => box.input.value);
     const query = new URLSearchParams({
-      kinds: boxes
-        .filter((box) => box.input.checked)
-        .map((box) => box.input.value)
-        .join(","),
+      kinds: kinds.join(","),
       count: count.value.trim(),
       seed: seed.value.trim(),
     });
-    const { value, errors: problems } = readWorksheet(query, KIND_IDS, lang);
+    const problems = problemsOf(kinds.length, count.value.trim(), seed.value.trim());
+    const value = problems.length === 0 ? readWorksheet(query, KIND_IDS, lang).value : undefined;
     // Only when the messages change: a live region rebuilt on every keystroke is read out again.
     if (problems.join("\n") !== shownErrors) {
       shownErrors = problems.join("\n");

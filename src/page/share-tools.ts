@@ -1,15 +1,15 @@
 /**
- * What the lesson adds under each figure and each exercise so that an instructor can hand it
- * out: "Embed code" (an iframe with the figure's current state, or the exercise's current
- * problem) and, for figures, "Link to this view". The lesson page adds these, not the scenes
- * or the exercises: neither knows it sits in a lesson.
+ * What the lesson adds so that it can be handed out: under each figure and each exercise,
+ * "Embed code" (an iframe with the figure's current state, or the exercise's current problem)
+ * and, for figures, "Link to this view"; under the Contents, "Print with the figures". The
+ * lesson page adds these, not the scenes or the exercises: neither knows it sits in a lesson.
  */
 
 import type { KindId } from "../exercises/kinds";
 import type { Bilingual, Lang } from "../i18n/lang";
 import type { SceneId } from "../scenes/registry";
 import { createCopier } from "../ui/copy";
-import { button, el } from "../ui/dom";
+import { button, el, setAvailable } from "../ui/dom";
 import "./share-tools.css";
 
 const TEXT: Bilingual<{
@@ -17,18 +17,27 @@ const TEXT: Bilingual<{
   link: string;
   figure: string;
   exercise: string;
+  print: string;
+  printing: string;
+  printHint: string;
 }> = {
   pl: {
     embed: "Kod do osadzenia (iframe)",
     link: "Link do tego widoku",
     figure: "Udostępnij ilustrację",
     exercise: "Udostępnij zadanie",
+    print: "Drukuj z ilustracjami",
+    printing: "Wczytuję wszystkie ilustracje do druku…",
+    printHint: "Zwykłe drukowanie obejmuje tylko ilustracje, do których już przewinięto.",
   },
   en: {
     embed: "Embed code (iframe)",
     link: "Link to this view",
     figure: "Share this figure",
     exercise: "Share this exercise",
+    print: "Print with the figures",
+    printing: "Loading every figure for printing…",
+    printHint: "The browser's own Print includes only the figures already scrolled to.",
   },
 };
 
@@ -106,4 +115,33 @@ export function exerciseTools(lang: Lang): (kind: KindId, seed: () => number, ti
           ),
       ),
     ]);
+}
+
+/**
+ * "Print with the figures", appended to `place`. The browser's own Print shows a picture only
+ * of the figures already scrolled to: the others have not loaded, and a print cannot wait for
+ * them. This loads every figure first (`mountAll`), then opens the print dialog, where each 3D
+ * view prints as a picture of its state (ThreeView.printStill).
+ */
+export function addPrintButton(place: HTMLElement, lang: Lang, mountAll: () => Promise<void>): void {
+  const t = TEXT[lang];
+  const status = el("span", { class: "copy-status", role: "status" });
+  const press = button(t.print, () => {
+    setAvailable(press, false);
+    status.textContent = t.printing;
+    void mountAll().then(() => {
+      setAvailable(press, true);
+      status.textContent = "";
+      window.print();
+    });
+  });
+  place.append(
+    el(
+      "div",
+      { class: "share-tools print-tools" },
+      press,
+      el("span", { class: "print-hint" }, t.printHint),
+      status,
+    ),
+  );
 }

@@ -26,6 +26,8 @@ export interface MountOptions {
 export interface MountedScenes {
   /** Resolves when every placeholder that is mounting now has finished. */
   readonly ready: Promise<void>;
+  /** Mounts every figure not mounted yet, wherever it is (printing them all); resolves when all have. */
+  mountAll(): Promise<void>;
   instance(id: SceneId): SceneInstance<object> | undefined;
   dispose(): void;
 }
@@ -108,6 +110,13 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
       return Promise.all(pending).then(() => undefined);
     },
     instance: (id) => instances.get(id),
+    mountAll() {
+      for (const element of placeholders) {
+        observer?.unobserve(element);
+        mountOne(element);
+      }
+      return Promise.allSettled(pending).then(() => undefined);
+    },
     dispose() {
       disposed = true;
       observer?.disconnect();

@@ -153,7 +153,7 @@ function readFlag(text: string): boolean | undefined {
 }
 
 /** A whole number in [1, max] written plainly, else undefined. */
-function readCount(text: string, max: number): number | undefined {
+export function readCount(text: string, max: number): number | undefined {
   if (!/^\d{1,3}$/.test(text)) return undefined;
   const n = Number(text);
   return n >= 1 && n <= max ? n : undefined;

@@ -412,7 +412,7 @@ test.describe("worksheets", () => {
     );
     expect(await builder.locator("[data-sheet=key]").getAttribute("href")).toMatch(/seed=77&key=1&lang=en$/);
     await builder.getByLabel("Problems of each kind").fill("11");
-    await expect(builder.locator(".sheet-builder-errors")).toContainText("“count”");
+    await expect(builder.locator(".sheet-builder-errors")).toContainText("a whole number from 1 to 10");
     await expect(builder.locator(".sheet-builder-links")).toBeHidden();
     expect(KIND_IDS.length).toBe(await builder.locator("input[type=checkbox]").count());
     expect(problems.list).toEqual([]);

@@ -1,7 +1,8 @@
 /**
  * Printing the lesson: what is for the screen (controls, buttons, hints, answer fields) stays
- * off the paper; each 3D figure that has a picture prints it in place of its canvas (which
- * prints blank), taken on beforeprint; the exercises print their problems.
+ * off the paper; each 3D figure that has loaded prints a picture in place of its canvas (which
+ * prints blank), taken on beforeprint; "Print with the figures" loads every figure first; the
+ * exercises print their problems.
  */
 
 import { LESSON_TEXT } from "../../src/lesson/render";
@@ -51,9 +52,10 @@ test("the printed lesson holds every section's heading, the figures' pictures an
   await page.evaluate(() => window.dispatchEvent(new Event("beforeprint")));
   await page.emulateMedia({ media: "print" });
 
+  // Every view prints, with its context or without one (given up to a figure nearer the top).
   const stills = page.locator(".three-still");
-  const live = await page.locator(".three-view[data-status='live']").count();
-  expect(live).toBeGreaterThan(0);
+  const live = await page.locator(".three-view").count();
+  expect(await page.locator(".three-view[data-status='waiting']").count()).toBeGreaterThan(0);
   await expect(stills).toHaveCount(live);
   for (const still of await stills.all()) {
     await expect(still).toBeVisible();
@@ -97,3 +99,49 @@ test("the printed lesson holds every section's heading, the figures' pictures an
   expect(await openBefore()).toEqual(before);
   expect(problems.list).toEqual([]);
 });
+
+for (const lang of ["pl", "en"] as const) {
+  test(`"Print with the figures" loads every figure, then prints each 3D view as a picture (${lang})`, async ({
+    page,
+    problems,
+  }) => {
+    test.setTimeout(180_000);
+    await page.goto(`./${lang}/`);
+    await page.evaluate(() => {
+      const counted = window as unknown as { printed: number };
+      counted.printed = 0;
+      window.print = () => {
+        counted.printed += 1;
+      };
+    });
+    // Nothing scrolled to yet: the figures below the first screen have not loaded.
+    const figures = page.locator("#lesson [data-scene]");
+    const all = await figures.count();
+    expect(await page.locator("#lesson [data-scene][data-mounted]").count()).toBeLessThan(all);
+
+    await page
+      .getByRole("button", { name: lang === "pl" ? "Drukuj z ilustracjami" : "Print with the figures" })
+      .click();
+    await page.waitForFunction(() => (window as unknown as { printed: number }).printed === 1, undefined, {
+      timeout: 120_000,
+    });
+    await expect(page.locator("#lesson [data-scene][data-mounted]")).toHaveCount(all);
+    const views = await page.locator(".three-view").count();
+    expect(views).toBeGreaterThanOrEqual(10);
+
+    await page.evaluate(() => window.dispatchEvent(new Event("beforeprint")));
+    await page.emulateMedia({ media: "print" });
+    const stills = page.locator(".three-still");
+    await expect(stills).toHaveCount(views);
+    for (const still of await stills.all()) {
+      await expect(still).toBeVisible();
+      expect((await still.getAttribute("src"))?.length ?? 0).toBeGreaterThan(5_000);
+    }
+    const pdf = await page.pdf({ format: "A4", printBackground: true });
+    const images = pdf.toString("latin1").match(/\/Subtype\s*\/Image/g)?.length ?? 0;
+    expect(images, "pictures in the PDF").toBeGreaterThanOrEqual(views);
+    // The button itself stays off the paper.
+    await expect(page.locator(".print-tools")).toBeHidden();
+    expect(problems.list).toEqual([]);
+  });
+}

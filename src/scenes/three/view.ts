@@ -269,21 +269,46 @@ export class ThreeView {
   /**
    * For printing: the view as it is now, as a picture in place of the canvas (a WebGL canvas
    * prints blank). Drawn and read in one go, so the drawing buffer is still there to read. A
-   * view without a renderer (asleep, its context given to another) has no picture: print
-   * styles leave its stage out, and the figure prints its formulas and readout.
+   * view without a renderer (asleep, its context given to another, or never on screen) borrows
+   * one for this picture alone and frees it at once, so printing never holds more contexts
+   * than the page already does, plus one. Without WebGL there is no picture: print styles
+   * leave the stage out, and the figure prints its formulas and readout.
    */
   printStill(): void {
-    const canvas = this.currentCanvas;
-    if (!canvas || this.state !== "live") return;
-    this.drawNow();
-    let src: string;
-    try {
-      src = canvas.toDataURL("image/png");
-    } catch {
-      return;
+    let src: string | undefined;
+    if (this.state === "live" && this.currentCanvas) {
+      this.drawNow();
+      src = pictureOf(this.currentCanvas);
+    } else if (this.state === "waiting" && this.width > 0 && this.height > 0) {
+      src = this.borrowedPicture();
     }
+    if (src === undefined) return;
     this.element.querySelector(".three-still")?.remove();
     this.element.append(el("img", { class: "three-still", src, alt: this.canvasLabel }));
+  }
+
+  private borrowedPicture(): string | undefined {
+    const canvas = document.createElement("canvas");
+    let renderer: WebGLRenderer | null = null;
+    try {
+      renderer = this.env.createRenderer(canvas);
+      if (!renderer) return undefined;
+      renderer.setClearColor(0x000000, 0);
+      renderer.setPixelRatio(Math.min(globalThis.devicePixelRatio || 1, MAX_PIXEL_RATIO));
+      renderer.setSize(this.width, this.height, false);
+      if (this.drawFrame) this.drawFrame(renderer, this.width, this.height);
+      else renderer.render(this.scene, this.camera);
+      return pictureOf(canvas);
+    } catch {
+      return undefined;
+    } finally {
+      try {
+        renderer?.dispose();
+        renderer?.forceContextLoss();
+      } catch {
+        // Already lost: nothing left to free.
+      }
+    }
   }
 
   get status(): ViewStatus {
@@ -688,5 +713,14 @@ export class ThreeView {
     }
     this.frames += 1;
     if (this.currentCanvas) this.currentCanvas.dataset.frames = String(this.frames);
+  }
+}
+
+/** A canvas's picture as a data URL, or undefined if it cannot be read. */
+function pictureOf(canvas: HTMLCanvasElement): string | undefined {
+  try {
+    return canvas.toDataURL("image/png");
+  } catch {
+    return undefined;
   }
 }
