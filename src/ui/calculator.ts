@@ -141,7 +141,7 @@ export function textQuaternionField(options: {
 }
 
 const NUMBER_TEXT: Bilingual<{ invalid: string }> = {
-  pl: { invalid: "Podaj skończoną liczbę, np. 2 lub -0.5." },
+  pl: { invalid: "Podaj skończoną liczbę, np. 2 lub -0,5." },
   en: { invalid: "Enter a finite number, e.g. 2 or -0.5." },
 };
 

@@ -126,8 +126,10 @@ for (const lang of ["pl", "en"] as const) {
       timeout: 120_000,
     });
     await expect(page.locator("#lesson [data-scene][data-mounted]")).toHaveCount(all);
+    // The nine 3D figures (rotation to between), one view each; the split figures draw both
+    // halves with one renderer.
     const views = await page.locator(".three-view").count();
-    expect(views).toBeGreaterThanOrEqual(10);
+    expect(views).toBeGreaterThanOrEqual(9);
 
     await page.evaluate(() => window.dispatchEvent(new Event("beforeprint")));
     await page.emulateMedia({ media: "print" });

@@ -82,7 +82,7 @@ describe("fields", () => {
     for (const bad of ["", "abc", "0x10", "1e400", "Infinity", "1 2", "--1"]) {
       type(input, bad);
       expect(message.hidden).toBe(false);
-      expect(message.textContent).toBe("Podaj skończoną liczbę, np. 2 lub -0.5.");
+      expect(message.textContent).toBe("Podaj skończoną liczbę, np. 2 lub -0,5.");
       expect(input.getAttribute("aria-invalid")).toBe("true");
     }
     expect(onValid).toHaveBeenCalledTimes(calls);

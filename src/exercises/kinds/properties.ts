@@ -163,7 +163,7 @@ const CLASSIFY_TEXT = {
     slides:
       "Właśnie taki kwaternion slajdy nazywają kwaternionem jednostkowym: [0, v̂], gdzie ‖v̂‖ = 1. Ściślej jest to czysty kwaternion jednostkowy: jednostkowy jest każdy kwaternion o normie |q| = 1, czysty czy nie.",
     strictly:
-      "Ściśle biorąc jest to kwaternion jednostkowy (|q| = 1), choć nie ma postaci [0, v̂], której slajdy nadają tę nazwę. Obroty opisują właśnie takie kwaterniony.",
+      "Ściśle biorąc, jest to kwaternion jednostkowy (|q| = 1), choć nie ma postaci [0, v̂], której slajdy nadają tę nazwę. Obroty opisują właśnie takie kwaterniony.",
   },
 };
 

@@ -12,7 +12,7 @@ export const pl = {
     description:
       "Interaktywna lekcja o kwaternionach i obrotach w 3D według wykładu „Kwaterniony” (Grafika czasu rzeczywistego, Uniwersytet Śląski): wszystkie wzory, intuicje i ilustracje do samodzielnego sprawdzania.",
     heading: "Kwaterniony i obroty w 3D",
-    lead: "Interaktywna lekcja według wykładu *Kwaterniony* z przedmiotu *Grafika czasu rzeczywistego* na Uniwersytecie Śląskim (autor wykładu: Krzysztof Gdawiec). Każdy pomysł ma tu swój wzór zapisany tak jak na slajdach, wyjaśnienie, dlaczego działa, oraz ilustrację, na której można go wypróbować. Wektory zapisujemy pogrubioną czcionką.",
+    lead: "Interaktywna lekcja według wykładu *Kwaterniony* z przedmiotu *Grafika czasu rzeczywistego* na Uniwersytecie Śląskim (autor wykładu: Krzysztof Gdawiec). Przy każdym zagadnieniu znajdziesz wzór zapisany tak jak na slajdach, wyjaśnienie, dlaczego jest poprawny, oraz ilustrację, na której można go wypróbować. Wektory zapisujemy pogrubioną czcionką.",
     skipLink: "Przejdź do treści lekcji",
     tocHeading: "Spis treści",
     languageNav: "Wybór języka",
@@ -23,7 +23,7 @@ export const pl = {
     figureNeedsScript:
       "Ta interaktywna ilustracja wymaga JavaScriptu. Tekst i wzory obok wyjaśniają to samo.",
     figureLoading:
-      "Interaktywna ilustracja wczytuje się, gdy do niej dochodzisz. Tekst i wzory obok wyjaśniają to samo.",
+      "Interaktywna ilustracja wczyta się, gdy do niej przewiniesz. Tekst i wzory obok wyjaśniają to samo.",
     figureNeedsWebGL:
       "Ta trójwymiarowa ilustracja wymaga WebGL, którego ta przeglądarka nie udostępnia. Tekst i wzory obok wyjaśniają to samo.",
     credit:
@@ -46,7 +46,7 @@ export const pl = {
       paragraphs: {
         form: "Hamilton zdefiniował **kwaternion** jako liczbę postaci",
         rules:
-          "gdzie $s, a, b, c$ są liczbami rzeczywistymi, a $i$, $j$, $k$ to trzy nowe jednostki, różne od siebie i od liczb rzeczywistych. Całe mnożenie wynika z jednej linijki reguł:",
+          "gdzie $s, a, b, c$ są liczbami rzeczywistymi, a $i$, $j$, $k$ to trzy nowe jednostki, różne od siebie i od liczb rzeczywistych. Wszystkie reguły mnożenia wynikają z jednego ciągu równości:",
         set: "Wszystkie kwaterniony tworzą zbiór $\\mathbb{H}$, oznaczony tak od nazwiska Hamiltona. Każda z jednostek $i$, $j$, $k$ zachowuje się jak jednostka urojona liczb zespolonych ($i^2 = -1$), więc liczby zespolone $s + ia$ mieszczą się w $\\mathbb{H}$. Nowe jest to, jak jednostki mnożą się *między sobą*: o tym mówi następna sekcja.",
       },
     },
@@ -56,13 +56,13 @@ export const pl = {
         rules: "Z równości $i^2 = j^2 = k^2 = ijk = -1$ wynika sześć iloczynów dwóch różnych jednostek:",
         derive: "Na przykład: mnożymy $ijk = -1$ z prawej strony przez $k$ i korzystamy z $k^2 = -1$:",
         cycle:
-          "Łatwo je zapamiętać: idąc po cyklu $i \\to j \\to k \\to i$ do przodu, dostajemy znak plus, a idąc wstecz — minus. To dokładnie reguły iloczynu wektorowego wektorów bazowych ($i \\times j = k$) i nie jest to przypadek: iloczyn wektorowy pojawi się wewnątrz iloczynu kwaternionów. Już teraz widać, że $ij = k$, ale $ji = -k$: kolejność czynników ma znaczenie.",
+          "Łatwo je zapamiętać: idąc po cyklu $i \\to j \\to k \\to i$ do przodu, dostajemy znak plus, a idąc wstecz – minus. To dokładnie reguły iloczynu wektorowego wektorów bazowych ($i \\times j = k$) i nie jest to przypadek: iloczyn wektorowy pojawi się wewnątrz iloczynu kwaternionów. Już teraz widać, że $ij = k$, ale $ji = -k$: kolejność czynników ma znaczenie.",
       },
     },
     "scalar-vector": {
       title: "Skalar i wektor",
       paragraphs: {
-        form: "Kwaternion ma jedną część rzeczywistą i trzy części stojące przy $i$, $j$, $k$. Wygodnie jest zostawić część rzeczywistą jako **skalar** $s$, a pozostałe trzy zebrać w **wektor** $\\mathbf{v}$. Kwaternion możemy więc zapisać w równoważnej postaci:",
+        form: "Kwaternion ma jedną część rzeczywistą i trzy współczynniki przy $i$, $j$, $k$. Wygodnie jest potraktować część rzeczywistą jako **część skalarną** $s$, a trzy pozostałe współczynniki zebrać w **część wektorową** $\\mathbf{v}$. Kwaternion możemy więc zapisać w równoważnej postaci:",
         basis:
           "Jeśli $i$, $j$, $k$ potraktujemy jako wektory bazowe $\\mathbb{R}^3$, to wektor $\\mathbf{v}$ jest ich kombinacją liniową, a kwaternion przyjmuje postać",
         example: "Ten sam kwaternion można więc zapisać na oba sposoby, na przykład",
@@ -76,7 +76,7 @@ export const pl = {
         formula:
           "Podstawowym działaniem, jakiego będziemy potrzebować, jest **mnożenie**. W postaci skalarno-wektorowej iloczyn kwaternionów $q_a = [s_a, \\mathbf{a}]$ i $q_b = [s_b, \\mathbf{b}]$ to",
         reading:
-          "Czytamy go po kawałku. Część skalarna to iloczyn skalarów minus iloczyn skalarny wektorów. Część wektorowa to suma wektorów pomnożonych przez skalar drugiego kwaternionu i iloczynu wektorowego $\\mathbf{a}\\times\\mathbf{b}$.",
+          "Przeanalizujmy go po kolei. Część skalarna to iloczyn skalarów minus iloczyn skalarny wektorów. Część wektorowa to suma wektorów pomnożonych przez skalar drugiego kwaternionu i iloczynu wektorowego $\\mathbf{a}\\times\\mathbf{b}$.",
         origin:
           "Skąd ten wzór? Wymnóżmy $(s_a + \\mathbf{a})(s_b + \\mathbf{b})$ wyraz po wyrazie. Trzy z czterech składników to zwykłe mnożenie przez liczbę. Czwarty to iloczyn dwóch części wektorowych; rozpisany za pomocą reguł $i^2 = -1$, $ij = k$, … z poprzednich sekcji daje",
         check:
@@ -89,11 +89,11 @@ export const pl = {
         claim:
           "Iloczyn wektorowy zmienia znak po zamianie czynników, $\\mathbf{b}\\times\\mathbf{a} = -\\mathbf{a}\\times\\mathbf{b}$, a reszta wzoru na iloczyn jest symetryczna. Dlatego w ogólności $q_a q_b \\ne q_b q_a$ i wykład mocno to podkreśla: **mnożenie kwaternionów nie jest przemienne**. W przykładzie z wykładu bierzemy",
         parts:
-          "Tutaj $s_a = 2$, $\\mathbf{a} = -2i + 3j - 4k$, $s_b = 1$ i $\\mathbf{b} = -2i + 5j - 6k$. Oba iloczyny potrzebują tego samego iloczynu skalarnego i wektorowego:",
+          "Tutaj $s_a = 2$, $\\mathbf{a} = -2i + 3j - 4k$, $s_b = 1$ i $\\mathbf{b} = -2i + 5j - 6k$. W obu iloczynach korzystamy z tego samego iloczynu skalarnego i wektorowego:",
         difference:
           "Części skalarne są równe, a części wektorowe różne. Różnica to zawsze podwojony iloczyn wektorowy, więc dwa kwaterniony są przemienne dokładnie wtedy, gdy ich części wektorowe są równoległe (albo jedna z nich jest zerowa):",
         necessity:
-          "To nie wada, lecz konieczność. Obroty przestrzeni też nie są przemienne: obróć książkę o 90° wokół osi pionowej, a potem o 90° wokół osi poziomej, a następnie zacznij od nowa w odwrotnej kolejności — książka skończy w innym położeniu. Liczby opisujące obroty muszą mnożyć się równie wrażliwie na kolejność.",
+          "To nie wada, lecz konieczność. Obroty przestrzeni też nie są przemienne: obróć książkę o 90° wokół osi pionowej, a potem o 90° wokół osi poziomej, a następnie zacznij od nowa w odwrotnej kolejności – książka znajdzie się w innym położeniu. Mnożenie liczb opisujących obroty musi więc tak samo zależeć od kolejności.",
       },
     },
     "product-matrix": {
@@ -123,7 +123,7 @@ export const pl = {
         split:
           "Każdy niezerowy wektor to jego długość razy wektor o długości jeden, $\\mathbf{v} = v\\hat{\\mathbf{v}}$, gdzie $v = \\|\\mathbf{v}\\|$ i $\\|\\hat{\\mathbf{v}}\\| = 1$, więc czysty kwaternion możemy przedstawić w postaci",
         example: "Na przykład $\\|3i + 4k\\| = 5$, więc",
-        role: "W czystych kwaternionach będziemy przechowywać obracane punkty. Iloczyn dwóch czystych kwaternionów, $[0, \\mathbf{a}][0, \\mathbf{b}] = [-\\mathbf{a}\\cdot\\mathbf{b},\\ \\mathbf{a}\\times\\mathbf{b}]$, w ogólności *nie* jest czysty — to pierwsza wskazówka, dlaczego do obrotu punktu nie wystarczy jedno mnożenie.",
+        role: "W czystych kwaternionach będziemy przechowywać obracane punkty. Iloczyn dwóch czystych kwaternionów, $[0, \\mathbf{a}][0, \\mathbf{b}] = [-\\mathbf{a}\\cdot\\mathbf{b},\\ \\mathbf{a}\\times\\mathbf{b}]$, w ogólności *nie* jest czysty – to pierwsza wskazówka, dlaczego do obrotu punktu nie wystarczy jedno mnożenie.",
       },
     },
     "unit-quaternion": {
@@ -132,7 +132,7 @@ export const pl = {
         slides:
           "Kwaternion postaci $[0, \\hat{\\mathbf{v}}]$, gdzie $\\|\\hat{\\mathbf{v}}\\| = 1$, wykład nazywa **kwaternionem jednostkowym**:",
         strictly:
-          "Mała uwaga o nazwie. W większości podręczników kwaternion jednostkowy to *każdy* kwaternion o normie jeden, $|q| = 1$, niezależnie od części skalarnej (normę poznamy dwie sekcje dalej). Kwaternion $[0, \\hat{\\mathbf{v}}]$ to szczególny przypadek, który jest przy tym czysty, więc ściśle mówiąc jest to *czysty kwaternion jednostkowy*. Ta różnica ma znaczenie, bo kwaterniony, które obracają przestrzeń, są jednostkowe w ogólnym sensie i prawie nigdy nie są czyste, na przykład",
+          "Uwaga terminologiczna. W większości podręczników kwaternion jednostkowy to *każdy* kwaternion o normie jeden, $|q| = 1$, niezależnie od części skalarnej (normę poznamy dwie sekcje dalej). Kwaternion $[0, \\hat{\\mathbf{v}}]$ to szczególny przypadek, który jest przy tym czysty, więc, ściśle mówiąc, jest to *czysty kwaternion jednostkowy*. Ta różnica ma znaczenie, bo kwaterniony, które obracają przestrzeń, są jednostkowe w ogólnym sensie i prawie nigdy nie są czyste, na przykład",
         square:
           "Czyste kwaterniony jednostkowe mają własność, która później wyjaśni wzór na obrót. Podnosząc taki kwaternion do kwadratu według wzoru na iloczyn, dostajemy",
         meaning:
@@ -143,12 +143,12 @@ export const pl = {
       title: "Kwaternion sprzężony",
       paragraphs: {
         definition:
-          "**Kwaternion sprzężony** do kwaternionu $q = [s, \\mathbf{v}]$ ma ten sam skalar i wektor o przeciwnym znaku:",
+          "**Kwaternion sprzężony** do kwaternionu $q = [s, \\mathbf{v}]$ ma tę samą część skalarną i przeciwną część wektorową:",
         example: "Dla przykładu z wykładu:",
         properties: "Sprzężenie kwaternionu ma dwie własności:",
-        why: "Pierwsza wynika stąd, że w iloczynie $q$ i kwaternionu sprzężonego nie zostaje część wektorowa: dwie przeskalowane kopie $\\mathbf{v}$ się znoszą, a $\\mathbf{v}\\times\\mathbf{v} = \\mathbf{0}$. W odwrotnej kolejności dzieje się to samo.",
+        why: "Pierwsza wynika stąd, że w iloczynie $q$ i kwaternionu sprzężonego nie zostaje część wektorowa: składniki $s\\mathbf{v}$ i $-s\\mathbf{v}$ się znoszą, a $\\mathbf{v}\\times\\mathbf{v} = \\mathbf{0}$. W odwrotnej kolejności dzieje się to samo.",
         order:
-          "Druga odwraca kolejność czynników, tak jak transpozycja dla macierzy, $(AB)^T = B^T A^T$. To cena nieprzemiennego mnożenia; ta sama reguła wróci przy kwaternionie odwrotnym.",
+          "Druga odwraca kolejność czynników, tak jak transpozycja dla macierzy, $(AB)^T = B^T A^T$. To konsekwencja nieprzemienności mnożenia; ta sama reguła wróci przy kwaternionie odwrotnym.",
       },
     },
     norm: {
@@ -157,7 +157,7 @@ export const pl = {
         definition:
           "**Norma** (długość) kwaternionu $q = [s, \\mathbf{v}]$ to długość jego czterech składowych traktowanych jak wektor z $\\mathbb{R}^4$:",
         properties:
-          "Norma ma trzy własności. Pierwszą, $qq^* = |q|^2$, pokazała już poprzednia sekcja; dwie pozostałe mówią, że normy się mnożą:",
+          "Norma ma trzy własności. Pierwszą, $qq^* = |q|^2$, pokazała już poprzednia sekcja; dwie pozostałe mówią, że norma iloczynu jest iloczynem norm:",
         example: "W przykładzie z wykładu:",
         why: "Ta reguła sprawia, że kwaterniony jednostkowe nadają się do obrotów: jeśli $|q_a| = |q_b| = 1$, to $|q_a q_b| = 1$, więc składanie obrotów nigdy nie wyprowadza poza kwaterniony jednostkowe.",
       },
@@ -169,7 +169,7 @@ export const pl = {
           "Dzieląc niezerowy kwaternion przez jego normę, dostajemy kwaternion o normie jeden. Kwaternion $q'$ nazywamy **znormalizowanym**, gdy",
         example: "Dla przykładu z wykładu:",
         practice:
-          "W praktyce to właśnie kwaternion znormalizowany program przechowuje jako orientację. Po wielu mnożeniach błędy zaokrągleń powoli oddalają $|q|$ od jedynki, a ponowna normalizacja kosztuje 4 mnożenia, 3 dodawania, jeden pierwiastek i 4 dzielenia — dużo mniej niż naprawianie macierzy obrotu. Kwaternion zerowy nie ma postaci znormalizowanej.",
+          "W praktyce program przechowuje orientację właśnie jako kwaternion znormalizowany. Po wielu mnożeniach błędy zaokrągleń powoli oddalają $|q|$ od jedynki, a ponowna normalizacja kosztuje 4 mnożenia, 3 dodawania, jeden pierwiastek i 4 dzielenia – dużo mniej niż naprawianie macierzy obrotu. Kwaternion zerowy nie ma postaci znormalizowanej.",
       },
     },
     inverse: {
@@ -177,30 +177,30 @@ export const pl = {
       paragraphs: {
         definition:
           "Każdy niezerowy kwaternion $q$ ma **kwaternion odwrotny** $q^{-1}$, dla którego $qq^{-1} = q^{-1}q = 1$:",
-        why: "Działa to, bo $qq^*$ jest liczbą rzeczywistą $|q|^2$:",
+        why: "Wzór jest poprawny, ponieważ $qq^*$ jest liczbą rzeczywistą $|q|^2$:",
         order:
-          "Podobnie jak przy sprzężeniu, odwrotność iloczynu odwraca kolejność — jak ze skarpetkami i butami: co zakładamy na końcu, zdejmujemy na początku.",
-        unit: "Dla kwaternionu o normie jeden $|q|^2 = 1$, więc kwaternion odwrotny to po prostu kwaternion sprzężony, bez żadnego dzielenia. Dlatego w kodzie obrotów pisze się $q^*$ tam, gdzie slajdy mają $q^{-1}$:",
-        example: "Dla $q_a$ z przykładu $|q_a|^2 = 33$, więc",
+          "Podobnie jak przy sprzężeniu, odwrotność iloczynu odwraca kolejność – jak ze skarpetkami i butami: co zakładamy na końcu, zdejmujemy na początku.",
+        unit: "Dla kwaternionu o normie jeden mamy $|q|^2 = 1$, więc kwaternion odwrotny to po prostu kwaternion sprzężony, bez żadnego dzielenia. Dlatego w kodzie obrotów pisze się $q^*$ tam, gdzie na slajdach jest $q^{-1}$:",
+        example: "Dla $q_a$ z przykładu mamy $|q_a|^2 = 33$, więc",
       },
     },
     rotation: {
       title: "Obrót",
       paragraphs: {
         setup:
-          "Pora na powód, dla którego kwaterniony trafiły do wykładu z grafiki. Weźmy oś daną wektorem jednostkowym $\\hat{\\mathbf{v}}$ i kąt $\\theta$ i zbudujmy kwaternion",
+          "Pora na powód, dla którego kwaterniony trafiły do wykładu z grafiki. Weźmy oś wyznaczoną przez wektor jednostkowy $\\hat{\\mathbf{v}}$ i kąt $\\theta$ i zbudujmy kwaternion",
         point: "Obracany punkt (wektor) $\\mathbf{p}$ umieszczamy w czystym kwaternionie:",
         claim: "Jeśli policzymy",
         result:
-          "to okazuje się, że otrzymujemy czysty kwaternion przechowujący wektor $\\mathbf{p}'$, czyli wektor $\\mathbf{p}$ obrócony wokół osi $\\hat{\\mathbf{v}}$ o kąt $\\theta$. Tak kwaterniony wykonują **obrót**.",
+          "to okazuje się, że otrzymujemy czysty kwaternion przechowujący wektor $\\mathbf{p}'$, czyli wektor $\\mathbf{p}$ obrócony wokół osi $\\hat{\\mathbf{v}}$ o kąt $\\theta$. W ten sposób kwaterniony realizują **obrót**.",
         direction:
-          "W którą stronę? Zgodnie z **regułą prawej dłoni**: kciuk prawej dłoni wskazuje kierunek $\\hat{\\mathbf{v}}$, a zgięte palce pokazują kierunek dodatniego kąta $\\theta$. Równoważnie: patrząc z końca wektora $\\hat{\\mathbf{v}}$ w stronę początku układu, dodatni kąt obraca przeciwnie do ruchu wskazówek zegara. Najprostszy test to obrót o 90° wokół $k$ (osi $z$), który musi przeprowadzić $i$ na $j$, a $j$ na $-i$:",
+          "W którą stronę? Zgodnie z **regułą prawej dłoni**: kciuk prawej dłoni wskazuje kierunek $\\hat{\\mathbf{v}}$, a zgięte palce pokazują kierunek dodatniego kąta $\\theta$. Równoważnie: patrząc z końca wektora $\\hat{\\mathbf{v}}$ w stronę początku układu, obrót o dodatni kąt odbywa się przeciwnie do ruchu wskazówek zegara. Najprostszy test to obrót o 90° wokół $k$ (osi $z$), który musi przeprowadzić $i$ na $j$, a $j$ na $-i$:",
         sandwich:
-          "Dlaczego „kanapka” $qpq^{-1}$, a nie samo $qp$? Rozłóżmy $\\mathbf{p}$ na część wzdłuż osi i część do niej prostopadłą. Część prostopadłą obraca już samo mnożenie przez $q$ z lewej strony, ale tylko o *połowę* kąta:",
+          "Dlaczego „kanapka” $qpq^{-1}$, a nie samo $qp$? Rozłóżmy $\\mathbf{p}$ na składową równoległą do osi i składową do niej prostopadłą. Składową prostopadłą obraca już samo mnożenie przez $q$ z lewej strony, ale tylko o *połowę* kąta:",
         parallel:
-          "Za to część wzdłuż osi dostaje od $qp$ niezerową część skalarną, więc wynik w ogóle przestaje być punktem:",
+          "Natomiast składowa równoległa do osi daje w $qp$ niezerową część skalarną, więc wynik przestaje być czystym kwaternionem, czyli punktem:",
         repair:
-          "Mnożenie przez $q^{-1}$ z prawej strony naprawia jedno i drugie: obraca część prostopadłą o drugą połowę kąta i znosi część skalarną, która pojawiła się wzdłuż osi. Dlatego kwaternion zawiera $\\frac12\\theta$, a nie $\\theta$: każda strona kanapki dokłada połowę obrotu. W sumie kanapka daje znany wzór na obrót wokół osi (wzór Rodriguesa):",
+          "Mnożenie przez $q^{-1}$ z prawej strony naprawia jedno i drugie: obraca składową prostopadłą o drugą połowę kąta i znosi część skalarną wniesioną przez składową równoległą. Dlatego kwaternion zawiera $\\frac12\\theta$, a nie $\\theta$: każda strona kanapki dokłada połowę obrotu. W sumie kanapka daje znany wzór na obrót wokół osi (wzór Rodriguesa):",
         remarks:
           "Jeszcze dwie uwagi. Kanapka nie zależy od normy $q$, bo $(\\lambda q)p(\\lambda q)^{-1} = qpq^{-1}$, więc każdy niezerowy kwaternion opisuje jakiś obrót, a kod obrotów najpierw go normalizuje. A skoro występuje połowa kąta, kąty $\\theta$ i $\\theta + 360^\\circ$ dają kwaterniony $q$ i $-q$, które opisują ten sam obrót (zob. *Podwójne pokrycie* niżej).",
       },
@@ -264,31 +264,31 @@ export const pl = {
           "W języku osi i kąta $-q$ to obrót o $\\theta + 360^\\circ$, czyli ten sam obrót, bo połowa kąta zmienia się o $180^\\circ$:",
         turn: "W szczególności dla pełnego obrotu wzór daje nie $1$, lecz $-1$, choć oba kwaterniony opisują ten sam obrót, czyli brak obrotu:",
         meaning:
-          "Matematycy mówią, że kwaterniony jednostkowe pokrywają obroty dwukrotnie. W praktyce: nie porównuj dwóch orientacji składowa po składowej (sprawdzaj, czy $q_a = \\pm q_b$), a przy interpolacji wybieraj znak dający krótszą drogę, jak w następnej sekcji. Ciekawą konsekwencją jest sztuczka z paskiem: pasek skręcony o 720°, ale nie o 360°, da się rozplątać bez obracania jego końców. To ta sama różnica między $-1$ a $1$, widoczna w świecie fizycznym.",
+          "Matematycy mówią, że kwaterniony jednostkowe pokrywają obroty dwukrotnie. W praktyce: nie porównuj dwóch orientacji składowa po składowej (sprawdzaj, czy $q_a = \\pm q_b$), a przy interpolacji wybieraj znak dający krótszą drogę, jak w następnej sekcji. Ciekawą konsekwencją jest sztuczka z paskiem: pasek skręcony o 720° da się rozplątać bez obracania jego końców, a skręcony o 360° – nie. To ta sama różnica między $-1$ a $1$, widoczna w świecie fizycznym.",
       },
     },
     slerp: {
       title: "Płynna interpolacja: slerp",
       paragraphs: {
         problem:
-          "Animacja często potrzebuje orientacji pośrednich między dwiema klatkami kluczowymi $q_a$ i $q_b$. Interpolacja kątów Eulera albo wyrazów macierzy daje nierówny, a nawet niepoprawny ruch. Kwaterniony jednostkowe leżą na sferze jednostkowej w $\\mathbb{R}^4$, więc naturalną drogą jest łuk koła wielkiego między nimi, przebyty ze stałą prędkością: *sferyczna interpolacja liniowa*, w skrócie **slerp** (Ken Shoemake, 1985).",
+          "Animacja często potrzebuje orientacji pośrednich między dwiema klatkami kluczowymi $q_a$ i $q_b$. Interpolacja kątów Eulera albo wyrazów macierzy daje nierówny, a nawet niepoprawny ruch. Kwaterniony jednostkowe leżą na sferze jednostkowej w $\\mathbb{R}^4$, więc naturalną drogą jest łuk koła wielkiego między nimi, przebywany ze stałą prędkością: **interpolacja sferyczna**, w skrócie **slerp** (ang. *spherical linear interpolation*) (Ken Shoemake, 1985).",
         angle: "Kąt $\\Omega$ między kwaternionami daje ich czterowymiarowy iloczyn skalarny:",
         formula: "a dla $t$ od 0 do 1",
         sign: "Jeśli $q_a \\cdot q_b < 0$, najpierw zastępujemy $q_b$ przez $-q_b$: to ten sam obrót (podwójne pokrycie), a łuk do niego jest krótszy, więc animacja idzie krótszą drogą. Obie orientacje dzieli obrót o kąt $2\\Omega$, a slerp przechodzi go ze stałą prędkością kątową. W połowie drogi od braku obrotu do obrotu o 90° wokół $k$ leży obrót o 45°:",
         nlerp:
           "Tańsze przybliżenie, znormalizowana interpolacja liniowa ($(1 - t)\\,q_a + t\\,q_b$ podzielone przez normę), idzie tą samą drogą, ale nie ze stałą prędkością; dla bliskich klatek kluczowych różnica jest niewielka.",
         power:
-          "Ta sama droga ma krótszy zapis przez potęgi. Dla kwaternionu jednostkowego $q = [\\cos\\tfrac12\\theta, \\sin\\tfrac12\\theta\\,\\hat{\\mathbf{v}}]$ potęga $q^t$ to obrót o $t\\theta$ wokół tej samej osi, czyli $t$ obrotu. Slerp mnoży $q_a$ przez $t$ obrotu $q_a^{-1}q_b$, który prowadzi od $q_a$ do $q_b$, bo $q_a\\,(q_a^{-1}q_b) = q_b$ (ze znakiem $q_b$ wybranym jak wyżej):",
+          "Tę samą drogę można krócej zapisać za pomocą potęgi. Dla kwaternionu jednostkowego $q = [\\cos\\tfrac12\\theta, \\sin\\tfrac12\\theta\\,\\hat{\\mathbf{v}}]$ potęga $q^t$ to obrót o $t\\theta$ wokół tej samej osi, czyli ułamek $t$ tego obrotu. Slerp mnoży $q_a$ przez ułamek $t$ obrotu $q_a^{-1}q_b$, który prowadzi od $q_a$ do $q_b$, bo $q_a\\,(q_a^{-1}q_b) = q_b$ (ze znakiem $q_b$ wybranym jak wyżej):",
       },
     },
     euler: {
       title: "Kąty Eulera i blokada przegubu",
       paragraphs: {
         intro:
-          "Także ta sekcja i dwie następne wykraczają poza wykład. W sekcji o slerpie padło, że interpolacja kątów Eulera daje nierówny ruch; tu wyjaśniamy, czym są kąty Eulera i dlaczego silniki przechowują zamiast nich kwaterniony. Kąty Eulera zapisują obrót jako trzy obroty wokół osi układu, w kolejności oznaczonej literami.",
+          "Także ta sekcja i dwie następne wykraczają poza wykład. W sekcji o slerpie wspomnieliśmy, że interpolacja kątów Eulera daje nierówny ruch; tu wyjaśniamy, czym są kąty Eulera i dlaczego silniki przechowują zamiast nich kwaterniony. Kąty Eulera zapisują obrót jako trzy obroty wokół osi układu, w kolejności oznaczonej literami.",
         order:
-          "W nazewnictwie three.js kolejność ZYX to macierz $R_z(\\alpha)R_y(\\beta)R_x(\\gamma)$. Czytana od lewej obraca o $\\alpha$ wokół $z$ (odchylenie), potem o $\\beta$ wokół nowej osi $y$ (pochylenie), potem o $\\gamma$ wokół najnowszej osi $x$ (przechylenie): to obroty *wewnętrzne*, każdy wokół osi ustawionych przez poprzedni. Czytany od prawej ten sam iloczyn obraca wokół nieruchomych osi $x$, potem $y$, potem $z$: to obroty *zewnętrzne*, w odwrotnej kolejności. W świecie ilustracji, z osią $z$ w górę, ZYX jest kolejnością naturalną. Jej kwaternion to iloczyn kwaternionów trzech obrotów, w tej samej kolejności:",
-        lock: "Zawieszenie kardanowe (gimbal) buduje dokładnie ten iloczyn: trzy zagnieżdżone pierścienie, z których każdy obraca wszystko, co jest w nim. Gdy środkowy kąt wynosi $\\pm 90^\\circ$, oś pierścienia wewnętrznego leży wzdłuż osi zewnętrznego, więc liczy się tylko suma albo różnica pierwszego i trzeciego kąta: jeden stopień swobody przepada. To **blokada przegubu** (ang. *gimbal lock*). Żaden obrót żadnego pierścienia nie obróci samolotu wokół trzeciego kierunku, a przeliczenie z powrotem na kąty nie ma jednej odpowiedzi (umownie trzeci kąt ustawia się na 0).",
+          "W nazewnictwie three.js kolejność ZYX to macierz $R_z(\\alpha)R_y(\\beta)R_x(\\gamma)$. Czytana od lewej obraca o $\\alpha$ wokół $z$ (odchylenie), potem o $\\beta$ wokół nowej osi $y$ (pochylenie), potem o $\\gamma$ wokół najnowszej osi $x$ (przechylenie): to obroty *wewnętrzne*, każdy wokół osi ustawionych przez poprzedni. Czytany od prawej ten sam iloczyn obraca wokół nieruchomych osi $x$, potem $y$, potem $z$: to obroty *zewnętrzne*, w odwrotnej kolejności. W układzie współrzędnych ilustracji (oś $z$ w górę) ZYX jest kolejnością naturalną. Jej kwaternion to iloczyn kwaternionów trzech obrotów, w tej samej kolejności:",
+        lock: "Zawieszenie kardanowe (gimbal) buduje dokładnie ten iloczyn: trzy zagnieżdżone pierścienie, z których każdy obraca wszystko, co jest w nim. Gdy środkowy kąt wynosi $\\pm 90^\\circ$, oś pierścienia wewnętrznego pokrywa się z osią zewnętrznego, więc liczy się tylko suma albo różnica pierwszego i trzeciego kąta: jeden stopień swobody przepada. To **blokada przegubu** (ang. *gimbal lock*). Żaden obrót żadnego pierścienia nie obróci samolotu wokół trzeciego kierunku, a przeliczenie z powrotem na kąty nie ma jednej odpowiedzi (umownie trzeci kąt ustawia się na 0).",
         storage:
           "Kwaternion jednostkowy nie ma takiego punktu: każda orientacja to punkt na sferze kwaternionów jednostkowych, a każdy mały obrót wokół dowolnej osi to mały krok po niej. Dlatego silniki przechowują orientacje jako kwaterniony, interpolują je slerpem, a kąty Eulera udostępniają tylko do edycji przez człowieka.",
       },
@@ -298,12 +298,12 @@ export const pl = {
       paragraphs: {
         intro:
           "Obrót można zapisać w czterech postaciach: jako oś i kąt, kwaternion jednostkowy, macierz obrotu $3 \\times 3$ i trzy kąty Eulera. Silniki i formaty plików używają jednej lub kilku z nich, więc programista ciągle przelicza jedną na drugą. Od osi i kąta do kwaternionu prowadzi wzór z wykładu $q = [\\cos\\tfrac12\\theta, \\sin\\tfrac12\\theta\\,\\hat{\\mathbf{v}}]$, a od kwaternionu do macierzy jego macierz $R$.",
-        back: "Droga powrotna, od $R$ do $q$, odczytuje kwaternion z przekątnej $R$. Jeden plus suma wyrazów przekątnej ze znakami daje czterokrotność kwadratu każdej składowej:",
+        back: "W drodze powrotnej, od $R$ do $q$, odczytujemy kwaternion z przekątnej $R$. Liczba 1 plus suma wyrazów przekątnej, wziętych z odpowiednimi znakami, daje czterokrotność kwadratu każdej składowej:",
         largest:
-          "Te cztery liczby sumują się do 4, więc największa wynosi co najmniej 1. Bierzemy pierwiastek z największej; pozostałe trzy składowe to sumy lub różnice wyrazów spoza przekątnej podzielone przez jej czterokrotność. Gdy największa jest $4s^2$:",
-        why: "Dlaczego największa? W pobliżu obrotu o 180° $s = \\cos\\tfrac12\\theta$ jest bliskie 0, a dzielenie przez liczbę bliską 0 powiększa jej błędy zaokrągleń: powyższy wzór przy 180° gubi wszystkie cyfry. Dzielenie przez największą z czterech, nigdy mniejszą niż 1, je zachowuje. To metoda Shepperda (1978). Daje $q$ albo $-q$, czyli ten sam obrót; zwykle wybiera się $s \\ge 0$.",
+          "Te cztery liczby sumują się do 4, więc największa wynosi co najmniej 1. Bierzemy pierwiastek z największej; pozostałe trzy składowe to sumy lub różnice wyrazów spoza przekątnej podzielone przez czterokrotność tej wyznaczonej składowej (np. przez $4s$). Gdy największa jest $4s^2$:",
+        why: "Dlaczego największa? W pobliżu obrotu o 180° $s = \\cos\\tfrac12\\theta$ jest bliskie 0, a dzielenie przez liczbę bliską 0 wzmacnia błędy zaokrągleń: przy 180° powyższy wzór traci wszystkie cyfry znaczące. Dzielenie przez największą z czterech, nigdy mniejszą niż 1, je zachowuje. To metoda Shepperda (1978). Daje $q$ albo $-q$, czyli ten sam obrót; zwykle wybiera się $s \\ge 0$.",
         engines:
-          "Silniki różnią się też tym, jak zapisują kwaternion i jak ustawiony jest ich świat. three.js, gl-matrix i glTF stawiają skalar na końcu, $[x, y, z, w]$; konstruktory GLM i Eigen przyjmują najpierw $w$. glTF i Unity ustalają oś $y$ w górę, a świat Unity jest lewoskrętny. Ilustracja zapisuje obrót dla każdego z nich, przeliczony tam, gdzie jego świat różni się od prawoskrętnego świata tej strony z osią $z$ w górę.",
+          "Silniki różnią się też tym, jak zapisują kwaternion i jak zorientowany jest ich układ współrzędnych. three.js, gl-matrix i glTF stawiają skalar na końcu, $[x, y, z, w]$; konstruktory GLM i Eigen przyjmują najpierw $w$. glTF i Unity ustalają oś $y$ w górę, a układ współrzędnych Unity jest lewoskrętny. Ilustracja zapisuje obrót dla każdego z nich, przeliczony tam, gdzie jego układ współrzędnych różni się od prawoskrętnego układu tej strony z osią $z$ w górę.",
       },
     },
     between: {
@@ -325,7 +325,7 @@ export const pl = {
     noncommutative: {
       title: "Kolejność ma znaczenie",
       caption:
-        "Wykonaj te same dwa obroty w obu kolejnościach i porównaj, gdzie trafia obiekt. Potem wybierz dwa obroty wokół tej samej osi: teraz kolejność nie gra roli.",
+        "Wykonaj te same dwa obroty w obu kolejnościach i porównaj, gdzie trafia obiekt. Potem wybierz dwa obroty wokół tej samej osi: teraz kolejność nie ma znaczenia.",
     },
     product: {
       title: "Kalkulator kwaternionów",
@@ -355,7 +355,7 @@ export const pl = {
     slerp: {
       title: "Slerp i podwójne pokrycie",
       caption:
-        "Wybierz dwie orientacje i przesuwaj $t$ od 0 do 1, aby zobaczyć obrót ze stałą prędkością. Zmień znak $q_b$: obrót się nie zmienia, ale bez reguły krótszego łuku droga wiodłaby dłuższą stroną.",
+        "Wybierz dwie orientacje i przesuwaj $t$ od 0 do 1, aby zobaczyć obrót ze stałą prędkością. Zmień znak $q_b$: obrót się nie zmienia, ale bez reguły krótszego łuku droga biegłaby dłuższym łukiem.",
     },
     euler: {
       title: "Zawieszenie kardanowe (gimbal)",
@@ -375,7 +375,7 @@ export const pl = {
     between: {
       title: "Od a do b",
       caption:
-        "Przeciągnij grot wektora b albo wpisz jego składowe i patrz, jak dziób obraca się na niego wokół a × b. Potem skieruj b dokładnie do tyłu: a × b znika, a ilustracja pokazuje oś, którą wybiera moduł.",
+        "Przeciągnij grot wektora b albo wpisz jego składowe i patrz, jak dziób obraca się na niego wokół a × b. Potem skieruj b dokładnie do tyłu: a × b znika, a ilustracja pokazuje oś, którą wybiera program.",
     },
   },
 } satisfies LessonText;

@@ -52,7 +52,7 @@ export const TEXT: Bilingual<Text> = {
     turn: (angle, axis) => `Dziób obraca się o ${angle}° wokół osi ${axis}, w płaszczyźnie a i b.`,
     same: "b wskazuje ten sam kierunek co a: obrotu nie ma, q = 1.",
     oppositeNote: (axis) =>
-      `b wskazuje dokładnie do tyłu: a × b = 0, a każda oś prostopadła do a daje obrót o 180° na b. Żadna nie jest krótsza od innych, więc trzeba wybrać: moduł bierze a × e dla osi układu e najmniej równoległej do a, tutaj ${axis}.`,
+      `b wskazuje dokładnie do tyłu: a × b = 0, a każda oś prostopadła do a daje obrót o 180° na b. Żaden z tych obrotów nie jest krótszy od pozostałych, więc trzeba któryś wybrać: program bierze a × e dla osi układu e najmniej równoległej do a, tutaj ${axis}.`,
     sentence: (target, angle, axis, q) =>
       `Od a = (1, 0, 0) do b = ${target}: obrót o ${angle}° wokół osi ${axis}, q = ${q}.`,
   },

@@ -180,7 +180,7 @@ export const TEXT: Bilingual<Text> = {
       `Obrót o ${angle}° wokół osi ${axis}: q = ${q}; kąty Eulera w kolejności ${order}: ${euler}.`,
     copyHeading: "Skopiuj do swojego silnika",
     copyIntro:
-      "Świat tej strony jest prawoskrętny, z osią z w górę. Każdy wiersz tworzy ten obrót w bibliotece lub formacie; glTF i Unity mają własny świat, więc dla nich obrót jest przeliczony:",
+      "Układ współrzędnych tej strony jest prawoskrętny, z osią z w górę. Każdy wiersz tworzy ten obrót w bibliotece lub formacie; glTF i Unity mają własne układy współrzędnych, więc dla nich obrót jest przeliczony:",
     copy: "Kopiuj",
     lineRegion: "Wiersz kodu (przewijany w bok)",
     copyFor: (engine) => `Skopiuj wiersz dla ${engine}`,
@@ -194,11 +194,11 @@ export const TEXT: Bilingual<Text> = {
       glm: "Konstruktor GLM przyjmuje najpierw w.",
       eigen: "Konstruktor w Eigen przyjmuje najpierw w (przechowuje x, y, z, w).",
       unity:
-        "Świat Unity jest lewoskrętny, z osią +y w górę: (x, y, z) tej strony to (x, z, y) w Unity. Taka zamiana to odbicie lustrzane, a odbicie odwraca kierunek każdego obrotu, więc x, y i z zmieniają też znak.",
+        "Układ współrzędnych Unity jest lewoskrętny, z osią +y w górę: (x, y, z) tej strony to (x, z, y) w Unity. Taka zamiana to odbicie lustrzane, a odbicie odwraca kierunek każdego obrotu, więc x, y i z zmieniają też znak.",
       css: "Te same liczby, bez przeliczania, czytane w osiach CSS: x w prawo, y w dół, z w stronę patrzącego. Oś z tej strony (w górę) staje się więc osią w stronę patrzącego, a ponieważ y wskazuje w dół, dodatni kąt wokół niej obraca na ekranie zgodnie z ruchem wskazówek zegara.",
     },
     conventionsHeading: "Konwencje silników",
-    conventionsColumns: ["Biblioteka", "Składowe", "Świat", "a·b", "Najpierw q₁, potem q₂"],
+    conventionsColumns: ["Biblioteka", "Składowe", "Układ współrzędnych", "a·b", "Najpierw q₁, potem q₂"],
     conventions: {
       three: {
         order: "new Quaternion(x, y, z, w)",
