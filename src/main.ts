@@ -19,13 +19,17 @@ import { mountExercisesWhenNear } from "./exercises/lazy";
 import { isLang, type Lang, languagePageUrl, lessonFolder } from "./i18n/lang";
 import { keepPlace } from "./page/keep-place";
 import { followSwitch, restorePlace, takeCarried } from "./page/switch";
+import { addThemeSwitch, chosenTheme } from "./page/theme-switch";
 import { mountScenes } from "./scenes/mount";
 import { isSceneId, type SceneId } from "./scenes/registry";
 import { markScrollable } from "./ui/dom";
+import { showTheme } from "./ui/theme";
 
 const root = document.getElementById("lesson") as HTMLElement;
 const pageLang = document.documentElement.lang;
 const lang: Lang = isLang(pageLang) ? pageLang : "en";
+// As early as the page's code runs: a reader who chose a theme sees the other only briefly.
+showTheme(chosenTheme());
 
 /** The element the address's #fragment names; none for a fragment that is not a valid id. */
 function fragmentTarget(): HTMLElement | null {
@@ -115,6 +119,8 @@ async function start(): Promise<void> {
   }
   if (asked !== null) history.replaceState(null, "", languagePageUrl(location.href, "./"));
 
+  const header = root.querySelector<HTMLElement>(".lesson-header");
+  if (header) addThemeSwitch(header, lang);
   const carried = takeCarried(lang);
   // A #fragment, from the address or from a link in the page, stays in place while the
   // figures and exercises above it grow into their mounted height; from the start, so that

@@ -4,6 +4,7 @@
  *
  *   ?scene=ID&…      a figure, its state from the query (src/url/scene-params.ts)
  *   ?exercise=KIND&seed=N&…   one problem, with the instructor's rules (./exercise.ts)
+ *   &theme=light|dark   the course page's theme; without it, the reader's system setting
  *
  * It tells the parent window what happens (./protocol.ts): its content's height, a figure's
  * state on every change, and every checked answer.
@@ -16,6 +17,7 @@ import { type Bilingual, detectLang } from "../i18n/lang";
 import { mountScenes } from "../scenes/mount";
 import { isSceneId, SCENE_IDS } from "../scenes/registry";
 import { SCENE_TITLES } from "../scenes/titles";
+import { isTheme, showTheme, THEMES } from "../ui/theme";
 import { lessonPageUrl, lessonUrl } from "../url/links";
 import { readSceneParams } from "../url/scene-params";
 import { MESSAGE, postHeightChanges, postToParent } from "./protocol";
@@ -35,6 +37,7 @@ const TEXT: Bilingual<{
   hide: string;
   noExercise: string;
   nothing: (scenes: string) => string;
+  badTheme: (text: string, themes: string) => string;
 }> = {
   pl: {
     noExercise: "Nie udało się wczytać zadania. Sprawdź połączenie i odśwież stronę.",
@@ -43,6 +46,8 @@ const TEXT: Bilingual<{
     hide: "Ukryj wzory",
     nothing: (scenes) =>
       `Adres nie wskazuje ani ilustracji (parametr „scene”), ani zadania (parametry „exercise” i „seed”). Dostępne ilustracje: ${scenes}.`,
+    badTheme: (text, themes) =>
+      `Parametr „theme” może mieć wartość ${themes}; „${text}” do nich nie należy, więc kolory idą za ustawieniem systemu.`,
   },
   en: {
     noExercise: "The exercise could not be loaded. Check the connection and reload the page.",
@@ -51,6 +56,8 @@ const TEXT: Bilingual<{
     hide: "Hide formulas",
     nothing: (scenes) =>
       `The address names neither a figure (the “scene” parameter) nor an exercise (the “exercise” and “seed” parameters). Available figures: ${scenes}.`,
+    badTheme: (text, themes) =>
+      `The “theme” parameter can be ${themes}; “${text}” is neither, so the colours follow the system setting.`,
   },
 };
 lessonLink.textContent = TEXT[lang].lesson;
@@ -63,6 +70,11 @@ function showMessage(text: string): void {
   line.textContent = text;
   messages.append(line);
 }
+
+const themeText = params.get("theme");
+if (isTheme(themeText)) showTheme(themeText);
+else if (themeText !== null)
+  showMessage(TEXT[lang].badTheme(themeText.slice(0, 24), THEMES.join(lang === "pl" ? " lub " : " or ")));
 
 /**
  * "Show formulas": in a short frame (embed.css) a 3D figure's formulas fold away so that the

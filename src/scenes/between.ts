@@ -38,8 +38,6 @@ const HTML = betweenFormulas as Prerendered<typeof BETWEEN_FORMULAS>;
  * and the arc are told apart by black, grey and style instead: b a solid black arrow, the axis
  * a dashed black line, a a faint grey arrow, the arc a grey tube.
  */
-const TARGET_COLOUR = "#1b1f24";
-const GREY = "#5f6870";
 
 export type BetweenCase = "turn" | "same" | "opposite";
 
@@ -104,25 +102,25 @@ export const betweenScene: SceneDefinition<BetweenState> = {
         camera: { position: [4.6, 3.6, 3.2], target: [0, 0, 0.2] },
         narrowAspect: 1,
         legend: [
-          { colour: GREY, label: text.legendFrom, style: "faint" },
-          { colour: TARGET_COLOUR, label: text.legendTo },
+          { colour: PALETTE.muted, label: text.legendFrom, style: "faint" },
+          { colour: PALETTE.ink, label: text.legendTo },
           { colour: PALETTE.rotationAxis, label: text.legendAxis, style: "dashed" },
-          { colour: GREY, label: text.legendArc },
+          { colour: PALETTE.muted, label: text.legendArc },
           ...airplaneLegendItems(lang),
         ],
       },
     });
     const { view, math, readout } = figure;
     const airplane = new Airplane();
-    const fromArrow = new Arrow({ colour: GREY, label: "a", opacity: 0.5 });
-    const toArrow = new Arrow({ colour: TARGET_COLOUR, label: "b" });
+    const fromArrow = new Arrow({ colour: PALETTE.muted, label: "a", opacity: 0.5 });
+    const toArrow = new Arrow({ colour: PALETTE.ink, label: "b" });
     const axisLine = new AxisLine("a × b", {
       colour: PALETTE.rotationAxis,
       length: 1.7,
       labelGap: 0.3,
       opacity: 0.9,
     });
-    const arc = new Trail({ colour: GREY, radius: 0.02 });
+    const arc = new Trail({ colour: PALETTE.muted, radius: 0.02 });
     const grab = new GrabHandle();
     view.add(
       new Axes({ length: 1.6, opacity: 0.5 }),

@@ -197,7 +197,6 @@ export function describeTiming(result: TimingResult, lang: Lang): string {
  */
 const DRAWN_LENGTH = 1.15;
 /** The wrong order's arrow: grey, apart from the palette colours of the right answer. */
-const WRONG_COLOUR = "#7b848d";
 const AXIS_LINE = { length: 1.75, labelGap: 0.2, opacity: 0.9 };
 
 /** Where a point moving along `points` is at fraction t (0..1), linearly between samples. */
@@ -252,7 +251,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
           { colour: PALETTE.first, label: text.legend.afterFirst, style: "faint" },
           { colour: PALETTE.second, label: text.legend.second },
           { colour: PALETTE.result, label: text.legend.single, style: "faint" },
-          { colour: WRONG_COLOUR, label: text.legend.wrong },
+          { colour: PALETTE.faint, label: text.legend.wrong },
           { colour: PALETTE.rotationAxis, label: text.legend.axes, style: "dashed" },
         ],
       },
@@ -263,7 +262,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
     const arrowStepwise = new Arrow({ colour: PALETTE.second, label: "p₂" });
     // Wide and faint, so that where the two ways agree the thin arrow shows inside it.
     const arrowSingle = new Arrow({ colour: PALETTE.result, label: "p′", opacity: 0.45, radius: 0.05 });
-    const arrowWrong = new Arrow({ colour: WRONG_COLOUR, label: "p″", opacity: 0.7 });
+    const arrowWrong = new Arrow({ colour: PALETTE.faint, label: "p″", opacity: 0.7 });
     const arcFirst = new Trail({ colour: PALETTE.first });
     const arcSecond = new Trail({ colour: PALETTE.second });
     const arcSingle = new Trail({ colour: PALETTE.result, radius: 0.028, opacity: 0.45 });

@@ -34,7 +34,7 @@ import type { SceneDefinition } from "./scene";
 import { TEXT } from "./text/euler";
 import { Airplane, airplaneLegendItems, airplaneLights, NOSE_TIP } from "./three/airplane";
 import { Figure3D, figureButton, playbackGroup } from "./three/figure";
-import { AXIS_COLOURS, Axes, AxisLine, circleAbout, Trail } from "./three/helpers";
+import { Axes, AxisLine, axisColours, circleAbout, Trail } from "./three/helpers";
 import { Label } from "./three/labels";
 import "./euler.css";
 
@@ -50,8 +50,6 @@ const MIDDLE_LIMIT = 90;
 const OUTER_LIMIT = 180;
 const RING_RADII = [1.95, 1.7, 1.45] as const;
 /** The two rings whose axes coincide at the lock: near-black, apart from every axis colour. */
-const LOCK_COLOUR = "#1b1f24";
-const LOST_COLOUR = "#b00020";
 const TRY_DEG = 45;
 const TRY_MS = 900;
 const HTML = eulerFormulas as Prerendered<typeof EULER_FORMULAS>;
@@ -136,8 +134,8 @@ class Ring {
     private readonly radius: number,
     name: string,
   ) {
-    this.tube = new Trail({ colour: LOCK_COLOUR, radius: 0.035 });
-    this.label = new Label(name, { colour: "#1b1f24", pixelHeight: 18 });
+    this.tube = new Trail({ colour: PALETTE.ink, radius: 0.035 });
+    this.label = new Label(name, { colour: PALETTE.ink, pixelHeight: 18 });
   }
 
   /**
@@ -166,7 +164,7 @@ class Ring {
   }
 }
 
-const colourOf = (axis: string): string => AXIS_COLOURS["XYZ".indexOf(axis)];
+const colourOf = (axis: string): string => axisColours()["XYZ".indexOf(axis)];
 
 export const eulerScene: SceneDefinition<EulerState> = {
   id: "euler",
@@ -192,7 +190,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
         legend: [
           ...ringLegend(),
           ...airplaneLegendItems(lang),
-          { colour: LOST_COLOUR, label: text.legendLost, style: "dashed" },
+          { colour: PALETTE.lost, label: text.legendLost, style: "dashed" },
           { colour: PALETTE.result, label: text.legendNose },
         ],
       },
@@ -201,7 +199,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
     const airplane = new Airplane();
     const rings = [0, 1, 2].map((n) => new Ring(RING_RADII[n], ["α", "β", "γ"][n]));
     const lost = new AxisLine(text.lostLabel, {
-      colour: LOST_COLOUR,
+      colour: PALETTE.lost,
       length: 2.3,
       labelGap: 0.25,
       opacity: 0.95,
@@ -282,7 +280,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
       view.setLegend([
         ...ringLegend(),
         ...airplaneLegendItems(lang),
-        { colour: LOST_COLOUR, label: text.legendLost, style: "dashed" },
+        { colour: PALETTE.lost, label: text.legendLost, style: "dashed" },
         { colour: PALETTE.result, label: text.legendNose },
       ]);
     }
@@ -327,7 +325,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
     function draw(): void {
       const n = eulerNumbers({ angles: shown, order: state.order });
       rings.forEach((ring, k) => {
-        ring.set(n.rings[k], state.order[k], n.locked && k !== 1 ? LOCK_COLOUR : colourOf(state.order[k]));
+        ring.set(n.rings[k], state.order[k], n.locked && k !== 1 ? PALETTE.ink : colourOf(state.order[k]));
       });
       airplane.setOrientation(n.q);
       lost.visible = n.locked;

@@ -42,7 +42,6 @@ const SAMPLES = 64;
 /** Dots on the paths every eighth of t. */
 const TICKS = 8;
 const PLAY_MS = 2400;
-const TICK_COLOUR = "#1b1f24";
 const HTML = interpolationFormulas as Prerendered<typeof INTERPOLATION_FORMULAS>;
 
 const orientation = (angles: Vec3): Quaternion =>
@@ -133,7 +132,7 @@ export function mergeInterpolationState(
  */
 class Dots extends Mesh<BufferGeometry, MeshBasicMaterial> {
   constructor() {
-    super(new BufferGeometry(), new MeshBasicMaterial({ color: TICK_COLOUR }));
+    super(new BufferGeometry(), new MeshBasicMaterial({ color: PALETTE.ink }));
   }
 
   setPoints(points: readonly Vec3[]): void {
@@ -205,7 +204,7 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
           ...axisLegendItems(lang),
           ...airplaneLegendItems(lang),
           { colour: PALETTE.result, label: text.legendPath },
-          { colour: TICK_COLOUR, label: text.legendTicks },
+          { colour: PALETTE.ink, label: text.legendTicks },
         ],
         draw: (renderer, width, height) => split.draw(renderer, width, height),
       },

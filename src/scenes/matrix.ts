@@ -32,7 +32,7 @@ import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
 import { enableDrag, GrabHandle } from "./three/drag";
 import type { ViewEnvironment } from "./three/environment";
 import { Figure3D } from "./three/figure";
-import { Arrow, AXIS_COLOURS, Axes } from "./three/helpers";
+import { Arrow, Axes, axisColours } from "./three/helpers";
 import type { LegendItem } from "./three/legend";
 import "./matrix.css";
 import { BASIS, TEXT } from "./text/matrix";
@@ -132,8 +132,8 @@ export function createMatrixScene(
 
   // ------------------------------------------------------------------ the 3D view
   const legend: LegendItem[] = [
-    ...AXIS_COLOURS.map((colour, n) => ({ colour, label: text.legendColumn(n + 1, BASIS[n]) })),
-    { colour: "#555555", label: text.legendBefore, style: "faint" as const },
+    ...axisColours().map((colour, n) => ({ colour, label: text.legendColumn(n + 1, BASIS[n]) })),
+    { colour: PALETTE.before, label: text.legendBefore, style: "faint" as const },
     { colour: PALETTE.rotationAxis, label: text.legendAxis },
     { colour: PALETTE.vector, label: text.legendP },
     { colour: PALETTE.result, label: text.legendRp },
@@ -151,7 +151,7 @@ export function createMatrixScene(
   });
   const { view, math, readout } = figure;
   const before = new Axes({ length: 1, opacity: 0.3, labels: BASIS, negative: false });
-  const columns = AXIS_COLOURS.map(
+  const columns = axisColours().map(
     (colour, n) => new Arrow({ colour, label: `R·${BASIS[n]}`, radius: 0.02, headLength: 0.13 }),
   );
   const axisArrow = new Arrow({ colour: PALETTE.rotationAxis, label: "v̂", radius: 0.009, headLength: 0.12 });
@@ -247,7 +247,7 @@ export function createMatrixScene(
     columnList.replaceChildren(
       ...n.columns.map((column, c) => {
         const swatch = el("span", { class: "three-legend-swatch", "aria-hidden": "true" });
-        swatch.style.setProperty("--swatch", AXIS_COLOURS[c]);
+        swatch.style.setProperty("--swatch", axisColours()[c]);
         return el("li", {}, swatch, text.columnNote(BASIS[c], formatVector(column)));
       }),
     );

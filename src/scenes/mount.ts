@@ -7,6 +7,7 @@
  * mount through here; the scenes themselves never learn which page they are on.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
+import { onThemeChange } from "../ui/theme";
 import { isSceneId, loadScene, SCENE_IDS, type SceneId } from "./registry";
 import type { SceneInstance } from "./scene";
 
@@ -38,6 +39,9 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
   let disposed = false;
 
   const started = new WeakSet<HTMLElement>();
+  const elements = new Map<SceneId, HTMLElement>();
+  /** The state of a figure being made again, which it takes over its defaults. */
+  const remade = new Map<SceneId, object>();
   const mountOne = (element: HTMLElement): void => {
     if (started.has(element)) return;
     started.add(element);
@@ -56,9 +60,11 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
       });
       // Outside state (a URL, the other language's page) goes through setState, where each
       // scene checks it and keeps its defaults for anything invalid.
-      const outside = options.initialState?.(id);
+      const outside = remade.get(id) ?? options.initialState?.(id);
+      remade.delete(id);
       if (outside && Object.keys(outside).length > 0) instance.setState(outside);
       instances.set(id, instance);
+      elements.set(id, element);
       element.dataset.mounted = "true";
       const waitedWithFocus = document.activeElement === element;
       stopWaiting(element);
@@ -105,6 +111,20 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
     }
   }
 
+  // A figure's colours are in WebGL as well as in CSS: on a change of theme each mounted figure
+  // is made again, in the state it was in.
+  const stopWatchingTheme = onThemeChange(() => {
+    for (const [id, instance] of [...instances]) {
+      const element = elements.get(id);
+      if (!element) continue;
+      remade.set(id, instance.getState());
+      instance.dispose();
+      instances.delete(id);
+      started.delete(element);
+      mountOne(element);
+    }
+  });
+
   return {
     get ready() {
       return Promise.all(pending).then(() => undefined);
@@ -119,6 +139,7 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
     },
     dispose() {
       disposed = true;
+      stopWatchingTheme();
       observer?.disconnect();
       for (const element of placeholders) stopWaiting(element);
       for (const instance of instances.values()) instance.dispose();

@@ -121,7 +121,7 @@ function easeSteps(progress: number): number {
 }
 
 /** Beyond the coordinate axes' own labels, which a rotation about x, y or z would cover. */
-const AXIS_LINE = { colour: PALETTE.rotationAxis, length: 1.85, labelGap: 0.45, opacity: 0.85 };
+const AXIS_LINE = { length: 1.85, labelGap: 0.45, opacity: 0.85 };
 
 export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
   id: "noncommutative",
@@ -165,7 +165,8 @@ export const noncommutativeScene: SceneDefinition<NoncommutativeState> = {
     const { view, readout } = figure;
     view.add(new Axes({ length: 1.6 }), airplaneLights(), ...airplanes);
     split.attach(view, figure.figure, [[airplanes[0]], [airplanes[1]]]);
-    const axisLines = [new AxisLine("q₁", AXIS_LINE), new AxisLine("q₂", AXIS_LINE)] as const;
+    const axisLine = { ...AXIS_LINE, colour: PALETTE.rotationAxis };
+    const axisLines = [new AxisLine("q₁", axisLine), new AxisLine("q₂", axisLine)] as const;
     for (const axis of axisLines) view.add(...axis.objects);
 
     // ------------------------------------------------------------------ controls

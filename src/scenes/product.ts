@@ -31,6 +31,7 @@ import {
 import { el } from "../ui/dom";
 import { renderTex } from "../ui/tex";
 import { requireFinite, texFactor, texNum, texQ, texTerms } from "./calculator";
+import { type Colour, PALETTE } from "./palette";
 import type { SceneDefinition, SceneInstance } from "./scene";
 import { TEXT } from "./text/product";
 
@@ -48,16 +49,18 @@ const LECTURE_A = new Quaternion(2, -2, 3, -4);
 const LECTURE_B = new Quaternion(1, -2, 5, -6);
 
 /**
- * One colour per term of [s_a s_b − a·b, s_a b + s_b a + a × b]: Okabe–Ito hues, darkened so
- * that text in them keeps at least 4.5:1 contrast on white. Each term is also labelled.
+ * One colour per term of [s_a s_b − a·b, s_a b + s_b a + a × b]: Okabe–Ito hues, darkened on a
+ * light page and lightened on a dark one, so that text in them keeps at least 4.5:1 contrast
+ * on the page. Each term is also labelled.
  */
 const TERM_COLOUR = {
-  scalar: "#0072b2",
-  saB: "#a84600",
-  sbA: "#007a5a",
-  cross: "#9c3a73",
-} as const;
+  scalar: "termScalar",
+  saB: "termSaB",
+  sbA: "termSbA",
+  cross: "termCross",
+} as const satisfies Record<string, Colour>;
 export type Term = keyof typeof TERM_COLOUR;
+const termColour = (term: Term): string => PALETTE[TERM_COLOUR[term]];
 const TERMS: readonly Term[] = ["scalar", "saB", "sbA", "cross"];
 
 const TERM_TEX: Record<Term, string> = {
@@ -68,7 +71,7 @@ const TERM_TEX: Record<Term, string> = {
 };
 
 function coloured(term: Term, tex: string): string {
-  return `\\textcolor{${TERM_COLOUR[term]}}{${tex}}`;
+  return `\\textcolor{${termColour(term)}}{${tex}}`;
 }
 
 /** A coloured piece of the expansion with its name under a brace, so colour is not the only cue. */
@@ -298,7 +301,7 @@ export const productScene: SceneDefinition<ProductState> = {
         termFormulas.set(term, formula);
         return el(
           "li",
-          { class: "term", style: `--term-colour: ${TERM_COLOUR[term]}` },
+          { class: "term", style: `--term-colour: ${termColour(term)}` },
           richText("span", t.termName[term], "term-name"),
           formula,
         );

@@ -55,7 +55,6 @@ const PLAY_MS = 1000;
 /** A dragged p stays within this length, so it cannot leave the picture. */
 const DRAG_LIMIT = 2.5;
 /** The guide circle: neutral grey, dashed, so it reads as a guide and not as a vector. */
-const CIRCLE_COLOUR = "#6b6b6b";
 /** The axis line runs from −AXIS_BACK·v̂ to AXIS_FRONT·v̂, past the axes' tips. */
 const AXIS_BACK = 1.5;
 const AXIS_FRONT = 1.75;
@@ -171,7 +170,7 @@ export function createRotationScene(
       { colour: PALETTE.vector, label: text.legendP },
       { colour: PALETTE.result, label: text.legendResult(resultName()) },
       { colour: PALETTE.result, label: text.legendTrail, style: "faint" },
-      { colour: CIRCLE_COLOUR, label: text.legendCircle, style: "dashed" },
+      { colour: PALETTE.guide, label: text.legendCircle, style: "dashed" },
     ];
   }
   const figure = new Figure3D(container, {
@@ -191,7 +190,7 @@ export function createRotationScene(
   const resultArrow = new Arrow({ colour: PALETTE.result, label: resultName() });
   const ghost = new Arrow({ colour: PALETTE.result, opacity: 0.3 });
   const trail = new Trail({ colour: PALETTE.result, opacity: 0.75, radius: 0.014 });
-  const circle = new Polyline({ colour: CIRCLE_COLOUR, opacity: 0.7, dashed: true, capacity: 97 });
+  const circle = new Polyline({ colour: PALETTE.guide, opacity: 0.7, dashed: true, capacity: 97 });
   // The grab target: a generous invisible ball at p's tip, kinder to fingers than the arrowhead.
   const grab = new GrabHandle();
   view.add(new Axes({ length: 1.4 }), circle, trail, axisArrow, ghost, pArrow, resultArrow, grab);

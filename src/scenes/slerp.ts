@@ -55,7 +55,6 @@ const SLIDER_FOLLOW_MS = 1000 / 30 - 4;
 const SLIDER_FOLLOW_T = SLIDER_FOLLOW_MS / PLAY_MS;
 const PATH_SAMPLES = 64;
 /** The labels at the ends of the nose paths: a neutral grey, apart from every part colour. */
-const END_COLOUR = "#5f6870";
 
 export interface SlerpNumbers {
   qa: Quaternion;
@@ -191,7 +190,7 @@ export const slerpScene: SceneDefinition<SlerpState> = {
           ...airplaneLegendItems(lang),
           { colour: PALETTE.rotationAxis, label: text.legend.short },
           { colour: PALETTE.rotationAxis, label: text.legend.long, style: "dashed" },
-          { colour: END_COLOUR, label: text.legend.ends },
+          { colour: PALETTE.muted, label: text.legend.ends },
         ],
         draw: (renderer, width, height) => split.draw(renderer, width, height),
       },
@@ -199,8 +198,8 @@ export const slerpScene: SceneDefinition<SlerpState> = {
     const { view, readout } = figure;
     const plane = new Airplane();
     const longPlane = new Airplane();
-    const labelA = new Label("qa", { colour: END_COLOUR });
-    const labelB = new Label("qb", { colour: END_COLOUR });
+    const labelA = new Label("qa", { colour: PALETTE.muted });
+    const labelB = new Label("qb", { colour: PALETTE.muted });
     // The whole path faintly, and the part travelled up to t as a tube.
     const shortPath = new Polyline({
       colour: PALETTE.rotationAxis,

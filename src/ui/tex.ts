@@ -57,5 +57,18 @@ export function templateToHtml(tex: string, display = false): string {
     trust: ({ command }) => command === "\\htmlData",
     strict: (code: string) => (code === "htmlExtension" ? "ignore" : "error"),
   });
-  return html.replace('<span class="katex-html" aria-hidden="true">', '<span class="katex-html">');
+  return withThemeColours(html).replace(
+    '<span class="katex-html" aria-hidden="true">',
+    '<span class="katex-html">',
+  );
+}
+
+/** The site's colours that templates name (\textcolor needs a literal), as the theme's variables. */
+const THEME_COLOURS: Readonly<Record<string, string>> = { "#b00020": "var(--error)" };
+
+function withThemeColours(html: string): string {
+  return html.replace(/color:(#[0-9a-f]{6})/gi, (all, colour: string) => {
+    const variable = THEME_COLOURS[colour.toLowerCase()];
+    return variable ? `color:${variable}` : all;
+  });
 }

@@ -91,3 +91,12 @@ export async function edgePixels(
     { regions, inset, band },
   );
 }
+
+/** The mean lightness of a screenshot of `target`, from 0 (black) to 1 (white). */
+export async function meanLightness(page: Page, target: Locator): Promise<number> {
+  return (await screenshotPixels(page, target)).evaluate(({ data: pixels }) => {
+    let sum = 0;
+    for (let n = 0; n < pixels.length; n += 4) sum += (pixels[n] + pixels[n + 1] + pixels[n + 2]) / 3;
+    return sum / (pixels.length / 4) / 255;
+  });
+}

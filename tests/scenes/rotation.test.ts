@@ -356,7 +356,8 @@ describe("the scene without WebGL", () => {
     expect(shown).toContain("qp=[−0.707,0.707i+0.707j+0.707k]");
     const scalar = slotElement(container, "half.s");
     expect(scalar?.closest(".vlist-t")?.querySelector(".fbox"), "boxed").not.toBeNull();
-    expect(scalar?.style.color, "red").toBe("#b00020");
+    // Red: the page's error colour, which follows the theme.
+    expect(scalar?.style.color, "red").toBe("var(--error)");
     const why = container.querySelector<HTMLElement>('.fig-note[data-case="not-pure"]');
     expect(why?.textContent).toContain("The scalar part of q p is -0.707, not 0");
     expect(why?.textContent).toContain("Multiplying by q⁻¹ on the right brings the scalar back to 0");

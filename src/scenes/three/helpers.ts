@@ -276,7 +276,10 @@ export interface AxesOptions {
 }
 
 /** The colours of x, y and z, in order, for figures that colour other things the same way. */
-export const AXIS_COLOURS = [PALETTE.axisX, PALETTE.axisY, PALETTE.axisZ] as const;
+/** The x, y and z axes' colours in the theme shown now. */
+export function axisColours(): readonly [string, string, string] {
+  return [PALETTE.axisX, PALETTE.axisY, PALETTE.axisZ];
+}
 
 /** The turn from an arrow's own +y onto each of x, y and z, as Arrow.setVector makes it. */
 const AXIS_TURNS = [
@@ -320,7 +323,7 @@ export class Axes extends Group implements PixelSized {
     this.radius = options.radius ?? 0.014;
     this.template = arrowTemplate(this.radius);
     const perArrow = this.template.positions.length / 3;
-    const colours = AXIS_COLOURS.map((colour) => new Color(colour));
+    const colours = axisColours().map((colour) => new Color(colour));
     const geometry = new BufferGeometry();
     geometry.setAttribute("position", new BufferAttribute(new Float32Array(3 * 3 * perArrow), 3));
     const colour = new Float32Array(3 * 3 * perArrow);
@@ -341,7 +344,7 @@ export class Axes extends Group implements PixelSized {
     this.body = new Mesh(geometry, material);
     this.add(this.body);
     this.tipPositions = [alongAxis(0, length), alongAxis(1, length), alongAxis(2, length)];
-    const labels = AXIS_COLOURS.map((colour, n) => arrowLabel(names[n], colour, opacity));
+    const labels = axisColours().map((colour, n) => arrowLabel(names[n], colour, opacity));
     this.labels = [labels[0], labels[1], labels[2]];
     this.add(...labels);
     if (options.negative ?? true) {

@@ -5,7 +5,7 @@
  */
 import type { Bilingual, Lang } from "../../i18n/lang";
 import { el } from "../../ui/dom";
-import { AXIS_COLOURS } from "./helpers";
+import { axisColours } from "./helpers";
 
 export interface LegendItem {
   colour: string;
@@ -33,5 +33,5 @@ const AXIS_NAMES: Bilingual<readonly [string, string, string]> = {
 
 /** Legend items for the axes drawn by `Axes`. */
 export function axisLegendItems(lang: Lang): LegendItem[] {
-  return AXIS_COLOURS.map((colour, n) => ({ colour, label: AXIS_NAMES[lang][n] }));
+  return axisColours().map((colour, n) => ({ colour, label: AXIS_NAMES[lang][n] }));
 }

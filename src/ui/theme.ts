@@ -1,0 +1,52 @@
+/**
+ * Light or dark. A page follows the reader's system setting (prefers-color-scheme) unless a
+ * theme is chosen: the lesson's switch, stored for the next visit, or an embed's `theme=`.
+ * The choice is `data-theme` on <html>, which base.css reads (each colour is a light-dark()
+ * pair) and so do the figures' palettes (src/scenes/palette.ts), whose colours live in
+ * WebGL and cannot follow CSS on their own.
+ */
+export type Theme = "light" | "dark";
+
+export const THEMES: readonly Theme[] = ["light", "dark"];
+
+/** Where the lesson keeps the reader's choice. */
+export const CHOSEN_THEME_KEY = "kwaterniony:theme";
+
+const DARK_QUERY = "(prefers-color-scheme: dark)";
+
+export function isTheme(value: unknown): value is Theme {
+  return value === "light" || value === "dark";
+}
+
+/** The theme the page shows now. */
+export function currentTheme(): Theme {
+  if (typeof document === "undefined") return "light";
+  const chosen = document.documentElement.dataset.theme;
+  if (isTheme(chosen)) return chosen;
+  return typeof matchMedia === "function" && matchMedia(DARK_QUERY).matches ? "dark" : "light";
+}
+
+/** Shows `theme`, or the system's with undefined. */
+export function showTheme(theme: Theme | undefined): void {
+  if (theme) document.documentElement.dataset.theme = theme;
+  else delete document.documentElement.dataset.theme;
+}
+
+/** Calls `listener` whenever the theme shown changes (a choice, or the system's setting). */
+export function onThemeChange(listener: (theme: Theme) => void): () => void {
+  let shown = currentTheme();
+  const check = (): void => {
+    const now = currentTheme();
+    if (now === shown) return;
+    shown = now;
+    listener(now);
+  };
+  const system = typeof matchMedia === "function" ? matchMedia(DARK_QUERY) : undefined;
+  system?.addEventListener("change", check);
+  const chosen = new MutationObserver(check);
+  chosen.observe(document.documentElement, { attributes: true, attributeFilter: ["data-theme"] });
+  return () => {
+    system?.removeEventListener("change", check);
+    chosen.disconnect();
+  };
+}

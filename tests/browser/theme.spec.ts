@@ -1,0 +1,122 @@
+/**
+ * Light and dark: the lesson follows the system setting until the reader presses the switch,
+ * keeps the choice across a reload and the other language's page, and makes its figures again
+ * in the same state with the dark palette; embeds take `theme=`; axe finds no contrast
+ * problems in the dark theme (the light one is checked by the lesson's and embeds' own tests).
+ */
+import AxeBuilder from "@axe-core/playwright";
+import { SCENE_IDS } from "../../src/scenes/registry";
+import { expect, test } from "./fixtures";
+import { meanLightness } from "./pixels";
+
+test("the switch turns the lesson dark, figures included, and the choice is kept", async ({
+  page,
+  problems,
+}) => {
+  await page.emulateMedia({ colorScheme: "light" });
+  await page.goto("./pl/?scene=rotation&angle=60#scene-rotation");
+  const figure = page.locator('[data-scene="rotation"]');
+  await expect(figure).toHaveAttribute("data-mounted", "true");
+  const stage = figure.locator(".three-view").first();
+  await expect(stage).toHaveAttribute("data-status", "live");
+  await page.waitForTimeout(500);
+  const lightView = await meanLightness(page, stage);
+  expect(lightView).toBeGreaterThan(0.8);
+
+  const toggle = page.getByRole("button", { name: "Ciemny motyw" });
+  await expect(toggle).toHaveAttribute("aria-pressed", "false");
+  await toggle.click();
+  await expect(toggle).toHaveAttribute("aria-pressed", "true");
+  await expect(page.locator("html")).toHaveAttribute("data-theme", "dark");
+  expect(await meanLightness(page, page.locator(".lesson-title"))).toBeLessThan(0.35);
+  // The figure is made again: same state, drawn on a dark page with the dark palette.
+  await expect(figure.locator(".three-view").first()).toHaveAttribute("data-status", "live");
+  await expect(figure.locator('[role="status"]').first()).toContainText("60");
+  await page.waitForTimeout(500);
+  expect(await meanLightness(page, figure.locator(".three-view").first())).toBeLessThan(0.3);
+
+  // Kept across a reload and on the other language's page, though the system says light.
+  await page.reload();
+  await expect(page.locator("html")).toHaveAttribute("data-theme", "dark");
+  await page.getByRole("link", { name: "English" }).click();
+  await expect(page).toHaveURL(/\/en\//);
+  await expect(page.locator("html")).toHaveAttribute("data-theme", "dark");
+  const english = page.getByRole("button", { name: "Dark theme" });
+  await expect(english).toHaveAttribute("aria-pressed", "true");
+  await english.click();
+  await expect(page.locator("html")).toHaveAttribute("data-theme", "light");
+  expect(await meanLightness(page, page.locator(".lesson-title"))).toBeGreaterThan(0.8);
+  expect(problems.list).toEqual([]);
+});
+
+test("without a choice the lesson follows the system's dark setting, and prints light", async ({
+  page,
+  problems,
+}) => {
+  await page.emulateMedia({ colorScheme: "dark" });
+  await page.goto("./en/");
+  await expect(page.getByRole("button", { name: "Dark theme" })).toHaveAttribute("aria-pressed", "true");
+  expect(await page.locator("html").getAttribute("data-theme")).toBeNull();
+  expect(await meanLightness(page, page.locator(".lesson-title"))).toBeLessThan(0.35);
+  await page.emulateMedia({ colorScheme: "dark", media: "print" });
+  const paper = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
+  expect(paper).toBe("rgb(255, 255, 255)");
+  expect(problems.list).toEqual([]);
+});
+
+test("an embed takes theme=dark or theme=light over the system's setting, and says so of a bad value", async ({
+  page,
+  problems,
+}) => {
+  await page.emulateMedia({ colorScheme: "light" });
+  await page.goto("./embed.html?scene=matrix&theme=dark&lang=en");
+  await expect(page.locator('[data-scene="matrix"]')).toHaveAttribute("data-mounted", "true");
+  expect(await page.evaluate(() => getComputedStyle(document.body).backgroundColor)).toBe("rgb(21, 24, 28)");
+
+  await page.emulateMedia({ colorScheme: "dark" });
+  await page.goto("./embed.html?scene=matrix&theme=light&lang=en");
+  await expect(page.locator('[data-scene="matrix"]')).toHaveAttribute("data-mounted", "true");
+  expect(await page.evaluate(() => getComputedStyle(document.body).backgroundColor)).toBe(
+    "rgb(255, 255, 255)",
+  );
+
+  await page.goto("./embed.html?scene=matrix&theme=<b>purple</b>&lang=pl");
+  const message = page.locator(".scene-error");
+  await expect(message).toContainText("„theme”");
+  await expect(message).toContainText("<b>purple</b>");
+  expect(await page.locator(".scene-error b").count()).toBe(0);
+  expect(await page.evaluate(() => getComputedStyle(document.body).backgroundColor)).toBe("rgb(21, 24, 28)");
+  expect(problems.list).toEqual([]);
+});
+
+for (const id of SCENE_IDS) {
+  test(`embed ${id} in the dark theme passes axe`, async ({ page, problems }) => {
+    await page.emulateMedia({ reducedMotion: "reduce" });
+    await page.goto(`./embed.html?scene=${id}&theme=dark&lang=pl`);
+    await expect(page.locator(`[data-scene="${id}"]`)).toHaveAttribute("data-mounted", "true");
+    const results = await new AxeBuilder({ page }).analyze();
+    expect(
+      results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`),
+    ).toEqual([]);
+    expect(problems.list).toEqual([]);
+  });
+}
+
+test("the lesson in the dark theme passes axe", async ({ page, problems }) => {
+  test.setTimeout(240_000);
+  await page.emulateMedia({ colorScheme: "dark" });
+  await page.goto("./pl/");
+  const figures = page.locator("#lesson [data-scene]");
+  for (const figure of await figures.all()) {
+    await figure.scrollIntoViewIfNeeded();
+    await expect(figure).toHaveAttribute("data-mounted", "true");
+  }
+  for (const exercise of await page.locator("#lesson [data-exercise]").all()) {
+    await exercise.scrollIntoViewIfNeeded();
+  }
+  const results = await new AxeBuilder({ page }).exclude(".katex").analyze();
+  expect(
+    results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`),
+  ).toEqual([]);
+  expect(problems.list).toEqual([]);
+});
