@@ -31,6 +31,14 @@ const lang: Lang = isLang(pageLang) ? pageLang : "en";
 // As early as the page's code runs: a reader who chose a theme sees the other only briefly.
 showTheme(chosenTheme());
 
+/** Resolves when the browser is idle (or after a second, where it has no idle callback). */
+function whenIdle(): Promise<void> {
+  return new Promise((resolve) => {
+    if (typeof requestIdleCallback === "function") requestIdleCallback(() => resolve(), { timeout: 1000 });
+    else setTimeout(resolve, 200);
+  });
+}
+
 /** The element the address's #fragment names; none for a fragment that is not a valid id. */
 function fragmentTarget(): HTMLElement | null {
   if (location.hash.length <= 1) return null;
@@ -155,9 +163,9 @@ async function start(): Promise<void> {
     initialState: (id) => states.get(id),
     onStateChange: (id, state) => rememberState(id, state),
   });
-  // The share buttons are not needed to read: they load once the first formulas' fonts have,
-  // so that on a slow connection they do not take the fonts' bandwidth.
-  const shareTools = document.fonts.ready.then(() => import("./page/share-tools"));
+  // The share buttons are not needed to read: they load once the first formulas' fonts have
+  // and the page is idle, so that on a slow connection they do not take the fonts' bandwidth.
+  const shareTools = document.fonts.ready.then(whenIdle).then(() => import("./page/share-tools"));
   const exercises = mountExercisesWhenNear(root, lang, params, {
     ...(carried ? { seeds: carried.seeds } : {}),
     tools: () => shareTools.then(({ exerciseTools }) => exerciseTools(lang)),

@@ -108,8 +108,7 @@ export const TEXT: Bilingual<ExerciseText> = {
     couldNotShow: "This exercise could not be shown.",
     checksLeft: (left, total) => `Checks left: ${left} of ${total}.`,
     noChecksLeft: "You have used all your checks for this problem.",
-    needsScript:
-      "Work it out on paper: typing and checking an answer, the worked solution and new problems need JavaScript.",
+    needsScript: "Work it out on paper: checking needs JavaScript.",
   },
   pl: {
     exercise: "Zadanie",
@@ -168,7 +167,6 @@ export const TEXT: Bilingual<ExerciseText> = {
     couldNotShow: "Nie udało się wyświetlić tego zadania.",
     checksLeft: (left, total) => `Pozostało sprawdzeń: ${left} z ${total}.`,
     noChecksLeft: "Nie masz już prób sprawdzenia tego zadania.",
-    needsScript:
-      "Rozwiąż je na kartce: wpisanie i sprawdzenie odpowiedzi, rozwiązanie krok po kroku i nowe zadania wymagają JavaScriptu.",
+    needsScript: "Rozwiąż je na kartce: sprawdzanie wymaga JavaScriptu.",
   },
 };

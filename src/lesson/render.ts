@@ -91,6 +91,7 @@ export function renderLessonHtml(lang: Lang, place: LessonPlace = LANGUAGE_PAGE)
     `<main id="${LESSON_MAIN_ID}" class="lesson-main" tabindex="-1">`,
     `<h1 class="lesson-title">${page.plain(chrome.heading)}</h1>`,
     `<p class="lesson-lead">${page.inline(chrome.lead)}</p>`,
+    page.noscript(`<p class="lesson-without-script">${page.plain(chrome.withoutScript)}</p>`),
     page.contents(),
     ...SECTIONS.map((section) => page.section(section)),
     // The exercises fill these in the browser (src/exercises/lazy.ts); the panel brings its own heading.

@@ -35,7 +35,9 @@ export interface LessonText {
     readonly sectionLink: string;
     /** Plain. Accessible name of a formula box that scrolls sideways on narrow screens. */
     readonly wideFormula: string;
-    /** Plain. Shown instead of a figure when JavaScript is off. */
+    /** Plain. Once, under the lead, when JavaScript is off: what the page can and cannot do. */
+    readonly withoutScript: string;
+    /** Plain. Shown instead of a figure when JavaScript is off (withoutScript says more). */
     readonly figureNeedsScript: string;
     /** Plain. In a figure's place until it has loaded. */
     readonly figureLoading: string;
@@ -70,10 +72,10 @@ export const en = {
     beyondLecture: "Beyond the lecture",
     sectionLink: "Link to this section:",
     wideFormula: "Wide formula: scroll sideways to see all of it",
-    figureNeedsScript:
-      "This interactive figure needs JavaScript. The text and formulas around it explain the same idea.",
-    figureLoading:
-      "The interactive figure loads as you come to it. The text and formulas around it explain the same idea.",
+    withoutScript:
+      "Without JavaScript this page shows all its text and formulas and every exercise's problem. The interactive figures, answer checking, worked solutions and new problems need JavaScript; the text and formulas beside each figure explain the same idea, and the problems can be solved on paper.",
+    figureNeedsScript: "Interactive figure: it needs JavaScript.",
+    figureLoading: "The interactive figure loads as you come to it.",
     figureNeedsWebGL:
       "This 3D figure needs WebGL, which this browser does not provide. The text and formulas around it explain the same idea.",
     credit:

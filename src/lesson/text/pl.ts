@@ -20,14 +20,14 @@ export const pl = {
     beyondLecture: "Poza wykładem",
     sectionLink: "Odnośnik do tej sekcji:",
     wideFormula: "Szeroki wzór: przewiń w bok, aby zobaczyć całość",
-    figureNeedsScript:
-      "Ta interaktywna ilustracja wymaga JavaScriptu. Tekst i wzory obok wyjaśniają to samo.",
-    figureLoading:
-      "Interaktywna ilustracja wczyta się, gdy do niej przewiniesz. Tekst i wzory obok wyjaśniają to samo.",
+    withoutScript:
+      "Bez JavaScriptu strona pokazuje cały tekst, wszystkie wzory i treść każdego zadania. Ilustracje interaktywne, sprawdzanie odpowiedzi, rozwiązania krok po kroku i nowe zadania wymagają JavaScriptu; tekst i wzory obok każdej ilustracji wyjaśniają to samo, a zadania można rozwiązać na kartce.",
+    figureNeedsScript: "Ilustracja interaktywna: wymaga JavaScriptu.",
+    figureLoading: "Ilustracja interaktywna wczyta się, gdy do niej przewiniesz.",
     figureNeedsWebGL:
       "Ta trójwymiarowa ilustracja wymaga WebGL, którego ta przeglądarka nie udostępnia. Tekst i wzory obok wyjaśniają to samo.",
     credit:
-      "Źródło: wykład *Kwaterniony* z przedmiotu *Grafika czasu rzeczywistego*, autor: Krzysztof Gdawiec, Uniwersytet Śląski. Wyjaśnienia wykraczające poza slajdy, sekcje oznaczone jako *Poza wykładem* i ilustracje są dziełem tej strony, podobnie jak ewentualne błędy w nich.",
+      "Źródło: wykład *Kwaterniony* z przedmiotu *Grafika czasu rzeczywistego*, autor: Krzysztof Gdawiec, Uniwersytet Śląski. Wyjaśnienia wykraczające poza slajdy, sekcje oznaczone jako *Poza wykładem* i ilustracje pochodzą od autorów tej strony, którzy odpowiadają też za ewentualne błędy.",
   },
   sections: {
     history: {

@@ -39,7 +39,8 @@ export const TEXT: Bilingual<ProductText> = {
     labelA: ["Kwaternion ", QA],
     labelB: ["Kwaternion ", QB],
     labelLambda: ["Skalar ", { tex: "\\lambda" }],
-    notationHint: "Zapis jak na wykładzie: [s, xi + yj + zk], np. [2, -2i + 3j - 4k], albo 2 - 2i + 3j - 4k.",
+    notationHint:
+      "Zapis jak na wykładzie: [s, xi + yj + zk], np. [2, -2i + 3j - 4k], albo 2 - 2i + 3j - 4k; można też wpisać cztery liczby [s, x, y, z], ułamki (1/2) i pierwiastki (√2).",
     stepsHeading: ["Mnożenie ", QAQB, " krok po kroku, jak na slajdzie"],
     stepsLabel: "Iloczyn q_a q_b rozpisany na składniki",
     termName: {
@@ -96,7 +97,7 @@ export const TEXT: Bilingual<ProductText> = {
     labelB: ["Quaternion ", QB],
     labelLambda: ["Scalar ", { tex: "\\lambda" }],
     notationHint:
-      "In the lecture's notation: [s, xi + yj + zk], e.g. [2, -2i + 3j - 4k], or 2 - 2i + 3j - 4k.",
+      "In the lecture's notation: [s, xi + yj + zk], e.g. [2, -2i + 3j - 4k], or 2 - 2i + 3j - 4k; four numbers [s, x, y, z], fractions (1/2) and roots (√2) work too.",
     stepsHeading: ["The product ", QAQB, " step by step, as on the slide"],
     stepsLabel: "The product q_a q_b written out term by term",
     termName: {

@@ -53,7 +53,7 @@ export const TEXT: Bilingual<PropertiesText> = {
     labelA: ["Kwaternion ", Q, " (", { tex: "= q_a" }, ")"],
     labelB: ["Drugi kwaternion ", { tex: "q_b" }],
     notationHint:
-      "Zapis jak na wykładzie: [s, xi + yj + zk], np. [2, -2i + 3j - 4k]. Kwaternion zerowy to [0, 0].",
+      "Zapis jak na wykładzie: [s, xi + yj + zk], np. [2, -2i + 3j - 4k]; można też wpisać cztery liczby [s, x, y, z], ułamki (1/2) i pierwiastki (√2). Kwaternion zerowy to [0, 0].",
     ownHeading: "Kwaternion sprzężony, norma, kwaternion znormalizowany i kwaternion odwrotny",
     ownLabel: "Obliczenia dla kwaternionu q",
     normalizedUndefined: [
@@ -170,7 +170,7 @@ export const TEXT: Bilingual<PropertiesText> = {
     labelA: ["Quaternion ", Q, " (", { tex: "= q_a" }, ")"],
     labelB: ["Second quaternion ", { tex: "q_b" }],
     notationHint:
-      "In the lecture's notation: [s, xi + yj + zk], e.g. [2, -2i + 3j - 4k]. The zero quaternion is [0, 0].",
+      "In the lecture's notation: [s, xi + yj + zk], e.g. [2, -2i + 3j - 4k]; four numbers [s, x, y, z], fractions (1/2) and roots (√2) work too. The zero quaternion is [0, 0].",
     ownHeading: "Conjugate, norm, normalised quaternion and inverse",
     ownLabel: "Computations for the quaternion q",
     normalizedUndefined: [
