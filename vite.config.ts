@@ -34,12 +34,12 @@ export default defineConfig({
           groups: [
             {
               name: "figure",
-              test: /node_modules\/three\/build\/|src\/scenes\/three\/|src\/scenes\/(live-tex|text\/common)\.ts/,
+              test: /node_modules\/three\/build\/|src\/scenes\/three\/|src\/scenes\/(live-tex|palette|text\/common)\.ts/,
               priority: 2,
             },
             {
               name: "shared",
-              test: /src\/(math|input)\/|src\/url\/(links|scene-params)\.ts|src\/embed\/protocol\.ts|src\/ui\/(controls|rotation-fields|math-boxes)\.ts|src\/scenes\/palette\.ts|src\/i18n\/errors|src\/scenes\/(titles|axis-angle|rotation-state)\.ts/,
+              test: /src\/(math|input)\/|src\/url\/(links|scene-params)\.ts|src\/embed\/protocol\.ts|src\/ui\/(controls|rotation-fields|math-boxes)\.ts|src\/i18n\/errors|src\/scenes\/(titles|axis-angle|rotation-state)\.ts/,
               priority: 1,
             },
           ],

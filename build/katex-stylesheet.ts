@@ -20,14 +20,19 @@ const KATEX_CSS = /katex(\.min)?\.css($|\?)/;
 const LESSON_QUERY = /\?(.*&)?lesson(&|$)/;
 
 export function katexStylesheet(): Plugin {
+  let building = false;
   return {
     name: "kwaterniony:katex-stylesheet",
     enforce: "pre",
+    configResolved(config) {
+      building = config.command === "build";
+    },
     async transform(code, id) {
       if (!KATEX_CSS.test(id)) return undefined;
       const woff2 = woff2Only(code);
-      if (!LESSON_QUERY.test(id)) return { code: woff2, map: null };
-      const markup = await lessonMarkup();
+      // The dev server's pages keep KaTeX's inline styles and take the whole stylesheet.
+      if (!LESSON_QUERY.test(id) || !building) return { code: woff2, map: null };
+      const markup = await lessonMarkup({ compact: true });
       return { code: `${subsetStylesheet(woff2, markup.classes)}\n${markup.styleRules}`, map: null };
     },
   };

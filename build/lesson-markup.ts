@@ -32,7 +32,20 @@ export interface LessonMarkup {
   styleRules: string;
 }
 
-export async function lessonMarkup(): Promise<LessonMarkup> {
+let built: Promise<LessonMarkup> | undefined;
+
+/**
+ * The markup of a build, made once for all its pages and their stylesheet. The dev server
+ * (`compact: false`) renders afresh on every request and keeps KaTeX's inline styles, so that
+ * an edit shows on reload without a stylesheet to match.
+ */
+export function lessonMarkup({ compact }: { compact: boolean }): Promise<LessonMarkup> {
+  if (!compact) return renderMarkup(false);
+  built ??= renderMarkup(true);
+  return built;
+}
+
+async function renderMarkup(compact: boolean): Promise<LessonMarkup> {
   const [render, { LANGS }, { compactMath }] = await Promise.all([
     loadModule<Renderer>(resolve(SOURCE, "lesson/render.ts")),
     loadModule<Langs>(resolve(SOURCE, "i18n/lang.ts")),
@@ -44,7 +57,7 @@ export async function lessonMarkup(): Promise<LessonMarkup> {
       places.map((place) => [key(lang, place), compactMath(render.renderLessonHtml(lang, place))] as const),
     ),
   );
-  const styles = styleClasses([...rendered.values()]);
+  const styles = compact ? styleClasses([...rendered.values()]) : new Map<string, string>();
   const pages = new Map([...rendered].map(([name, html]) => [name, withStyleClasses(html, styles)]));
   return {
     page(lang, place) {

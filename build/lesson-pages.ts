@@ -40,7 +40,7 @@ export function lessonPages(): Plugin {
         const [render, { isLang, LANGS, lessonFolder }, markup] = await Promise.all([
           load<Renderer>("lesson/render.ts"),
           load<Langs>("i18n/lang.ts"),
-          lessonMarkup(),
+          lessonMarkup({ compact: context.server === undefined }),
         ]);
         const lang = /<html lang="([a-z]+)"/.exec(html)?.[1];
         if (!isLang(lang)) throw new Error(`${context.path}: <html lang> names no language of the lesson`);

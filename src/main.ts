@@ -31,7 +31,7 @@ const lang: Lang = isLang(pageLang) ? pageLang : "en";
 // As early as the page's code runs: a reader who chose a theme sees the other only briefly.
 showTheme(chosenTheme());
 
-/** Resolves when the browser is idle (or after a second, where it has no idle callback). */
+/** Resolves when the browser is idle (at most a second on), or after 200 ms where it has no idle callback. */
 function whenIdle(): Promise<void> {
   return new Promise((resolve) => {
     if (typeof requestIdleCallback === "function") requestIdleCallback(() => resolve(), { timeout: 1000 });

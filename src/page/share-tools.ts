@@ -129,11 +129,14 @@ export function addPrintButton(place: HTMLElement, lang: Lang, mountAll: () => P
   const press = button(t.print, () => {
     setAvailable(press, false);
     status.textContent = t.printing;
-    void mountAll().then(() => {
-      setAvailable(press, true);
-      status.textContent = "";
-      window.print();
-    });
+    void mountAll()
+      // Two frames: the figures just made are laid out and sized before their pictures are taken.
+      .then(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))))
+      .then(() => {
+        setAvailable(press, true);
+        status.textContent = "";
+        window.print();
+      });
   });
   place.append(
     el(

@@ -35,8 +35,9 @@ const DRAG_LIMIT = 2.5;
 const HTML = betweenFormulas as Prerendered<typeof BETWEEN_FORMULAS>;
 /**
  * The airplane and the axes use all eight colours of the colour-blind-safe palette, so a and b
- * and the arc are told apart by black, grey and style instead: b a solid black arrow, the axis
- * a dashed black line, a a faint grey arrow, the arc a grey tube.
+ * and the arc are told apart by the page's ink, grey and style instead: b a solid arrow in ink
+ * (black on a light page, near-white on a dark one), the axis a dashed line, a a faint grey
+ * arrow, the arc a grey tube.
  */
 
 export type BetweenCase = "turn" | "same" | "opposite";

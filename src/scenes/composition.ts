@@ -196,7 +196,6 @@ export function describeTiming(result: TimingResult, lang: Lang): string {
  * than the axes, so that a vector along an axis keeps its label apart from the axis' label.
  */
 const DRAWN_LENGTH = 1.15;
-/** The wrong order's arrow: grey, apart from the palette colours of the right answer. */
 const AXIS_LINE = { length: 1.75, labelGap: 0.2, opacity: 0.9 };
 
 /** Where a point moving along `points` is at fraction t (0..1), linearly between samples. */

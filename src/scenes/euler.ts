@@ -49,7 +49,6 @@ export const DEFAULT_ORDER: EulerOrder = "ZYX";
 const MIDDLE_LIMIT = 90;
 const OUTER_LIMIT = 180;
 const RING_RADII = [1.95, 1.7, 1.45] as const;
-/** The two rings whose axes coincide at the lock: near-black, apart from every axis colour. */
 const TRY_DEG = 45;
 const TRY_MS = 900;
 const HTML = eulerFormulas as Prerendered<typeof EULER_FORMULAS>;

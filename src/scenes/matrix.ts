@@ -26,7 +26,7 @@ import {
   showLiveFormula,
   vectorValues,
 } from "./live-tex";
-import { PALETTE } from "./palette";
+import { cssColour, PALETTE } from "./palette";
 import { mergeRotationState, sameAxisAngleP } from "./rotation-state";
 import type { SceneContext, SceneDefinition, SceneInstance } from "./scene";
 import { enableDrag, GrabHandle } from "./three/drag";
@@ -247,7 +247,7 @@ export function createMatrixScene(
     columnList.replaceChildren(
       ...n.columns.map((column, c) => {
         const swatch = el("span", { class: "three-legend-swatch", "aria-hidden": "true" });
-        swatch.style.setProperty("--swatch", axisColours()[c]);
+        swatch.style.setProperty("--swatch", cssColour(axisColours()[c]));
         return el("li", {}, swatch, text.columnNote(BASIS[c], formatVector(column)));
       }),
     );

@@ -42,6 +42,8 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
   const elements = new Map<SceneId, HTMLElement>();
   /** The state of a figure being made again, which it takes over its defaults. */
   const remade = new Map<SceneId, object>();
+  /** Figures being made again that had the focus: it goes back into them, not to <body>. */
+  const refocus = new Set<SceneId>();
   const mountOne = (element: HTMLElement): void => {
     if (started.has(element)) return;
     started.add(element);
@@ -66,7 +68,7 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
       instances.set(id, instance);
       elements.set(id, element);
       element.dataset.mounted = "true";
-      const waitedWithFocus = document.activeElement === element;
+      const waitedWithFocus = document.activeElement === element || refocus.delete(id);
       stopWaiting(element);
       if (waitedWithFocus) element.querySelector<HTMLElement>(FOCUSABLE)?.focus();
     });
@@ -112,12 +114,13 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
   }
 
   // A figure's colours are in WebGL as well as in CSS: on a change of theme each mounted figure
-  // is made again, in the state it was in.
+  // is made again, in the state it was in (the view's camera starts afresh).
   const stopWatchingTheme = onThemeChange(() => {
     for (const [id, instance] of [...instances]) {
       const element = elements.get(id);
       if (!element) continue;
       remade.set(id, instance.getState());
+      if (element.contains(document.activeElement)) refocus.add(id);
       instance.dispose();
       instances.delete(id);
       started.delete(element);

@@ -5,8 +5,7 @@
  *
  * Each colour has a light and a dark page's value (src/ui/theme.ts). The hues keep their
  * meaning in both; what changes is the ink-like colours (the rotation axis, ticks, guides),
- * which would vanish on a dark page, and the term colours of text, which keep 4.5:1 on their
- * page. A figure reads the palette when it is made; the page makes its figures again when the
+ * which would vanish on a dark page. (Text colours are CSS variables, in base.css.) A figure reads the palette when it is made; the page makes its figures again when the
  * theme changes (src/scenes/mount.ts).
  */
 import { currentTheme, type Theme } from "../ui/theme";
@@ -26,10 +25,6 @@ const COLOURS = {
   faint: ["#7b848d", "#8f99a4"], // a wrong result, shown for comparison
   before: ["#555555", "#b5bcc5"], // the matrix figure's shape before the matrix
   lost: ["#b00020", "#ff8f9b"], // the turn a gimbal has lost
-  termScalar: ["#0072b2", "#6cc0f0"], // the product's terms, as text (4.5:1 on the page)
-  termSaB: ["#a84600", "#f2a66e"],
-  termSbA: ["#007a5a", "#5fd3b0"],
-  termCross: ["#9c3a73", "#e897c8"],
 } as const satisfies Record<string, readonly [string, string]>;
 
 export type Colour = keyof typeof COLOURS;
@@ -46,6 +41,16 @@ export const PALETTE = Object.defineProperties(
     ]),
   ),
 ) as { readonly [name in Colour]: string };
+
+/**
+ * A palette colour as CSS that follows the theme, `light-dark(light, dark)`, for what sits
+ * beside a figure in the page (legend swatches): printed, or after a change of theme, it
+ * matches the page. Any other colour is returned as it is.
+ */
+export function cssColour(colour: string): string {
+  const pair = Object.values(COLOURS).find((values) => (values as readonly string[]).includes(colour));
+  return pair ? `light-dark(${pair[0]}, ${pair[1]})` : colour;
+}
 
 /** Both themes' values of a colour (tests, and text that must hold in either). */
 export function colourIn(name: Colour, theme: Theme): string {

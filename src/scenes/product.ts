@@ -29,9 +29,8 @@ import {
   verdictElement,
 } from "../ui/calculator";
 import { el } from "../ui/dom";
-import { renderTex } from "../ui/tex";
+import { renderTex, TEX_COLOURS } from "../ui/tex";
 import { requireFinite, texFactor, texNum, texQ, texTerms } from "./calculator";
-import { type Colour, PALETTE } from "./palette";
 import type { SceneDefinition, SceneInstance } from "./scene";
 import { TEXT } from "./text/product";
 
@@ -50,17 +49,16 @@ const LECTURE_B = new Quaternion(1, -2, 5, -6);
 
 /**
  * One colour per term of [s_a s_b − a·b, s_a b + s_b a + a × b]: Okabe–Ito hues, darkened on a
- * light page and lightened on a dark one, so that text in them keeps at least 4.5:1 contrast
- * on the page. Each term is also labelled.
+ * light page and lightened on a dark one (base.css), so that text in them keeps at least 4.5:1
+ * contrast on the page. Each term is also labelled.
  */
 const TERM_COLOUR = {
-  scalar: "termScalar",
-  saB: "termSaB",
-  sbA: "termSbA",
-  cross: "termCross",
-} as const satisfies Record<string, Colour>;
+  scalar: "term-scalar",
+  saB: "term-sab",
+  sbA: "term-sba",
+  cross: "term-cross",
+} as const satisfies Record<string, keyof typeof TEX_COLOURS>;
 export type Term = keyof typeof TERM_COLOUR;
-const termColour = (term: Term): string => PALETTE[TERM_COLOUR[term]];
 const TERMS: readonly Term[] = ["scalar", "saB", "sbA", "cross"];
 
 const TERM_TEX: Record<Term, string> = {
@@ -71,7 +69,7 @@ const TERM_TEX: Record<Term, string> = {
 };
 
 function coloured(term: Term, tex: string): string {
-  return `\\textcolor{${termColour(term)}}{${tex}}`;
+  return `\\textcolor{${TEX_COLOURS[TERM_COLOUR[term]]}}{${tex}}`;
 }
 
 /** A coloured piece of the expansion with its name under a brace, so colour is not the only cue. */
@@ -301,7 +299,7 @@ export const productScene: SceneDefinition<ProductState> = {
         termFormulas.set(term, formula);
         return el(
           "li",
-          { class: "term", style: `--term-colour: ${termColour(term)}` },
+          { class: "term", style: `--term-colour: var(--${TERM_COLOUR[term]})` },
           richText("span", t.termName[term], "term-name"),
           formula,
         );

@@ -54,7 +54,6 @@ const STEPS = 8;
 const PLAY_MS = 1000;
 /** A dragged p stays within this length, so it cannot leave the picture. */
 const DRAG_LIMIT = 2.5;
-/** The guide circle: neutral grey, dashed, so it reads as a guide and not as a vector. */
 /** The axis line runs from −AXIS_BACK·v̂ to AXIS_FRONT·v̂, past the axes' tips. */
 const AXIS_BACK = 1.5;
 const AXIS_FRONT = 1.75;

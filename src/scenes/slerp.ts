@@ -54,7 +54,6 @@ const SLIDER_FOLLOW_MS = 1000 / 30 - 4;
 /** The same as a step of t: the playback's t runs from 0 to 1 in PLAY_MS. */
 const SLIDER_FOLLOW_T = SLIDER_FOLLOW_MS / PLAY_MS;
 const PATH_SAMPLES = 64;
-/** The labels at the ends of the nose paths: a neutral grey, apart from every part colour. */
 
 export interface SlerpNumbers {
   qa: Quaternion;

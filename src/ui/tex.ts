@@ -40,6 +40,20 @@ export function compactMath(html: string): string {
 /** Renders into `element`, replacing its content. Throws on invalid TeX. */
 export function renderTex(element: HTMLElement, tex: string, display = false): void {
   katex.render(tex, element, { ...OPTIONS, displayMode: display });
+  for (const coloured of element.querySelectorAll<HTMLElement>('[style*="color"]')) {
+    const variable = THEME_COLOURS.get(coloured.style.color ? hexOf(coloured.style.color) : "");
+    if (variable) coloured.style.color = variable;
+  }
+}
+
+/** `rgb(176, 0, 32)` (how the DOM gives a colour back) as `#b00020`. */
+function hexOf(colour: string): string {
+  const rgb = /^rgb\((\d+), (\d+), (\d+)\)$/.exec(colour);
+  if (!rgb) return colour.toLowerCase();
+  return `#${rgb
+    .slice(1)
+    .map((c) => Number(c).toString(16).padStart(2, "0"))
+    .join("")}`;
 }
 
 /**
@@ -63,12 +77,27 @@ export function templateToHtml(tex: string, display = false): string {
   );
 }
 
-/** The site's colours that templates name (\textcolor needs a literal), as the theme's variables. */
-const THEME_COLOURS: Readonly<Record<string, string>> = { "#b00020": "var(--error)" };
+/**
+ * The colours formulas may name. `\textcolor` takes a literal colour, so TeX names the light
+ * page's value, and the rendered formula gets the CSS variable of the same name instead
+ * (base.css gives each a light and a dark value): a formula follows the theme, and prints
+ * light.
+ */
+export const TEX_COLOURS = {
+  error: "#b00020",
+  "term-scalar": "#0072b2",
+  "term-sab": "#a84600",
+  "term-sba": "#007a5a",
+  "term-cross": "#9c3a73",
+} as const;
+
+const THEME_COLOURS = new Map<string, string>(
+  Object.entries(TEX_COLOURS).map(([name, colour]) => [colour, `var(--${name})`]),
+);
 
 function withThemeColours(html: string): string {
   return html.replace(/color:(#[0-9a-f]{6})/gi, (all, colour: string) => {
-    const variable = THEME_COLOURS[colour.toLowerCase()];
+    const variable = THEME_COLOURS.get(colour.toLowerCase());
     return variable ? `color:${variable}` : all;
   });
 }

@@ -107,11 +107,14 @@ for (const lang of ["pl", "en"] as const) {
   }) => {
     test.setTimeout(180_000);
     await page.goto(`./${lang}/`);
+    // As the browser's print dialog would: beforeprint at once, then the pictures are what prints.
     await page.evaluate(() => {
-      const counted = window as unknown as { printed: number };
+      const counted = window as unknown as { printed: number; pictures: number };
       counted.printed = 0;
       window.print = () => {
         counted.printed += 1;
+        window.dispatchEvent(new Event("beforeprint"));
+        counted.pictures = document.querySelectorAll(".three-still").length;
       };
     });
     // Nothing scrolled to yet: the figures below the first screen have not loaded.
@@ -130,8 +133,8 @@ for (const lang of ["pl", "en"] as const) {
     // halves with one renderer.
     const views = await page.locator(".three-view").count();
     expect(views).toBeGreaterThanOrEqual(9);
+    expect(await page.evaluate(() => (window as unknown as { pictures: number }).pictures)).toBe(views);
 
-    await page.evaluate(() => window.dispatchEvent(new Event("beforeprint")));
     await page.emulateMedia({ media: "print" });
     const stills = page.locator(".three-still");
     await expect(stills).toHaveCount(views);

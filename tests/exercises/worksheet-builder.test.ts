@@ -63,33 +63,37 @@ describe("the worksheet builder", () => {
   for (const lang of ["pl", "en"] as const) {
     it(`speaks of its own fields when they cannot make a sheet (${lang})`, () => {
       mount(lang);
+      const seen: string[] = [];
+      const shown = (): string[] => {
+        seen.push(...messages());
+        return messages();
+      };
       for (const box of boxes()) set(box, false);
       expect(links().hidden).toBe(true);
-      expect(messages()).toHaveLength(1);
+      expect(shown()).toHaveLength(1);
       expect(messages()[0]).toMatch(lang === "pl" ? /rodzaj zadań/ : /kind of problem/);
 
       set(boxes()[0], true);
       set(field("number"), "0");
       expect(links().hidden).toBe(true);
-      expect(messages()[0]).toContain(`1 ${lang === "pl" ? "do" : "to"} ${MAX_COUNT}`);
+      expect(shown()[0]).toContain(`1 ${lang === "pl" ? "do" : "to"} ${MAX_COUNT}`);
 
       for (const box of boxes().slice(0, 5)) set(box, true);
       set(field("number"), String(MAX_COUNT));
       expect(links().hidden).toBe(true);
-      expect(messages()[0]).toContain(String(5 * MAX_COUNT));
+      expect(shown()[0]).toContain(String(5 * MAX_COUNT));
       expect(messages()[0]).toContain(String(MAX_WORKSHEET_PROBLEMS));
 
       set(field("number"), "1");
       set(field("text"), "abc");
       expect(links().hidden).toBe(true);
-      expect(messages()).toHaveLength(1);
+      expect(shown()).toHaveLength(1);
 
       set(field("text"), "12");
       expect(messages()).toEqual([]);
       expect(links().hidden).toBe(false);
-      for (const message of [...panel.querySelectorAll(".sheet-builder-errors")].map((e) => e.textContent)) {
-        expect(message).not.toMatch(/adres|address|parametr|parameter/i);
-      }
+      expect(seen).toHaveLength(4);
+      for (const message of seen) expect(message).not.toMatch(/adres|address|parametr|parameter/i);
     });
   }
 

@@ -5,7 +5,8 @@
  * sits on, in both; the figures' palette follows the theme shown; the choice of theme is read
  * and watched as src/ui/theme.ts says.
  */
-import { readFileSync } from "node:fs";
+import { readdirSync, readFileSync } from "node:fs";
+import { join } from "node:path";
 import { afterEach, describe, expect, it, vi } from "vitest";
 import { colourIn, PALETTE } from "../../src/scenes/palette";
 import { luminance } from "../../src/scenes/three/labels";
@@ -57,6 +58,27 @@ describe("the site's colours in both themes", () => {
     expect(single).toEqual([]);
   });
 
+  it("leaves no colour of the other stylesheets to one theme, and no variable refers to itself", () => {
+    const files = readdirSync("src", { recursive: true, encoding: "utf8" })
+      .filter((file) => file.endsWith(".css"))
+      .map((file) => join("src", file));
+    expect(files.length).toBeGreaterThan(10);
+    for (const file of files) {
+      const css = readFileSync(file, "utf8").replace(/@media print \{[\s\S]*?\n\}/g, "");
+      for (const [declaration] of css.matchAll(/^\s*[a-z-]+:[^;]*;/gm)) {
+        // A literal colour is allowed only as a var() fallback or inside light-dark().
+        const bare = declaration.replace(
+          /var\(--[a-z-]+,\s*#[0-9a-fA-F]+\)|light-dark\((?:[^()]|\([^()]*\))*\)/g,
+          "",
+        );
+        expect(bare, `${file}: ${declaration.trim()}`).not.toMatch(/#[0-9a-fA-F]{3,8}\b|rgba?\(/);
+      }
+      for (const [, name, value] of css.matchAll(/(--[a-z-]+):([^;]*);/g)) {
+        expect(value, `${file}: ${name}`).not.toContain(`var(${name})`);
+      }
+    }
+  });
+
   for (const theme of THEMES) {
     it(`keeps text readable on its backgrounds (${theme})`, () => {
       const text = [
@@ -67,6 +89,10 @@ describe("the site's colours in both themes", () => {
         "--ok",
         "--term-orange",
         "--term-green",
+        "--term-scalar",
+        "--term-sab",
+        "--term-sba",
+        "--term-cross",
         "--lesson-muted",
         "--lesson-link",
         "--lesson-link-visited",
@@ -96,13 +122,10 @@ describe("the site's colours in both themes", () => {
       }
     });
 
-    it(`gives the figures' ink-like colours and term colours contrast on the page (${theme})`, () => {
+    it(`gives the figures' ink-like colours contrast on the page (${theme})`, () => {
       const page = colour("--paper", theme);
       for (const name of ["rotationAxis", "ink", "guide", "muted", "lost"] as const) {
         expect(contrast(colourIn(name, theme), page), name).toBeGreaterThanOrEqual(3);
-      }
-      for (const name of ["termScalar", "termSaB", "termSbA", "termCross"] as const) {
-        expect(contrast(colourIn(name, theme), page), name).toBeGreaterThanOrEqual(4.5);
       }
     });
   }

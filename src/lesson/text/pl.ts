@@ -271,7 +271,7 @@ export const pl = {
       title: "Płynna interpolacja: slerp",
       paragraphs: {
         problem:
-          "Animacja często potrzebuje orientacji pośrednich między dwiema klatkami kluczowymi $q_a$ i $q_b$. Interpolacja kątów Eulera albo wyrazów macierzy daje nierówny, a nawet niepoprawny ruch. Kwaterniony jednostkowe leżą na sferze jednostkowej w $\\mathbb{R}^4$, więc naturalną drogą jest łuk koła wielkiego między nimi, przebywany ze stałą prędkością: **interpolacja sferyczna**, w skrócie **slerp** (ang. *spherical linear interpolation*) (Ken Shoemake, 1985).",
+          "Animacja często potrzebuje orientacji pośrednich między dwiema klatkami kluczowymi $q_a$ i $q_b$. Interpolacja kątów Eulera albo wyrazów macierzy daje nierówny, a nawet niepoprawny ruch. Kwaterniony jednostkowe leżą na sferze jednostkowej w $\\mathbb{R}^4$, więc naturalną drogą jest łuk koła wielkiego między nimi, przebywany ze stałą prędkością: **interpolacja sferyczna**, w skrócie **slerp** (ang. *spherical linear interpolation*; Ken Shoemake, 1985).",
         angle: "Kąt $\\Omega$ między kwaternionami daje ich czterowymiarowy iloczyn skalarny:",
         formula: "a dla $t$ od 0 do 1",
         sign: "Jeśli $q_a \\cdot q_b < 0$, najpierw zastępujemy $q_b$ przez $-q_b$: to ten sam obrót (podwójne pokrycie), a łuk do niego jest krótszy, więc animacja idzie krótszą drogą. Obie orientacje dzieli obrót o kąt $2\\Omega$, a slerp przechodzi go ze stałą prędkością kątową. W połowie drogi od braku obrotu do obrotu o 90° wokół $k$ leży obrót o 45°:",

@@ -275,8 +275,7 @@ export interface AxesOptions {
   radius?: number;
 }
 
-/** The colours of x, y and z, in order, for figures that colour other things the same way. */
-/** The x, y and z axes' colours in the theme shown now. */
+/** The colours of x, y and z in the theme shown now, for figures that colour other things the same way. */
 export function axisColours(): readonly [string, string, string] {
   return [PALETTE.axisX, PALETTE.axisY, PALETTE.axisZ];
 }

@@ -5,6 +5,7 @@
  */
 import type { Bilingual, Lang } from "../../i18n/lang";
 import { el } from "../../ui/dom";
+import { cssColour } from "../palette";
 import { axisColours } from "./helpers";
 
 export interface LegendItem {
@@ -19,7 +20,7 @@ export function createLegend(items: readonly LegendItem[]): HTMLUListElement {
   const list = el("ul", { class: "three-legend" });
   for (const item of items) {
     const swatch = el("span", { class: `three-legend-swatch three-legend-${item.style ?? "solid"}` });
-    swatch.style.setProperty("--swatch", item.colour);
+    swatch.style.setProperty("--swatch", cssColour(item.colour));
     swatch.setAttribute("aria-hidden", "true");
     list.append(el("li", {}, swatch, item.label));
   }

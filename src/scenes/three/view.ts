@@ -278,13 +278,19 @@ export class ThreeView {
     let src: string | undefined;
     if (this.state === "live" && this.currentCanvas) {
       this.drawNow();
-      src = pictureOf(this.currentCanvas);
+      src = pictureOf(this.currentCanvas, this.background());
     } else if (this.state === "waiting" && this.width > 0 && this.height > 0) {
       src = this.borrowedPicture();
     }
     if (src === undefined) return;
     this.element.querySelector(".three-still")?.remove();
     this.element.append(el("img", { class: "three-still", src, alt: this.canvasLabel }));
+  }
+
+  /** The stage's colour now: a dark page's picture keeps its dark ground on white paper. */
+  private background(): string {
+    const colour = getComputedStyle(this.element).backgroundColor;
+    return colour && colour !== "rgba(0, 0, 0, 0)" && colour !== "transparent" ? colour : "#ffffff";
   }
 
   private borrowedPicture(): string | undefined {
@@ -298,7 +304,7 @@ export class ThreeView {
       renderer.setSize(this.width, this.height, false);
       if (this.drawFrame) this.drawFrame(renderer, this.width, this.height);
       else renderer.render(this.scene, this.camera);
-      return pictureOf(canvas);
+      return pictureOf(canvas, this.background());
     } catch {
       return undefined;
     } finally {
@@ -716,10 +722,22 @@ export class ThreeView {
   }
 }
 
-/** A canvas's picture as a data URL, or undefined if it cannot be read. */
-function pictureOf(canvas: HTMLCanvasElement): string | undefined {
+/**
+ * A canvas's picture on `background`, as a data URL, or undefined if it cannot be read. The
+ * WebGL canvas is transparent where nothing is drawn: the page's colour shows through it on
+ * screen, and the picture must carry it, or a dark theme's light lines would print on white.
+ */
+function pictureOf(canvas: HTMLCanvasElement, background: string): string | undefined {
   try {
-    return canvas.toDataURL("image/png");
+    const flat = document.createElement("canvas");
+    flat.width = canvas.width;
+    flat.height = canvas.height;
+    const context = flat.getContext("2d");
+    if (!context) return canvas.toDataURL("image/png");
+    context.fillStyle = background;
+    context.fillRect(0, 0, flat.width, flat.height);
+    context.drawImage(canvas, 0, 0);
+    return flat.toDataURL("image/png");
   } catch {
     return undefined;
   }

@@ -15,7 +15,7 @@ import {
 import { mergeGeometries } from "three/addons/utils/BufferGeometryUtils.js";
 import { describe, expect, it } from "vitest";
 import { Quaternion } from "../../../src/math/quaternion";
-import { PALETTE } from "../../../src/scenes/palette";
+import { colourIn, PALETTE } from "../../../src/scenes/palette";
 import {
   Arrow,
   Axes,
@@ -222,7 +222,10 @@ describe("legend", () => {
     ]);
     expect([...pl.querySelectorAll("li")].map((li) => li.textContent)).toEqual(["oś x", "oś y", "oś z"]);
     const swatch = en.querySelector<HTMLElement>(".three-legend-swatch");
-    expect(swatch?.style.getPropertyValue("--swatch")).toBe(PALETTE.axisX);
+    // The swatch follows the page's theme (and prints light): both of the colour's values.
+    expect(swatch?.style.getPropertyValue("--swatch")).toBe(
+      `light-dark(${colourIn("axisX", "light")}, ${colourIn("axisX", "dark")})`,
+    );
     expect(swatch?.getAttribute("aria-hidden")).toBe("true");
   });
 });
