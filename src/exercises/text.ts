@@ -119,7 +119,7 @@ export const TEXT: Bilingual<ExerciseText> = {
     insertRoot: "Wpisz znak pierwiastka √",
     hints: {
       quaternion:
-        "Na przykład [1, 2i - 3j + 4k] lub 1 + 2i - 3j + 4k; ułamki (1/2) i pierwiastki (√2, sqrt(2)) są w porządku.",
+        "Na przykład [1, 2i - 3j + 4k] lub 1 + 2i - 3j + 4k; można też wpisać ułamki (1/2) i pierwiastki (√2, sqrt(2)).",
       vector: "Na przykład (1, -2, √3/2).",
       number: "Na przykład 3, -1/2 lub 2√3.",
       row: "Cztery liczby, na przykład (2, 2, -3, 4).",

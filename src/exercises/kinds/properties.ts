@@ -323,7 +323,7 @@ const NORM_TEXT = {
     prompt: [
       "Oblicz normę ",
       { tex: String.raw`|q| = \sqrt{s^2 + \|\mathbf{v}\|^2}` },
-      " (wynik z pierwiastkiem, np. √30 lub 2√3, jest w porządku):",
+      " (wynik można zapisać z pierwiastkiem, np. √30 lub 2√3):",
     ],
     how: "Pierwiastek z sumy kwadratów wszystkich czterech składowych:",
   },
@@ -430,7 +430,7 @@ const INVERSE_TEXT = {
     prompt: [
       "Oblicz kwaternion odwrotny ",
       { tex: String.raw`q^{-1} = \frac{q^*}{|q|^2}` },
-      " (ułamki, np. 1/30, są w porządku):",
+      " (można wpisać ułamki, np. 1/30):",
     ],
     how: [
       "Kwaternion sprzężony, kwadrat normy (bez pierwiastka) i ich iloraz; sprawdzenie: ",
