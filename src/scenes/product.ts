@@ -29,7 +29,7 @@ import {
   verdictElement,
 } from "../ui/calculator";
 import { el } from "../ui/dom";
-import { renderTex, TEX_COLOURS } from "../ui/tex";
+import { renderTex, type TexColour, texColour } from "../ui/tex";
 import { requireFinite, texFactor, texNum, texQ, texTerms } from "./calculator";
 import type { SceneDefinition, SceneInstance } from "./scene";
 import { TEXT } from "./text/product";
@@ -57,7 +57,7 @@ const TERM_COLOUR = {
   saB: "term-sab",
   sbA: "term-sba",
   cross: "term-cross",
-} as const satisfies Record<string, keyof typeof TEX_COLOURS>;
+} as const satisfies Record<string, TexColour>;
 export type Term = keyof typeof TERM_COLOUR;
 const TERMS: readonly Term[] = ["scalar", "saB", "sbA", "cross"];
 
@@ -69,7 +69,7 @@ const TERM_TEX: Record<Term, string> = {
 };
 
 function coloured(term: Term, tex: string): string {
-  return `\\textcolor{${TEX_COLOURS[TERM_COLOUR[term]]}}{${tex}}`;
+  return texColour(TERM_COLOUR[term], tex);
 }
 
 /** A coloured piece of the expansion with its name under a brace, so colour is not the only cue. */

@@ -7,7 +7,20 @@
 import "katex/dist/katex.min.css";
 import katex from "katex";
 
-const OPTIONS = { throwOnError: true, strict: "error", output: "htmlAndMathml" } as const;
+/**
+ * `\htmlClass{tex-NAME}` is the one HTML extension every formula may use, and only with the
+ * site's colour classes (see texColour); `\htmlData` is the templates' alone.
+ */
+const OPTIONS = {
+  throwOnError: true,
+  strict: (code: string) => (code === "htmlExtension" ? "ignore" : "error"),
+  // Throwing, not refusing: a refused command would show as red text instead of failing.
+  trust: ({ command, class: name }: { command: string; class?: string }): boolean => {
+    if (command === "\\htmlClass" && COLOUR_CLASSES.has(name ?? "")) return true;
+    throw new Error(`${command}${name ? ` {${name}}` : ""} is not allowed in the site's formulas`);
+  },
+  output: "htmlAndMathml",
+} as const;
 
 /** HTML for a formula; `display` for a centred block formula. Throws on invalid TeX. */
 export function texToHtml(tex: string, display = false): string {
@@ -40,20 +53,6 @@ export function compactMath(html: string): string {
 /** Renders into `element`, replacing its content. Throws on invalid TeX. */
 export function renderTex(element: HTMLElement, tex: string, display = false): void {
   katex.render(tex, element, { ...OPTIONS, displayMode: display });
-  for (const coloured of element.querySelectorAll<HTMLElement>('[style*="color"]')) {
-    const variable = THEME_COLOURS.get(coloured.style.color ? hexOf(coloured.style.color) : "");
-    if (variable) coloured.style.color = variable;
-  }
-}
-
-/** `rgb(176, 0, 32)` (how the DOM gives a colour back) as `#b00020`. */
-function hexOf(colour: string): string {
-  const rgb = /^rgb\((\d+), (\d+), (\d+)\)$/.exec(colour);
-  if (!rgb) return colour.toLowerCase();
-  return `#${rgb
-    .slice(1)
-    .map((c) => Number(c).toString(16).padStart(2, "0"))
-    .join("")}`;
 }
 
 /**
@@ -68,36 +67,25 @@ export function templateToHtml(tex: string, display = false): string {
     ...OPTIONS,
     output: "html",
     displayMode: display,
-    trust: ({ command }) => command === "\\htmlData",
-    strict: (code: string) => (code === "htmlExtension" ? "ignore" : "error"),
+    trust: (context) => context.command === "\\htmlData" || OPTIONS.trust(context),
   });
-  return withThemeColours(html).replace(
-    '<span class="katex-html" aria-hidden="true">',
-    '<span class="katex-html">',
-  );
+  return html.replace('<span class="katex-html" aria-hidden="true">', '<span class="katex-html">');
 }
 
 /**
- * The colours formulas may name. `\textcolor` takes a literal colour, so TeX names the light
- * page's value, and the rendered formula gets the CSS variable of the same name instead
- * (base.css gives each a light and a dark value): a formula follows the theme, and prints
- * light.
+ * The colours a formula may use, each a CSS variable of base.css with a light and a dark value,
+ * so that a formula follows the theme and prints light. (`\textcolor` would take only a literal
+ * colour, one for both themes.)
  */
-export const TEX_COLOURS = {
-  error: "#b00020",
-  "term-scalar": "#0072b2",
-  "term-sab": "#a84600",
-  "term-sba": "#007a5a",
-  "term-cross": "#9c3a73",
-} as const;
+export type TexColour = "error" | "term-scalar" | "term-sab" | "term-sba" | "term-cross";
 
-const THEME_COLOURS = new Map<string, string>(
-  Object.entries(TEX_COLOURS).map(([name, colour]) => [colour, `var(--${name})`]),
+const COLOUR_CLASSES = new Set<string>(
+  (["error", "term-scalar", "term-sab", "term-sba", "term-cross"] satisfies TexColour[]).map(
+    (name) => `tex-${name}`,
+  ),
 );
 
-function withThemeColours(html: string): string {
-  return html.replace(/color:(#[0-9a-f]{6})/gi, (all, colour: string) => {
-    const variable = THEME_COLOURS.get(colour.toLowerCase());
-    return variable ? `color:${variable}` : all;
-  });
+/** `tex` in one of the site's colours (base.css: `.katex .tex-NAME`). */
+export function texColour(name: TexColour, tex: string): string {
+  return `\\htmlClass{tex-${name}}{${tex}}`;
 }

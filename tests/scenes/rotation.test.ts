@@ -357,7 +357,7 @@ describe("the scene without WebGL", () => {
     const scalar = slotElement(container, "half.s");
     expect(scalar?.closest(".vlist-t")?.querySelector(".fbox"), "boxed").not.toBeNull();
     // Red: the page's error colour, which follows the theme.
-    expect(scalar?.style.color, "red").toBe("var(--error)");
+    expect(scalar?.closest(".tex-error"), "red").not.toBeNull();
     const why = container.querySelector<HTMLElement>('.fig-note[data-case="not-pure"]');
     expect(why?.textContent).toContain("The scalar part of q p is -0.707, not 0");
     expect(why?.textContent).toContain("Multiplying by q⁻¹ on the right brings the scalar back to 0");
@@ -368,7 +368,7 @@ describe("the scene without WebGL", () => {
     expect(formulaText(container)).toContain("qp=[0,0.707i+0.707j+0k]");
     const scalar = slotElement(container, "half.s");
     expect(scalar?.closest(".vlist-t")?.querySelector(".fbox"), "boxed").not.toBeNull();
-    expect(scalar?.style.color).toBe("");
+    expect(scalar?.closest(".tex-error")).toBeNull();
   });
 
   it("the try button gives p a part along the axis", () => {

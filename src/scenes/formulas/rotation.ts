@@ -3,7 +3,7 @@
  * and the half product q p with its scalar boxed, red when it is not 0 (the part the second
  * multiplication must cancel).
  */
-import { TEX_COLOURS } from "../../ui/tex";
+import { texColour } from "../../ui/tex";
 import { type LiveTemplate, quaternionSlots, slot, vectorSlots } from "../live-tex";
 
 const q = [
@@ -18,7 +18,7 @@ const q = [
 ].join("");
 
 const boxed = (tex: string): string => `\\boxed{${tex}}`;
-const red = (tex: string): string => `\\textcolor{${TEX_COLOURS.error}}{\\boxed{${tex}}}`;
+const red = (tex: string): string => texColour("error", `\\boxed{${tex}}`);
 const forward = { first: "q\\, p", sandwich: "q\\, p\\, q^{-1}", closing: "q^{-1}" };
 const inverse = { first: "q^{-1} p", sandwich: "q^{-1} p\\, q", closing: "q" };
 

@@ -300,10 +300,8 @@ export class ThreeView {
       renderer = this.env.createRenderer(canvas);
       if (!renderer) return undefined;
       renderer.setClearColor(0x000000, 0);
-      renderer.setPixelRatio(Math.min(globalThis.devicePixelRatio || 1, MAX_PIXEL_RATIO));
-      renderer.setSize(this.width, this.height, false);
-      if (this.drawFrame) this.drawFrame(renderer, this.width, this.height);
-      else renderer.render(this.scene, this.camera);
+      this.sizeRenderer(renderer);
+      this.drawWith(renderer);
       return pictureOf(canvas, this.background());
     } catch {
       return undefined;
@@ -699,19 +697,26 @@ export class ThreeView {
     this.camera.fov = fieldOfView(this.baseFov, this.camera.aspect, this.designAspect);
     this.camera.updateProjectionMatrix();
     this.updatePixelScale();
-    const renderer = this.currentRenderer;
-    if (!renderer) return;
+    if (this.currentRenderer) this.sizeRenderer(this.currentRenderer);
+  }
+
+  private sizeRenderer(renderer: WebGLRenderer): void {
     renderer.setPixelRatio(Math.min(globalThis.devicePixelRatio || 1, MAX_PIXEL_RATIO));
     // false: the CSS sizes the canvas; three.js only sets the drawing-buffer size.
     renderer.setSize(this.width, this.height, false);
+  }
+
+  /** One frame into `renderer`: the figure's own draw (two viewports), or the scene whole. */
+  private drawWith(renderer: WebGLRenderer): void {
+    if (this.drawFrame) this.drawFrame(renderer, this.width, this.height);
+    else renderer.render(this.scene, this.camera);
   }
 
   private drawNow(): void {
     const renderer = this.currentRenderer;
     if (!renderer || this.state !== "live" || this.width <= 0 || this.height <= 0) return;
     try {
-      if (this.drawFrame) this.drawFrame(renderer, this.width, this.height);
-      else renderer.render(this.scene, this.camera);
+      this.drawWith(renderer);
     } catch {
       // A frame that fails (a context lost mid-frame) is simply not counted; the next
       // change draws again. Throwing here would repeat in the console on every frame.
