@@ -8,14 +8,7 @@ import "katex/dist/katex.min.css?lesson";
 import "./styles/base.css";
 import "./styles/lesson.css";
 import { CHOSEN_LANG_KEY, chooseLang, languagePageUrl, lessonFolder } from "./i18n/lang";
+import { rememberedChoice } from "./ui/choice";
 
-function storedChoice(): string | null {
-  try {
-    return localStorage.getItem(CHOSEN_LANG_KEY);
-  } catch {
-    return null; // storage refused (a sandboxed frame): the browser's preference decides
-  }
-}
-
-const lang = chooseLang(location.search, storedChoice(), navigator.languages);
+const lang = chooseLang(location.search, rememberedChoice(CHOSEN_LANG_KEY), navigator.languages);
 location.replace(languagePageUrl(location.href, lessonFolder(lang)));

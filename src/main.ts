@@ -19,11 +19,11 @@ import { mountExercisesWhenNear } from "./exercises/lazy";
 import { isLang, type Lang, languagePageUrl, lessonFolder } from "./i18n/lang";
 import { keepPlace } from "./page/keep-place";
 import { followSwitch, restorePlace, takeCarried } from "./page/switch";
-import { addThemeSwitch, chosenTheme } from "./page/theme-switch";
+import { addThemeSwitch } from "./page/theme-switch";
 import { mountScenes } from "./scenes/mount";
 import { isSceneId, type SceneId } from "./scenes/registry";
 import { markScrollable } from "./ui/dom";
-import { showTheme } from "./ui/theme";
+import { chosenTheme, showTheme } from "./ui/theme";
 
 const root = document.getElementById("lesson") as HTMLElement;
 const pageLang = document.documentElement.lang;

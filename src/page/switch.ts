@@ -10,6 +10,7 @@
  */
 import { CHOSEN_LANG_KEY, isLang, type Lang, languagePageUrl } from "../i18n/lang";
 import { isSceneId, type SceneId } from "../scenes/registry";
+import { rememberChoice } from "../ui/choice";
 
 const CARRY_KEY = "kwaterniony:switch";
 
@@ -78,9 +79,7 @@ export function followSwitch(root: HTMLElement, lang: Lang, sources: SwitchSourc
     url.searchParams.delete("seed");
     // No storage (private mode, a sandboxed frame): the address still carries the figure
     // changed last and the section.
-    try {
-      localStorage.setItem(CHOSEN_LANG_KEY, target);
-    } catch {}
+    rememberChoice(CHOSEN_LANG_KEY, target);
     try {
       const carried = { lang: target, states: [...sources.states()], seeds: [...sources.seeds()], ...place };
       sessionStorage.setItem(CARRY_KEY, JSON.stringify(carried));

@@ -4,40 +4,25 @@
  * choice is kept for the next visit (and the other language's page), when storage allows.
  */
 import type { Bilingual, Lang } from "../i18n/lang";
-import { CHOSEN_THEME_KEY, currentTheme, isTheme, onThemeChange, showTheme, type Theme } from "../ui/theme";
+import { rememberChoice } from "../ui/choice";
+import { el } from "../ui/dom";
+import { CHOSEN_THEME_KEY, currentTheme, onThemeChange, showTheme, type Theme } from "../ui/theme";
 
 const LABEL: Bilingual<string> = { pl: "Ciemny motyw", en: "Dark theme" };
 
-/** The theme the reader chose on an earlier visit, if any. */
-export function chosenTheme(): Theme | undefined {
-  try {
-    const stored = localStorage.getItem(CHOSEN_THEME_KEY);
-    return isTheme(stored) ? stored : undefined;
-  } catch {
-    return undefined;
-  }
-}
-
 export function addThemeSwitch(header: HTMLElement, lang: Lang): HTMLButtonElement {
-  const toggle = document.createElement("button");
-  toggle.type = "button";
-  toggle.className = "lesson-theme";
-  const mark = document.createElement("span");
-  mark.setAttribute("aria-hidden", "true");
-  mark.textContent = "◐";
-  const label = document.createElement("span");
-  label.className = "lesson-theme-label";
-  label.textContent = LABEL[lang];
-  toggle.append(mark, label);
+  // The name is the label's words, so it stays when phones show the mark alone (lesson.css).
+  const toggle = el(
+    "button",
+    { type: "button", class: "lesson-theme", "aria-label": LABEL[lang] },
+    el("span", { "aria-hidden": "true" }, "◐"),
+    el("span", { class: "lesson-theme-label", "aria-hidden": "true" }, LABEL[lang]),
+  );
   const show = (): void => toggle.setAttribute("aria-pressed", String(currentTheme() === "dark"));
   toggle.addEventListener("click", () => {
     const next: Theme = currentTheme() === "dark" ? "light" : "dark";
     showTheme(next);
-    try {
-      localStorage.setItem(CHOSEN_THEME_KEY, next);
-    } catch {
-      // Private mode without storage: the choice holds for this page only.
-    }
+    rememberChoice(CHOSEN_THEME_KEY, next);
   });
   onThemeChange(show);
   show();

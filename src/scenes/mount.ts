@@ -34,12 +34,11 @@ export interface MountedScenes {
 }
 
 export function mountScenes(root: ParentNode, options: MountOptions): MountedScenes {
-  const instances = new Map<SceneId, SceneInstance<object>>();
+  const mounted = new Map<SceneId, { instance: SceneInstance<object>; element: HTMLElement }>();
   const pending: Promise<void>[] = [];
   let disposed = false;
 
   const started = new WeakSet<HTMLElement>();
-  const elements = new Map<SceneId, HTMLElement>();
   /** The state of a figure being made again, which it takes over its defaults. */
   const remade = new Map<SceneId, object>();
   /** Figures being made again that had the focus: it goes back into them, not to <body>. */
@@ -65,8 +64,7 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
       const outside = remade.get(id) ?? options.initialState?.(id);
       remade.delete(id);
       if (outside && Object.keys(outside).length > 0) instance.setState(outside);
-      instances.set(id, instance);
-      elements.set(id, element);
+      mounted.set(id, { instance, element });
       element.dataset.mounted = "true";
       const waitedWithFocus = document.activeElement === element || refocus.delete(id);
       stopWaiting(element);
@@ -116,13 +114,11 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
   // A figure's colours are in WebGL as well as in CSS: on a change of theme each mounted figure
   // is made again, in the state it was in (the view's camera starts afresh).
   const stopWatchingTheme = onThemeChange(() => {
-    for (const [id, instance] of [...instances]) {
-      const element = elements.get(id);
-      if (!element) continue;
+    for (const [id, { instance, element }] of [...mounted]) {
       remade.set(id, instance.getState());
       if (element.contains(document.activeElement)) refocus.add(id);
       instance.dispose();
-      instances.delete(id);
+      mounted.delete(id);
       started.delete(element);
       mountOne(element);
     }
@@ -132,7 +128,7 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
     get ready() {
       return Promise.all(pending).then(() => undefined);
     },
-    instance: (id) => instances.get(id),
+    instance: (id) => mounted.get(id)?.instance,
     mountAll() {
       for (const element of placeholders) {
         observer?.unobserve(element);
@@ -145,8 +141,8 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
       stopWatchingTheme();
       observer?.disconnect();
       for (const element of placeholders) stopWaiting(element);
-      for (const instance of instances.values()) instance.dispose();
-      instances.clear();
+      for (const { instance } of mounted.values()) instance.dispose();
+      mounted.clear();
     },
   };
 }

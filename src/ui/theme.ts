@@ -5,6 +5,8 @@
  * pair) and so do the figures' palettes (src/scenes/palette.ts), whose colours live in
  * WebGL and cannot follow CSS on their own.
  */
+import { rememberedChoice } from "./choice";
+
 export type Theme = "light" | "dark";
 
 export const THEMES: readonly Theme[] = ["light", "dark"];
@@ -16,6 +18,12 @@ const DARK_QUERY = "(prefers-color-scheme: dark)";
 
 export function isTheme(value: unknown): value is Theme {
   return value === "light" || value === "dark";
+}
+
+/** The theme the reader chose with the lesson's switch on an earlier visit, if any. */
+export function chosenTheme(): Theme | undefined {
+  const stored = rememberedChoice(CHOSEN_THEME_KEY);
+  return isTheme(stored) ? stored : undefined;
 }
 
 /** The theme the page shows now. */
