@@ -2,9 +2,8 @@
  * Embedding, as an instructor does it: one figure per iframe, its state in the query, a
  * message to the course page on every change, and a clear word for every bad parameter.
  */
-import AxeBuilder from "@axe-core/playwright";
 import { SCENE_IDS } from "../../src/scenes/registry";
-import { expect, test } from "./fixtures";
+import { axeViolations, expect, test } from "./fixtures";
 
 for (const lang of ["pl", "en"] as const) {
   for (const id of SCENE_IDS) {
@@ -20,8 +19,7 @@ for (const lang of ["pl", "en"] as const) {
       await expect(link).toHaveAttribute("href", new RegExp(`/${lang}/\\?scene=${id}.*#scene-${id}$`));
       const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
       expect(overflow, "no sideways scrolling in a 360px iframe").toBeLessThanOrEqual(0);
-      const results = await new AxeBuilder({ page }).analyze();
-      expect(results.violations.map((v) => v.id)).toEqual([]);
+      expect(await axeViolations(page)).toEqual([]);
       expect(problems.list).toEqual([]);
     });
   }

@@ -3,6 +3,7 @@
  * uncaught exceptions and failed requests. Every browser test ends by asserting that the
  * record is empty, so no test can pass while the page logs an error.
  */
+import AxeBuilder from "@axe-core/playwright";
 import { test as base, expect, type Page } from "@playwright/test";
 
 export interface PageProblems {
@@ -53,5 +54,12 @@ export const test = base.extend<{ problems: PageProblems; endRoutes: undefined }
     expect(problems.list, "the page logged errors or made failed requests").toEqual([]);
   },
 });
+
+/** axe's violations on the page now, each as "rule: the elements", so a failure names them. */
+export async function axeViolations(page: Page, exclude?: string): Promise<string[]> {
+  const axe = new AxeBuilder({ page });
+  const results = await (exclude ? axe.exclude(exclude) : axe).analyze();
+  return results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`);
+}
 
 export { expect };

@@ -4,10 +4,15 @@
  * in the same state with the dark palette; embeds take `theme=`; axe finds no contrast
  * problems in the dark theme (the light one is checked by the lesson's and embeds' own tests).
  */
-import AxeBuilder from "@axe-core/playwright";
+import type { Page } from "@playwright/test";
 import { SCENE_IDS } from "../../src/scenes/registry";
-import { expect, test } from "./fixtures";
+import { axeViolations, expect, test } from "./fixtures";
 import { meanLightness } from "./pixels";
+
+const DARK_PAPER = "rgb(21, 24, 28)";
+const LIGHT_PAPER = "rgb(255, 255, 255)";
+const paper = (page: Page): Promise<string> =>
+  page.evaluate(() => getComputedStyle(document.body).backgroundColor);
 
 test("the switch turns the lesson dark, figures included, and the choice is kept", async ({
   page,
@@ -35,7 +40,12 @@ test("the switch turns the lesson dark, figures included, and the choice is kept
   await page.waitForTimeout(500);
   expect(await meanLightness(page, figure.locator(".three-view").first())).toBeLessThan(0.3);
 
-  // Kept across a reload and on the other language's page, though the system says light.
+  // Kept across a reload, on the worksheet and on the other language's page, though the
+  // system says light.
+  await page.goto("./worksheet.html?kinds=product&count=1&seed=3&lang=pl");
+  await expect(page.locator("html")).toHaveAttribute("data-theme", "dark");
+  expect(await paper(page)).toBe(DARK_PAPER);
+  await page.goBack();
   await page.reload();
   await expect(page.locator("html")).toHaveAttribute("data-theme", "dark");
   await page.getByRole("link", { name: "English" }).click();
@@ -59,8 +69,7 @@ test("without a choice the lesson follows the system's dark setting, and prints 
   expect(await page.locator("html").getAttribute("data-theme")).toBeNull();
   expect(await meanLightness(page, page.locator(".lesson-title"))).toBeLessThan(0.35);
   await page.emulateMedia({ colorScheme: "dark", media: "print" });
-  const paper = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
-  expect(paper).toBe("rgb(255, 255, 255)");
+  expect(await paper(page)).toBe(LIGHT_PAPER);
   expect(problems.list).toEqual([]);
 });
 
@@ -71,21 +80,19 @@ test("an embed takes theme=dark or theme=light over the system's setting, and sa
   await page.emulateMedia({ colorScheme: "light" });
   await page.goto("./embed.html?scene=matrix&theme=dark&lang=en");
   await expect(page.locator('[data-scene="matrix"]')).toHaveAttribute("data-mounted", "true");
-  expect(await page.evaluate(() => getComputedStyle(document.body).backgroundColor)).toBe("rgb(21, 24, 28)");
+  expect(await paper(page)).toBe(DARK_PAPER);
 
   await page.emulateMedia({ colorScheme: "dark" });
   await page.goto("./embed.html?scene=matrix&theme=light&lang=en");
   await expect(page.locator('[data-scene="matrix"]')).toHaveAttribute("data-mounted", "true");
-  expect(await page.evaluate(() => getComputedStyle(document.body).backgroundColor)).toBe(
-    "rgb(255, 255, 255)",
-  );
+  expect(await paper(page)).toBe(LIGHT_PAPER);
 
   await page.goto("./embed.html?scene=matrix&theme=<b>purple</b>&lang=pl");
   const message = page.locator(".scene-error");
   await expect(message).toContainText("„theme”");
   await expect(message).toContainText("<b>purple</b>");
   expect(await page.locator(".scene-error b").count()).toBe(0);
-  expect(await page.evaluate(() => getComputedStyle(document.body).backgroundColor)).toBe("rgb(21, 24, 28)");
+  expect(await paper(page)).toBe(DARK_PAPER);
   expect(problems.list).toEqual([]);
 });
 
@@ -94,10 +101,7 @@ for (const id of SCENE_IDS) {
     await page.emulateMedia({ reducedMotion: "reduce" });
     await page.goto(`./embed.html?scene=${id}&theme=dark&lang=pl`);
     await expect(page.locator(`[data-scene="${id}"]`)).toHaveAttribute("data-mounted", "true");
-    const results = await new AxeBuilder({ page }).analyze();
-    expect(
-      results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`),
-    ).toEqual([]);
+    expect(await axeViolations(page)).toEqual([]);
     expect(problems.list).toEqual([]);
   });
 }
@@ -114,9 +118,6 @@ test("the lesson in the dark theme passes axe", async ({ page, problems }) => {
   for (const exercise of await page.locator("#lesson [data-exercise]").all()) {
     await exercise.scrollIntoViewIfNeeded();
   }
-  const results = await new AxeBuilder({ page }).exclude(".katex").analyze();
-  expect(
-    results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`),
-  ).toEqual([]);
+  expect(await axeViolations(page, ".katex")).toEqual([]);
   expect(problems.list).toEqual([]);
 });
