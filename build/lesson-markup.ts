@@ -11,8 +11,8 @@
 import { resolve } from "node:path";
 import { loadModule } from "./load-module.ts";
 
-type Renderer = typeof import("../src/lesson/render");
-type Langs = typeof import("../src/i18n/lang");
+export type Renderer = typeof import("../src/lesson/render");
+export type Langs = typeof import("../src/i18n/lang");
 type Tex = typeof import("../src/ui/tex");
 type Lang = import("../src/i18n/lang").Lang;
 type Place = import("../src/lesson/render").LessonPlace;
@@ -30,6 +30,9 @@ export interface LessonMarkup {
   classes: ReadonlySet<string>;
   /** The style classes' rules. */
   styleRules: string;
+  /** The site's modules it was rendered with, for the pages' heads (loaded once, not again). */
+  render: Renderer;
+  langs: Langs;
 }
 
 let built: Promise<LessonMarkup> | undefined;
@@ -46,14 +49,14 @@ export function lessonMarkup({ compact }: { compact: boolean }): Promise<LessonM
 }
 
 async function renderMarkup(compact: boolean): Promise<LessonMarkup> {
-  const [render, { LANGS }, { compactMath }] = await Promise.all([
+  const [render, langs, { compactMath }] = await Promise.all([
     loadModule<Renderer>(resolve(SOURCE, "lesson/render.ts")),
     loadModule<Langs>(resolve(SOURCE, "i18n/lang.ts")),
     loadModule<Tex>(resolve(SOURCE, "ui/tex.ts")),
   ]);
   const places = [render.LANGUAGE_PAGE, render.ROOT_COPY];
   const rendered = new Map(
-    LANGS.flatMap((lang) =>
+    langs.LANGS.flatMap((lang) =>
       places.map((place) => [key(lang, place), compactMath(render.renderLessonHtml(lang, place))] as const),
     ),
   );
@@ -67,6 +70,8 @@ async function renderMarkup(compact: boolean): Promise<LessonMarkup> {
     },
     classes: classesIn([...pages.values()].join("\n")),
     styleRules: styleClassRules(styles),
+    render,
+    langs,
   };
 }
 

@@ -9,26 +9,19 @@
  * language's page. Each source page names its language in `<html lang>` and marks where the
  * head's tags and the lesson go.
  *
- * The renderer is loaded through Vite's module runner rather than imported by the config:
- * the dev server then shows edits to the lesson text on reload, without a restart.
+ * The renderer is loaded through Vite's module runner (build/lesson-markup.ts) rather than
+ * imported by the config: the dev server then shows edits to the lesson text on reload,
+ * without a restart.
  */
-import { resolve } from "node:path";
 import type { Plugin } from "vite";
 import { lessonMarkup } from "./lesson-markup.ts";
-import { loadModule } from "./load-module.ts";
-
-type Renderer = typeof import("../src/lesson/render");
-type Langs = typeof import("../src/i18n/lang");
 
 const HEAD = "<!--lesson-head-->";
 const BODY = "<!--lesson-->";
-const SOURCE = resolve(import.meta.dirname, "../src");
 
 // The same policy as embed.html and worksheet.html, and the one the README promises.
 const CSP =
   "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; font-src 'self'; connect-src 'self'; object-src 'none'; base-uri 'self'; form-action 'self'";
-
-const load = <T>(file: string): Promise<T> => loadModule<T>(resolve(SOURCE, file));
 
 export function lessonPages(): Plugin {
   return {
@@ -37,11 +30,9 @@ export function lessonPages(): Plugin {
       order: "pre",
       async handler(html, context) {
         if (!html.includes(BODY)) return html;
-        const [render, { isLang, LANGS, lessonFolder }, markup] = await Promise.all([
-          load<Renderer>("lesson/render.ts"),
-          load<Langs>("i18n/lang.ts"),
-          lessonMarkup({ compact: context.server === undefined }),
-        ]);
+        const markup = await lessonMarkup({ compact: context.server === undefined });
+        const { render } = markup;
+        const { isLang, LANGS, lessonFolder } = markup.langs;
         const lang = /<html lang="([a-z]+)"/.exec(html)?.[1];
         if (!isLang(lang)) throw new Error(`${context.path}: <html lang> names no language of the lesson`);
         const atRoot = !LANGS.some((page) =>
