@@ -104,7 +104,9 @@ test("slerp's t slider follows Play at most 30 times a second and ends at 1", as
   }).toPass();
   // From here on the clock stands still but for runFor below, so performance.now() is exactly
   // the time of the frame that moved the slider.
-  await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 100);
+  // A second ahead, not less: the page's clock runs on while this is sent, and on a busy
+  // machine 100 ms had already passed ("Cannot fast-forward to the past").
+  await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 1000);
   // Every value the slider shows from the click on, and when (its aria-valuetext follows it).
   await page.evaluate(() => {
     const slider = document.querySelector<HTMLInputElement>('.slerp-t input[type="range"]');
