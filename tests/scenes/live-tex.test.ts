@@ -118,9 +118,9 @@ describe("live formulas", () => {
   });
 
   it("allows the HTML extension only in templates: lesson formulas stay strict", () => {
-    expect(() => texToHtml(slot("a"))).toThrow(/HTML extension/);
+    expect(() => texToHtml(slot("a"))).toThrow(/\\htmlData is not allowed/);
     expect(templateToHtml(slot("a"))).toContain('data-slot="a"');
-    expect(templateToHtml("\\href{https://example.com}{x}")).not.toContain("<a");
+    expect(() => templateToHtml("\\href{https://example.com}{x}")).toThrow(/\\href is not allowed/);
   });
 });
 
