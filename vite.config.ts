@@ -28,18 +28,19 @@ export default defineConfig({
         // each file compresses on its own, so the split cost 3 to 4 kB of gzip per figure.
         // Nothing here is in the lesson's first view (its entry, the registry, dom.ts and
         // lang.ts), and only what a figure needs is matched: not the lazy parts (orbit
-        // controls, the composition's timing) nor KaTeX.
+        // controls, the composition's timing), nor the reader of typed quaternions, which
+        // only the figures with a quaternion field load, nor KaTeX.
         codeSplitting: {
           includeDependenciesRecursively: false,
           groups: [
             {
               name: "figure",
-              test: /node_modules\/three\/build\/|src\/scenes\/three\/|src\/scenes\/(live-tex|palette|text\/common)\.ts/,
+              test: /node_modules\/three\/build\/|src\/scenes\/three\/(?!split-views|drag)|src\/scenes\/(live-tex|palette|text\/common)\.ts/,
               priority: 2,
             },
             {
               name: "shared",
-              test: /src\/(math|input)\/|src\/url\/(links|scene-params)\.ts|src\/embed\/protocol\.ts|src\/ui\/(controls|rotation-fields|math-boxes)\.ts|src\/i18n\/errors|src\/scenes\/(titles|axis-angle|rotation-state)\.ts/,
+              test: /src\/math\/(?!engines)|src\/input\/(domain|rotation)\.ts|src\/url\/(links|scene-params)\.ts|src\/embed\/protocol\.ts|src\/ui\/(controls|math-boxes)\.ts|src\/i18n\/errors|src\/scenes\/(titles|axis-angle|rotation-state)\.ts/,
               priority: 1,
             },
           ],

@@ -151,7 +151,7 @@ async function start(): Promise<void> {
   if (isSceneId(linked)) {
     // Only a linked figure needs its parameters read before the lesson is shown.
     const { readSceneParams } = await import("./url/scene-params");
-    const result = readSceneParams(linked, params, lang);
+    const result = await readSceneParams(linked, params, lang);
     states.set(linked, { ...states.get(linked), ...result.patch });
     errors = result.errors;
   }

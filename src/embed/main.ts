@@ -116,7 +116,7 @@ if (params.has("exercise")) {
   const sceneTitle = SCENE_TITLES[lang][scene];
   document.title = `${sceneTitle} — Kwaterniony`;
   title.textContent = sceneTitle;
-  const { patch, errors } = readSceneParams(scene, params, lang);
+  const { patch, errors } = await readSceneParams(scene, params, lang);
   for (const error of errors) showMessage(error);
   const mounted = mountScenes(document, {
     lang,

@@ -4,7 +4,6 @@
  */
 
 import { MAX_COMPONENT, MIN_AXIS_COMPONENT } from "../input/domain";
-import { describeFieldProblem, ReadError } from "../input/reader";
 import { QuaternionError } from "../math/errors";
 // From their own modules, not quaternion.ts: this file is on every page, the class is not.
 import { EULER_ORDERS } from "../math/euler";
@@ -35,8 +34,16 @@ function wrongLength(detail: string, lang: Lang): string {
   return detail === "matrix" || detail === "points" || detail === "out" ? words[detail] : words.vector;
 }
 
+/**
+ * An error that says itself in each language, as the reader's errors do (src/input/reader.ts).
+ * So this file, which every figure loads, need not load the reader to word them.
+ */
+export abstract class WordedError extends Error {
+  abstract describe(lang: Lang): string;
+}
+
 export function describeError(error: unknown, lang: Lang): string {
-  if (error instanceof ReadError) return describeFieldProblem(error.problem, lang);
+  if (error instanceof WordedError) return error.describe(lang);
   if (!(error instanceof QuaternionError)) {
     return lang === "pl" ? "Nie udało się obliczyć wyniku." : "The result could not be computed.";
   }

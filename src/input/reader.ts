@@ -21,6 +21,7 @@
  * strict Content-Security-Policy). It never throws for any input; it returns a value or a
  * problem whose `fragment` names the part of the text it could not read.
  */
+import { WordedError } from "../i18n/errors";
 import { type Bilingual, type Lang, LOCALES } from "../i18n/lang";
 
 export type Components = [s: number, x: number, y: number, z: number];
@@ -594,10 +595,14 @@ export function describeReadProblem(problem: ReadProblem, lang: Lang): string {
 // ---------------------------------------------------------------- fields and addresses
 
 /** What readQuaternionText throws; describeError (src/i18n/errors.ts) puts it into words. */
-export class ReadError extends Error {
+export class ReadError extends WordedError {
   constructor(readonly problem: ReadProblem) {
     super(`Cannot read the text: ${problem.code} at "${problem.fragment}"`);
     this.name = "ReadError";
+  }
+
+  describe(lang: Lang): string {
+    return describeFieldProblem(this.problem, lang);
   }
 }
 

@@ -8,8 +8,9 @@ import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
 import { readQuaternionText } from "../input/reader";
 import { Quaternion, QuaternionError } from "../math/quaternion";
-import { quaternionField } from "./controls";
+import { fieldMessage, textInput } from "./controls";
 import { el, uniqueId } from "./dom";
+import { quaternionField } from "./quaternion-field";
 import { renderTex, texToHtml } from "./tex";
 
 /**
@@ -166,18 +167,9 @@ export function numberField(options: {
   onValid: (value: number) => void;
 }): TextField<number> {
   const id = uniqueId("n");
-  const input = el("input", {
-    id,
-    type: "text",
-    inputmode: "decimal",
-    class: "number-input",
-    spellcheck: "false",
-    autocomplete: "off",
-    "aria-describedby": `${id}-error`,
-  });
+  const input = textInput(id, { inputmode: "decimal", class: "number-input" });
   input.value = String(options.value);
-  const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
-  message.hidden = true;
+  const message = fieldMessage(id);
   const element = el(
     "div",
     { class: "field number-field" },

@@ -9,9 +9,9 @@
 import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
 import { MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
-import { readQuaternionText } from "../input/reader";
+import { QuaternionError } from "../math/errors";
 import { roundedNumber } from "../math/notation";
-import { Quaternion, QuaternionError, type Vec3 } from "../math/quaternion";
+import type { Vec3 } from "../math/vec3";
 import { el, uniqueId } from "./dom";
 
 export interface Field<T> {
@@ -25,6 +25,25 @@ export interface FieldOptions<T> {
   value: T;
   lang: Lang;
   onValid: (value: T) => void;
+}
+
+/** A field's message, hidden until there is one; its inputs name it with aria-describedby. */
+export function fieldMessage(id: string): HTMLElement {
+  const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
+  message.hidden = true;
+  return message;
+}
+
+/** A one-line text input for typed maths: no spell check, no autocomplete, described by its message. */
+export function textInput(id: string, attributes: Record<string, string>): HTMLInputElement {
+  return el("input", {
+    id,
+    type: "text",
+    spellcheck: "false",
+    autocomplete: "off",
+    "aria-describedby": `${id}-error`,
+    ...attributes,
+  });
 }
 
 /** Wires a text input to a reader that throws on bad text; shows the error beside the field. */
@@ -59,40 +78,6 @@ export function validatedInput<T>(
   return clear;
 }
 
-/** A text field for a quaternion in the lecture's notation; `nonZero` refuses the zero quaternion (a rotation). */
-export function quaternionField(
-  options: FieldOptions<Quaternion> & { nonZero?: boolean },
-): Field<Quaternion> {
-  const id = uniqueId("q");
-  const input = el("input", {
-    id,
-    type: "text",
-    class: "quaternion-input",
-    spellcheck: "false",
-    autocomplete: "off",
-    "aria-describedby": `${id}-error`,
-  });
-  input.value = options.value.toString();
-  const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
-  message.hidden = true;
-  const read = (): Quaternion => {
-    const q = new Quaternion(...readQuaternionText(input.value));
-    if (options.nonZero && q.norm() === 0) {
-      throw new QuaternionError("zero-quaternion", "rotation", "The zero quaternion is no rotation");
-    }
-    return q;
-  };
-  const clear = validatedInput(input, message, read, options);
-  const element = el("div", { class: "field" }, el("label", { for: id }, options.label), input, message);
-  return {
-    element,
-    set(value) {
-      input.value = value.toString();
-      clear();
-    },
-  };
-}
-
 /**
  * Three number inputs x, y, z in a fieldset. `nonZero` refuses the zero vector (an axis), and
  * an axis so short that it prints as (0, 0, 0). Components are read with Number(), so "1e3"
@@ -100,8 +85,7 @@ export function quaternionField(
  */
 export function vectorField(options: FieldOptions<Vec3> & { nonZero?: boolean; step?: number }): Field<Vec3> {
   const id = uniqueId("v");
-  const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
-  message.hidden = true;
+  const message = fieldMessage(id);
   const inputs = (["x", "y", "z"] as const).map((name, n) => {
     const input = el("input", {
       id: `${id}-${name}`,
@@ -203,8 +187,7 @@ export function slider(options: {
         "aria-describedby": `${id}-error`,
       })
     : undefined;
-  const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
-  message.hidden = true;
+  const message = fieldMessage(id);
   const show = (): void => {
     const text = `${roundedNumber(current, digits)}${unit}`;
     if (number && document.activeElement !== number) number.value = roundedNumber(current, digits);

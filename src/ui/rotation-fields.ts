@@ -9,7 +9,7 @@
 import type { Bilingual } from "../i18n/lang";
 import { MAX_ANGLE_DEG, MAX_COMPONENT } from "../input/domain";
 import { EULER_ORDERS, type EulerOrder, Quaternion, QuaternionError, type Vec3 } from "../math/quaternion";
-import { type Field, type FieldOptions, validatedInput } from "./controls";
+import { type Field, type FieldOptions, fieldMessage, validatedInput } from "./controls";
 import { el, uniqueId } from "./dom";
 
 /** Digits a matrix entry is shown with: six, which the module's orthonormality check accepts. */
@@ -57,8 +57,7 @@ function validatedGroup<T>(
 export function matrixField(options: FieldOptions<Quaternion>): Field<Quaternion> {
   const id = uniqueId("m");
   const words = WORDS[options.lang];
-  const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
-  message.hidden = true;
+  const message = fieldMessage(id);
   const inputs = Array.from({ length: 9 }, (_, n) =>
     el("input", {
       id: `${id}-${n}`,
@@ -120,8 +119,7 @@ export function eulerField(
   const select = el("select", { id: `${id}-order` });
   for (const o of EULER_ORDERS) select.append(el("option", { value: o }, o));
   select.value = order;
-  const message = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
-  message.hidden = true;
+  const message = fieldMessage(id);
   const inputs = [0, 1, 2].map((n) =>
     el("input", {
       id: `${id}-${n}`,

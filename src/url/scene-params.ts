@@ -19,7 +19,6 @@ import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
 import type { AxisAngle } from "../input/domain";
 import { ANGLE_DIGITS, MAX_ANGLE_DEG, MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
-import { readQuaternionText } from "../input/reader";
 import { QuaternionError } from "../math/errors";
 import { EULER_ORDERS, type EulerOrder } from "../math/euler";
 import { type Components, formatComponents, roundedNumber } from "../math/notation";
@@ -60,7 +59,8 @@ export interface ParamsResult<S> {
   readonly errors: string[];
 }
 
-type Reader<T> = (text: string, lang: Lang) => T;
+/** A quaternion's reader answers later: it loads the reader first (see readQuaternion). */
+type Reader<T> = (text: string, lang: Lang) => T | Promise<T>;
 type Writer<T> = (value: T) => string;
 
 /** One URL parameter of a scene whose state is S: `name` in the URL, `key` in the state. */
@@ -98,10 +98,10 @@ function readNumberList(text: string, count: number, lang: Lang): number[] {
   return values;
 }
 
-const vector: Reader<Vec3> = (text, lang) => {
+function vector(text: string, lang: Lang): Vec3 {
   const [x, y, z] = readNumberList(text, 3, lang);
   return [x, y, z];
-};
+}
 
 /** As the figures' axis fields, in their words: not zero, nor so short that it prints as (0, 0, 0). */
 function refuseZeroAxis(v: readonly number[], lang: Lang): void {
@@ -178,12 +178,12 @@ function rotation(maxDeg: number): Reader<AxisAngle> {
  * arrives as `[2,-2i 3j-4k]`, because a bare "+" in a query means a space: so when the text
  * does not read as it is, a space in front of a term is read as the "+" it was.
  */
-const quaternionText: Reader<string> = (text, lang) => {
+const quaternionText = async (text: string, lang: Lang): Promise<string> => {
   try {
-    return notation(text);
+    return await notation(text);
   } catch (error) {
     try {
-      return notation(text.replace(/(?<=[\dijk.])\s+(?=[\d.ijk])/gi, "+"));
+      return await notation(text.replace(/(?<=[\dijk.])\s+(?=[\d.ijk])/gi, "+"));
     } catch {
       throw new ParamError(describeError(error, lang));
     }
@@ -191,12 +191,21 @@ const quaternionText: Reader<string> = (text, lang) => {
 };
 
 /**
+ * The reader of the site's fields, loaded only when an address carries a quaternion: it is
+ * the largest piece of the input code, and most figures take none.
+ */
+async function readQuaternion(text: string): Promise<Components> {
+  const { readQuaternionText } = await import("../input/reader");
+  return readQuaternionText(text);
+}
+
+/**
  * The quaternion `text`, read as every field of the site reads one (fractions and roots too),
  * in the lecture's notation as `Quaternion.toString()` writes it, without loading the class
  * on pages that only read addresses.
  */
-function notation(text: string): string {
-  return formatComponents(...readQuaternionText(text));
+async function notation(text: string): Promise<string> {
+  return formatComponents(...(await readQuaternion(text)));
 }
 
 function numberIn(min: number, max: number, digits?: number): Reader<number> {
@@ -216,8 +225,8 @@ function numberIn(min: number, max: number, digits?: number): Reader<number> {
  * A rotation as a quaternion in the lecture's notation, of any non-zero length (the figure
  * normalises it): `q=[0.5,0.5i+0.5j+0.5k]`.
  */
-const rotationQuaternion: Reader<Components> = (text, lang) => {
-  const [s, x, y, z] = readQuaternionText(quaternionText(text, lang));
+const rotationQuaternion = async (text: string, lang: Lang): Promise<Components> => {
+  const [s, x, y, z] = await readQuaternion(await quaternionText(text, lang));
   if (s === 0 && x === 0 && y === 0 && z === 0) {
     throw new ParamError(describeError(new QuaternionError("zero-quaternion", "rotation", "zero"), lang));
   }
@@ -347,19 +356,22 @@ const IGNORED: Bilingual<(param: string, reason: string) => string> = {
   en: (param, reason) => `Ignored the parameter “${param}”: ${reason}.`,
 };
 
-/** Reads a scene's parameters; never throws. Parameters that are absent are simply not in the patch. */
-export function readSceneParams<Id extends SceneId>(
+/**
+ * Reads a scene's parameters; never rejects. Parameters that are absent are simply not in the
+ * patch. Asynchronous because a quaternion parameter loads its reader first.
+ */
+export async function readSceneParams<Id extends SceneId>(
   scene: Id,
   params: URLSearchParams,
   lang: Lang,
-): ParamsResult<SceneStates[Id]> {
+): Promise<ParamsResult<SceneStates[Id]>> {
   const patch: Partial<SceneStates[Id]> = {};
   const errors: string[] = [];
   for (const param of paramsFor(scene)) {
     const text = params.get(param.name);
     if (text === null) continue;
     try {
-      patch[param.key] = param.read(text, lang);
+      patch[param.key] = await param.read(text, lang);
     } catch (error) {
       const reason = (error instanceof ParamError ? error.message : describeError(error, lang)).replace(
         /\.$/,

@@ -62,17 +62,17 @@ describe("the numbers", () => {
     expect(nearly.angleDeg).toBeGreaterThan(179.9);
   });
 
-  it("the readout, in both languages, and state from outside", () => {
+  it("the readout, in both languages, and state from outside", async () => {
     expect(describeBetween({ to: [0, 0, 1] }, "en")).toBe(
       "From a = (1, 0, 0) to b = (0, 0, 1): a turn by 90° about (0, -1, 0), q = [0.707, 0i - 0.707j + 0k].",
     );
     expect(describeBetween({ to: [0, 0, 1] }, "pl")).toContain("obrót o 90° wokół osi (0, -1, 0)");
     const base = betweenScene.defaultState();
     expect(mergeBetweenState(base, { to: [0, 0, 0] as Vec3 }).to).toEqual(base.to);
-    const { patch, errors } = readSceneParams("between", new URLSearchParams("to=0,0,0"), "en");
+    const { patch, errors } = await readSceneParams("between", new URLSearchParams("to=0,0,0"), "en");
     expect(patch).toEqual({});
     expect(errors[0]).toContain("zero vector");
-    expect(readSceneParams("between", new URLSearchParams("to=1,2,3"), "en").patch).toEqual({
+    expect((await readSceneParams("between", new URLSearchParams("to=1,2,3"), "en")).patch).toEqual({
       to: [1, 2, 3],
     });
   });

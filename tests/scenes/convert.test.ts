@@ -129,8 +129,8 @@ describe("the numbers", () => {
 });
 
 describe("state from outside (URLs, setState)", () => {
-  it("reads q in the lecture's notation and the order, and writes them back", () => {
-    const { patch, errors } = readSceneParams(
+  it("reads q in the lecture's notation and the order, and writes them back", async () => {
+    const { patch, errors } = await readSceneParams(
       "convert",
       new URLSearchParams("q=[0.5,0.5i+0.5j+0.5k]&order=xyz"),
       "en",
@@ -144,8 +144,8 @@ describe("state from outside (URLs, setState)", () => {
     expect(written.get("order")).toBe("XYZ");
   });
 
-  it("refuses the zero quaternion and an unknown order, with a message in the page's language", () => {
-    const pl = readSceneParams("convert", new URLSearchParams("q=[0,0]&order=xyy"), "pl");
+  it("refuses the zero quaternion and an unknown order, with a message in the page's language", async () => {
+    const pl = await readSceneParams("convert", new URLSearchParams("q=[0,0]&order=xyy"), "pl");
     expect(pl.patch).toEqual({});
     expect(pl.errors[0]).toContain("Kwaternion zerowy");
     expect(pl.errors[1]).toContain("XYZ, YXZ, ZXY, ZYX, YZX, XZY");

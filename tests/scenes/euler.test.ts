@@ -79,12 +79,16 @@ describe("the numbers", () => {
     );
   });
 
-  it("keeps what is not an angle within its range, or not an order, from a URL or setState", () => {
+  it("keeps what is not an angle within its range, or not an order, from a URL or setState", async () => {
     const base = eulerScene.defaultState();
     expect(mergeEulerState(base, { angles: [10, 95, 0] }).angles).toEqual([10, base.angles[1], 0]);
     expect(mergeEulerState(base, { angles: [Number.NaN, 0, 0] }).angles[0]).toBe(base.angles[0]);
     expect(mergeEulerState(base, { order: "XXY" as EulerState["order"] }).order).toBe(base.order);
-    const { patch, errors } = readSceneParams("euler", new URLSearchParams("angles=10,91,0&order=zxy"), "en");
+    const { patch, errors } = await readSceneParams(
+      "euler",
+      new URLSearchParams("angles=10,91,0&order=zxy"),
+      "en",
+    );
     expect(patch).toEqual({ order: "ZXY" });
     expect(errors[0]).toContain("the middle one from −90 to 90");
   });

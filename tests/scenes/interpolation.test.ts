@@ -74,13 +74,13 @@ describe("the numbers", () => {
     expect(describeInterpolation(state, "pl")).toContain("przy slerpie o 158.9°");
   });
 
-  it("keeps what is not an angle or a t in [0, 1]", () => {
+  it("keeps what is not an angle or a t in [0, 1]", async () => {
     const base = interpolationScene.defaultState();
     expect(mergeInterpolationState(base, { t: 2 }).t).toBe(base.t);
     expect(mergeInterpolationState(base, { from: [1, Number.NaN, 0] as unknown as Vec3 }).from).toEqual(
       base.from,
     );
-    const { patch, errors } = readSceneParams(
+    const { patch, errors } = await readSceneParams(
       "interpolation",
       new URLSearchParams("from=10,20,30&to=1,2&t=0.25"),
       "pl",

@@ -10,15 +10,15 @@ const read = <Id extends SceneId>(scene: Id, query: string, lang: "pl" | "en" = 
   readSceneParams(scene, new URLSearchParams(query), lang);
 
 describe("reading the documented examples", () => {
-  test("rotation: axis, angle in degrees, p", () => {
-    const { patch, errors } = read("rotation", "axis=0,0,1&angle=90&p=1,0,0&inverse=1");
+  test("rotation: axis, angle in degrees, p", async () => {
+    const { patch, errors } = await read("rotation", "axis=0,0,1&angle=90&p=1,0,0&inverse=1");
     expect(errors).toEqual([]);
     expect(patch).toEqual({ axis: [0, 0, 1], angleDeg: 90, p: [1, 0, 0], inverse: true });
   });
 
-  test("product: quaternions in the lecture's notation, URL-encoded or not", () => {
+  test("product: quaternions in the lecture's notation, URL-encoded or not", async () => {
     const query = `a=${encodeURIComponent("[2,-2i+3j-4k]")}&b=[1,-2i+5j-6k]&lambda=-1.5`;
-    const { patch, errors } = read("product", query);
+    const { patch, errors } = await read("product", query);
     expect(errors).toEqual([]);
     expect(Quaternion.parse(patch.a as string).equals(new Quaternion(2, -2, 3, -4), 0)).toBe(true);
     // An unencoded "+" in a query is a space; the notation allows free spacing, so it still reads.
@@ -26,9 +26,9 @@ describe("reading the documented examples", () => {
     expect(patch.lambda).toBe(-1.5);
   });
 
-  test("a quaternion is read as a field reads it: fractions, roots, the four components", () => {
+  test("a quaternion is read as a field reads it: fractions, roots, the four components", async () => {
     const query = `a=${encodeURIComponent("[1/2, √2 i]")}&b=${encodeURIComponent("[3, 1, -2, 1]")}`;
-    const { patch, errors } = read("product", query);
+    const { patch, errors } = await read("product", query);
     expect(errors).toEqual([]);
     expect(Quaternion.parse(patch.a as string).equals(new Quaternion(0.5, Math.SQRT2, 0, 0), 1e-15)).toBe(
       true,
@@ -36,8 +36,8 @@ describe("reading the documented examples", () => {
     expect(patch.b).toBe("[3, i - 2j + k]");
   });
 
-  test("noncommutative and composition: q1=AXIS,ANGLE", () => {
-    const { patch, errors } = read("composition", "q1=1,0,0,90&q2=0,1,0,-45&p=(1, 2, 3)");
+  test("noncommutative and composition: q1=AXIS,ANGLE", async () => {
+    const { patch, errors } = await read("composition", "q1=1,0,0,90&q2=0,1,0,-45&p=(1, 2, 3)");
     expect(errors).toEqual([]);
     expect(patch).toEqual({
       q1: { axis: [1, 0, 0], angleDeg: 90 },
@@ -46,15 +46,17 @@ describe("reading the documented examples", () => {
     });
   });
 
-  test("numbers keep the digits the figures print: angles to 0.1°, t to 0.01", () => {
-    expect(read("rotation", "angle=12.345").patch).toEqual({ angleDeg: 12.3 });
-    expect(read("composition", "q1=1,0,0,-44.96").patch).toEqual({ q1: { axis: [1, 0, 0], angleDeg: -45 } });
-    expect(read("slerp", "t=0.123456").patch).toEqual({ t: 0.12 });
-    expect(read("product", "lambda=0.123456").patch).toEqual({ lambda: 0.123456 });
+  test("numbers keep the digits the figures print: angles to 0.1°, t to 0.01", async () => {
+    expect((await read("rotation", "angle=12.345")).patch).toEqual({ angleDeg: 12.3 });
+    expect((await read("composition", "q1=1,0,0,-44.96")).patch).toEqual({
+      q1: { axis: [1, 0, 0], angleDeg: -45 },
+    });
+    expect((await read("slerp", "t=0.123456")).patch).toEqual({ t: 0.12 });
+    expect((await read("product", "lambda=0.123456")).patch).toEqual({ lambda: 0.123456 });
   });
 
-  test("absent parameters are simply left out", () => {
-    expect(read("rotation", "")).toEqual({ patch: {}, errors: [] });
+  test("absent parameters are simply left out", async () => {
+    expect(await read("rotation", "")).toEqual({ patch: {}, errors: [] });
   });
 });
 
@@ -76,9 +78,9 @@ describe("bad parameters: a message in the page's language, the parameter left o
     ["slerp", "t=2", "t"],
     ["rotation", "inverse=maybe", "inverse"],
   ];
-  test.each(cases)("%s ?%s", (scene, query, name) => {
+  test.each(cases)("%s ?%s", async (scene, query, name) => {
     for (const lang of LANGS) {
-      const { patch, errors } = read(scene, query, lang);
+      const { patch, errors } = await read(scene, query, lang);
       expect(Object.keys(patch)).toEqual([]);
       expect(errors).toHaveLength(1);
       expect(errors[0]).toContain(name);
@@ -86,34 +88,38 @@ describe("bad parameters: a message in the page's language, the parameter left o
     }
   });
 
-  test("the message says what the parameter takes, whether it is unreadable or out of range", () => {
+  test("the message says what the parameter takes, whether it is unreadable or out of range", async () => {
     for (const query of ["angle=abc", "angle=1,2", "angle=1000"]) {
-      expect(read("rotation", query).errors[0], query).toContain("an angle in degrees from −360 to 360");
-      expect(read("rotation", query, "pl").errors[0], query).toContain("kąt w stopniach od −360 do 360");
+      expect((await read("rotation", query)).errors[0], query).toContain(
+        "an angle in degrees from −360 to 360",
+      );
+      expect((await read("rotation", query, "pl")).errors[0], query).toContain(
+        "kąt w stopniach od −360 do 360",
+      );
     }
     for (const query of ["t=abc", "t=5"])
-      expect(read("slerp", query).errors[0], query).toContain("a number from 0 to 1");
-    expect(read("rotation", "p=1,2").errors[0]).toContain("expected 3 numbers separated by commas");
-    expect(read("rotation", "p=1,2", "pl").errors[0]).toContain("oczekiwano 3 liczb rozdzielonych");
+      expect((await read("slerp", query)).errors[0], query).toContain("a number from 0 to 1");
+    expect((await read("rotation", "p=1,2")).errors[0]).toContain("expected 3 numbers separated by commas");
+    expect((await read("rotation", "p=1,2", "pl")).errors[0]).toContain("oczekiwano 3 liczb rozdzielonych");
   });
 
-  test("an axis that would print as (0, 0, 0) is refused like the zero vector", () => {
+  test("an axis that would print as (0, 0, 0) is refused like the zero vector", async () => {
     for (const query of ["axis=1e-300,0,0", "axis=0.0004,0,-0.0004"]) {
-      const { patch, errors } = read("rotation", query);
+      const { patch, errors } = await read("rotation", query);
       expect(patch, query).toEqual({});
       expect(errors[0]).toContain(
         "The rotation axis cannot be the zero vector: give at least one component of 0.001",
       );
     }
-    expect(read("noncommutative", "q1=1e-300,0,0,90").errors[0]).toContain(
+    expect((await read("noncommutative", "q1=1e-300,0,0,90")).errors[0]).toContain(
       "The rotation axis cannot be the zero vector",
     );
-    expect(read("rotation", "axis=0,0,0", "pl").errors[0]).toContain("co najmniej 0,001");
-    expect(read("rotation", "axis=0.001,0,0")).toEqual({ patch: { axis: [0.001, 0, 0] }, errors: [] });
+    expect((await read("rotation", "axis=0,0,0", "pl")).errors[0]).toContain("co najmniej 0,001");
+    expect(await read("rotation", "axis=0.001,0,0")).toEqual({ patch: { axis: [0.001, 0, 0] }, errors: [] });
   });
 
-  test("one bad parameter does not spoil the good ones", () => {
-    const { patch, errors } = read("rotation", "axis=0,0,0&angle=45");
+  test("one bad parameter does not spoil the good ones", async () => {
+    const { patch, errors } = await read("rotation", "axis=0,0,0&angle=45");
     expect(patch).toEqual({ angleDeg: 45 });
     expect(errors).toHaveLength(1);
   });
@@ -126,31 +132,31 @@ describe("round trip: what a scene's state writes, the same scene reads back", (
     fc.integer({ min: 1, max: 50 }),
   );
   const rot = fc.record({ axis: vec, angleDeg: fc.integer({ min: -360, max: 360 }) });
-  test("rotation", () => {
-    fc.assert(
-      fc.property(
+  test("rotation", async () => {
+    await fc.assert(
+      fc.asyncProperty(
         vec,
         fc.integer({ min: -360, max: 360 }),
         vec,
         fc.boolean(),
-        (axis, angleDeg, p, inverse) => {
+        async (axis, angleDeg, p, inverse) => {
           const state = { axis, angleDeg, p, inverse };
           const query = new URLSearchParams(writeSceneParams("rotation", state)).toString();
-          expect(read("rotation", query)).toEqual({ patch: state, errors: [] });
+          expect(await read("rotation", query)).toEqual({ patch: state, errors: [] });
         },
       ),
     );
   });
-  test("composition", () => {
-    fc.assert(
-      fc.property(rot, rot, vec, (q1, q2, p) => {
+  test("composition", async () => {
+    await fc.assert(
+      fc.asyncProperty(rot, rot, vec, async (q1, q2, p) => {
         const state = { q1, q2, p };
         const query = new URLSearchParams(writeSceneParams("composition", state)).toString();
-        expect(read("composition", query)).toEqual({ patch: state, errors: [] });
+        expect(await read("composition", query)).toEqual({ patch: state, errors: [] });
       }),
     );
   });
-  test("product", () => {
+  test("product", async () => {
     const q = fc
       .tuple(
         fc.integer({ min: -9, max: 9 }),
@@ -159,17 +165,17 @@ describe("round trip: what a scene's state writes, the same scene reads back", (
         fc.integer({ min: -9, max: 9 }),
       )
       .map(([s, x, y, z]) => new Quaternion(s, x, y, z).toString());
-    fc.assert(
-      fc.property(q, q, fc.integer({ min: -10, max: 10 }), (a, b, lambda) => {
+    await fc.assert(
+      fc.asyncProperty(q, q, fc.integer({ min: -10, max: 10 }), async (a, b, lambda) => {
         const state = { a, b, lambda };
         const query = new URLSearchParams(writeSceneParams("product", state)).toString();
-        expect(read("product", query)).toEqual({ patch: state, errors: [] });
+        expect(await read("product", query)).toEqual({ patch: state, errors: [] });
       }),
     );
   });
 });
 
-test("fuzz: thousands of random strings through every parameter of every scene never throw", () => {
+test("fuzz: thousands of random strings through every parameter of every scene never throw", async () => {
   const hostile = fc.oneof(
     fc.string({ maxLength: 40 }),
     fc.string({ unit: "binary", maxLength: 40 }),
@@ -195,25 +201,30 @@ test("fuzz: thousands of random strings through every parameter of every scene n
       .map((parts) => parts.join("")),
   );
   let runs = 0;
-  fc.assert(
-    fc.property(fc.constantFrom(...SCENE_IDS), hostile, fc.constantFrom(...LANGS), (scene, text, lang) => {
-      for (const param of SCENE_PARAMS[scene]) {
-        const params = new URLSearchParams();
-        params.set(param.name, text);
-        const { patch, errors } = readSceneParams(scene, params, lang);
-        // Either the value was read or there is exactly one message about it; never both, never neither.
-        expect(Object.keys(patch).length + errors.length).toBe(1);
-        for (const value of Object.values(patch)) expect(JSON.stringify(value)).not.toMatch(/null|NaN/);
-        runs++;
-      }
-    }),
+  await fc.assert(
+    fc.asyncProperty(
+      fc.constantFrom(...SCENE_IDS),
+      hostile,
+      fc.constantFrom(...LANGS),
+      async (scene, text, lang) => {
+        for (const param of SCENE_PARAMS[scene]) {
+          const params = new URLSearchParams();
+          params.set(param.name, text);
+          const { patch, errors } = await readSceneParams(scene, params, lang);
+          // Either the value was read or there is exactly one message about it; never both, never neither.
+          expect(Object.keys(patch).length + errors.length).toBe(1);
+          for (const value of Object.values(patch)) expect(JSON.stringify(value)).not.toMatch(/null|NaN/);
+          runs++;
+        }
+      },
+    ),
     { numRuns: 1500 },
   );
   expect(runs).toBeGreaterThanOrEqual(1500);
 });
 
 describe("typed by each scene's state", () => {
-  test("a parameter's key must be a key of the scene's state, and its reader of that key's type", () => {
+  test("a parameter's key must be a key of the scene's state, and its reader of that key's type", async () => {
     const slerp = paramsOf<SlerpState>();
     const t = slerp("t", "t", (text) => Number(text), String);
     expect(t.read("0.25", "en")).toBe(0.25);
