@@ -38,6 +38,11 @@ export default defineConfig({
               test: /node_modules\/three\/build\/|src\/scenes\/three\/(?!split-views|drag)|src\/scenes\/(live-tex|palette|text\/common)\.ts/,
               priority: 2,
             },
+            // The first view's chunks as they would be without the reader's own chunk, which
+            // imports lang.ts and, loaded by the URL layer, needs the preload helper: otherwise
+            // both become chunks of their own, two more files before the first text.
+            { name: "choice", test: /src\/ui\/choice\.ts|src\/i18n\/lang\.ts/, priority: 3 },
+            { name: "mount", test: /src\/scenes\/(mount|registry)\.ts|vite\/preload-helper/, priority: 3 },
             {
               name: "shared",
               test: /src\/math\/(?!engines)|src\/input\/(domain|rotation)\.ts|src\/url\/(links|scene-params)\.ts|src\/embed\/protocol\.ts|src\/ui\/(controls|math-boxes)\.ts|src\/i18n\/errors|src\/scenes\/(titles|axis-angle|rotation-state)\.ts/,
