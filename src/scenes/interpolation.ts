@@ -9,7 +9,7 @@
  * nearby orientations): slerp's is the angle from A to B, the least any way can turn; the
  * angles' is never less, and its steps are not equal.
  */
-import { BufferGeometry, Mesh, MeshBasicMaterial, SphereGeometry } from "three";
+import { SphereGeometry } from "three";
 import type { Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, degToRad, isAngle, roundTo } from "../input/domain";
 import { formatDegrees, roundedNumber } from "../math/notation";
@@ -25,7 +25,7 @@ import type { SceneDefinition } from "./scene";
 import { TEXT } from "./text/interpolation";
 import { Airplane, airplaneLegendItems, airplaneLights, nosePath } from "./three/airplane";
 import { Figure3D, figureButton, playbackGroup } from "./three/figure";
-import { Axes, mergeIndexed, Polyline, Trail } from "./three/helpers";
+import { Axes, Polyline, Trail } from "./three/helpers";
 import { axisLegendItems } from "./three/legend";
 import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./three/split-views";
 
@@ -126,44 +126,22 @@ export function mergeInterpolationState(
   return { from: readAngles(patch.from, base.from), to: readAngles(patch.to, base.to), t };
 }
 
-/**
- * The dots on a path: one mesh of small balls merged into one geometry, so the dots cost one
- * draw call per view however many there are (nine separate balls were 18 draw calls a frame).
- */
-class Dots extends Mesh<BufferGeometry, MeshBasicMaterial> {
-  constructor() {
-    super(new BufferGeometry(), new MeshBasicMaterial({ color: PALETTE.ink }));
-  }
-
-  setPoints(points: readonly Vec3[]): void {
-    const ball = new SphereGeometry(0.045, 12, 8);
-    const placed = points.map((p) => ball.clone().translate(p[0], p[1], p[2]));
-    const old = this.geometry;
-    this.geometry = mergeIndexed(placed);
-    for (const geometry of [old, ball, ...placed]) geometry.dispose();
-  }
-
-  override dispose(): void {
-    super.dispose();
-    this.geometry.dispose();
-    this.material.dispose();
-  }
-}
-
-/** One half of the figure: an airplane, its nose's whole path faint, the part travelled, and the dots. */
+/** One half of the figure: an airplane, its nose's whole path faint, and the part travelled with the dots. */
 class Way {
   readonly airplane = new Airplane();
   readonly path = new Polyline({ colour: PALETTE.result, opacity: 0.35, capacity: SAMPLES + 1 });
-  readonly trail = new Trail({ colour: PALETTE.result, radius: 0.018 });
-  readonly dots = new Dots();
+  readonly trail = new Trail({
+    colour: PALETTE.result,
+    radius: 0.018,
+    marks: { colour: PALETTE.ink, shape: new SphereGeometry(0.045, 12, 8) },
+  });
 
   constructor(private readonly at: (t: number) => Quaternion) {}
 
   setPath(): void {
     const points = nosePath(this.at, SAMPLES);
     this.path.setPoints(points);
-    this.trail.setPath(points);
-    this.dots.setPoints(nosePath(this.at, TICKS));
+    this.trail.setPath(points, nosePath(this.at, TICKS));
   }
 
   show(t: number): void {
@@ -172,7 +150,7 @@ class Way {
   }
 
   get objects() {
-    return [this.airplane, this.path, this.trail, this.dots];
+    return [this.airplane, this.path, this.trail];
   }
 }
 

@@ -283,6 +283,43 @@ describe("Polyline and Trail", () => {
     expect(trail.visible).toBe(false);
     trail.dispose();
   });
+
+  it("a trail with marks draws its dots whatever the progress, and the tube's first steps after them, in their colours", () => {
+    const shape = new SphereGeometry(0.05, 6, 4);
+    const perDot = shape.index?.count ?? 0;
+    const trail = new Trail({ colour: "#ff0000", marks: { colour: "#0000ff", shape } });
+    const circle = circleAbout([0, 0, 1], [1, 0, 0], 8); // 8 steps
+    const marks = [circle[0], circle[4], circle[8]];
+    trail.setPath(circle, marks);
+    const perStep = THIN_SIDES * 6;
+    expect(trail.geometry.index?.count).toBe(3 * perDot + 8 * perStep);
+    trail.setProgress(0);
+    expect(trail.visible).toBe(true);
+    expect(trail.geometry.drawRange.count).toBe(3 * perDot);
+    trail.setProgress(0.5);
+    expect(trail.geometry.drawRange.count).toBe(3 * perDot + 4 * perStep);
+    // The dots sit where they were asked to, in their colour; the tube's vertices in the trail's.
+    const position = trail.geometry.attributes.position as BufferAttribute;
+    const colour = trail.geometry.attributes.color as BufferAttribute;
+    const index = trail.geometry.index as BufferAttribute;
+    const vertexOf = (n: number) => index.getX(n);
+    const centre = new Vector3();
+    for (let n = 0; n < perDot; n++)
+      centre.add(new Vector3().fromBufferAttribute(position, vertexOf(n + perDot)));
+    centre.divideScalar(perDot);
+    expect(centre.distanceTo(new Vector3(...marks[1]))).toBeLessThan(0.02);
+    expect([colour.getX(vertexOf(0)), colour.getY(vertexOf(0)), colour.getZ(vertexOf(0))]).toEqual([0, 0, 1]);
+    const tubeVertex = vertexOf(3 * perDot);
+    expect([colour.getX(tubeVertex), colour.getY(tubeVertex), colour.getZ(tubeVertex)]).toEqual([1, 0, 0]);
+    expect(trail.material.vertexColors).toBe(true);
+    // Without marks the dots are gone, the trail hides at progress 0 again, and the tube keeps its colour.
+    trail.setPath(circle);
+    trail.setProgress(0);
+    expect(trail.visible).toBe(false);
+    const painted = trail.geometry.attributes.color as BufferAttribute;
+    expect([painted.getX(0), painted.getY(0), painted.getZ(0)]).toEqual([1, 0, 0]);
+    trail.dispose();
+  });
 });
 
 /** The tube's rings: `sides` points around each path point, as offsets from it. */
