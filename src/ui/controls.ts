@@ -1,5 +1,6 @@
 /**
- * The form controls of the figures: number, vector and quaternion fields, sliders and toggles,
+ * The form controls of the figures: number and vector fields, sliders and toggles (the
+ * quaternion field, which brings the reader, is ./quaternion-field.ts),
  * real inputs with labels, so the keyboard and screen readers work. Text from the reader is only ever read from `.value` and written back with
  * `textContent` or `.value`, never as HTML.
  *

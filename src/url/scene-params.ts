@@ -8,7 +8,7 @@
  *   noncommutative, slerp:     q1=AXIS_X,AXIS_Y,AXIS_Z,ANGLE&q2=…  (slerp also t=0.5, negate=1)
  *   composition:               q1=…&q2=…&p=1,0,0
  *
- * Reading never throws: each parameter that cannot be read becomes a message in the page's
+ * Reading never rejects: each parameter that cannot be read becomes a message in the page's
  * language and is left out of the patch, so the scene keeps its default (or last valid) value.
  *
  * Typed by each scene's state: a `Param<S, K>` names a key K of the state S, reads text into
@@ -59,7 +59,10 @@ export interface ParamsResult<S> {
   readonly errors: string[];
 }
 
-/** A quaternion's reader answers later: it loads the reader first (see readQuaternion). */
+/**
+ * A reader may answer later: a quaternion's loads the reader first (see loadReader), so
+ * whoever calls `read` awaits it, as readSceneParams does.
+ */
 type Reader<T> = (text: string, lang: Lang) => T | Promise<T>;
 type Writer<T> = (value: T) => string;
 
@@ -179,24 +182,35 @@ function rotation(maxDeg: number): Reader<AxisAngle> {
  * does not read as it is, a space in front of a term is read as the "+" it was.
  */
 const quaternionText = async (text: string, lang: Lang): Promise<string> => {
+  const read = await loadReader(lang);
   try {
-    return await notation(text);
+    return notation(read, text);
   } catch (error) {
     try {
-      return await notation(text.replace(/(?<=[\dijk.])\s+(?=[\d.ijk])/gi, "+"));
+      return notation(read, text.replace(/(?<=[\dijk.])\s+(?=[\d.ijk])/gi, "+"));
     } catch {
       throw new ParamError(describeError(error, lang));
     }
   }
 };
 
+type ReadQuaternion = (text: string) => Components;
+
 /**
  * The reader of the site's fields, loaded only when an address carries a quaternion: it is
- * the largest piece of the input code, and most figures take none.
+ * the largest piece of the input code, and most figures take none. A failed load says so,
+ * rather than blaming the parameter.
  */
-async function readQuaternion(text: string): Promise<Components> {
-  const { readQuaternionText } = await import("../input/reader");
-  return readQuaternionText(text);
+async function loadReader(lang: Lang): Promise<ReadQuaternion> {
+  try {
+    return (await import("../input/reader")).readQuaternionText;
+  } catch {
+    return message(
+      lang,
+      "nie udało się wczytać kodu, który go odczytuje: sprawdź połączenie i odśwież stronę",
+      "the code that reads it could not be loaded: check the connection and reload the page",
+    );
+  }
 }
 
 /**
@@ -204,8 +218,8 @@ async function readQuaternion(text: string): Promise<Components> {
  * in the lecture's notation as `Quaternion.toString()` writes it, without loading the class
  * on pages that only read addresses.
  */
-async function notation(text: string): Promise<string> {
-  return formatComponents(...(await readQuaternion(text)));
+function notation(read: ReadQuaternion, text: string): string {
+  return formatComponents(...read(text));
 }
 
 function numberIn(min: number, max: number, digits?: number): Reader<number> {
@@ -226,7 +240,7 @@ function numberIn(min: number, max: number, digits?: number): Reader<number> {
  * normalises it): `q=[0.5,0.5i+0.5j+0.5k]`.
  */
 const rotationQuaternion = async (text: string, lang: Lang): Promise<Components> => {
-  const [s, x, y, z] = await readQuaternion(await quaternionText(text, lang));
+  const [s, x, y, z] = (await loadReader(lang))(await quaternionText(text, lang));
   if (s === 0 && x === 0 && y === 0 && z === 0) {
     throw new ParamError(describeError(new QuaternionError("zero-quaternion", "rotation", "zero"), lang));
   }

@@ -1,5 +1,5 @@
 import fc from "fast-check";
-import { describe, expect, test } from "vitest";
+import { describe, expect, test, vi } from "vitest";
 import { LANGS } from "../../src/i18n/lang";
 import { Quaternion } from "../../src/math/quaternion";
 import { SCENE_IDS, type SceneId } from "../../src/scenes/registry";
@@ -224,7 +224,7 @@ test("fuzz: thousands of random strings through every parameter of every scene n
 });
 
 describe("typed by each scene's state", () => {
-  test("a parameter's key must be a key of the scene's state, and its reader of that key's type", async () => {
+  test("a parameter's key must be a key of the scene's state, and its reader of that key's type", () => {
     const slerp = paramsOf<SlerpState>();
     const t = slerp("t", "t", (text) => Number(text), String);
     expect(t.read("0.25", "en")).toBe(0.25);
@@ -232,5 +232,27 @@ describe("typed by each scene's state", () => {
     slerp("negate", "negate", () => true, String);
     // @ts-expect-error: negateB is a boolean, not a number.
     slerp("negate", "negateB", () => 1, String);
+  });
+});
+
+describe("a quaternion parameter loads the reader first", () => {
+  test("when the reader cannot be loaded, the message says so in the page's language, not that the text is bad", async () => {
+    vi.resetModules();
+    vi.doMock("../../src/input/reader", () => {
+      throw new Error("offline");
+    });
+    try {
+      const { readSceneParams: readOffline } = await import("../../src/url/scene-params");
+      const en = await readOffline("convert", new URLSearchParams("q=[1,0,0,0]&order=XYZ"), "en");
+      expect(en.patch).toEqual({ order: "XYZ" });
+      expect(en.errors).toEqual([
+        "Ignored the parameter “q=[1,0,0,0]”: the code that reads it could not be loaded: check the connection and reload the page.",
+      ]);
+      const pl = await readOffline("product", new URLSearchParams("a=[1,2i]"), "pl");
+      expect(pl.errors[0]).toContain("nie udało się wczytać kodu");
+    } finally {
+      vi.doUnmock("../../src/input/reader");
+      vi.resetModules();
+    }
   });
 });

@@ -287,7 +287,9 @@ describe("Polyline and Trail", () => {
   it("a trail with marks draws its dots whatever the progress, and the tube's first steps after them, in their colours", () => {
     const shape = new SphereGeometry(0.05, 6, 4);
     const perDot = shape.index?.count ?? 0;
-    const trail = new Trail({ colour: "#ff0000", marks: { colour: "#0000ff", shape } });
+    // Mid tones, not primaries: sRGB and linear values differ there, so a colour-space slip shows.
+    const trail = new Trail({ colour: "#cc6677", marks: { colour: "#808080", shape } });
+    const asMaterial = (colour: string) => new MeshBasicMaterial({ color: colour }).color.toArray();
     const circle = circleAbout([0, 0, 1], [1, 0, 0], 8); // 8 steps
     const marks = [circle[0], circle[4], circle[8]];
     trail.setPath(circle, marks);
@@ -308,16 +310,27 @@ describe("Polyline and Trail", () => {
       centre.add(new Vector3().fromBufferAttribute(position, vertexOf(n + perDot)));
     centre.divideScalar(perDot);
     expect(centre.distanceTo(new Vector3(...marks[1]))).toBeLessThan(0.02);
-    expect([colour.getX(vertexOf(0)), colour.getY(vertexOf(0)), colour.getZ(vertexOf(0))]).toEqual([0, 0, 1]);
+    const rgb = (attribute: BufferAttribute, n: number) => [
+      attribute.getX(n),
+      attribute.getY(n),
+      attribute.getZ(n),
+    ];
+    rgb(colour, vertexOf(0)).forEach((c, k) => {
+      expect(c).toBeCloseTo(asMaterial("#808080")[k], 6);
+    });
     const tubeVertex = vertexOf(3 * perDot);
-    expect([colour.getX(tubeVertex), colour.getY(tubeVertex), colour.getZ(tubeVertex)]).toEqual([1, 0, 0]);
+    rgb(colour, tubeVertex).forEach((c, k) => {
+      expect(c).toBeCloseTo(asMaterial("#cc6677")[k], 6);
+    });
+    expect(asMaterial("#808080")[0]).toBeLessThan(0.3); // linear, not 0.5
     expect(trail.material.vertexColors).toBe(true);
     // Without marks the dots are gone, the trail hides at progress 0 again, and the tube keeps its colour.
     trail.setPath(circle);
     trail.setProgress(0);
     expect(trail.visible).toBe(false);
-    const painted = trail.geometry.attributes.color as BufferAttribute;
-    expect([painted.getX(0), painted.getY(0), painted.getZ(0)]).toEqual([1, 0, 0]);
+    rgb(trail.geometry.attributes.color as BufferAttribute, 0).forEach((c, k) => {
+      expect(c).toBeCloseTo(asMaterial("#cc6677")[k], 6);
+    });
     trail.dispose();
   });
 });
