@@ -133,7 +133,10 @@ class Way {
   readonly trail = new Trail({
     colour: PALETTE.result,
     radius: 0.018,
-    marks: { colour: PALETTE.ink, shape: new SphereGeometry(0.045, 12, 8) },
+    // Eight sides by six rings still look round at their 8 or so pixels. The dots cost
+    // SwiftShader more than anything else in the figure: at 12 by 8 they were a quarter of
+    // the frame's CPU, however few draw calls they took.
+    marks: { colour: PALETTE.ink, shape: new SphereGeometry(0.045, 8, 6) },
   });
 
   constructor(private readonly at: (t: number) => Quaternion) {}
