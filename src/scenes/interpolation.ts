@@ -9,7 +9,7 @@
  * nearby orientations): slerp's is the angle from A to B, the least any way can turn; the
  * angles' is never less, and its steps are not equal.
  */
-import { SphereGeometry } from "three";
+import { BufferGeometry, Mesh, MeshBasicMaterial, SphereGeometry } from "three";
 import type { Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, degToRad, isAngle, roundTo } from "../input/domain";
 import { formatDegrees, roundedNumber } from "../math/notation";
@@ -25,7 +25,7 @@ import type { SceneDefinition } from "./scene";
 import { TEXT } from "./text/interpolation";
 import { Airplane, airplaneLegendItems, airplaneLights, nosePath } from "./three/airplane";
 import { Figure3D, figureButton, playbackGroup } from "./three/figure";
-import { Axes, Polyline, Trail } from "./three/helpers";
+import { Axes, mergeIndexed, Polyline, Trail } from "./three/helpers";
 import { axisLegendItems } from "./three/legend";
 import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./three/split-views";
 
@@ -126,25 +126,46 @@ export function mergeInterpolationState(
   return { from: readAngles(patch.from, base.from), to: readAngles(patch.to, base.to), t };
 }
 
-/** One half of the figure: an airplane, its nose's whole path faint, and the part travelled with the dots. */
+/**
+ * The dots on a path: small balls merged into one mesh, so the dots cost one draw call per
+ * view however many there are. Eight sides by six rings: at their 8 or so pixels they look as
+ * round as finer balls, and on SwiftShader their triangles are the figure's dearest part (at 12
+ * by 8 the dots took a quarter of its CPU per frame; docs/PERFORMANCE.md).
+ */
+class Dots extends Mesh<BufferGeometry, MeshBasicMaterial> {
+  constructor() {
+    super(new BufferGeometry(), new MeshBasicMaterial({ color: PALETTE.ink }));
+  }
+
+  setPoints(points: readonly Vec3[]): void {
+    const ball = new SphereGeometry(0.045, 8, 6);
+    const placed = points.map((p) => ball.clone().translate(p[0], p[1], p[2]));
+    const old = this.geometry;
+    this.geometry = mergeIndexed(placed);
+    for (const geometry of [old, ball, ...placed]) geometry.dispose();
+  }
+
+  override dispose(): void {
+    super.dispose();
+    this.geometry.dispose();
+    this.material.dispose();
+  }
+}
+
+/** One half of the figure: an airplane, its nose's whole path faint, the part travelled, and the dots. */
 class Way {
   readonly airplane = new Airplane();
   readonly path = new Polyline({ colour: PALETTE.result, opacity: 0.35, capacity: SAMPLES + 1 });
-  readonly trail = new Trail({
-    colour: PALETTE.result,
-    radius: 0.018,
-    // Eight sides by six rings still look round at their 8 or so pixels. The dots cost
-    // SwiftShader more than anything else in the figure: at 12 by 8 they were a quarter of
-    // the frame's CPU, however few draw calls they took.
-    marks: { colour: PALETTE.ink, shape: new SphereGeometry(0.045, 8, 6) },
-  });
+  readonly trail = new Trail({ colour: PALETTE.result, radius: 0.018 });
+  readonly dots = new Dots();
 
   constructor(private readonly at: (t: number) => Quaternion) {}
 
   setPath(): void {
     const points = nosePath(this.at, SAMPLES);
     this.path.setPoints(points);
-    this.trail.setPath(points, nosePath(this.at, TICKS));
+    this.trail.setPath(points);
+    this.dots.setPoints(nosePath(this.at, TICKS));
   }
 
   show(t: number): void {
@@ -153,7 +174,7 @@ class Way {
   }
 
   get objects() {
-    return [this.airplane, this.path, this.trail];
+    return [this.airplane, this.path, this.trail, this.dots];
   }
 }
 

@@ -473,13 +473,6 @@ export interface TrailOptions {
    */
   radius?: number;
   opacity?: number;
-  /**
-   * Dots on the path, all shown whatever the progress (setPath's `marks`), drawn with the
-   * tube in one draw call: its geometry holds both, coloured by vertex, the dots first in the
-   * index so that the draw range still reveals the tube step by step. `shape` is one dot,
-   * indexed, at the origin (a SphereGeometry, say); the trail disposes of it.
-   */
-  marks?: { colour: string; shape: BufferGeometry };
 }
 
 const turnAxis = new Vector3();
@@ -613,76 +606,38 @@ export function tubeGeometry(
  */
 export class Trail extends Mesh<BufferGeometry, MeshBasicMaterial> {
   private readonly radius: number;
-  private readonly options: TrailOptions;
   /** Steps of the path drawn now, one tube segment each: what `setProgress` reveals a fraction of. */
   private steps = 0;
-  /** Indices of the dots, ahead of the tube's in the index. */
-  private markIndices = 0;
   private progress = 1;
 
   constructor(options: TrailOptions) {
-    super(
-      new BufferGeometry(),
-      basicMaterial(options.marks ? "#ffffff" : options.colour, options.opacity ?? 1),
-    );
-    this.material.vertexColors = options.marks !== undefined;
+    super(new BufferGeometry(), basicMaterial(options.colour, options.opacity ?? 1));
     this.radius = options.radius ?? 0.012;
-    this.options = options;
   }
 
-  /**
-   * A new path (at least two points; fewer hides the tube), and the dots on it if the trail
-   * has marks. Keeps the current progress.
-   */
-  setPath(points: readonly Vec3[], marks: readonly Vec3[] = []): void {
+  /** A new path (at least two points; fewer hides the trail). Keeps the current progress. */
+  setPath(points: readonly Vec3[]): void {
     const old = this.geometry;
     const tube = tubeGeometry(points, this.radius * THIN_CIRCUMRADIUS);
+    this.geometry = tube ?? new BufferGeometry();
     this.steps = tube ? points.length - 1 : 0;
-    const style = this.options.marks;
-    // A trail with marks has a vertex-coloured material: even without dots, its tube is painted.
-    if (style && (marks.length > 0 || tube)) {
-      const dot = new BufferGeometry();
-      dot.setAttribute("position", style.shape.getAttribute("position"));
-      dot.setIndex(style.shape.index);
-      const dots = marks.map((p) => dot.clone().translate(p[0], p[1], p[2]));
-      const parts = tube ? [...dots, tube] : dots;
-      parts.forEach((part, n) => {
-        paint(part, n < dots.length ? style.colour : this.options.colour);
-      });
-      this.geometry = mergeIndexed(parts);
-      this.markIndices = dots.reduce((total, dot) => total + (dot.index?.count ?? 0), 0);
-      for (const geometry of [dot, ...parts]) geometry.dispose();
-    } else {
-      this.geometry = tube ?? new BufferGeometry();
-      this.markIndices = 0;
-    }
     old.dispose();
     this.setProgress(this.progress);
   }
 
-  /** Shows the first fraction `t` (0..1) of the path, and every dot. */
+  /** Shows the first fraction `t` (0..1) of the path. */
   setProgress(t: number): void {
     this.progress = Math.min(1, Math.max(0, t));
     const shown = Math.round(this.progress * this.steps);
-    this.visible = shown > 0 || this.markIndices > 0;
-    this.geometry.setDrawRange(0, this.markIndices + shown * THIN_SIDES * 6);
+    this.visible = shown > 0;
+    this.geometry.setDrawRange(0, shown * THIN_SIDES * 6);
   }
 
   override dispose(): void {
     super.dispose();
     this.geometry.dispose();
     this.material.dispose();
-    this.options.marks?.shape.dispose();
   }
-}
-
-/** One colour at every vertex of `geometry`, as a vertex-coloured material reads it. */
-function paint(geometry: BufferGeometry, colour: string): void {
-  const { r, g, b } = new Color(colour);
-  const count = geometry.getAttribute("position").count;
-  const colours = new Float32Array(3 * count);
-  for (let n = 0; n < count; n++) colours.set([r, g, b], 3 * n);
-  geometry.setAttribute("color", new BufferAttribute(colours, 3));
 }
 
 /** Points on the circle through `p` about the unit axis `axis` (for "the orbit of p" guides). */

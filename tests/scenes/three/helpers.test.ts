@@ -283,56 +283,6 @@ describe("Polyline and Trail", () => {
     expect(trail.visible).toBe(false);
     trail.dispose();
   });
-
-  it("a trail with marks draws its dots whatever the progress, and the tube's first steps after them, in their colours", () => {
-    const shape = new SphereGeometry(0.05, 6, 4);
-    const perDot = shape.index?.count ?? 0;
-    // Mid tones, not primaries: sRGB and linear values differ there, so a colour-space slip shows.
-    const trail = new Trail({ colour: "#cc6677", marks: { colour: "#808080", shape } });
-    const asMaterial = (colour: string) => new MeshBasicMaterial({ color: colour }).color.toArray();
-    const circle = circleAbout([0, 0, 1], [1, 0, 0], 8); // 8 steps
-    const marks = [circle[0], circle[4], circle[8]];
-    trail.setPath(circle, marks);
-    const perStep = THIN_SIDES * 6;
-    expect(trail.geometry.index?.count).toBe(3 * perDot + 8 * perStep);
-    trail.setProgress(0);
-    expect(trail.visible).toBe(true);
-    expect(trail.geometry.drawRange.count).toBe(3 * perDot);
-    trail.setProgress(0.5);
-    expect(trail.geometry.drawRange.count).toBe(3 * perDot + 4 * perStep);
-    // The dots sit where they were asked to, in their colour; the tube's vertices in the trail's.
-    const position = trail.geometry.attributes.position as BufferAttribute;
-    const colour = trail.geometry.attributes.color as BufferAttribute;
-    const index = trail.geometry.index as BufferAttribute;
-    const vertexOf = (n: number) => index.getX(n);
-    const centre = new Vector3();
-    for (let n = 0; n < perDot; n++)
-      centre.add(new Vector3().fromBufferAttribute(position, vertexOf(n + perDot)));
-    centre.divideScalar(perDot);
-    expect(centre.distanceTo(new Vector3(...marks[1]))).toBeLessThan(0.02);
-    const rgb = (attribute: BufferAttribute, n: number) => [
-      attribute.getX(n),
-      attribute.getY(n),
-      attribute.getZ(n),
-    ];
-    rgb(colour, vertexOf(0)).forEach((c, k) => {
-      expect(c).toBeCloseTo(asMaterial("#808080")[k], 6);
-    });
-    const tubeVertex = vertexOf(3 * perDot);
-    rgb(colour, tubeVertex).forEach((c, k) => {
-      expect(c).toBeCloseTo(asMaterial("#cc6677")[k], 6);
-    });
-    expect(asMaterial("#808080")[0]).toBeLessThan(0.3); // linear, not 0.5
-    expect(trail.material.vertexColors).toBe(true);
-    // Without marks the dots are gone, the trail hides at progress 0 again, and the tube keeps its colour.
-    trail.setPath(circle);
-    trail.setProgress(0);
-    expect(trail.visible).toBe(false);
-    rgb(trail.geometry.attributes.color as BufferAttribute, 0).forEach((c, k) => {
-      expect(c).toBeCloseTo(asMaterial("#cc6677")[k], 6);
-    });
-    trail.dispose();
-  });
 });
 
 /** The tube's rings: `sides` points around each path point, as offsets from it. */
