@@ -77,13 +77,10 @@ export function templateToHtml(tex: string, display = false): string {
  * so that a formula follows the theme and prints light. (`\textcolor` would take only a literal
  * colour, one for both themes.)
  */
-export type TexColour = "error" | "term-scalar" | "term-sab" | "term-sba" | "term-cross";
+export const TEX_COLOURS = ["error", "term-scalar", "term-sab", "term-sba", "term-cross"] as const;
+export type TexColour = (typeof TEX_COLOURS)[number];
 
-const COLOUR_CLASSES = new Set<string>(
-  (["error", "term-scalar", "term-sab", "term-sba", "term-cross"] satisfies TexColour[]).map(
-    (name) => `tex-${name}`,
-  ),
-);
+const COLOUR_CLASSES = new Set<string>(TEX_COLOURS.map((name) => `tex-${name}`));
 
 /** `tex` in one of the site's colours (base.css: `.katex .tex-NAME`). */
 export function texColour(name: TexColour, tex: string): string {
