@@ -17,6 +17,7 @@
 import "./exercises.css";
 import type { Lang } from "../i18n/lang";
 import { describeReadProblem } from "../input/reader";
+import { fieldMessage } from "../ui/controls";
 import { el, markScrollable, uniqueId } from "../ui/dom";
 import type { SolutionRule } from "../url/exercise-params";
 import { type CheckCounter, openCheckCounter } from "./attempts";
@@ -553,8 +554,7 @@ function rememberInAddress(kind: KindId, seed: number, keepOthers: boolean): voi
 function createPart(spec: PartSpec, context: Context): PartView {
   const { lang, text } = context;
   const id = uniqueId("exercise-answer");
-  const error = el("p", { id: `${id}-error`, class: "field-error", role: "alert" });
-  error.hidden = true;
+  const error = fieldMessage(id);
   const verdict = el("p", { class: "exercise-part-verdict" });
   const label = spec.labelText
     ? el("span", {}, spec.labelText[lang])

@@ -5,8 +5,9 @@
  *
  * Each colour has a light and a dark page's value (src/ui/theme.ts). The hues keep their
  * meaning in both; what changes is the ink-like colours (the rotation axis, ticks, guides),
- * which would vanish on a dark page. (Text colours are CSS variables, in base.css.) A figure reads the palette when it is made; the page makes its figures again when the
- * theme changes (src/scenes/mount.ts).
+ * which would vanish on a dark page. (Text colours are CSS variables, in base.css.) A figure
+ * reads the palette when it is made; the page makes its figures again when the theme changes
+ * (src/scenes/mount.ts).
  */
 import { currentTheme, type Theme } from "../ui/theme";
 

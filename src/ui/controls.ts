@@ -1,8 +1,8 @@
 /**
  * The form controls of the figures: number and vector fields, sliders and toggles (the
- * quaternion field, which brings the reader, is ./quaternion-field.ts),
- * real inputs with labels, so the keyboard and screen readers work. Text from the reader is only ever read from `.value` and written back with
- * `textContent` or `.value`, never as HTML.
+ * quaternion field, which brings the reader, is ./quaternion-field.ts), real inputs with
+ * labels, so the keyboard and screen readers work. Text from the reader is only ever read
+ * from `.value` and written back with `textContent` or `.value`, never as HTML.
  *
  * Invalid input shows a message in the page's language next to the field (role=alert, and
  * aria-invalid on the field) and the scene keeps its last valid state.

@@ -269,10 +269,10 @@ export class ThreeView {
   /**
    * For printing: the view as it is now, as a picture in place of the canvas (a WebGL canvas
    * prints blank). Drawn and read in one go, so the drawing buffer is still there to read. A
-   * view without a renderer (asleep, its context given to another or taken by the browser, or never on screen) borrows
-   * one for this picture alone and frees it at once, so printing never holds more contexts
-   * than the page already does, plus one. Without WebGL there is no picture: print styles
-   * leave the stage out, and the figure prints its formulas and readout.
+   * view without a renderer (asleep, its context given to another or taken by the browser, or
+   * never on screen) borrows one for this picture alone and frees it at once, so printing
+   * never holds more contexts than the page already does, plus one. Without WebGL there is no
+   * picture: print styles leave the stage out, and the figure prints its formulas and readout.
    */
   printStill(): void {
     let src: string | undefined;
