@@ -15,7 +15,7 @@ import {
 import { mergeGeometries } from "three/addons/utils/BufferGeometryUtils.js";
 import { describe, expect, it } from "vitest";
 import { Quaternion } from "../../../src/math/quaternion";
-import { colourIn, PALETTE } from "../../../src/scenes/palette";
+import { type Colour, colourIn, cssColour, PALETTE } from "../../../src/scenes/palette";
 import {
   Arrow,
   Axes,
@@ -227,6 +227,16 @@ describe("legend", () => {
       `light-dark(${colourIn("axisX", "light")}, ${colourIn("axisX", "dark")})`,
     );
     expect(swatch?.getAttribute("aria-hidden")).toBe("true");
+  });
+
+  it("every palette colour, in either theme, finds its own pair for the page's CSS", () => {
+    // cssColour looks a pair up by value: no value may stand in two pairs.
+    for (const name of Object.keys(PALETTE) as Colour[]) {
+      const pair = `light-dark(${colourIn(name, "light")}, ${colourIn(name, "dark")})`;
+      expect(cssColour(colourIn(name, "light")), name).toBe(pair);
+      expect(cssColour(colourIn(name, "dark")), name).toBe(pair);
+    }
+    expect(cssColour("#123456")).toBe("#123456");
   });
 });
 
