@@ -55,11 +55,22 @@ export const test = base.extend<{ problems: PageProblems; endRoutes: undefined }
   },
 });
 
-/** axe's violations on the page now, each as "rule: the elements", so a failure names them. */
+/**
+ * axe's violations on the page, each as "rule: the elements (axe's reason)", so a failure names
+ * them and says what axe measured. It waits for a settled page first: axe lays out its own map
+ * of the elements once, and a web font arriving during its run (KaTeX's, for a figure's
+ * formulas) moves text under the map, where it can be measured against the wrong background.
+ */
 export async function axeViolations(page: Page, exclude?: string): Promise<string[]> {
+  await page.evaluate(async () => {
+    await document.fonts.ready;
+    await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+  });
   const axe = new AxeBuilder({ page });
   const results = await (exclude ? axe.exclude(exclude) : axe).analyze();
-  return results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`);
+  return results.violations.map(
+    (v) => `${v.id}: ${v.nodes.map((n) => `${n.target.join(" ")} (${n.failureSummary ?? ""})`).join(", ")}`,
+  );
 }
 
 export { expect };
