@@ -121,7 +121,7 @@ export function textQuaternionField(options: {
   lang: Lang;
   onValid: (value: Quaternion) => void;
 }): TextField<Quaternion> {
-  const field = quaternionField(options);
+  const field = quaternionField({ ...options, reader: readQuaternionText });
   return {
     element: field.element,
     set: (value) => field.set(value),

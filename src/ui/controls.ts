@@ -47,30 +47,54 @@ export function textInput(id: string, attributes: Record<string, string>): HTMLI
   });
 }
 
-/** Wires a text input to a reader that throws on bad text; shows the error beside the field. */
+/**
+ * Wires a text input to a reader that throws on bad text; shows the error beside the field.
+ * `read` may answer later (a promise, while the quaternion reader loads): then only the answer
+ * to the latest text counts, and a `set` in the meantime (the returned function) drops it.
+ */
 export function validatedInput<T>(
   input: HTMLInputElement,
   message: HTMLElement,
-  read: () => T,
+  read: () => T | Promise<T>,
   options: FieldOptions<T>,
 ): () => void {
+  let latest = 0;
   const clear = (): void => {
+    latest += 1;
     input.removeAttribute("aria-invalid");
     message.textContent = "";
     message.hidden = true;
   };
-  const check = (): void => {
-    let value: T;
-    try {
-      value = read();
-    } catch (error) {
-      input.setAttribute("aria-invalid", "true");
-      message.textContent = describeError(error, options.lang);
-      message.hidden = false;
-      return;
-    }
+  const refuse = (error: unknown): void => {
+    input.setAttribute("aria-invalid", "true");
+    message.textContent = describeError(error, options.lang);
+    message.hidden = false;
+  };
+  const accept = (value: T): void => {
     clear();
     options.onValid(value);
+  };
+  const check = (): void => {
+    const ticket = ++latest;
+    let answer: T | Promise<T>;
+    try {
+      answer = read();
+    } catch (error) {
+      refuse(error);
+      return;
+    }
+    if (!(answer instanceof Promise)) {
+      accept(answer);
+      return;
+    }
+    answer.then(
+      (value) => {
+        if (ticket === latest) accept(value);
+      },
+      (error: unknown) => {
+        if (ticket === latest) refuse(error);
+      },
+    );
   };
   input.addEventListener("input", check);
   input.addEventListener("keydown", (event) => {

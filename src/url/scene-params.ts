@@ -19,6 +19,7 @@ import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
 import type { AxisAngle } from "../input/domain";
 import { ANGLE_DIGITS, MAX_ANGLE_DEG, MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
+import { loadReader, type ReadQuaternion } from "../input/load-reader";
 import { QuaternionError } from "../math/errors";
 import { EULER_ORDERS, type EulerOrder } from "../math/euler";
 import { type Components, formatComponents, roundedNumber } from "../math/notation";
@@ -60,7 +61,7 @@ export interface ParamsResult<S> {
 }
 
 /**
- * A reader may answer later: a quaternion's loads the reader first (see loadReader), so
+ * A reader may answer later: a quaternion's loads the reader first (see readerFor), so
  * whoever calls `read` awaits it, as readSceneParams does.
  */
 type Reader<T> = (text: string, lang: Lang) => T | Promise<T>;
@@ -182,7 +183,7 @@ function rotation(maxDeg: number): Reader<AxisAngle> {
  * does not read as it is, a space in front of a term is read as the "+" it was.
  */
 const quaternionText = async (text: string, lang: Lang): Promise<string> => {
-  const read = await loadReader(lang);
+  const read = await readerFor(lang);
   try {
     return notation(read, text);
   } catch (error) {
@@ -194,16 +195,13 @@ const quaternionText = async (text: string, lang: Lang): Promise<string> => {
   }
 };
 
-type ReadQuaternion = (text: string) => Components;
-
 /**
- * The reader of the site's fields, loaded only when an address carries a quaternion: it is
- * the largest piece of the input code, and most figures take none. A failed load says so,
- * rather than blaming the parameter.
+ * The reader of the site's fields (../input/load-reader.ts), loaded only when an address
+ * carries a quaternion. A failed load says so, rather than blaming the parameter.
  */
-async function loadReader(lang: Lang): Promise<ReadQuaternion> {
+async function readerFor(lang: Lang): Promise<ReadQuaternion> {
   try {
-    return (await import("../input/reader")).readQuaternionText;
+    return await loadReader();
   } catch {
     return message(
       lang,
@@ -240,7 +238,7 @@ function numberIn(min: number, max: number, digits?: number): Reader<number> {
  * normalises it): `q=[0.5,0.5i+0.5j+0.5k]`.
  */
 const rotationQuaternion = async (text: string, lang: Lang): Promise<Components> => {
-  const [s, x, y, z] = (await loadReader(lang))(await quaternionText(text, lang));
+  const [s, x, y, z] = (await readerFor(lang))(await quaternionText(text, lang));
   if (s === 0 && x === 0 && y === 0 && z === 0) {
     throw new ParamError(describeError(new QuaternionError("zero-quaternion", "rotation", "zero"), lang));
   }

@@ -1,8 +1,9 @@
 // @vitest-environment happy-dom
 import fc from "fast-check";
 import { Euler, Quaternion as ThreeQuaternion } from "three";
-import { afterEach, describe, expect, it, vi } from "vitest";
+import { afterEach, beforeAll, describe, expect, it, vi } from "vitest";
 import type { Lang } from "../../src/i18n/lang";
+import { loadReader } from "../../src/input/load-reader";
 import { EULER_ORDERS, type EulerOrder, Quaternion } from "../../src/math/quaternion";
 import {
   type ConvertState,
@@ -198,6 +199,12 @@ function typeMatrix(inputs: HTMLInputElement[], rows: readonly number[]): void {
 }
 
 describe("the figure in a page", { timeout: 20_000 }, () => {
+  // The quaternion field loads its reader on first focus; here it is loaded up front, so that
+  // typing reads at once (tests/ui/quaternion-field.test.ts types before it has arrived).
+  beforeAll(async () => {
+    await loadReader();
+  });
+
   it("shows one rotation in all four forms", () => {
     const { container, matrixInputs, eulerInputs, quaternionInput } = mount("en");
     expect(matrixInputs.map((input) => Number(input.value))).toEqual([0, 1, 0, 1, 0, 0, 0, 0, -1]);
