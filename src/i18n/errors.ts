@@ -11,7 +11,9 @@ import { ORTHONORMAL_TOLERANCE } from "../math/rotation-matrix";
 import { type Bilingual, type Lang, LOCALES } from "./lang";
 
 /** A number written as the page's language writes it: 1 000 000 and 0,001 in Polish. */
-const local = (n: number, lang: Lang): string => n.toLocaleString(LOCALES[lang]);
+/** A number in the page's language, small ones too (0.002 would round to "0" at three decimals). */
+const local = (n: number, lang: Lang): string =>
+  n.toLocaleString(LOCALES[lang], { maximumSignificantDigits: 6 });
 
 /** What has the wrong length: a matrix, packed points, their output, or else a vector. */
 const WRONG_LENGTH: Bilingual<Record<"matrix" | "points" | "out" | "vector", string>> = {
@@ -61,9 +63,11 @@ export function describeError(error: unknown, lang: Lang): string {
       case "non-finite":
         return d === "empty"
           ? "Wpisz liczbę w każde pole."
-          : d === "too-large"
-            ? `Każda liczba może mieć co najwyżej ${local(MAX_COMPONENT, lang)} co do wartości bezwzględnej.`
-            : "Liczby muszą być skończone (bez NaN i nieskończoności) i nie za duże.";
+          : d === "not-a-number"
+            ? "W każdym polu ma być liczba, np. 2, -0,5 albo 1e3."
+            : d === "too-large"
+              ? `Każda liczba może mieć co najwyżej ${local(MAX_COMPONENT, lang)} co do wartości bezwzględnej.`
+              : "Liczby muszą być skończone (bez NaN i nieskończoności) i nie za duże.";
       case "zero-vector":
         return "Wektor zerowy nie wyznacza żadnego kierunku: podaj wektor niezerowy.";
       case "wrong-length":
@@ -88,9 +92,11 @@ export function describeError(error: unknown, lang: Lang): string {
     case "non-finite":
       return d === "empty"
         ? "Enter a number in every field."
-        : d === "too-large"
-          ? `Each number can be at most ${local(MAX_COMPONENT, lang)} in absolute value.`
-          : "Numbers must be finite (no NaN or infinity) and not too large.";
+        : d === "not-a-number"
+          ? "Each field takes a number, e.g. 2, -0.5 or 1e3."
+          : d === "too-large"
+            ? `Each number can be at most ${local(MAX_COMPONENT, lang)} in absolute value.`
+            : "Numbers must be finite (no NaN or infinity) and not too large.";
     case "zero-vector":
       return "The zero vector has no direction: enter a non-zero vector.";
     case "wrong-length":

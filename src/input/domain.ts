@@ -9,6 +9,7 @@
  * - An axis is usable when some component shows as non-zero: a direction that prints as
  *   (0, 0, 0) would read as "about (0, 0, 0)", so it is refused like the zero vector.
  */
+import { QuaternionError } from "../math/errors";
 import { roundedNumber } from "../math/notation";
 import type { Vec3 } from "../math/vec3";
 
@@ -25,6 +26,37 @@ export const MIN_AXIS_COMPONENT = 10 ** -VECTOR_DIGITS;
 
 /** Decimals of a point placed by dragging it in a 3D view (a drag is no finer than that). */
 export const DRAG_DIGITS = 2;
+
+const DECIMAL = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?$/i;
+
+/**
+ * One number as a reader types it into a one-number field: a decimal point or a decimal
+ * comma (on either page's language: "0,5" is never anything but a half), a minus typed as
+ * "-", "−" or "–", and an exponent ("1e3"). Anything else is undefined: fractions and roots
+ * are the quaternion reader's (./reader.ts), for the fields that take whole quaternions.
+ */
+export function readDecimal(text: string): number | undefined {
+  const plain = text
+    .trim()
+    .replace(/^([+\-\u2212\u2013]?\d*),(\d+)/, "$1.$2")
+    .replace(/^[\u2212\u2013]/, "-");
+  return DECIMAL.test(plain) ? Number(plain) : undefined;
+}
+
+/**
+ * readDecimal for one entry of a group (a vector's component, a matrix entry, an angle):
+ * throws QuaternionError "non-finite" with detail "empty", "not-a-number" or "too-large"
+ * (beyond ±`limit`), each with its own message (src/i18n/errors.ts).
+ */
+export function readEntry(text: string, limit: number, what: string): number {
+  if (text.trim() === "") throw new QuaternionError("non-finite", "empty", `${what} is empty`);
+  const n = readDecimal(text);
+  if (n === undefined) throw new QuaternionError("non-finite", "not-a-number", `${what} is not a number`);
+  if (!Number.isFinite(n) || Math.abs(n) > limit) {
+    throw new QuaternionError("non-finite", "too-large", `${what} must be at most ${limit} in size`);
+  }
+  return n;
+}
 
 /** `n` rounded to `digits` decimals, never −0. */
 export function roundTo(n: number, digits: number): number {

@@ -35,8 +35,13 @@ export function zUpToUnity(q: Quaternion): Quaternion {
 }
 
 const plain = (n: number): string => roundedNumber(n, DIGITS);
-/** A float literal for C++ and C# (`0.707107f`), which refuse or warn about doubles. */
-const float = (n: number): string => `${plain(n)}f`;
+/** A C# float literal (`0.707107f`, `1f`): C# refuses a double where a float is wanted. */
+const csharpFloat = (n: number): string => `${plain(n)}f`;
+/** A C++ float literal (`0.707107f`, `1.0f`): C++ reads `1f` as no number at all. */
+const cppFloat = (n: number): string => {
+  const text = plain(n);
+  return `${text.includes(".") ? text : `${text}.0`}f`;
+};
 
 /** A line of code (or data) that builds the rotation of `q` (normalised first) in `engine`. */
 export function engineLine(engine: Engine, q: Quaternion): string {
@@ -50,11 +55,11 @@ export function engineLine(engine: Engine, q: Quaternion): string {
     case "gltf":
       return `"rotation": [${toXYZW(zUpToYUp(unit)).map(plain).join(", ")}]`;
     case "glm":
-      return `glm::quat(${[w, x, y, z].map(float).join(", ")})`;
+      return `glm::quat(${[w, x, y, z].map(cppFloat).join(", ")})`;
     case "eigen":
       return `Eigen::Quaterniond(${[w, x, y, z].map(plain).join(", ")})`;
     case "unity":
-      return `new Quaternion(${toXYZW(zUpToUnity(unit)).map(float).join(", ")})`;
+      return `new Quaternion(${toXYZW(zUpToUnity(unit)).map(csharpFloat).join(", ")})`;
     case "css": {
       const { axis, angle } = unit.toAxisAngle();
       return `transform: rotate3d(${axis.map(plain).join(", ")}, ${roundedNumber((angle * 180) / Math.PI, 4)}deg);`;

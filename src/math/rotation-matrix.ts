@@ -7,11 +7,12 @@ import { scaledHypot } from "./vec3";
 
 /**
  * How far MᵀM may be from the identity, entry by entry, for M to count as a rotation: loose
- * enough for a matrix typed with six decimals (rounding each entry by up to 5e-7 moves MᵀM by
- * up to about 2e-6) or kept in single precision, tight enough that a matrix scaled by 1.00001
- * or sheared is refused.
+ * enough for a matrix typed to three decimals, as the lecture and the exercises write its
+ * entries (0.707 for ½√2: rounding each entry by up to 5e-4 moves MᵀM by up to about 1.8e-3),
+ * tight enough that a matrix scaled by 1.002 or visibly sheared is refused. What is accepted
+ * gives the nearest unit quaternion, as the result is normalised.
  */
-export const ORTHONORMAL_TOLERANCE = 1e-5;
+export const ORTHONORMAL_TOLERANCE = 2e-3;
 
 /**
  * The unit quaternion [s, x, y, z] of a rotation matrix, with s ≥ 0.

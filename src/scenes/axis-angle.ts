@@ -46,7 +46,7 @@ export function axisAngleControls(options: {
     label: labels.axis,
     value: current.axis,
     lang: options.lang,
-    nonZero: true,
+    nonZero: "axis",
     onValid: (axis) => {
       current = { axis, angleDeg: current.angleDeg };
       options.onChange(current);
@@ -107,7 +107,7 @@ export function axisAnglePFields(options: {
     label: words.axis,
     value: value.axis,
     lang,
-    nonZero: true,
+    nonZero: "axis",
     onValid: (a) => onChange({ axis: a }),
   });
   const angle = slider({

@@ -145,7 +145,7 @@ export const betweenScene: SceneDefinition<BetweenState> = {
       label: text.target,
       value: state.to,
       lang,
-      nonZero: true,
+      nonZero: "direction",
       onValid: setTarget,
     });
     const oppositeButton = figureButton(text.opposite, () => {

@@ -230,8 +230,9 @@ export const convertScene: SceneDefinition<ConvertState> = {
       value: Quaternion.fromArray(state.q),
       nonZero: true,
       onValid: (q) => {
-        const norm = q.norm();
-        normNote.textContent = Math.abs(norm - 1) > 1e-9 ? text.normalised(roundedNumber(norm)) : "";
+        // Said only when |q| does not print as 1: "|q| was 1, so the figure uses q/|q|" would puzzle.
+        const norm = roundedNumber(q.norm());
+        normNote.textContent = norm === "1" ? "" : text.normalised(norm);
         setRotation(q.normalize(), "quaternion");
       },
     });

@@ -177,8 +177,10 @@ export const eulerScene: SceneDefinition<EulerState> = {
     let shown: Vec3 = [...state.angles];
 
     // ------------------------------------------------------------------ the 3D view
-    const ringLegend = () =>
-      [0, 1, 2].map((n) => ({ colour: colourOf(state.order[n]), label: text.ring(n, state.order[n]) }));
+    const ringLegend = () => [
+      ...[0, 1, 2].map((n) => ({ colour: colourOf(state.order[n]), label: text.ring(n, state.order[n]) })),
+      { colour: PALETTE.ink, label: text.legendLockedRings },
+    ];
     const figure = new Figure3D(container, {
       lang,
       name: "eu",
@@ -190,7 +192,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
           ...ringLegend(),
           ...airplaneLegendItems(lang),
           { colour: PALETTE.lost, label: text.legendLost, style: "dashed" },
-          { colour: PALETTE.result, label: text.legendNose },
+          { colour: PALETTE.vector, label: text.legendNose },
         ],
       },
     });
@@ -203,7 +205,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
       labelGap: 0.25,
       opacity: 0.95,
     });
-    const nosePath = new Trail({ colour: PALETTE.result, radius: 0.02 });
+    const nosePath = new Trail({ colour: PALETTE.vector, radius: 0.02 });
     view.add(new Axes({ length: 2.4, opacity: 0.45 }), airplaneLights(), airplane, nosePath, ...lost.objects);
     for (const ring of rings) view.add(...ring.objects);
 
@@ -280,7 +282,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
         ...ringLegend(),
         ...airplaneLegendItems(lang),
         { colour: PALETTE.lost, label: text.legendLost, style: "dashed" },
-        { colour: PALETTE.result, label: text.legendNose },
+        { colour: PALETTE.vector, label: text.legendNose },
       ]);
     }
 

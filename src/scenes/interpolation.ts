@@ -155,8 +155,8 @@ class Dots extends Mesh<BufferGeometry, MeshBasicMaterial> {
 /** One half of the figure: an airplane, its nose's whole path faint, the part travelled, and the dots. */
 class Way {
   readonly airplane = new Airplane();
-  readonly path = new Polyline({ colour: PALETTE.result, opacity: 0.35, capacity: SAMPLES + 1 });
-  readonly trail = new Trail({ colour: PALETTE.result, radius: 0.018 });
+  readonly path = new Polyline({ colour: PALETTE.vector, opacity: 0.35, capacity: SAMPLES + 1 });
+  readonly trail = new Trail({ colour: PALETTE.vector, radius: 0.018 });
   readonly dots = new Dots();
 
   constructor(private readonly at: (t: number) => Quaternion) {}
@@ -205,7 +205,7 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
         legend: [
           ...axisLegendItems(lang),
           ...airplaneLegendItems(lang),
-          { colour: PALETTE.result, label: text.legendPath },
+          { colour: PALETTE.vector, label: text.legendPath },
           { colour: PALETTE.ink, label: text.legendTicks },
         ],
         draw: (renderer, width, height) => split.draw(renderer, width, height),

@@ -15,8 +15,8 @@ const COLOURS = {
   axisX: ["#d55e00", "#d55e00"], // vermillion
   axisY: ["#009e73", "#009e73"], // bluish green
   axisZ: ["#0072b2", "#3b98d8"], // blue (lighter on dark, for 4:1 against the page)
-  vector: ["#e69f00", "#e69f00"], // orange: the vector p
-  result: ["#cc79a7", "#cc79a7"], // reddish purple: the rotated vector
+  vector: ["#e69f00", "#e69f00"], // orange: the vector p; the path of the airplane's (orange) nose
+  result: ["#cc79a7", "#cc79a7"], // reddish purple: the rotated vector (and the right wing)
   rotationAxis: ["#333333", "#d3d7dc"], // the axis v̂
   first: ["#56b4e9", "#56b4e9"], // sky blue: the rotation applied first
   second: ["#f0e442", "#f0e442"], // yellow: the rotation applied second

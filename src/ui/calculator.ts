@@ -6,6 +6,7 @@
  */
 import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
+import { readDecimal } from "../input/domain";
 import { readQuaternionText } from "../input/reader";
 import { Quaternion, QuaternionError } from "../math/quaternion";
 import { fieldMessage, textInput } from "./controls";
@@ -146,16 +147,12 @@ const NUMBER_TEXT: Bilingual<{ invalid: string }> = {
   en: { invalid: "Enter a finite number, e.g. 2 or -0.5." },
 };
 
-const DECIMAL = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?$/i;
-
 /** Reads a decimal number (a decimal comma and the Unicode minus allowed); throws otherwise. */
 function readNumber(text: string): number {
-  const trimmed = text
-    .trim()
-    .replace(",", ".")
-    .replace(/[\u2212\u2013]/g, "-");
-  const value = DECIMAL.test(trimmed) ? Number(trimmed) : Number.NaN;
-  if (!Number.isFinite(value)) throw new QuaternionError("non-finite", "number", "Not a finite number");
+  const value = readDecimal(text);
+  if (value === undefined || !Number.isFinite(value)) {
+    throw new QuaternionError("non-finite", "number", "Not a finite number");
+  }
   return value;
 }
 

@@ -9,7 +9,7 @@
  */
 import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
-import { MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
+import { MAX_COMPONENT, readDecimal, readEntry, showsAsZeroVector } from "../input/domain";
 import { QuaternionError } from "../math/errors";
 import { roundedNumber } from "../math/notation";
 import type { Vec3 } from "../math/vec3";
@@ -104,36 +104,38 @@ export function validatedInput<T>(
 }
 
 /**
- * Three number inputs x, y, z in a fieldset. `nonZero` refuses the zero vector (an axis), and
- * an axis so short that it prints as (0, 0, 0). Components are read with Number(), so "1e3"
- * works and "abc" or "" is refused, each with its own message.
+ * Three number inputs x, y, z in a fieldset. `nonZero` refuses the zero vector, and one so
+ * short that it prints as (0, 0, 0), worded for what the vector is (an axis or a direction).
+ * Components are read as one-number fields read (readDecimal: "0,5" and "1e3" work), and
+ * "abc" or "" is refused, each with its own message.
  */
-export function vectorField(options: FieldOptions<Vec3> & { nonZero?: boolean; step?: number }): Field<Vec3> {
+export function vectorField(options: FieldOptions<Vec3> & { nonZero?: "axis" | "direction" }): Field<Vec3> {
   const id = uniqueId("v");
   const message = fieldMessage(id);
   const inputs = (["x", "y", "z"] as const).map((name, n) => {
     const input = el("input", {
       id: `${id}-${name}`,
-      type: "number",
-      step: String(options.step ?? 0.1),
+      type: "text",
       inputmode: "decimal",
+      class: "entry-input",
+      autocomplete: "off",
       "aria-describedby": `${id}-error`,
     });
     input.value = String(options.value[n]);
     return input;
   });
   const read = (): Vec3 => {
-    // A number input's value is "" for an empty field and for text the browser cannot read.
+    // An empty field first, wherever it is: "type a number in every field" says it all.
     if (inputs.some((input) => input.value.trim() === "")) {
       throw new QuaternionError("non-finite", "empty", "Every vector component needs a number");
     }
-    const values = inputs.map((input) => Number(input.value));
-    if (!values.every(Number.isFinite) || values.some((v) => Math.abs(v) > MAX_COMPONENT)) {
-      throw new QuaternionError("non-finite", "too-large", "Vector components must be finite numbers");
-    }
-    const v: Vec3 = [values[0], values[1], values[2]];
-    if (options.nonZero && showsAsZeroVector(v)) {
+    const [x, y, z] = inputs.map((input, n) => readEntry(input.value, MAX_COMPONENT, `component ${n + 1}`));
+    const v: Vec3 = [x, y, z];
+    if (options.nonZero === "axis" && showsAsZeroVector(v)) {
       throw new QuaternionError("zero-axis", "axis", "The axis must not be the zero vector");
+    }
+    if (options.nonZero === "direction" && showsAsZeroVector(v)) {
+      throw new QuaternionError("zero-vector", "direction", "A direction must not be the zero vector");
     }
     return v;
   };
@@ -233,11 +235,7 @@ export function slider(options: {
     options.onInput(current);
   });
   number?.addEventListener("input", () => {
-    const typed = number.value
-      .trim()
-      .replace(/^([+-−]?\d*),(\d+)$/, "$1.$2")
-      .replace("−", "-");
-    const value = /^[+-]?(\d+\.?\d*|\.\d+)$/.test(typed) ? Number(typed) : Number.NaN;
+    const value = readDecimal(number.value) ?? Number.NaN;
     if (!(value >= options.min && value <= options.max)) {
       const bound = (n: number): string => `${roundedNumber(n, digits)}${unit}`;
       message.textContent = BETWEEN[lang ?? "en"](bound(options.min), bound(options.max));

@@ -7,8 +7,8 @@
  * language beside the field when the input is not a rotation, and report only valid values.
  */
 import type { Bilingual } from "../i18n/lang";
-import { MAX_ANGLE_DEG, MAX_COMPONENT } from "../input/domain";
-import { EULER_ORDERS, type EulerOrder, Quaternion, QuaternionError, type Vec3 } from "../math/quaternion";
+import { MAX_ANGLE_DEG, MAX_COMPONENT, readEntry } from "../input/domain";
+import { EULER_ORDERS, type EulerOrder, Quaternion, type Vec3 } from "../math/quaternion";
 import { type Field, type FieldOptions, fieldMessage, validatedInput } from "./controls";
 import { el, uniqueId } from "./dom";
 
@@ -19,16 +19,6 @@ const WORDS: Bilingual<{ entry: (row: number, column: number) => string; order: 
   pl: { entry: (row, column) => `wiersz ${row}, kolumna ${column}`, order: "Kolejność osi" },
   en: { entry: (row, column) => `row ${row}, column ${column}`, order: "Order of axes" },
 };
-
-function readNumber(input: HTMLInputElement, detail: string, limit: number): number {
-  // A number input's value is "" both for an empty field and for text the browser cannot read.
-  if (input.value.trim() === "") throw new QuaternionError("non-finite", "empty", `${detail} is empty`);
-  const n = Number(input.value);
-  if (!Number.isFinite(n) || Math.abs(n) > limit) {
-    throw new QuaternionError("non-finite", "too-large", `${detail} must be a finite number`);
-  }
-  return n;
-}
 
 /**
  * Several inputs read as one value: each is checked on input, and a valid value clears the
@@ -61,16 +51,17 @@ export function matrixField(options: FieldOptions<Quaternion>): Field<Quaternion
   const inputs = Array.from({ length: 9 }, (_, n) =>
     el("input", {
       id: `${id}-${n}`,
-      type: "number",
-      step: "0.1",
+      type: "text",
       inputmode: "decimal",
+      class: "entry-input",
+      autocomplete: "off",
       "aria-label": `${options.label}: ${words.entry(Math.floor(n / 3) + 1, (n % 3) + 1)}`,
       "aria-describedby": `${id}-error`,
     }),
   );
   const read = (): Quaternion =>
     Quaternion.fromMatrix3(
-      inputs.map((input, n) => readNumber(input, `matrix entry ${n + 1}`, MAX_COMPONENT)),
+      inputs.map((input, n) => readEntry(input.value, MAX_COMPONENT, `matrix entry ${n + 1}`)),
     );
   const clears = validatedGroup(inputs, message, read, options);
   const show = (q: Quaternion): void => {
@@ -123,9 +114,10 @@ export function eulerField(
   const inputs = [0, 1, 2].map((n) =>
     el("input", {
       id: `${id}-${n}`,
-      type: "number",
-      step: "1",
+      type: "text",
       inputmode: "decimal",
+      class: "entry-input",
+      autocomplete: "off",
       "aria-describedby": `${id}-error`,
     }),
   );
@@ -136,7 +128,7 @@ export function eulerField(
     });
   };
   const read = (): EulerAngles => {
-    const values = inputs.map((input, n) => readNumber(input, `angle ${n + 1}`, MAX_ANGLE_DEG));
+    const values = inputs.map((input, n) => readEntry(input.value, MAX_ANGLE_DEG, `angle ${n + 1}`));
     return { anglesDeg: [values[0], values[1], values[2]], order };
   };
   const clears = validatedGroup(inputs, message, read, options);

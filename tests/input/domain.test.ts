@@ -1,4 +1,5 @@
 /** The input domain: one set of limits and one axis rule for fields, URLs, scenes and exercises. */
+import fc from "fast-check";
 import { describe, expect, it } from "vitest";
 import {
   degToRad,
@@ -10,11 +11,75 @@ import {
   MIN_AXIS_COMPONENT,
   radToDeg,
   readAxisAngle,
+  readDecimal,
+  readEntry,
   readVector,
   showsAsZeroVector,
 } from "../../src/input/domain";
 import { toQuaternion } from "../../src/input/rotation";
 import { Quaternion } from "../../src/math/quaternion";
+
+describe("one number as a field reads it", () => {
+  it("reads a decimal point or a decimal comma, any minus and an exponent", () => {
+    const cases: [string, number][] = [
+      ["0.5", 0.5],
+      ["0,5", 0.5],
+      [" -0,25 ", -0.25],
+      ["\u22122,5", -2.5],
+      ["\u20133", -3],
+      [",5", 0.5],
+      ["+12.", 12],
+      ["1e3", 1000],
+      ["2,5e-1", 0.25],
+    ];
+    for (const [text, value] of cases) expect(readDecimal(text), text).toBe(value);
+  });
+
+  it("reads back every number the page writes, with a point or a comma", () => {
+    fc.assert(
+      fc.property(fc.double({ min: -1e6, max: 1e6, noNaN: true }), (n) => {
+        const text = String(Number(n.toFixed(4)));
+        expect(readDecimal(text)).toBe(Number(text));
+        expect(readDecimal(text.replace(".", ","))).toBe(Number(text));
+      }),
+    );
+  });
+
+  it("refuses what is not one number", () => {
+    const notOneNumber = [
+      "",
+      "abc",
+      "1,2,3",
+      "1.2.3",
+      "0x10",
+      "1/2",
+      "√2",
+      "Infinity",
+      "NaN",
+      "1 2",
+      "--1",
+      "1,",
+    ];
+    for (const text of notOneNumber) expect(readDecimal(text), text).toBeUndefined();
+  });
+
+  it("readEntry says which of empty, not a number and too large the text is", () => {
+    const code = (text: string): string | undefined => {
+      try {
+        readEntry(text, 360, "angle 1");
+        return undefined;
+      } catch (error) {
+        return (error as { detail?: string }).detail;
+      }
+    };
+    expect(readEntry("12,5", 360, "angle 1")).toBe(12.5);
+    expect(readEntry("-360", 360, "angle 1")).toBe(-360);
+    expect(code("  ")).toBe("empty");
+    expect(code("12°")).toBe("not-a-number");
+    expect(code("360,5")).toBe("too-large");
+    expect(code("1e400")).toBe("too-large");
+  });
+});
 
 describe("the input domain", () => {
   it("converts degrees and radians both ways", () => {

@@ -128,12 +128,27 @@ describe("fromMatrix3", () => {
     const sheared = [1, 0.1, 0, 0, 1, 0, 0, 0, 1];
     const zero = Array(9).fill(0);
     const justOutside = [1 + 2 * ORTHONORMAL_TOLERANCE, 0, 0, 0, 1, 0, 0, 0, 1];
-    const barelyScaled = [1.00001, 0, 0, 0, 1.00001, 0, 0, 0, 1.00001];
+    const barelyScaled = [1.002, 0, 0, 0, 1.002, 0, 0, 0, 1.002];
     for (const m of [scaled, sheared, zero, justOutside, barelyScaled]) {
       expectQuaternionError(() => Quaternion.fromMatrix3(m), "not-orthonormal", "matrix", [
         `${ORTHONORMAL_TOLERANCE}`,
       ]);
     }
+  });
+
+  it("takes a rotation matrix typed to three decimals, as the lecture writes one, to its rotation", () => {
+    fc.assert(
+      fc.property(unitQuaternionArb(), (q) => {
+        const typed = q.toMatrix3().map((entry) => Number(entry.toFixed(3)));
+        const read = Quaternion.fromMatrix3(typed);
+        expect(read.norm()).toBeCloseTo(1, 12);
+        expect(read.sameRotation(q, 2e-3)).toBe(true);
+      }),
+      RUNS,
+    );
+    const c = Math.round(Math.SQRT1_2 * 1000) / 1000; // ½√2 to three decimals: 0.707
+    const turn45 = Quaternion.fromMatrix3([c, -c, 0, c, c, 0, 0, 0, 1]);
+    expect(turn45.sameRotation(Quaternion.fromAxisAngle([0, 0, 1], Math.PI / 4), 1e-3)).toBe(true);
   });
 
   it("refuses reflections (determinant −1)", () => {

@@ -65,11 +65,15 @@ describe("the copy-out lines", () => {
     fc.assert(
       fc.property(unitQuaternionArb(), (q) => {
         const [x, y, z, w] = numbersIn(engineLine("three", q));
-        expect(numbersIn(engineLine("glm", q))).toEqual([w, x, y, z]);
+        const glm = engineLine("glm", q);
+        expect(numbersIn(glm)).toEqual([w, x, y, z]);
+        // Each a C++ float literal: digits, a point, digits, f (`1f` does not compile).
+        const literals = glm.slice("glm::quat(".length, -1).split(", ");
+        for (const literal of literals) expect(literal).toMatch(/^-?\d+\.\d+f$/);
         expect(numbersIn(engineLine("eigen", q))).toEqual([w, x, y, z]);
       }),
     );
-    expect(engineLine("glm", Quaternion.ONE)).toBe("glm::quat(1f, 0f, 0f, 0f)");
+    expect(engineLine("glm", Quaternion.ONE)).toBe("glm::quat(1.0f, 0.0f, 0.0f, 0.0f)");
     expect(engineLine("eigen", Quaternion.ONE)).toBe("Eigen::Quaterniond(1, 0, 0, 0)");
   });
 

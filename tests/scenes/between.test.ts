@@ -112,4 +112,22 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
       describeBetween({ to: [-1, 0, 0] }, "en"),
     );
   });
+
+  it("b = (0, 0, 0) is refused as a direction (b is no axis), and b keeps its last value", () => {
+    const container = document.createElement("div");
+    document.body.append(container);
+    const instance = betweenScene.create(container, betweenScene.defaultState(), { lang: "pl" });
+    mounted.push(instance);
+    const inputs = [...container.querySelectorAll<HTMLInputElement>(".vector-field input")];
+    for (const input of inputs) {
+      input.value = "0";
+      input.dispatchEvent(new Event("input"));
+    }
+    // Zeroing x and y left b = (0, 0, 1), the last valid value; zeroing z is refused.
+    const before = { to: [0, 0, 1] };
+    expect(container.querySelector(".vector-field [role='alert']")?.textContent).toBe(
+      "Wektor zerowy nie wyznacza żadnego kierunku: podaj wektor niezerowy.",
+    );
+    expect(instance.getState()).toEqual(before);
+  });
 });

@@ -255,11 +255,14 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     expect(instance.describe()).toContain("p = (1, 2, 0)");
     type(inputs[2], "abc");
     expect(inputs[2].getAttribute("aria-invalid")).toBe("true");
-    // A number input holds "" for text it cannot read: the message asks for a number.
     expect(container.querySelector(".cmp-vector [role='alert']")?.textContent).toBe(
-      "Wpisz liczbę w każde pole.",
+      "W każdym polu ma być liczba, np. 2, -0,5 albo 1e3.",
     );
     expect(instance.getState().p).toEqual([1, 2, 0]);
+    // A decimal comma, as a Polish keyboard types it, is a decimal and not a digit lost.
+    type(inputs[2], "0,5");
+    expect(instance.getState().p).toEqual([1, 2, 0.5]);
+    expect(inputs[2].hasAttribute("aria-invalid")).toBe(false);
   });
 
   it("setState keeps the last valid state for invalid parts", () => {

@@ -316,6 +316,10 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     expect([s, z]).toEqual([Math.SQRT1_2, Math.SQRT1_2].map((c) => expect.closeTo(c, 14)));
     expect([x, y]).toEqual([0, 0]);
     expect(container.querySelector(".cv-norm")?.textContent).toContain("|q| was 2.828");
+    // Typed to four decimals, |q| = 0.99999 prints as 1: nothing to say.
+    type(quaternionInput, "[0.7071, 0.7071 i]");
+    expect(instance.getState().q[1]).toBeCloseTo(Math.SQRT1_2, 12);
+    expect(container.querySelector(".cv-norm")?.textContent).toBe("");
     const before = instance.getState();
     type(quaternionInput, "[0, 0]");
     expect(instance.getState()).toEqual(before);

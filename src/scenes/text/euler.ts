@@ -6,6 +6,8 @@ export interface Text {
   /** "outer ring, about Z" */
   ring(n: number, axis: string): string;
   legendLost: string;
+  /** The colour the outer and inner rings take when their axes coincide. */
+  legendLockedRings: string;
   /** The label on the lost axis in the picture. */
   lostLabel: string;
   legendNose: string;
@@ -34,6 +36,7 @@ export const TEXT: Bilingual<Text> = {
       "3D view: the airplane held by three nested rings. The outer ring turns about the first axis of the order, the middle ring about the second, the inner ring about the third; each ring turns everything inside it. The same angles and their quaternion are written out below.",
     ring: (n, axis) => `${RING_EN[n]} ring: ${GREEK[n]} about ${axis}`,
     legendLost: "the lost axis at gimbal lock (dashed)",
+    legendLockedRings: "at gimbal lock: the outer and inner ring, on one axis",
     lostLabel: "lost axis",
     legendNose: "the path of the nose",
     order: "Order",
@@ -56,6 +59,7 @@ export const TEXT: Bilingual<Text> = {
       "Widok 3D: samolot w trzech zagnieżdżonych pierścieniach. Pierścień zewnętrzny obraca się wokół pierwszej osi kolejności, środkowy wokół drugiej, wewnętrzny wokół trzeciej; każdy pierścień obraca wszystko, co jest w nim. Te same kąty i ich kwaternion są wypisane poniżej.",
     ring: (n, axis) => `pierścień ${RING_PL[n]}: ${GREEK[n]} wokół ${axis}`,
     legendLost: "oś utracona przy blokadzie przegubu (przerywana)",
+    legendLockedRings: "przy blokadzie: pierścień zewnętrzny i wewnętrzny na jednej osi",
     lostLabel: "utracona oś",
     legendNose: "droga dziobu",
     order: "Kolejność",
