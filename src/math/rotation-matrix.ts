@@ -10,7 +10,7 @@ import { scaledHypot } from "./vec3";
  * enough for a matrix typed to three decimals, as the lecture and the exercises write its
  * entries (0.707 for ½√2: rounding each entry by up to 5e-4 moves MᵀM by up to about 1.8e-3),
  * tight enough that a matrix scaled by 1.002 or visibly sheared is refused. What is accepted
- * gives the nearest unit quaternion, as the result is normalised.
+ * still gives a unit quaternion, as the result is normalised.
  */
 export const ORTHONORMAL_TOLERANCE = 2e-3;
 
