@@ -3,15 +3,14 @@
  * English for developers; readers see these, built from the error's code and detail.
  */
 
-import { MAX_COMPONENT, MIN_AXIS_COMPONENT } from "../input/domain";
+import { MAX_ANGLE_DEG, MAX_COMPONENT, MIN_AXIS_COMPONENT } from "../input/domain";
 import { QuaternionError } from "../math/errors";
 // From their own modules, not quaternion.ts: this file is on every page, the class is not.
 import { EULER_ORDERS } from "../math/euler";
 import { ORTHONORMAL_TOLERANCE } from "../math/rotation-matrix";
 import { type Bilingual, type Lang, LOCALES } from "./lang";
 
-/** A number written as the page's language writes it: 1 000 000 and 0,001 in Polish. */
-/** A number in the page's language, small ones too (0.002 would round to "0" at three decimals). */
+/** A number as the page's language writes it: 1 000 000 and 0,002 in Polish (small ones too). */
 const local = (n: number, lang: Lang): string =>
   n.toLocaleString(LOCALES[lang], { maximumSignificantDigits: 6 });
 
@@ -64,12 +63,16 @@ export function describeError(error: unknown, lang: Lang): string {
         return d === "empty"
           ? "Wpisz liczbę w każde pole."
           : d === "not-a-number"
-            ? "W każdym polu ma być liczba, np. 2, -0,5 albo 1e3."
-            : d === "too-large"
-              ? `Każda liczba może mieć co najwyżej ${local(MAX_COMPONENT, lang)} co do wartości bezwzględnej.`
-              : "Liczby muszą być skończone (bez NaN i nieskończoności) i nie za duże.";
+            ? "W każdym polu ma być liczba, np. 2; -0,5 albo 1e3."
+            : d === "angle-too-large"
+              ? `Kąt może mieć co najwyżej ${local(MAX_ANGLE_DEG, lang)}° co do wartości bezwzględnej.`
+              : d === "too-large"
+                ? `Każda liczba może mieć co najwyżej ${local(MAX_COMPONENT, lang)} co do wartości bezwzględnej.`
+                : "Liczby muszą być skończone (bez NaN i nieskończoności) i nie za duże.";
       case "zero-vector":
-        return "Wektor zerowy nie wyznacza żadnego kierunku: podaj wektor niezerowy.";
+        return d === "direction"
+          ? `Kierunek nie może być wektorem zerowym: podaj choć jedną składową równą co najmniej ${local(MIN_AXIS_COMPONENT, lang)} co do wartości bezwzględnej.`
+          : "Wektor zerowy nie wyznacza żadnego kierunku: podaj wektor niezerowy.";
       case "wrong-length":
         return wrongLength(d, lang);
       case "not-orthonormal":
@@ -94,11 +97,15 @@ export function describeError(error: unknown, lang: Lang): string {
         ? "Enter a number in every field."
         : d === "not-a-number"
           ? "Each field takes a number, e.g. 2, -0.5 or 1e3."
-          : d === "too-large"
-            ? `Each number can be at most ${local(MAX_COMPONENT, lang)} in absolute value.`
-            : "Numbers must be finite (no NaN or infinity) and not too large.";
+          : d === "angle-too-large"
+            ? `An angle can be at most ${local(MAX_ANGLE_DEG, lang)}° in absolute value.`
+            : d === "too-large"
+              ? `Each number can be at most ${local(MAX_COMPONENT, lang)} in absolute value.`
+              : "Numbers must be finite (no NaN or infinity) and not too large.";
     case "zero-vector":
-      return "The zero vector has no direction: enter a non-zero vector.";
+      return d === "direction"
+        ? `A direction cannot be the zero vector: give at least one component of ${local(MIN_AXIS_COMPONENT, lang)} or more in absolute value.`
+        : "The zero vector has no direction: enter a non-zero vector.";
     case "wrong-length":
       return wrongLength(d, lang);
     case "not-orthonormal":

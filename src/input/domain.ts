@@ -38,22 +38,25 @@ const DECIMAL = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?$/i;
 export function readDecimal(text: string): number | undefined {
   const plain = text
     .trim()
-    .replace(/^([+\-\u2212\u2013]?\d*),(\d+)/, "$1.$2")
-    .replace(/^[\u2212\u2013]/, "-");
+    .replace(/[\u2212\u2013]/g, "-")
+    .replace(/^([+-]?\d*),(\d+)/, "$1.$2");
   return DECIMAL.test(plain) ? Number(plain) : undefined;
 }
 
 /**
- * readDecimal for one entry of a group (a vector's component, a matrix entry, an angle):
- * throws QuaternionError "non-finite" with detail "empty", "not-a-number" or "too-large"
- * (beyond ±`limit`), each with its own message (src/i18n/errors.ts).
+ * readDecimal for one entry of a group (a vector's component, a matrix entry, an angle in
+ * degrees): throws QuaternionError "non-finite" with detail "empty", "not-a-number", or
+ * "too-large" beyond ±MAX_COMPONENT ("angle-too-large" beyond ±MAX_ANGLE_DEG for an angle),
+ * each with its own message (src/i18n/errors.ts).
  */
-export function readEntry(text: string, limit: number, what: string): number {
+export function readEntry(text: string, kind: "number" | "angle", what: string): number {
   if (text.trim() === "") throw new QuaternionError("non-finite", "empty", `${what} is empty`);
   const n = readDecimal(text);
   if (n === undefined) throw new QuaternionError("non-finite", "not-a-number", `${what} is not a number`);
+  const limit = kind === "angle" ? MAX_ANGLE_DEG : MAX_COMPONENT;
   if (!Number.isFinite(n) || Math.abs(n) > limit) {
-    throw new QuaternionError("non-finite", "too-large", `${what} must be at most ${limit} in size`);
+    const detail = kind === "angle" ? "angle-too-large" : "too-large";
+    throw new QuaternionError("non-finite", detail, `${what} must be at most ${limit} in size`);
   }
   return n;
 }

@@ -2,7 +2,9 @@
  * The reader of typed quaternions (./reader.ts), loaded on first need: it is the largest piece
  * of the input code, and most figures never read a typed quaternion. The URL layer loads it
  * for a quaternion parameter, a quaternion field when the reader first focuses it (or types
- * into it without focus). A failed load is forgotten, so the next need tries again.
+ * into it without focus). A failed load is forgotten, so the next need asks again; browsers
+ * may answer that from their record of the failed fetch, which is why the message says to
+ * reload the page.
  */
 import { WordedError } from "../i18n/errors";
 import type { Lang } from "../i18n/lang";

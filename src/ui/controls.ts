@@ -1,6 +1,6 @@
 /**
  * The form controls of the figures: number and vector fields, sliders and toggles (the
- * quaternion field, which brings the reader, is ./quaternion-field.ts), real inputs with
+ * quaternion field, which needs the reader, is ./quaternion-field.ts), real inputs with
  * labels, so the keyboard and screen readers work. Text from the reader is only ever read
  * from `.value` and written back with `textContent` or `.value`, never as HTML.
  *
@@ -9,7 +9,7 @@
  */
 import { describeError } from "../i18n/errors";
 import type { Bilingual, Lang } from "../i18n/lang";
-import { MAX_COMPONENT, readDecimal, readEntry, showsAsZeroVector } from "../input/domain";
+import { readDecimal, readEntry, showsAsZeroVector } from "../input/domain";
 import { QuaternionError } from "../math/errors";
 import { roundedNumber } from "../math/notation";
 import type { Vec3 } from "../math/vec3";
@@ -87,12 +87,14 @@ export function validatedInput<T>(
       accept(answer);
       return;
     }
+    // A field taken off the page in the meantime (its figure disposed) hears nothing more.
+    const current = (): boolean => ticket === latest && input.isConnected;
     answer.then(
       (value) => {
-        if (ticket === latest) accept(value);
+        if (current()) accept(value);
       },
       (error: unknown) => {
-        if (ticket === latest) refuse(error);
+        if (current()) refuse(error);
       },
     );
   };
@@ -101,6 +103,25 @@ export function validatedInput<T>(
     if (event.key === "Enter") check();
   });
   return clear;
+}
+
+/**
+ * Several inputs read as one value: each is checked on input, and a valid value clears the
+ * marks of all of them, not only of the one just edited. Returns their clear functions.
+ */
+export function validatedGroup<T>(
+  inputs: readonly HTMLInputElement[],
+  message: HTMLElement,
+  read: () => T | Promise<T>,
+  options: FieldOptions<T>,
+): (() => void)[] {
+  const valid = { ...options, onValid: (value: T) => allClear(value) };
+  const clears = inputs.map((input) => validatedInput(input, message, read, valid));
+  const allClear = (value: T): void => {
+    for (const clear of clears) clear();
+    options.onValid(value);
+  };
+  return clears;
 }
 
 /**
@@ -129,7 +150,7 @@ export function vectorField(options: FieldOptions<Vec3> & { nonZero?: "axis" | "
     if (inputs.some((input) => input.value.trim() === "")) {
       throw new QuaternionError("non-finite", "empty", "Every vector component needs a number");
     }
-    const [x, y, z] = inputs.map((input, n) => readEntry(input.value, MAX_COMPONENT, `component ${n + 1}`));
+    const [x, y, z] = inputs.map((input, n) => readEntry(input.value, "number", `component ${n + 1}`));
     const v: Vec3 = [x, y, z];
     if (options.nonZero === "axis" && showsAsZeroVector(v)) {
       throw new QuaternionError("zero-axis", "axis", "The axis must not be the zero vector");
@@ -139,7 +160,7 @@ export function vectorField(options: FieldOptions<Vec3> & { nonZero?: "axis" | "
     }
     return v;
   };
-  const clears = inputs.map((input) => validatedInput(input, message, read, options));
+  const clears = validatedGroup(inputs, message, read, options);
   const element = el(
     "fieldset",
     { class: "field vector-field" },

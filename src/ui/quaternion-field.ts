@@ -33,7 +33,7 @@ export function quaternionField(
     const readText = options.reader ?? loadedReader();
     return readText ? readWith(readText, text) : loadReader().then((loaded) => readWith(loaded, text));
   };
-  // A failed early load is not the reader's problem yet: typing tries again and says so.
+  // A failed early load is not the reader's problem yet: typing asks again and says so.
   if (!options.reader)
     input.addEventListener("focus", () => loadReader().catch(() => undefined), { once: true });
   const clear = validatedInput(input, message, read, options);

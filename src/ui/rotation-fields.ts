@@ -7,9 +7,9 @@
  * language beside the field when the input is not a rotation, and report only valid values.
  */
 import type { Bilingual } from "../i18n/lang";
-import { MAX_ANGLE_DEG, MAX_COMPONENT, readEntry } from "../input/domain";
+import { readEntry } from "../input/domain";
 import { EULER_ORDERS, type EulerOrder, Quaternion, type Vec3 } from "../math/quaternion";
-import { type Field, type FieldOptions, fieldMessage, validatedInput } from "./controls";
+import { type Field, type FieldOptions, fieldMessage, validatedGroup } from "./controls";
 import { el, uniqueId } from "./dom";
 
 /** Digits a matrix entry is shown with: six, which the module's orthonormality check accepts. */
@@ -19,25 +19,6 @@ const WORDS: Bilingual<{ entry: (row: number, column: number) => string; order: 
   pl: { entry: (row, column) => `wiersz ${row}, kolumna ${column}`, order: "Kolejność osi" },
   en: { entry: (row, column) => `row ${row}, column ${column}`, order: "Order of axes" },
 };
-
-/**
- * Several inputs read as one value: each is checked on input, and a valid value clears the
- * marks of all of them, not only of the one just edited. Returns their clear functions.
- */
-function validatedGroup<T>(
-  inputs: readonly HTMLInputElement[],
-  message: HTMLElement,
-  read: () => T,
-  options: FieldOptions<T>,
-): (() => void)[] {
-  const valid = { ...options, onValid: (value: T) => allClear(value) };
-  const clears = inputs.map((input) => validatedInput(input, message, read, valid));
-  const allClear = (value: T): void => {
-    for (const clear of clears) clear();
-    options.onValid(value);
-  };
-  return clears;
-}
 
 /**
  * Nine number inputs, row by row, for a 3×3 rotation matrix (row-major, R·p = q p q⁻¹). Reports
@@ -61,7 +42,7 @@ export function matrixField(options: FieldOptions<Quaternion>): Field<Quaternion
   );
   const read = (): Quaternion =>
     Quaternion.fromMatrix3(
-      inputs.map((input, n) => readEntry(input.value, MAX_COMPONENT, `matrix entry ${n + 1}`)),
+      inputs.map((input, n) => readEntry(input.value, "number", `matrix entry ${n + 1}`)),
     );
   const clears = validatedGroup(inputs, message, read, options);
   const show = (q: Quaternion): void => {
@@ -128,7 +109,7 @@ export function eulerField(
     });
   };
   const read = (): EulerAngles => {
-    const values = inputs.map((input, n) => readEntry(input.value, MAX_ANGLE_DEG, `angle ${n + 1}`));
+    const values = inputs.map((input, n) => readEntry(input.value, "angle", `angle ${n + 1}`));
     return { anglesDeg: [values[0], values[1], values[2]], order };
   };
   const clears = validatedGroup(inputs, message, read, options);

@@ -63,8 +63,13 @@ export const test = base.extend<{ problems: PageProblems; endRoutes: undefined }
  */
 export async function axeViolations(page: Page, exclude?: string): Promise<string[]> {
   await page.evaluate(async () => {
+    const frame = (): Promise<unknown> => new Promise((done) => requestAnimationFrame(done));
+    // Two frames first, so that fonts the last layout asked for are loading, then one more
+    // after they have arrived, for the layout they bring.
+    await frame();
+    await frame();
     await document.fonts.ready;
-    await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+    await frame();
   });
   const axe = new AxeBuilder({ page });
   const results = await (exclude ? axe.exclude(exclude) : axe).analyze();

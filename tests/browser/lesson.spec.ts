@@ -41,9 +41,14 @@ async function moveFirstControl(figure: Locator): Promise<void> {
     for (let n = 0; n < 15; n++) await range.press("ArrowRight");
     return;
   }
-  const text = figure.locator('input[type="text"]').first();
-  if (await text.count()) {
-    await text.fill("[1, 2i + 3j + 4k]");
+  const quaternion = figure.locator(".quaternion-input").first();
+  if (await quaternion.count()) {
+    await quaternion.fill("[1, 2i + 3j + 4k]");
+    return;
+  }
+  const entry = figure.locator(".entry-input").first();
+  if (await entry.count()) {
+    await entry.fill("2");
     return;
   }
   const radio = figure.locator('input[type="radio"]:not(:checked)').first();

@@ -31,6 +31,7 @@ describe("one number as a field reads it", () => {
       ["+12.", 12],
       ["1e3", 1000],
       ["2,5e-1", 0.25],
+      ["1e\u22123", 0.001],
     ];
     for (const [text, value] of cases) expect(readDecimal(text), text).toBe(value);
   });
@@ -64,20 +65,24 @@ describe("one number as a field reads it", () => {
   });
 
   it("readEntry says which of empty, not a number and too large the text is", () => {
-    const code = (text: string): string | undefined => {
+    const detail = (text: string, kind: "number" | "angle"): string | undefined => {
       try {
-        readEntry(text, 360, "angle 1");
+        readEntry(text, kind, "entry");
         return undefined;
       } catch (error) {
         return (error as { detail?: string }).detail;
       }
     };
-    expect(readEntry("12,5", 360, "angle 1")).toBe(12.5);
-    expect(readEntry("-360", 360, "angle 1")).toBe(-360);
-    expect(code("  ")).toBe("empty");
-    expect(code("12°")).toBe("not-a-number");
-    expect(code("360,5")).toBe("too-large");
-    expect(code("1e400")).toBe("too-large");
+    expect(readEntry("12,5", "angle", "angle 1")).toBe(12.5);
+    expect(readEntry("-360", "angle", "angle 1")).toBe(-MAX_ANGLE_DEG);
+    expect(readEntry("1e\u22123", "number", "x")).toBe(0.001);
+    expect(readEntry("-1000000", "number", "x")).toBe(-MAX_COMPONENT);
+    expect(detail("  ", "number")).toBe("empty");
+    expect(detail("12°", "angle")).toBe("not-a-number");
+    expect(detail("360,5", "angle")).toBe("angle-too-large");
+    expect(detail("400", "number")).toBeUndefined();
+    expect(detail("1000001", "number")).toBe("too-large");
+    expect(detail("1e400", "number")).toBe("too-large");
   });
 });
 

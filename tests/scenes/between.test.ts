@@ -126,7 +126,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     // Zeroing x and y left b = (0, 0, 1), the last valid value; zeroing z is refused.
     const before = { to: [0, 0, 1] };
     expect(container.querySelector(".vector-field [role='alert']")?.textContent).toBe(
-      "Wektor zerowy nie wyznacza żadnego kierunku: podaj wektor niezerowy.",
+      "Kierunek nie może być wektorem zerowym: podaj choć jedną składową równą co najmniej 0,001 co do wartości bezwzględnej.",
     );
     expect(instance.getState()).toEqual(before);
   });

@@ -256,7 +256,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     type(inputs[2], "abc");
     expect(inputs[2].getAttribute("aria-invalid")).toBe("true");
     expect(container.querySelector(".cmp-vector [role='alert']")?.textContent).toBe(
-      "W każdym polu ma być liczba, np. 2, -0,5 albo 1e3.",
+      "W każdym polu ma być liczba, np. 2; -0,5 albo 1e3.",
     );
     expect(instance.getState().p).toEqual([1, 2, 0]);
     // A decimal comma, as a Polish keyboard types it, is a decimal and not a digit lost.

@@ -9,9 +9,12 @@ import type { Quaternion } from "../../src/math/quaternion";
 type FieldModule = typeof import("../../src/ui/quaternion-field");
 type QuaternionModule = typeof import("../../src/math/quaternion");
 
-async function freshField(
-  lang: "pl" | "en" = "en",
-): Promise<{ input: HTMLInputElement; message: HTMLElement; onValid: ReturnType<typeof vi.fn> }> {
+async function freshField(lang: "pl" | "en" = "en"): Promise<{
+  input: HTMLInputElement;
+  message: HTMLElement;
+  onValid: ReturnType<typeof vi.fn>;
+  set: (q: Quaternion) => void;
+}> {
   const { quaternionField }: FieldModule = await import("../../src/ui/quaternion-field");
   const { Quaternion }: QuaternionModule = await import("../../src/math/quaternion");
   const onValid = vi.fn<(q: Quaternion) => void>();
@@ -19,7 +22,7 @@ async function freshField(
   document.body.replaceChildren(field.element);
   const input = field.element.querySelector("input") as HTMLInputElement;
   const message = field.element.querySelector(".field-error") as HTMLElement;
-  return { input, message, onValid };
+  return { input, message, onValid, set: (q) => field.set(q) };
 }
 
 function type(input: HTMLInputElement, text: string): void {
@@ -61,6 +64,26 @@ describe("a quaternion field before its reader has loaded", () => {
     expect(onValid).toHaveBeenCalledTimes(1);
     expect(componentsOf(onValid.mock.calls[0][0])).toEqual([4, 0, 0, 3]);
     expect(input.hasAttribute("aria-invalid")).toBe(false);
+  });
+
+  it("a value set while a text is being read wins over the late answer", async () => {
+    const { input, onValid, set } = await freshField();
+    const { Quaternion }: QuaternionModule = await import("../../src/math/quaternion");
+    type(input, "[1, 2i]");
+    set(new Quaternion(0, 0, 0, 1));
+    await import("../../src/input/reader");
+    await new Promise((done) => setTimeout(done, 20));
+    expect(onValid).not.toHaveBeenCalled();
+    expect(input.value).toBe("[0, 0i + 0j + k]");
+  });
+
+  it("a field taken off the page (its figure disposed) hears nothing of a late answer", async () => {
+    const { input, onValid } = await freshField();
+    type(input, "[1, 2i]");
+    document.body.replaceChildren();
+    await import("../../src/input/reader");
+    await new Promise((done) => setTimeout(done, 20));
+    expect(onValid).not.toHaveBeenCalled();
   });
 
   it("shows a bad text's message once the reader arrives, in the page's language", async () => {
