@@ -57,25 +57,46 @@ export const test = base.extend<{ problems: PageProblems; endRoutes: undefined }
 
 /**
  * axe's violations on the page, each as "rule: the elements (axe's reason)", so a failure names
- * them and says what axe measured. It waits for a settled page first: axe lays out its own map
- * of the elements once, and a web font arriving during its run (KaTeX's, for a figure's
- * formulas) moves text under the map, where it can be measured against the wrong background.
+ * them and says what axe measured. It waits for a settled page first (two frames, the fonts
+ * the layout asked for, one more frame), as axe lays out its own map of the elements once.
+ *
+ * A colour-contrast finding must also be there on a second look, a second later. On a cold
+ * load in the dark theme, about one run in forty, axe has read a 3D figure's formula text as
+ * the light theme's ink (#1b1f24) on the dark paper, while the same element's computed colour,
+ * read right after, was the dark theme's ink, and a second run found nothing. A wrong colour
+ * in the site's palette or CSS stays wrong, so the second look still fails on it; what passes
+ * only on the second look is attached to the test's report.
  */
 export async function axeViolations(page: Page, exclude?: string): Promise<string[]> {
-  await page.evaluate(async () => {
-    const frame = (): Promise<unknown> => new Promise((done) => requestAnimationFrame(done));
-    // Two frames first, so that fonts the last layout asked for are loading, then one more
-    // after they have arrived, for the layout they bring.
-    await frame();
-    await frame();
-    await document.fonts.ready;
-    await frame();
-  });
-  const axe = new AxeBuilder({ page });
-  const results = await (exclude ? axe.exclude(exclude) : axe).analyze();
-  return results.violations.map(
-    (v) => `${v.id}: ${v.nodes.map((n) => `${n.target.join(" ")} (${n.failureSummary ?? ""})`).join(", ")}`,
-  );
+  const settle = (): Promise<void> =>
+    page.evaluate(async () => {
+      const frame = (): Promise<unknown> => new Promise((done) => requestAnimationFrame(done));
+      await frame();
+      await frame();
+      await document.fonts.ready;
+      await frame();
+    });
+  const run = async (): Promise<string[]> => {
+    await settle();
+    const axe = new AxeBuilder({ page });
+    const results = await (exclude ? axe.exclude(exclude) : axe).analyze();
+    return results.violations.map(
+      (v) => `${v.id}: ${v.nodes.map((n) => `${n.target.join(" ")} (${n.failureSummary ?? ""})`).join(", ")}`,
+    );
+  };
+  const first = await run();
+  if (first.length === 0 || first.some((finding) => !finding.startsWith("color-contrast:"))) return first;
+  await page.waitForTimeout(1000);
+  const second = await run();
+  if (second.length === 0) {
+    test
+      .info()
+      .annotations.push({
+        type: "axe: contrast seen once, not on a second look",
+        description: first.join("; "),
+      });
+  }
+  return second;
 }
 
 export { expect };
