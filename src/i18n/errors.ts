@@ -35,6 +35,34 @@ function wrongLength(detail: string, lang: Lang): string {
   return detail === "matrix" || detail === "points" || detail === "out" ? words[detail] : words.vector;
 }
 
+/** What is wrong with a number, by the error's detail (src/input/domain.ts readEntry); else not finite. */
+type NumberProblem = "empty" | "not-a-number" | "too-large" | "angle-too-large" | "other";
+
+const NUMBER_PROBLEM: Bilingual<Record<NumberProblem, (lang: Lang) => string>> = {
+  pl: {
+    empty: () => "Wpisz liczbę w każde pole.",
+    "not-a-number": () => "W każdym polu ma być liczba, np. 2; -0,5 albo 1e3.",
+    "too-large": (lang) =>
+      `Każda liczba może mieć co najwyżej ${local(MAX_COMPONENT, lang)} co do wartości bezwzględnej.`,
+    "angle-too-large": (lang) =>
+      `Kąt może mieć co najwyżej ${local(MAX_ANGLE_DEG, lang)}° co do wartości bezwzględnej.`,
+    other: () => "Liczby muszą być skończone (bez NaN i nieskończoności) i nie za duże.",
+  },
+  en: {
+    empty: () => "Enter a number in every field.",
+    "not-a-number": () => "Each field takes a number, e.g. 2, -0.5 or 1e3.",
+    "too-large": (lang) => `Each number can be at most ${local(MAX_COMPONENT, lang)} in absolute value.`,
+    "angle-too-large": (lang) => `An angle can be at most ${local(MAX_ANGLE_DEG, lang)}° in absolute value.`,
+    other: () => "Numbers must be finite (no NaN or infinity) and not too large.",
+  },
+};
+
+function notANumber(detail: string, lang: Lang): string {
+  const words = NUMBER_PROBLEM[lang];
+  const problem = (Object.hasOwn(words, detail) ? detail : "other") as NumberProblem;
+  return words[problem](lang);
+}
+
 /**
  * An error that says itself in each language, as the reader's errors do (src/input/reader.ts).
  * So this file, which every figure loads, need not load the reader to word them.
@@ -60,15 +88,7 @@ export function describeError(error: unknown, lang: Lang): string {
       case "zero-axis":
         return `Oś obrotu nie może być wektorem zerowym: podaj choć jedną składową równą co najmniej ${local(MIN_AXIS_COMPONENT, lang)} co do wartości bezwzględnej.`;
       case "non-finite":
-        return d === "empty"
-          ? "Wpisz liczbę w każde pole."
-          : d === "not-a-number"
-            ? "W każdym polu ma być liczba, np. 2; -0,5 albo 1e3."
-            : d === "angle-too-large"
-              ? `Kąt może mieć co najwyżej ${local(MAX_ANGLE_DEG, lang)}° co do wartości bezwzględnej.`
-              : d === "too-large"
-                ? `Każda liczba może mieć co najwyżej ${local(MAX_COMPONENT, lang)} co do wartości bezwzględnej.`
-                : "Liczby muszą być skończone (bez NaN i nieskończoności) i nie za duże.";
+        return notANumber(d, lang);
       case "zero-vector":
         return d === "direction"
           ? `Kierunek nie może być wektorem zerowym: podaj choć jedną składową równą co najmniej ${local(MIN_AXIS_COMPONENT, lang)} co do wartości bezwzględnej.`
@@ -93,15 +113,7 @@ export function describeError(error: unknown, lang: Lang): string {
     case "zero-axis":
       return `The rotation axis cannot be the zero vector: give at least one component of ${local(MIN_AXIS_COMPONENT, lang)} or more in absolute value.`;
     case "non-finite":
-      return d === "empty"
-        ? "Enter a number in every field."
-        : d === "not-a-number"
-          ? "Each field takes a number, e.g. 2, -0.5 or 1e3."
-          : d === "angle-too-large"
-            ? `An angle can be at most ${local(MAX_ANGLE_DEG, lang)}° in absolute value.`
-            : d === "too-large"
-              ? `Each number can be at most ${local(MAX_COMPONENT, lang)} in absolute value.`
-              : "Numbers must be finite (no NaN or infinity) and not too large.";
+      return notANumber(d, lang);
     case "zero-vector":
       return d === "direction"
         ? `A direction cannot be the zero vector: give at least one component of ${local(MIN_AXIS_COMPONENT, lang)} or more in absolute value.`

@@ -48,6 +48,28 @@ export function textInput(id: string, attributes: Record<string, string>): HTMLI
 }
 
 /**
+ * One entry of a field of several numbers (a vector's component, a matrix entry, an angle),
+ * `${groupId}-${name}`, described by the group's message. Text, not `type=number`: Chromium's
+ * number input drops a decimal comma, so "0,5" would be 5; readEntry reads what is typed.
+ */
+export function entryInput(
+  groupId: string,
+  name: string,
+  attributes: Record<string, string> = {},
+): HTMLInputElement {
+  return el("input", {
+    id: `${groupId}-${name}`,
+    type: "text",
+    inputmode: "decimal",
+    class: "entry-input",
+    spellcheck: "false",
+    autocomplete: "off",
+    "aria-describedby": `${groupId}-error`,
+    ...attributes,
+  });
+}
+
+/**
  * Wires a text input to a reader that throws on bad text; shows the error beside the field.
  * `read` may answer later (a promise, while the quaternion reader loads): then only the answer
  * to the latest text counts, and a `set` in the meantime (the returned function) drops it.
@@ -134,14 +156,7 @@ export function vectorField(options: FieldOptions<Vec3> & { nonZero?: "axis" | "
   const id = uniqueId("v");
   const message = fieldMessage(id);
   const inputs = (["x", "y", "z"] as const).map((name, n) => {
-    const input = el("input", {
-      id: `${id}-${name}`,
-      type: "text",
-      inputmode: "decimal",
-      class: "entry-input",
-      autocomplete: "off",
-      "aria-describedby": `${id}-error`,
-    });
+    const input = entryInput(id, name);
     input.value = String(options.value[n]);
     return input;
   });
@@ -152,11 +167,10 @@ export function vectorField(options: FieldOptions<Vec3> & { nonZero?: "axis" | "
     }
     const [x, y, z] = inputs.map((input, n) => readEntry(input.value, "number", `component ${n + 1}`));
     const v: Vec3 = [x, y, z];
-    if (options.nonZero === "axis" && showsAsZeroVector(v)) {
-      throw new QuaternionError("zero-axis", "axis", "The axis must not be the zero vector");
-    }
-    if (options.nonZero === "direction" && showsAsZeroVector(v)) {
-      throw new QuaternionError("zero-vector", "direction", "A direction must not be the zero vector");
+    if (options.nonZero && showsAsZeroVector(v)) {
+      throw options.nonZero === "axis"
+        ? new QuaternionError("zero-axis", "axis", "The axis must not be the zero vector")
+        : new QuaternionError("zero-vector", "direction", "A direction must not be the zero vector");
     }
     return v;
   };

@@ -9,7 +9,7 @@
 import type { Bilingual } from "../i18n/lang";
 import { readEntry } from "../input/domain";
 import { EULER_ORDERS, type EulerOrder, Quaternion, type Vec3 } from "../math/quaternion";
-import { type Field, type FieldOptions, fieldMessage, validatedGroup } from "./controls";
+import { entryInput, type Field, type FieldOptions, fieldMessage, validatedGroup } from "./controls";
 import { el, uniqueId } from "./dom";
 
 /** Digits a matrix entry is shown with: six, which the module's orthonormality check accepts. */
@@ -30,14 +30,8 @@ export function matrixField(options: FieldOptions<Quaternion>): Field<Quaternion
   const words = WORDS[options.lang];
   const message = fieldMessage(id);
   const inputs = Array.from({ length: 9 }, (_, n) =>
-    el("input", {
-      id: `${id}-${n}`,
-      type: "text",
-      inputmode: "decimal",
-      class: "entry-input",
-      autocomplete: "off",
+    entryInput(id, String(n), {
       "aria-label": `${options.label}: ${words.entry(Math.floor(n / 3) + 1, (n % 3) + 1)}`,
-      "aria-describedby": `${id}-error`,
     }),
   );
   const read = (): Quaternion =>
@@ -92,16 +86,7 @@ export function eulerField(
   for (const o of EULER_ORDERS) select.append(el("option", { value: o }, o));
   select.value = order;
   const message = fieldMessage(id);
-  const inputs = [0, 1, 2].map((n) =>
-    el("input", {
-      id: `${id}-${n}`,
-      type: "text",
-      inputmode: "decimal",
-      class: "entry-input",
-      autocomplete: "off",
-      "aria-describedby": `${id}-error`,
-    }),
-  );
+  const inputs = [0, 1, 2].map((n) => entryInput(id, String(n)));
   const labels = inputs.map((_input) => el("span", {}));
   const showLabels = (): void => {
     labels.forEach((label, n) => {

@@ -178,22 +178,26 @@ function rotation(maxDeg: number): Reader<AxisAngle> {
 }
 
 /**
- * A quaternion in the lecture's notation. Typed by hand into an address, `a=[2,-2i+3j-4k]`
- * arrives as `[2,-2i 3j-4k]`, because a bare "+" in a query means a space: so when the text
- * does not read as it is, a space in front of a term is read as the "+" it was.
+ * A quaternion typed in the lecture's notation. Typed by hand into an address,
+ * `a=[2,-2i+3j-4k]` arrives as `[2,-2i 3j-4k]`, because a bare "+" in a query means a space:
+ * so when the text does not read as it is, a space in front of a term is read as the "+" it was.
  */
-const quaternionText = async (text: string, lang: Lang): Promise<string> => {
+async function quaternionComponents(text: string, lang: Lang): Promise<Components> {
   const read = await readerFor(lang);
   try {
-    return notation(read, text);
+    return read(text);
   } catch (error) {
     try {
-      return notation(read, text.replace(/(?<=[\dijk.])\s+(?=[\d.ijk])/gi, "+"));
+      return read(text.replace(/(?<=[\dijk.])\s+(?=[\d.ijk])/gi, "+"));
     } catch {
       throw new ParamError(describeError(error, lang));
     }
   }
-};
+}
+
+/** The same, kept as text in the lecture's notation as `Quaternion.toString()` writes it. */
+const quaternionText = async (text: string, lang: Lang): Promise<string> =>
+  formatComponents(...(await quaternionComponents(text, lang)));
 
 /**
  * The reader of the site's fields (../input/load-reader.ts), loaded only when an address
@@ -209,15 +213,6 @@ async function readerFor(lang: Lang): Promise<ReadQuaternion> {
       "the code that reads it could not be loaded: check the connection and reload the page",
     );
   }
-}
-
-/**
- * The quaternion `text`, read as every field of the site reads one (fractions and roots too),
- * in the lecture's notation as `Quaternion.toString()` writes it, without loading the class
- * on pages that only read addresses.
- */
-function notation(read: ReadQuaternion, text: string): string {
-  return formatComponents(...read(text));
 }
 
 function numberIn(min: number, max: number, digits?: number): Reader<number> {
@@ -238,7 +233,7 @@ function numberIn(min: number, max: number, digits?: number): Reader<number> {
  * normalises it): `q=[0.5,0.5i+0.5j+0.5k]`.
  */
 const rotationQuaternion = async (text: string, lang: Lang): Promise<Components> => {
-  const [s, x, y, z] = (await readerFor(lang))(await quaternionText(text, lang));
+  const [s, x, y, z] = await quaternionComponents(text, lang);
   if (s === 0 && x === 0 && y === 0 && z === 0) {
     throw new ParamError(describeError(new QuaternionError("zero-quaternion", "rotation", "zero"), lang));
   }
