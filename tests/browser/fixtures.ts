@@ -89,12 +89,10 @@ export async function axeViolations(page: Page, exclude?: string): Promise<strin
   await page.waitForTimeout(1000);
   const second = await run();
   if (second.length === 0) {
-    test
-      .info()
-      .annotations.push({
-        type: "axe: contrast seen once, not on a second look",
-        description: first.join("; "),
-      });
+    test.info().annotations.push({
+      type: "axe: contrast seen once, not on a second look",
+      description: first.join("; "),
+    });
   }
   return second;
 }
