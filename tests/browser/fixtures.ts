@@ -60,41 +60,36 @@ export const test = base.extend<{ problems: PageProblems; endRoutes: undefined }
  * them and says what axe measured. It waits for a settled page first (two frames, the fonts
  * the layout asked for, one more frame), as axe lays out its own map of the elements once.
  *
- * A colour-contrast finding must also be there on a second look, a second later. On a cold
- * load in the dark theme, about one run in forty, axe has read a 3D figure's formula text as
- * the light theme's ink (#1b1f24) on the dark paper, while the same element's computed colour,
- * read right after, was the dark theme's ink, and a second run found nothing. A wrong colour
- * in the site's palette or CSS stays wrong, so the second look still fails on it; what passes
- * only on the second look is attached to the test's report.
+ * Settled also means every element paints its text in its own colour: axe takes the text's
+ * colour from `-webkit-text-fill-color`, and on a cold load in the dark theme (about one run
+ * in forty) a 3D figure's formula has had the light theme's ink there for a moment while its
+ * `color` was already the dark one. A fill that still differs after two seconds is a fault
+ * of its own, reported as "text-fill".
  */
 export async function axeViolations(page: Page, exclude?: string): Promise<string[]> {
-  const settle = (): Promise<void> =>
-    page.evaluate(async () => {
-      const frame = (): Promise<unknown> => new Promise((done) => requestAnimationFrame(done));
+  const unsettled = await page.evaluate(async () => {
+    const frame = (): Promise<unknown> => new Promise((done) => requestAnimationFrame(done));
+    const mismatched = (): string[] =>
+      [...document.body.querySelectorAll("*")]
+        .filter((e) => {
+          const style = getComputedStyle(e);
+          return style.getPropertyValue("-webkit-text-fill-color") !== style.color;
+        })
+        .map((e) => `${e.tagName.toLowerCase()}.${e.getAttribute("class") ?? ""}`);
+    await frame();
+    await frame();
+    await document.fonts.ready;
+    await frame();
+    for (const end = performance.now() + 2000; mismatched().length > 0 && performance.now() < end; )
       await frame();
-      await frame();
-      await document.fonts.ready;
-      await frame();
-    });
-  const run = async (): Promise<string[]> => {
-    await settle();
-    const axe = new AxeBuilder({ page });
-    const results = await (exclude ? axe.exclude(exclude) : axe).analyze();
-    return results.violations.map(
-      (v) => `${v.id}: ${v.nodes.map((n) => `${n.target.join(" ")} (${n.failureSummary ?? ""})`).join(", ")}`,
-    );
-  };
-  const first = await run();
-  if (first.length === 0 || first.some((finding) => !finding.startsWith("color-contrast:"))) return first;
-  await page.waitForTimeout(1000);
-  const second = await run();
-  if (second.length === 0) {
-    test.info().annotations.push({
-      type: "axe: contrast seen once, not on a second look",
-      description: first.join("; "),
-    });
-  }
-  return second;
+    return mismatched();
+  });
+  if (unsettled.length > 0) return [`text-fill: ${unsettled.slice(0, 10).join(", ")}`];
+  const axe = new AxeBuilder({ page });
+  const results = await (exclude ? axe.exclude(exclude) : axe).analyze();
+  return results.violations.map(
+    (v) => `${v.id}: ${v.nodes.map((n) => `${n.target.join(" ")} (${n.failureSummary ?? ""})`).join(", ")}`,
+  );
 }
 
 export { expect };
