@@ -47,6 +47,7 @@ export function lessonPages(): Plugin {
           `<meta http-equiv="Content-Security-Policy" content="${CSP}" />`,
           render.renderLessonHead(lang, place),
           `<link rel="icon" href="/favicon.svg" type="image/svg+xml" />`,
+          `<script src="/theme.js" data-from="choice"></script>`,
         ].join("\n");
         return html.replace(HEAD, head).replace(BODY, markup.page(lang, place));
       },

@@ -23,13 +23,10 @@ import { addThemeSwitch } from "./page/theme-switch";
 import { mountScenes } from "./scenes/mount";
 import { isSceneId, type SceneId } from "./scenes/registry";
 import { markScrollable } from "./ui/dom";
-import { chosenTheme, showTheme } from "./ui/theme";
 
 const root = document.getElementById("lesson") as HTMLElement;
 const pageLang = document.documentElement.lang;
 const lang: Lang = isLang(pageLang) ? pageLang : "en";
-// As early as the page's code runs: a reader who chose a theme sees the other only briefly.
-showTheme(chosenTheme());
 
 /** Resolves when the browser is idle (at most a second on), or after 200 ms where it has no idle callback. */
 function whenIdle(): Promise<void> {

@@ -112,8 +112,14 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
   }
 
   // A figure's colours are in WebGL as well as in CSS: on a change of theme each mounted figure
-  // is made again, in the state it was in (the view's camera starts afresh).
-  const stopWatchingTheme = onThemeChange(() => {
+  // is made again, in the state it was in (the view's camera starts afresh). Two frames on:
+  // Chromium styles elements made before it has drawn a frame in the new theme with the old
+  // theme's colours, and keeps them (the figure's text stayed light ink on the dark page).
+  const stopWatchingTheme = onThemeChange(() =>
+    requestAnimationFrame(() => requestAnimationFrame(remakeAll)),
+  );
+  function remakeAll(): void {
+    if (disposed) return;
     for (const [id, { instance, element }] of [...mounted]) {
       remade.set(id, instance.getState());
       if (element.contains(document.activeElement)) refocus.add(id);
@@ -122,7 +128,7 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
       started.delete(element);
       mountOne(element);
     }
-  });
+  }
 
   return {
     get ready() {

@@ -4,9 +4,14 @@
  * The choice is `data-theme` on <html>, which base.css reads (each colour is a light-dark()
  * pair) and so do the figures' palettes (src/scenes/palette.ts), whose colours live in
  * WebGL and cannot follow CSS on their own.
+ *
+ * A chosen theme is set before the page's first style, by public/theme.js, a classic script
+ * in each page's <head> (the address's theme= on embeds, the stored choice on the lesson and
+ * the worksheet). Chromium reuses styles computed before data-theme was set: set later by a
+ * module, a dark embed on a light system drew its figure in the light theme's ink on the
+ * dark page for up to a second and a half, in about one load in ten. That script cannot
+ * import, so it spells out the key and the values; tests/styles/theme.test.ts keeps them equal.
  */
-import { rememberedChoice } from "./choice";
-
 export type Theme = "light" | "dark";
 
 export const THEMES: readonly Theme[] = ["light", "dark"];
@@ -20,12 +25,6 @@ export function isTheme(value: unknown): value is Theme {
   return value === "light" || value === "dark";
 }
 
-/** The theme the reader chose with the lesson's switch on an earlier visit, if any. */
-export function chosenTheme(): Theme | undefined {
-  const stored = rememberedChoice(CHOSEN_THEME_KEY);
-  return isTheme(stored) ? stored : undefined;
-}
-
 /** The theme the page shows now. */
 export function currentTheme(): Theme {
   if (typeof document === "undefined") return "light";
@@ -36,8 +35,10 @@ export function currentTheme(): Theme {
 
 /** Shows `theme`, or the system's with undefined. */
 export function showTheme(theme: Theme | undefined): void {
-  if (theme) document.documentElement.dataset.theme = theme;
-  else delete document.documentElement.dataset.theme;
+  const root = document.documentElement;
+  if (root.dataset.theme === theme) return;
+  if (theme) root.dataset.theme = theme;
+  else delete root.dataset.theme;
 }
 
 /** Calls `listener` whenever the theme shown changes (a choice, or the system's setting). */

@@ -16,7 +16,6 @@ import { worksheetProblems } from "../exercises/worksheet";
 import { type Bilingual, detectLang, lessonFolder } from "../i18n/lang";
 import { el } from "../ui/dom";
 import { texToHtml } from "../ui/tex";
-import { chosenTheme, showTheme } from "../ui/theme";
 import { readWorksheet, type WorksheetParams, worksheetQuery } from "../url/exercise-params";
 
 interface Words {
@@ -75,8 +74,6 @@ const WORDS: Bilingual<Words> = {
 const params = new URLSearchParams(location.search);
 const lang = detectLang(location.search, navigator.languages);
 document.documentElement.lang = lang;
-// On screen in the theme chosen in the lesson; on paper always light (base.css).
-showTheme(chosenTheme());
 const words = WORDS[lang];
 const root = document.getElementById("worksheet") as HTMLElement;
 

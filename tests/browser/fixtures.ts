@@ -59,32 +59,15 @@ export const test = base.extend<{ problems: PageProblems; endRoutes: undefined }
  * axe's violations on the page, each as "rule: the elements (axe's reason)", so a failure names
  * them and says what axe measured. It waits for a settled page first (two frames, the fonts
  * the layout asked for, one more frame), as axe lays out its own map of the elements once.
- *
- * Settled also means every element paints its text in its own colour: axe takes the text's
- * colour from `-webkit-text-fill-color`, and on a cold load in the dark theme (about one run
- * in forty) a 3D figure's formula has had the light theme's ink there for a moment while its
- * `color` was already the dark one. A fill that still differs after two seconds is a fault
- * of its own, reported as "text-fill".
  */
 export async function axeViolations(page: Page, exclude?: string): Promise<string[]> {
-  const unsettled = await page.evaluate(async () => {
+  await page.evaluate(async () => {
     const frame = (): Promise<unknown> => new Promise((done) => requestAnimationFrame(done));
-    const mismatched = (): string[] =>
-      [...document.body.querySelectorAll("*")]
-        .filter((e) => {
-          const style = getComputedStyle(e);
-          return style.getPropertyValue("-webkit-text-fill-color") !== style.color;
-        })
-        .map((e) => `${e.tagName.toLowerCase()}.${e.getAttribute("class") ?? ""}`);
     await frame();
     await frame();
     await document.fonts.ready;
     await frame();
-    for (const end = performance.now() + 2000; mismatched().length > 0 && performance.now() < end; )
-      await frame();
-    return mismatched();
   });
-  if (unsettled.length > 0) return [`text-fill: ${unsettled.slice(0, 10).join(", ")}`];
   const axe = new AxeBuilder({ page });
   const results = await (exclude ? axe.exclude(exclude) : axe).analyze();
   return results.violations.map(

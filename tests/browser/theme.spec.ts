@@ -6,6 +6,7 @@
  */
 import type { Page } from "@playwright/test";
 import { SCENE_IDS } from "../../src/scenes/registry";
+import { CHOSEN_THEME_KEY } from "../../src/ui/theme";
 import { axeViolations, expect, test } from "./fixtures";
 import { meanLightness } from "./pixels";
 
@@ -13,6 +14,18 @@ const DARK_PAPER = "rgb(21, 24, 28)";
 const LIGHT_PAPER = "rgb(255, 255, 255)";
 const paper = (page: Page): Promise<string> =>
   page.evaluate(() => getComputedStyle(document.body).backgroundColor);
+
+/** The elements of `scope` whose text is in `ink`. */
+function inInk(page: Page, scope: string, ink: string): Promise<string[]> {
+  return page.evaluate(
+    ({ scope, ink }) =>
+      [...document.querySelectorAll(`${scope}, ${scope} *`)]
+        .filter((element) => getComputedStyle(element).color === ink)
+        .map((element) => `${element.tagName.toLowerCase()}.${element.getAttribute("class") ?? ""}`)
+        .slice(0, 10),
+    { scope, ink },
+  );
+}
 
 test("the switch turns the lesson dark, figures included, and the choice is kept", async ({
   page,
@@ -59,6 +72,27 @@ test("the switch turns the lesson dark, figures included, and the choice is kept
   expect(problems.list).toEqual([]);
 });
 
+test("with reduced motion too, the switch leaves no text of a figure in the other theme’s ink", async ({
+  page,
+  problems,
+}) => {
+  // Reduced motion, so no animation restyles the figure each frame and hides what is left over.
+  await page.emulateMedia({ colorScheme: "light", reducedMotion: "reduce" });
+  await page.goto("./pl/?scene=noncommutative#scene-noncommutative");
+  const figure = '[data-scene="noncommutative"]';
+  await expect(page.locator(figure)).toHaveAttribute("data-mounted", "true");
+  const lightInk = await page.evaluate(() => getComputedStyle(document.body).color);
+  await page.getByRole("button", { name: "Ciemny motyw" }).click();
+  // A figure made again in the same task as the change kept the light theme's ink on the
+  // dark page for most of a second. Read only at these times: reading styles while the page
+  // changes theme changes what Chromium does.
+  for (const wait of [300, 700]) {
+    await page.waitForTimeout(wait);
+    expect(await inInk(page, figure, lightInk)).toEqual([]);
+  }
+  expect(problems.list).toEqual([]);
+});
+
 test("without a choice the lesson follows the system's dark setting, and prints light", async ({
   page,
   problems,
@@ -94,6 +128,29 @@ test("an embed takes theme=dark or theme=light over the system's setting, and sa
   expect(await page.locator(".scene-error b").count()).toBe(0);
   expect(await paper(page)).toBe(DARK_PAPER);
   expect(problems.list).toEqual([]);
+});
+
+test("a chosen theme is on the page before any module runs, so nothing is styled in the other", async ({
+  page,
+}) => {
+  // Every module answers with nothing: what is left is public/theme.js and the stylesheets.
+  await page.route("**/assets/*.js", (route) =>
+    route.fulfill({ status: 200, contentType: "text/javascript", body: "" }),
+  );
+  await page.emulateMedia({ colorScheme: "light" });
+  await page.goto("./embed.html?scene=rotation&theme=dark&lang=pl");
+  await expect(page.locator("html")).toHaveAttribute("data-theme", "dark");
+  expect(await paper(page)).toBe(DARK_PAPER);
+  await page.goto("./embed.html?scene=rotation&theme=sepia&lang=pl");
+  expect(await page.locator("html").getAttribute("data-theme")).toBeNull();
+  expect(await paper(page)).toBe(LIGHT_PAPER);
+
+  await page.evaluate((key) => localStorage.setItem(key, "dark"), CHOSEN_THEME_KEY);
+  for (const address of ["./pl/", "./en/", "./worksheet.html?kinds=product&count=1&seed=3&lang=pl"]) {
+    await page.goto(address);
+    await expect(page.locator("html")).toHaveAttribute("data-theme", "dark");
+    expect(await paper(page)).toBe(DARK_PAPER);
+  }
 });
 
 for (const id of SCENE_IDS) {

@@ -10,7 +10,14 @@ import { join } from "node:path";
 import { afterEach, describe, expect, it, vi } from "vitest";
 import { colourIn, PALETTE } from "../../src/scenes/palette";
 import { luminance } from "../../src/scenes/three/labels";
-import { currentTheme, onThemeChange, showTheme, THEMES, type Theme } from "../../src/ui/theme";
+import {
+  CHOSEN_THEME_KEY,
+  currentTheme,
+  onThemeChange,
+  showTheme,
+  THEMES,
+  type Theme,
+} from "../../src/ui/theme";
 
 const CSS = ["src/styles/base.css", "src/styles/lesson.css"]
   .map((file) => readFileSync(file, "utf8"))
@@ -178,5 +185,51 @@ describe("the theme shown", () => {
     showTheme("dark");
     await new Promise((resolve) => setTimeout(resolve, 0));
     expect(seen).toEqual(["dark", "light"]);
+  });
+});
+
+/**
+ * public/theme.js, run as a page runs it: the classic script in <head> that sets data-theme
+ * before the first style. It cannot import, so this is what keeps its key and values the same
+ * as src/ui/theme.ts's.
+ */
+describe("the theme set before the first style (public/theme.js)", () => {
+  const script = readFileSync("public/theme.js", "utf8");
+
+  /** The data-theme the script leaves, run on a page at `search` with `from` and `storage`. */
+  function run(from: string | null, search: string, storage: () => string | null): string | null {
+    let theme: string | null = null;
+    const page = {
+      currentScript: { getAttribute: (name: string) => (name === "data-from" ? from : null) },
+      documentElement: {
+        setAttribute: (name: string, value: string) => {
+          if (name === "data-theme") theme = value;
+        },
+      },
+    };
+    const store = { getItem: (key: string) => (key === CHOSEN_THEME_KEY ? storage() : null) };
+    new Function("document", "location", "localStorage", script)(page, { search }, store);
+    return theme;
+  }
+
+  it.each(THEMES)("an embed's theme=%s is shown", (theme) => {
+    expect(run("address", `?scene=rotation&theme=${theme}`, () => null)).toBe(theme);
+  });
+
+  it.each(THEMES)("the lesson's stored choice %s is shown, under the key the switch writes", (theme) => {
+    expect(run("choice", "", () => theme)).toBe(theme);
+  });
+
+  it("leaves everything else to the page: bad values, the other source, no storage", () => {
+    expect(run("address", "?theme=%3Cb%3Epurple%3C%2Fb%3E", () => "dark")).toBeNull();
+    expect(run("address", "?theme=Dark", () => null)).toBeNull();
+    expect(run("choice", "?theme=dark", () => null)).toBeNull();
+    expect(run("choice", "", () => "sepia")).toBeNull();
+    expect(run(null, "?theme=dark", () => "dark")).toBeNull();
+    expect(() =>
+      run("choice", "", () => {
+        throw new DOMException("denied", "SecurityError");
+      }),
+    ).not.toThrow();
   });
 });
