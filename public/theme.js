@@ -1,14 +1,9 @@
-/* Sets data-theme before the page's first style (why: src/ui/theme.ts). ES5, no imports. */
-(() => {
-  var from = document.currentScript && document.currentScript.getAttribute("data-from");
-  var theme = null;
+/* data-theme before the first style; why, and the tests: src/ui/theme.ts */
+((from, theme) => {
   if (from === "address") theme = new URLSearchParams(location.search).get("theme");
-  if (from === "choice") {
+  if (from === "choice")
     try {
       theme = localStorage.getItem("kwaterniony:theme");
-    } catch (e) {
-      theme = null;
-    }
-  }
+    } catch (e) {}
   if (theme === "light" || theme === "dark") document.documentElement.setAttribute("data-theme", theme);
-})();
+})(document.currentScript && document.currentScript.getAttribute("data-from"), null);
