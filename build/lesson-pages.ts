@@ -47,7 +47,8 @@ export function lessonPages(): Plugin {
           `<meta http-equiv="Content-Security-Policy" content="${CSP}" />`,
           render.renderLessonHead(lang, place),
           `<link rel="icon" href="/favicon.svg" type="image/svg+xml" />`,
-          `<script src="/theme.js" data-from="choice"></script>`,
+          // The root sends a reader with JavaScript on at once: no theme to set there.
+          ...(atRoot ? [] : [`<script src="/theme.js" data-from="choice"></script>`]),
         ].join("\n");
         return html.replace(HEAD, head).replace(BODY, markup.page(lang, place));
       },

@@ -162,10 +162,7 @@ async function start(): Promise<void> {
   });
   // The share buttons are not needed to read: they load once the first formulas' fonts have
   // and the page is idle, so that on a slow connection they do not take the fonts' bandwidth.
-  const afterFirstText = document.fonts.ready.then(whenIdle);
-  const shareTools = afterFirstText.then(() => import("./page/share-tools"));
-  // The print styles too: no one prints before the first text (src/styles/lesson-print.css).
-  void afterFirstText.then(() => import("./styles/lesson-print.css"));
+  const shareTools = document.fonts.ready.then(whenIdle).then(() => import("./page/share-tools"));
   const exercises = mountExercisesWhenNear(root, lang, params, {
     ...(carried ? { seeds: carried.seeds } : {}),
     tools: () => shareTools.then(({ exerciseTools }) => exerciseTools(lang)),

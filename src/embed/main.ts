@@ -17,7 +17,7 @@ import { type Bilingual, detectLang } from "../i18n/lang";
 import { mountScenes } from "../scenes/mount";
 import { isSceneId, SCENE_IDS } from "../scenes/registry";
 import { SCENE_TITLES } from "../scenes/titles";
-import { isTheme, THEMES } from "../ui/theme";
+import { isTheme, showTheme, THEMES } from "../ui/theme";
 import { lessonPageUrl, lessonUrl } from "../url/links";
 import { readSceneParams } from "../url/scene-params";
 import { MESSAGE, postHeightChanges, postToParent } from "./protocol";
@@ -72,8 +72,10 @@ function showMessage(text: string): void {
 }
 
 const themeText = params.get("theme");
-// A valid theme= is already shown (public/theme.js); a bad one is said.
-if (themeText !== null && !isTheme(themeText))
+// public/theme.js has shown a valid theme= before the first style; this is for a host that
+// did not serve it. A bad one is said.
+if (isTheme(themeText)) showTheme(themeText);
+else if (themeText !== null)
   showMessage(TEXT[lang].badTheme(themeText.slice(0, 24), THEMES.join(lang === "pl" ? " lub " : " or ")));
 
 /**

@@ -112,14 +112,18 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
   }
 
   // A figure's colours are in WebGL as well as in CSS: on a change of theme each mounted figure
-  // is made again, in the state it was in (the view's camera starts afresh). Two frames on:
-  // Chromium styles elements made before it has drawn a frame in the new theme with the old
-  // theme's colours, and keeps them (the figure's text stayed light ink on the dark page).
-  const stopWatchingTheme = onThemeChange(() =>
-    requestAnimationFrame(() => requestAnimationFrame(remakeAll)),
-  );
+  // is made again, in the state it was in (the view's camera starts afresh). Two frames on,
+  // once for changes that close together: Chromium can style elements made before it has
+  // drawn a frame in the new theme with the old theme's colours, and leave them so for up to
+  // a second (a figure's text in light ink on the dark page).
+  let remakeFrame = 0;
+  const stopWatchingTheme = onThemeChange(() => {
+    cancelAnimationFrame(remakeFrame);
+    remakeFrame = requestAnimationFrame(() => {
+      remakeFrame = requestAnimationFrame(remakeAll);
+    });
+  });
   function remakeAll(): void {
-    if (disposed) return;
     for (const [id, { instance, element }] of [...mounted]) {
       remade.set(id, instance.getState());
       if (element.contains(document.activeElement)) refocus.add(id);
@@ -145,6 +149,7 @@ export function mountScenes(root: ParentNode, options: MountOptions): MountedSce
     dispose() {
       disposed = true;
       stopWatchingTheme();
+      cancelAnimationFrame(remakeFrame);
       observer?.disconnect();
       for (const element of placeholders) stopWaiting(element);
       for (const { instance } of mounted.values()) instance.dispose();

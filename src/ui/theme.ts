@@ -7,10 +7,11 @@
  *
  * A chosen theme is set before the page's first style, by public/theme.js, a classic script
  * in each page's <head> (the address's theme= on embeds, the stored choice on the lesson and
- * the worksheet). Chromium reuses styles computed before data-theme was set: set later by a
- * module, a dark embed on a light system drew its figure in the light theme's ink on the
- * dark page for up to a second and a half, in about one load in ten. That script cannot
- * import, so it spells out the key and the values; tests/styles/theme.test.ts keeps them equal.
+ * the worksheet). Set later, by a module, it is a change of theme on a page already styled,
+ * and Chromium can leave elements styled in the old theme for a while: a dark embed on a
+ * light system drew some loads' figures in the light theme's ink on the dark page for up to
+ * a second and a half (docs/PERFORMANCE.md, eighth session). That script cannot import, so
+ * it spells out the key and the values; tests/styles/theme.test.ts keeps them equal.
  */
 export type Theme = "light" | "dark";
 

@@ -43,11 +43,13 @@ test("the switch turns the lesson dark, figures included, and the choice is kept
 
   const toggle = page.getByRole("button", { name: "Ciemny motyw" });
   await expect(toggle).toHaveAttribute("aria-pressed", "false");
+  const lightStage = await stage.elementHandle();
   await toggle.click();
   await expect(toggle).toHaveAttribute("aria-pressed", "true");
   await expect(page.locator("html")).toHaveAttribute("data-theme", "dark");
   expect(await meanLightness(page, page.locator(".lesson-title"))).toBeLessThan(0.35);
   // The figure is made again: same state, drawn on a dark page with the dark palette.
+  await expect.poll(() => lightStage?.evaluate((element) => element.isConnected)).toBe(false);
   await expect(figure.locator(".three-view").first()).toHaveAttribute("data-status", "live");
   await expect(figure.locator('[role="status"]').first()).toContainText("60");
   await page.waitForTimeout(500);
@@ -130,6 +132,18 @@ test("an embed takes theme=dark or theme=light over the system's setting, and sa
   expect(problems.list).toEqual([]);
 });
 
+/** Where public/theme.js runs in the page's <head>: "first" is a plain script before any style. */
+const themeScriptPlace = (page: Page): Promise<string> =>
+  page.evaluate(() => {
+    const head = [...document.head.children];
+    const at = head.findIndex((e) => e.matches('script[src$="theme.js"]'));
+    if (at < 0) return "missing";
+    const script = head[at] as HTMLScriptElement;
+    if (script.async || script.defer || script.type !== "") return "deferred";
+    const styled = head.findIndex((e) => e.matches('link[rel="stylesheet"], style, script[type="module"]'));
+    return styled >= 0 && styled < at ? "after a style or a module" : "first";
+  });
+
 test("a chosen theme is on the page before any module runs, so nothing is styled in the other", async ({
   page,
 }) => {
@@ -139,6 +153,7 @@ test("a chosen theme is on the page before any module runs, so nothing is styled
   );
   await page.emulateMedia({ colorScheme: "light" });
   await page.goto("./embed.html?scene=rotation&theme=dark&lang=pl");
+  expect(await themeScriptPlace(page)).toBe("first");
   await expect(page.locator("html")).toHaveAttribute("data-theme", "dark");
   expect(await paper(page)).toBe(DARK_PAPER);
   await page.goto("./embed.html?scene=rotation&theme=sepia&lang=pl");
@@ -148,6 +163,7 @@ test("a chosen theme is on the page before any module runs, so nothing is styled
   await page.evaluate((key) => localStorage.setItem(key, "dark"), CHOSEN_THEME_KEY);
   for (const address of ["./pl/", "./en/", "./worksheet.html?kinds=product&count=1&seed=3&lang=pl"]) {
     await page.goto(address);
+    expect(await themeScriptPlace(page), address).toBe("first");
     await expect(page.locator("html")).toHaveAttribute("data-theme", "dark");
     expect(await paper(page)).toBe(DARK_PAPER);
   }
