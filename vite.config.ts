@@ -41,8 +41,8 @@ export default defineConfig({
             // The first view's chunks as they would be without the reader's own chunk, which
             // imports lang.ts and, loaded by the URL layer, needs the preload helper: otherwise
             // both become chunks of their own, two more files before the first text. The theme
-            // and dom.ts, which every page loads first too, join `choice`: each file compresses
-            // on its own, so three small ones cost more than one.
+            // and dom.ts, which the lesson, the embed and the worksheet load first too, join
+            // `choice`: each file compresses on its own, so three small ones cost more than one.
             { name: "choice", test: /src\/ui\/(choice|theme|dom)\.ts|src\/i18n\/lang\.ts/, priority: 3 },
             { name: "mount", test: /src\/scenes\/(mount|registry)\.ts|vite\/preload-helper/, priority: 3 },
             {

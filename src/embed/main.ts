@@ -17,7 +17,7 @@ import { type Bilingual, detectLang } from "../i18n/lang";
 import { mountScenes } from "../scenes/mount";
 import { isSceneId, SCENE_IDS } from "../scenes/registry";
 import { SCENE_TITLES } from "../scenes/titles";
-import { isTheme, showTheme, THEMES } from "../ui/theme";
+import { isTheme, THEMES } from "../ui/theme";
 import { lessonPageUrl, lessonUrl } from "../url/links";
 import { readSceneParams } from "../url/scene-params";
 import { MESSAGE, postHeightChanges, postToParent } from "./protocol";
@@ -72,10 +72,8 @@ function showMessage(text: string): void {
 }
 
 const themeText = params.get("theme");
-// public/theme.js has shown a valid theme= before the first style; this is for a host that
-// did not serve it. A bad one is said.
-if (isTheme(themeText)) showTheme(themeText);
-else if (themeText !== null)
+// A valid theme= is shown by public/theme.js, before the first style; a bad one is said.
+if (themeText !== null && !isTheme(themeText))
   showMessage(TEXT[lang].badTheme(themeText.slice(0, 24), THEMES.join(lang === "pl" ? " lub " : " or ")));
 
 /**

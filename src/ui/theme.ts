@@ -6,8 +6,8 @@
  * WebGL and cannot follow CSS on their own.
  *
  * A chosen theme is set before the page's first style, by public/theme.js, a classic script
- * in each page's <head> (the address's theme= on embeds, the stored choice on the lesson and
- * the worksheet). Set later, by a module, it is a change of theme on a page already styled,
+ * in the <head> of the embed, the worksheet and the language pages (the address's theme= on
+ * embeds, the stored choice elsewhere); this module only changes it, by the lesson's switch. Set later, by a module, it is a change of theme on a page already styled,
  * and Chromium can leave elements styled in the old theme for a while: a dark embed on a
  * light system drew some loads' figures in the light theme's ink on the dark page for up to
  * a second and a half (docs/PERFORMANCE.md, eighth session). That script cannot import, so
@@ -36,10 +36,8 @@ export function currentTheme(): Theme {
 
 /** Shows `theme`, or the system's with undefined. */
 export function showTheme(theme: Theme | undefined): void {
-  const root = document.documentElement;
-  if (root.dataset.theme === theme) return;
-  if (theme) root.dataset.theme = theme;
-  else delete root.dataset.theme;
+  if (theme) document.documentElement.dataset.theme = theme;
+  else delete document.documentElement.dataset.theme;
 }
 
 /** Calls `listener` whenever the theme shown changes (a choice, or the system's setting). */
