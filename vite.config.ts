@@ -47,7 +47,7 @@ export default defineConfig({
             { name: "mount", test: /src\/scenes\/(mount|registry)\.ts|vite\/preload-helper/, priority: 3 },
             {
               name: "shared",
-              test: /src\/math\/(?!engines)|src\/input\/(domain|rotation|load-reader)\.ts|src\/url\/(links|scene-params)\.ts|src\/embed\/protocol\.ts|src\/ui\/(controls|math-boxes)\.ts|src\/i18n\/errors|src\/scenes\/(titles|axis-angle|rotation-state)\.ts/,
+              test: /src\/math\/(?!engines)|src\/input\/(domain|rotation|load-reader)\.ts|src\/url\/(links|scene-params)\.ts|src\/embed\/protocol\.ts|src\/ui\/(controls|math-boxes)\.ts|src\/i18n\/describe|src\/lazy\.ts|src\/scenes\/(titles|axis-angle|rotation-state)\.ts/,
               priority: 1,
             },
           ],

@@ -4,7 +4,7 @@
  */
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import { RESIZE_SCRIPT } from "../src/embed/protocol";
+import { RESIZE_SCRIPT } from "../src/embed/snippet";
 import { KIND_IDS } from "../src/exercises/kinds";
 import { MAX_SEED } from "../src/exercises/random";
 import { SCENE_IDS } from "../src/scenes/registry";

@@ -55,16 +55,3 @@ export function postHeightChanges(content: HTMLElement): () => void {
     if (timer !== undefined) clearTimeout(timer);
   };
 }
-
-/**
- * The optional script of the copied snippet: it sets each of our iframes to the height its
- * content posts, so that the course page scrolls and the frame never does. Without it (a
- * course page that allows no inline script) the iframe keeps its height attribute.
- */
-export const RESIZE_SCRIPT = `<script>
-addEventListener("message", (event) => {
-  if (event.data?.type !== "${MESSAGE.resize}" || !(event.data.height > 0)) return;
-  for (const frame of document.querySelectorAll("iframe"))
-    if (frame.contentWindow === event.source) frame.style.height = Math.ceil(event.data.height) + "px";
-});
-</script>`;

@@ -1,13 +1,15 @@
 /**
  * QuaternionError → a sentence in the page's language. The module's own messages are
  * English for developers; readers see these, built from the error's code and detail.
+ * The figures load this file on their first error (./describe.ts); the calculators import it.
  */
 
 import { MAX_ANGLE_DEG, MAX_COMPONENT, MIN_AXIS_COMPONENT } from "../input/domain";
 import { QuaternionError } from "../math/errors";
-// From their own modules, not quaternion.ts: this file is on every page, the class is not.
+// From their own modules, not quaternion.ts: the class is on fewer pages than this file.
 import { EULER_ORDERS } from "../math/euler";
 import { ORTHONORMAL_TOLERANCE } from "../math/rotation-matrix";
+import { WordedError } from "./describe";
 import { type Bilingual, type Lang, LOCALES } from "./lang";
 
 /** A number as the page's language writes it: 1 000 000 and 0,002 in Polish (small ones too). */
@@ -61,14 +63,6 @@ function notANumber(detail: string, lang: Lang): string {
   const words = NUMBER_PROBLEM[lang];
   const problem = (Object.hasOwn(words, detail) ? detail : "other") as NumberProblem;
   return words[problem](lang);
-}
-
-/**
- * An error that says itself in each language, as the reader's errors do (src/input/reader.ts).
- * So this file, which every figure loads, need not load the reader to word them.
- */
-export abstract class WordedError extends Error {
-  abstract describe(lang: Lang): string;
 }
 
 export function describeError(error: unknown, lang: Lang): string {

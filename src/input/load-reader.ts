@@ -1,13 +1,12 @@
 /**
- * The reader of typed quaternions (./reader.ts), loaded on first need: it is the largest piece
- * of the input code, and most figures never read a typed quaternion. The URL layer loads it
- * for a quaternion parameter, a quaternion field when the reader first focuses it (or types
- * into it without focus). A failed load is forgotten, so the next need asks again; browsers
- * may answer that from their record of the failed fetch, which is why the message says to
- * reload the page.
+ * The reader of typed quaternions (./reader.ts), loaded on first need (../lazy.ts): it is the
+ * largest piece of the input code, and most figures never read a typed quaternion. The URL
+ * layer loads it for a quaternion parameter, a quaternion field when the reader first focuses
+ * it (or types into it without focus).
  */
-import { WordedError } from "../i18n/errors";
+import { WordedError } from "../i18n/describe";
 import type { Lang } from "../i18n/lang";
+import { lazy } from "../lazy";
 import type { Components } from "./reader";
 
 export type ReadQuaternion = (text: string) => Components;
@@ -25,25 +24,17 @@ export class ReaderLoadError extends WordedError {
   }
 }
 
-let loaded: ReadQuaternion | undefined;
-let loading: Promise<ReadQuaternion> | undefined;
+const reader = lazy(
+  () => import("./reader").then((module): ReadQuaternion => module.readQuaternionText),
+  () => new ReaderLoadError(),
+);
 
 /** The reader if it is already here, so a field reads synchronously after its first use. */
 export function loadedReader(): ReadQuaternion | undefined {
-  return loaded;
+  return reader.value;
 }
 
 /** The reader, loading it once; rejects with ReaderLoadError. */
 export function loadReader(): Promise<ReadQuaternion> {
-  loading ??= import("./reader").then(
-    (module) => {
-      loaded = module.readQuaternionText;
-      return loaded;
-    },
-    () => {
-      loading = undefined;
-      throw new ReaderLoadError();
-    },
-  );
-  return loading;
+  return reader.load();
 }

@@ -21,7 +21,7 @@
  * strict Content-Security-Policy). It never throws for any input; it returns a value or a
  * problem whose `fragment` names the part of the text it could not read.
  */
-import { WordedError } from "../i18n/errors";
+import { WordedError } from "../i18n/describe";
 import { type Bilingual, type Lang, LOCALES } from "../i18n/lang";
 
 export type Components = [s: number, x: number, y: number, z: number];

@@ -42,15 +42,14 @@ const TEXT: Bilingual<{
 };
 
 /**
- * The URL layer and the figures' titles, loaded on the first press: the lesson's first view
+ * The URL layer, the figures' titles and the embed code, loaded on the first press: the lesson's first view
  * carries no code for writing addresses (the clipboard accepts a write for a few seconds after
  * the press, long enough for a chunk that is usually already cached by then).
  */
 function loadLinks() {
-  return Promise.all([import("../url/links"), import("../scenes/titles")]).then(([links, titles]) => ({
-    links,
-    titles,
-  }));
+  return Promise.all([import("../url/links"), import("../scenes/titles"), import("../embed/snippet")]).then(
+    ([links, titles, snippet]) => ({ links, titles, snippet }),
+  );
 }
 
 function shareRow(
@@ -78,9 +77,9 @@ export function addFigureTools(
     button(
       t.embed,
       () =>
-        void loadLinks().then(({ links, titles }) =>
+        void loadLinks().then(({ links, titles, snippet }) =>
           copy(
-            links.iframeSnippet(
+            snippet.iframeSnippet(
               links.embedUrl(links.siteRoot(), scene, currentState(), lang),
               titles.SCENE_TITLES[lang][scene],
             ),
@@ -110,8 +109,8 @@ export function exerciseTools(lang: Lang): (kind: KindId, seed: () => number, ti
       button(
         t.embed,
         () =>
-          void import("../url/links").then((links) =>
-            copy(links.iframeSnippet(links.exerciseEmbedUrl(links.siteRoot(), kind, seed(), lang), title)),
+          void loadLinks().then(({ links, snippet }) =>
+            copy(snippet.iframeSnippet(links.exerciseEmbedUrl(links.siteRoot(), kind, seed(), lang), title)),
           ),
       ),
     ]);

@@ -7,7 +7,7 @@
  * Invalid input shows a message in the page's language next to the field (role=alert, and
  * aria-invalid on the field) and the scene keeps its last valid state.
  */
-import { describeError } from "../i18n/errors";
+import { describeErrorSoon } from "../i18n/describe";
 import type { Bilingual, Lang } from "../i18n/lang";
 import { readDecimal, readEntry, showsAsZeroVector } from "../input/domain";
 import { QuaternionError } from "../math/errors";
@@ -89,8 +89,20 @@ export function validatedInput<T>(
   };
   const refuse = (error: unknown): void => {
     input.setAttribute("aria-invalid", "true");
-    message.textContent = describeError(error, options.lang);
-    message.hidden = false;
+    const show = (text: string): void => {
+      message.textContent = text;
+      message.hidden = false;
+    };
+    const said = describeErrorSoon(error, options.lang);
+    if (typeof said === "string") {
+      show(said);
+      return;
+    }
+    // The first error loads the sentences: shown if the text is still the one refused.
+    const ticket = latest;
+    void said.then((text) => {
+      if (ticket === latest && input.isConnected) show(text);
+    });
   };
   const accept = (value: T): void => {
     clear();

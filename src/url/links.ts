@@ -4,7 +4,6 @@
  * one page per language, `pl/` and `en/`; the embeds and worksheets are at the root and take
  * `lang=`.
  */
-import { RESIZE_SCRIPT } from "../embed/protocol";
 import { type Lang, lessonFolder } from "../i18n/lang";
 import type { SceneId } from "../scenes/registry";
 import { type SceneStates, writeSceneParams } from "./scene-params";
@@ -56,15 +55,4 @@ export function exerciseEmbedUrl(base: string, kind: string, seed: number, lang:
   const url = new URL("embed.html", base);
   url.search = new URLSearchParams({ exercise: kind, seed: String(seed), lang }).toString();
   return url.toString();
-}
-
-/**
- * A ready <iframe> for a course page, and the script that sizes it. Attribute values are
- * escaped: the title comes from our tables, the URL from the state.
- */
-export function iframeSnippet(src: string, title: string): string {
-  const attr = (text: string): string =>
-    text.replace(/&/g, "&amp;").replace(/"/g, "&quot;").replace(/</g, "&lt;");
-  return `<iframe src="${attr(src)}" title="${attr(title)}" width="100%" height="600" style="border:0;max-width:100%;display:block" loading="lazy" allow="clipboard-write"></iframe>
-${RESIZE_SCRIPT}`;
 }

@@ -15,7 +15,7 @@
  * an S[K] within the input domain (src/input/domain.ts) and writes an S[K] back. So a patch
  * read from a URL is a `Partial<S>`, and a key the state does not have is a compile error.
  */
-import { describeError } from "../i18n/errors";
+import { describeErrorSoon } from "../i18n/describe";
 import type { Bilingual, Lang } from "../i18n/lang";
 import type { AxisAngle } from "../input/domain";
 import { ANGLE_DIGITS, MAX_ANGLE_DEG, MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
@@ -108,14 +108,13 @@ function vector(text: string, lang: Lang): Vec3 {
 }
 
 /** As the figures' axis fields, in their words: not zero, nor so short that it prints as (0, 0, 0). */
-function refuseZeroAxis(v: readonly number[], lang: Lang): void {
-  if (showsAsZeroVector(v))
-    throw new ParamError(describeError(new QuaternionError("zero-axis", "axis", "zero axis"), lang));
+function refuseZeroAxis(v: readonly number[]): void {
+  if (showsAsZeroVector(v)) throw new QuaternionError("zero-axis", "axis", "zero axis");
 }
 
 const axis: Reader<Vec3> = (text, lang) => {
   const v = vector(text, lang);
-  refuseZeroAxis(v, lang);
+  refuseZeroAxis(v);
   return v;
 };
 
@@ -165,7 +164,7 @@ function rotation(maxDeg: number): Reader<AxisAngle> {
   return (text, lang) => {
     const values = readNumberList(text, 4, lang);
     const [x, y, z, angle] = values;
-    refuseZeroAxis([x, y, z], lang);
+    refuseZeroAxis([x, y, z]);
     if (Math.abs(angle) > maxDeg) {
       message(
         lang,
@@ -190,7 +189,7 @@ async function quaternionComponents(text: string, lang: Lang): Promise<Component
     try {
       return read(text.replace(/(?<=[\dijk.])\s+(?=[\d.ijk])/gi, "+"));
     } catch {
-      throw new ParamError(describeError(error, lang));
+      throw error;
     }
   }
 }
@@ -235,7 +234,7 @@ function numberIn(min: number, max: number, digits?: number): Reader<number> {
 const rotationQuaternion = async (text: string, lang: Lang): Promise<Components> => {
   const [s, x, y, z] = await quaternionComponents(text, lang);
   if (s === 0 && x === 0 && y === 0 && z === 0) {
-    throw new ParamError(describeError(new QuaternionError("zero-quaternion", "rotation", "zero"), lang));
+    throw new QuaternionError("zero-quaternion", "rotation", "zero");
   }
   return [s, x, y, z];
 };
@@ -380,10 +379,9 @@ export async function readSceneParams<Id extends SceneId>(
     try {
       patch[param.key] = await param.read(text, lang);
     } catch (error) {
-      const reason = (error instanceof ParamError ? error.message : describeError(error, lang)).replace(
-        /\.$/,
-        "",
-      );
+      const reason = (
+        error instanceof ParamError ? error.message : await describeErrorSoon(error, lang)
+      ).replace(/\.$/, "");
       const shown = text.length > 40 ? `${text.slice(0, 40)}…` : text;
       errors.push(IGNORED[lang](`${param.name}=${shown}`, reason));
     }

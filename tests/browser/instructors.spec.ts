@@ -6,9 +6,9 @@
  */
 import AxeBuilder from "@axe-core/playwright";
 import type { Page } from "@playwright/test";
+import { iframeSnippet } from "../../src/embed/snippet";
 import { KIND_IDS } from "../../src/exercises/kinds";
 import { worksheetProblems } from "../../src/exercises/worksheet";
-import { iframeSnippet } from "../../src/url/links";
 import { expectedAnswers, type ProblemData, typedAnswer } from "../exercises/expected";
 import { expect, test } from "./fixtures";
 

@@ -246,7 +246,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     expect(numbers).toContain("Exactly the same vector both ways.");
   });
 
-  it("a new p updates everything; text in p is refused beside the field and the state stays", () => {
+  it("a new p updates everything; text in p is refused beside the field and the state stays", async () => {
     const { container, instance, onStateChange } = mount("pl");
     const inputs = [...container.querySelectorAll<HTMLInputElement>(".cmp-vector input")];
     type(inputs[1], "2");
@@ -255,8 +255,11 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     expect(instance.describe()).toContain("p = (1, 2, 0)");
     type(inputs[2], "abc");
     expect(inputs[2].getAttribute("aria-invalid")).toBe("true");
-    expect(container.querySelector(".cmp-vector [role='alert']")?.textContent).toBe(
-      "W każdym polu ma być liczba, np. 2; -0,5 albo 1e3.",
+    // The first error of the page loads the sentences (src/i18n/describe.ts).
+    await vi.waitFor(() =>
+      expect(container.querySelector(".cmp-vector [role='alert']")?.textContent).toBe(
+        "W każdym polu ma być liczba, np. 2; -0,5 albo 1e3.",
+      ),
     );
     expect(instance.getState().p).toEqual([1, 2, 0]);
     // A decimal comma, as a Polish keyboard types it, is a decimal and not a digit lost.

@@ -172,7 +172,7 @@ describe("the scene", () => {
     expect(errors).toEqual([]);
   });
 
-  it("follows the slider and the fields, and refuses bad input beside the field", () => {
+  it("follows the slider and the fields, and refuses bad input beside the field", async () => {
     const { scene, readout, changes } = mount("pl");
     const range = container.querySelector<HTMLInputElement>('input[type="range"]') as HTMLInputElement;
     type(range, "0");
@@ -187,8 +187,9 @@ describe("the scene", () => {
     const axisInputs = container.querySelectorAll<HTMLInputElement>("fieldset")[0].querySelectorAll("input");
     type(axisInputs[0], "");
     const alert = container.querySelectorAll("fieldset")[0].querySelector<HTMLElement>('[role="alert"]');
+    // The first error of the page loads the sentences (src/i18n/describe.ts).
+    await vi.waitFor(() => expect(alert?.textContent).toBe("Wpisz liczbę w każde pole."));
     expect(alert?.hidden).toBe(false);
-    expect(alert?.textContent).toBe("Wpisz liczbę w każde pole.");
     type(axisInputs[0], "2e6");
     expect(alert?.textContent).toBe(
       "Każda liczba może mieć co najwyżej 1\u00a0000\u00a0000 co do wartości bezwzględnej.",

@@ -208,7 +208,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     );
   });
 
-  it("a zero axis or text is refused beside the field, in the page's language, and the state stays", () => {
+  it("a zero axis or text is refused beside the field, in the page's language, and the state stays", async () => {
     for (const [lang, message] of [
       ["en", "cannot be the zero vector"],
       ["pl", "nie może być wektorem zerowym"],
@@ -221,7 +221,8 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
       type(z, "0");
       expect(y.getAttribute("aria-invalid")).toBe("true");
       const alert = y.closest(".vector-field")?.querySelector('[role="alert"]');
-      expect(alert?.textContent).toContain(message);
+      // The first error of the page loads the sentences (src/i18n/describe.ts).
+      await vi.waitFor(() => expect(alert?.textContent).toContain(message));
       expect(instance.getState()).toEqual(before);
       type(y, "<script>alert(1)</script>");
       expect(instance.getState()).toEqual(before);

@@ -310,17 +310,20 @@ describe("the scene without WebGL", () => {
     expect(changes.at(-1)).toEqual({ axis: [0, 0, 1], angleDeg: 180, p: [1, 0, 1], inverse: true });
   });
 
-  it("bad input shows a message beside the field, keeps the last valid state and inserts nothing as HTML", () => {
+  it("bad input shows a message beside the field, keeps the last valid state and inserts nothing as HTML", async () => {
     const { scene, readout, changes } = mount("pl");
     const before = scene.getState();
     const text = readout?.textContent;
     const axisInputs = fieldset("Oś obrotu v̂").querySelectorAll("input");
     for (const input of axisInputs) type(input, "0");
     const alert = fieldset("Oś obrotu v̂").querySelector<HTMLElement>('[role="alert"]');
-    expect(alert?.hidden).toBe(false);
-    expect(alert?.textContent).toBe(
-      "Oś obrotu nie może być wektorem zerowym: podaj choć jedną składową równą co najmniej 0,001 co do wartości bezwzględnej.",
+    // The first error of the page loads the sentences (src/i18n/describe.ts).
+    await vi.waitFor(() =>
+      expect(alert?.textContent).toBe(
+        "Oś obrotu nie może być wektorem zerowym: podaj choć jedną składową równą co najmniej 0,001 co do wartości bezwzględnej.",
+      ),
     );
+    expect(alert?.hidden).toBe(false);
     expect(axisInputs[2].getAttribute("aria-invalid")).toBe("true");
     // Nor one so short that the readout would print it as (0, 0, 0).
     type(axisInputs[0], "1e-300");

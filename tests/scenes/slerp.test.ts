@@ -259,7 +259,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     expect(instance.getState()).toEqual({ ...before, t: 0, qb: { axis: [0, 1, 0], angleDeg: -90 } });
   });
 
-  it("a zero axis typed into a field is refused there, in Polish", () => {
+  it("a zero axis typed into a field is refused there, in Polish", async () => {
     const { container, instance } = mount("pl");
     const before = instance.getState();
     const inputs = [
@@ -269,8 +269,11 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
       input.value = "0";
       input.dispatchEvent(new Event("input"));
     }
-    expect(container.querySelector('[role="alert"]')?.textContent).toContain(
-      "Oś obrotu nie może być wektorem zerowym",
+    // The first error of the page loads the sentences (src/i18n/describe.ts).
+    await vi.waitFor(() =>
+      expect(container.querySelector('[role="alert"]')?.textContent).toContain(
+        "Oś obrotu nie może być wektorem zerowym",
+      ),
     );
     expect(instance.getState()).toEqual(before);
   });

@@ -32,7 +32,7 @@ describe("a vector field", () => {
 });
 
 describe("Euler angles", () => {
-  it("an angle beyond ±360° is refused with the angles' own limit, in the page's language", () => {
+  it("an angle beyond ±360° is refused with the angles' own limit, in the page's language", async () => {
     for (const [lang, expected] of [
       ["pl", "Kąt może mieć co najwyżej 360° co do wartości bezwzględnej."],
       ["en", "An angle can be at most 360° in absolute value."],
@@ -48,7 +48,8 @@ describe("Euler angles", () => {
       document.body.replaceChildren(field.element);
       const first = field.element.querySelector("input") as HTMLInputElement;
       type(first, "400");
-      expect(field.element.querySelector(".field-error")?.textContent).toBe(expected);
+      // The first error of the page loads the sentences (src/i18n/describe.ts).
+      await vi.waitFor(() => expect(field.element.querySelector(".field-error")?.textContent).toBe(expected));
       expect(onValid).not.toHaveBeenCalled();
       type(first, "-12,5");
       expect(onValid).toHaveBeenLastCalledWith({ anglesDeg: [-12.5, 0, 0], order: "ZYX" });
