@@ -18,7 +18,7 @@ import { mountScenes } from "../scenes/mount";
 import { isSceneId, SCENE_IDS } from "../scenes/registry";
 import { SCENE_TITLES } from "../scenes/titles";
 import { isTheme, THEMES } from "../ui/theme";
-import { lessonPageUrl, lessonUrl } from "../url/links";
+import { lessonPageUrl, lessonUrl, unknownLangMessage } from "../url/links";
 import { readSceneParams } from "../url/scene-params";
 import { MESSAGE, postHeightChanges, postToParent } from "./protocol";
 
@@ -70,6 +70,9 @@ function showMessage(text: string): void {
   line.textContent = text;
   messages.append(line);
 }
+
+const langProblem = unknownLangMessage(location.search, lang);
+if (langProblem) showMessage(langProblem);
 
 const themeText = params.get("theme");
 // A valid theme= is shown by public/theme.js, before the first style; a bad one is said.

@@ -327,7 +327,8 @@ export const convertScene: SceneDefinition<ConvertState> = {
     });
     const copySection = el(
       "section",
-      { class: "fig-numbers cv-copy-section" },
+      // What a reader came for, not formulas: a short embed does not fold it away.
+      { class: "fig-numbers cv-copy-section", "data-fold": "never" },
       el("h3", { class: "fig-heading" }, text.copyHeading),
       el("p", { class: "fig-note" }, text.copyIntro),
       el("ul", { class: "cv-engines" }, ...copyRows),
@@ -336,7 +337,7 @@ export const convertScene: SceneDefinition<ConvertState> = {
 
     const conventions = el(
       "section",
-      { class: "fig-numbers cv-conventions" },
+      { class: "fig-numbers cv-conventions", "data-fold": "never" },
       el("h3", { class: "fig-heading" }, text.conventionsHeading),
       el(
         "div",

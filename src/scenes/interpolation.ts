@@ -69,6 +69,11 @@ export interface InterpolationNumbers {
   anglesSpeedRatio: number;
   /** A and B are the same orientation. */
   same: boolean;
+  /**
+   * Only one of the three angles changes: the airplane then turns about one fixed axis at a
+   * constant speed, as slerp does, though maybe the long way round (170° to −170°: 340°).
+   */
+  oneAngle: boolean;
 }
 
 /** Degrees turned between consecutive orientations of `at`, over `steps` equal steps of t. */
@@ -92,6 +97,7 @@ export function interpolationNumbers(state: InterpolationState): InterpolationNu
     slerpTurnDeg: (orientation(state.from).angleTo(orientation(state.to)) * 180) / Math.PI,
     anglesSpeedRatio: slowest > 1e-9 ? Math.max(...eighths) / slowest : Number.POSITIVE_INFINITY,
     same: orientation(state.from).angleTo(orientation(state.to)) < 1e-9,
+    oneAngle: state.from.filter((a, n) => a !== state.to[n]).length === 1,
   };
 }
 
@@ -301,16 +307,18 @@ export const interpolationScene: SceneDefinition<InterpolationState> = {
         ? text.same
         : n.anglesTurnDeg - n.slerpTurnDeg < 0.05
           ? text.coincide(roundedNumber(n.slerpTurnDeg, 1))
-          : text.comparison(
-              roundedNumber(n.anglesTurnDeg, 1),
-              roundedNumber(n.slerpTurnDeg, 1),
-              // Two of the angles alone turn about perpendicular axes at a steady rate.
-              n.anglesSpeedRatio < 1.005
-                ? undefined
-                : Number.isFinite(n.anglesSpeedRatio)
-                  ? roundedNumber(n.anglesSpeedRatio, 2)
-                  : "∞",
-            );
+          : n.oneAngle
+            ? text.longWay(roundedNumber(n.anglesTurnDeg, 1), roundedNumber(n.slerpTurnDeg, 1))
+            : text.comparison(
+                roundedNumber(n.anglesTurnDeg, 1),
+                roundedNumber(n.slerpTurnDeg, 1),
+                // Two of the angles alone turn about perpendicular axes at a steady rate.
+                n.anglesSpeedRatio < 1.005
+                  ? undefined
+                  : Number.isFinite(n.anglesSpeedRatio)
+                    ? roundedNumber(n.anglesSpeedRatio, 2)
+                    : "∞",
+              );
       showNumbersAt();
     }
 

@@ -4,7 +4,7 @@
  * one page per language, `pl/` and `en/`; the embeds and worksheets are at the root and take
  * `lang=`.
  */
-import { type Lang, lessonFolder } from "../i18n/lang";
+import { isLang, LANGS, type Lang, lessonFolder } from "../i18n/lang";
 import type { SceneId } from "../scenes/registry";
 import { type SceneStates, writeSceneParams } from "./scene-params";
 
@@ -55,4 +55,19 @@ export function exerciseEmbedUrl(base: string, kind: string, seed: number, lang:
   const url = new URL("embed.html", base);
   url.search = new URLSearchParams({ exercise: kind, seed: String(seed), lang }).toString();
   return url.toString();
+}
+
+/**
+ * What to say of an address's `lang=` that names no language of the site (`lang=de`): the
+ * page then speaks as the browser's languages choose (detectLang), and says so in the
+ * language it chose. Undefined when there is nothing to say.
+ */
+export function unknownLangMessage(search: string, lang: Lang): string | undefined {
+  const requested = new URLSearchParams(search).get("lang");
+  if (requested === null || isLang(requested)) return undefined;
+  const shown = requested.slice(0, 24);
+  const langs = LANGS.join(lang === "pl" ? " lub " : " or ");
+  return lang === "pl"
+    ? `Parametr „lang” może mieć wartość ${langs}; „${shown}” do nich nie należy, więc strona jest po polsku.`
+    : `The “lang” parameter can be ${langs}; “${shown}” is neither, so the page is in English.`;
 }

@@ -160,8 +160,20 @@ function degrees(maxDeg: number): Reader<number> {
     );
 }
 
+/**
+ * A rotation as its axis and angle, `x,y,z,angle`. Four numbers in square brackets are a
+ * quaternion [s, x, y, z] as the lecture writes one, and would be read silently as a
+ * different rotation: refused, saying which form is meant.
+ */
 function rotation(maxDeg: number): Reader<AxisAngle> {
   return (text, lang) => {
+    if (text.trim().startsWith("[")) {
+      message(
+        lang,
+        "oczekiwano osi i kąta obrotu w stopniach, x,y,z,kąt (np. 0,0,1,90), a nie kwaternionu",
+        "expected the rotation's axis and angle in degrees, x,y,z,angle (e.g. 0,0,1,90), not a quaternion",
+      );
+    }
     const values = readNumberList(text, 4, lang);
     const [x, y, z, angle] = values;
     refuseZeroAxis([x, y, z]);
@@ -177,17 +189,26 @@ function rotation(maxDeg: number): Reader<AxisAngle> {
 }
 
 /**
- * A quaternion typed in the lecture's notation. Typed by hand into an address,
- * `a=[2,-2i+3j-4k]` arrives as `[2,-2i 3j-4k]`, because a bare "+" in a query means a space:
- * so when the text does not read as it is, a space in front of a term is read as the "+" it was.
+ * A space between two terms, as a "+" typed by hand into an address arrives: a bare "+" in a
+ * query means a space, so `a=[2,-2i+3j-4k]` arrives as `[2,-2i 3j-4k]`, and `q=√2/2+√2/2k` as
+ * `√2/2 √2/2k`, which the reader would take for the product ½k. The site's own links write
+ * no such space (formatComponents puts spaces only beside signs and commas).
+ */
+const TYPED_PLUS = /(?<=[\dijk.)²])\s+(?=[\d.ijk√(]|sqrt)/gi;
+
+/**
+ * A quaternion typed in the lecture's notation. A space between terms is read first as the
+ * "+" it was typed as (TYPED_PLUS); if the text does not read so, as it is.
  */
 async function quaternionComponents(text: string, lang: Lang): Promise<Components> {
   const read = await readerFor(lang);
+  const plus = text.replace(TYPED_PLUS, "+");
   try {
-    return read(text);
+    return read(plus);
   } catch (error) {
+    if (plus === text) throw error;
     try {
-      return read(text.replace(/(?<=[\dijk.])\s+(?=[\d.ijk])/gi, "+"));
+      return read(text);
     } catch {
       throw error;
     }

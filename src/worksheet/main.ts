@@ -17,6 +17,7 @@ import { type Bilingual, detectLang, lessonFolder } from "../i18n/lang";
 import { el } from "../ui/dom";
 import { texToHtml } from "../ui/tex";
 import { readWorksheet, type WorksheetParams, worksheetQuery } from "../url/exercise-params";
+import { unknownLangMessage } from "../url/links";
 
 interface Words {
   title: string;
@@ -78,7 +79,10 @@ const words = WORDS[lang];
 const root = document.getElementById("worksheet") as HTMLElement;
 
 const { value: sheet, errors } = readWorksheet(params, KIND_IDS, lang);
-const messages = errors.map((error) => el("p", { class: "scene-error", role: "alert" }, error));
+const langProblem = unknownLangMessage(location.search, lang);
+const messages = [...(langProblem ? [langProblem] : []), ...errors].map((error) =>
+  el("p", { class: "scene-error", role: "alert" }, error),
+);
 const lessonLink = el("a", { href: `${lessonFolder(lang)}#worksheet-builder` }, words.builder);
 if (sheet) {
   render(sheet);

@@ -66,6 +66,24 @@ test("bad parameters: a message in the page's language, defaults kept, nothing i
   expect(problems.list).toEqual([]);
 });
 
+test("a lang= the site does not speak is said, in the language the page chose, on embeds and worksheets", async ({
+  page,
+  problems,
+}) => {
+  for (const path of [
+    "embed.html?scene=rotation&",
+    "embed.html?exercise=product&seed=5&",
+    "worksheet.html?kinds=product&",
+  ]) {
+    await page.goto(`./${path}lang=${encodeURIComponent("<b>de</b>")}`);
+    const message = page.locator(".scene-error").filter({ hasText: "“lang”" });
+    await expect(message, path).toContainText("“<b>de</b>” is neither, so the page is in English.");
+    await expect(page.locator(".scene-error b")).toHaveCount(0);
+    expect(await page.evaluate(() => document.documentElement.lang)).toBe("en");
+  }
+  expect(problems.list).toEqual([]);
+});
+
 test("the embed posts its state to the course page on every change", async ({ page, baseURL, problems }) => {
   await page.setContent(
     `<iframe id="f" title="figure" style="width:800px;height:700px" src="${baseURL}/embed.html?scene=rotation&lang=en"></iframe>`,

@@ -23,6 +23,22 @@ test("a tall frame shows the formulas and no Show formulas button", async ({ pag
   expect(problems.list).toEqual([]);
 });
 
+test("in a short frame convert folds its formulas, but not its lines for engines nor its table", async ({
+  page,
+  problems,
+}) => {
+  await page.setViewportSize({ width: 700, height: 520 });
+  await page.goto("./embed.html?scene=convert&lang=pl");
+  const figure = page.locator('[data-scene="convert"]');
+  await expect(figure).toHaveAttribute("data-mounted", "true");
+  await expect(page.getByRole("button", { name: "Pokaż wzory" })).toBeVisible();
+  await expect(figure.locator(".fig-numbers").first()).toBeHidden();
+  await expect(figure.getByRole("heading", { name: /silnik/ })).toBeVisible();
+  await expect(figure.getByRole("button", { name: /three\.js/ })).toBeVisible();
+  await expect(figure.locator(".cv-conventions table")).toBeVisible();
+  expect(problems.list).toEqual([]);
+});
+
 for (const frame of FRAMES) {
   test.describe(`a ${frame.width}×${frame.height} frame`, () => {
     for (const id of SCENE_IDS) {

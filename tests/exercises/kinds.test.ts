@@ -7,7 +7,7 @@
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { checkAnswers, type PartAnswer } from "../../src/exercises/check";
+import { checkAnswers, checkPart, type PartAnswer } from "../../src/exercises/check";
 import {
   generateProblem,
   isKindId,
@@ -296,6 +296,36 @@ describe("the numbers match the lecture's formulas", () => {
         expect(axis.some((c) => c !== 0)).toBe(true);
         expect([60, 90, 120, 180, 240, 270]).toContain(angle);
       }
+    }
+  });
+
+  it("keeps Euler angles' middle angle within ±90°, as the euler figure and its address do", () => {
+    const middles = new Set<number>();
+    for (const seed of SEEDS.slice(0, 300)) {
+      const { angles } = generateProblem("euler-quaternion", seed).data as { angles: number[] };
+      expect(Math.abs(angles[1]), `seed ${seed}`).toBeLessThanOrEqual(90);
+      middles.add(angles[1]);
+    }
+    expect([...middles].sort()).toEqual([-90, 0, 90]);
+  });
+
+  it("names the power's angle tθ in its worked solution, so that θ stays the angle of q", () => {
+    for (const seed of SEEDS.slice(0, 40)) {
+      const problem = generateProblem("q-power", seed);
+      const { angle, tNumerator, tDenominator } = problem.data as Record<string, number>;
+      const steps = allTex(problem.solution("en"));
+      const halves = steps.filter((line) => line.includes("\\tfrac12") && line.includes("^\\circ:"));
+      expect(halves, `seed ${seed}`).toHaveLength(2);
+      expect(halves[0]).toContain(`\\tfrac12 \\theta = ${angle / 2}^\\circ`);
+      expect(halves[1]).toContain(`\\tfrac12 t\\theta = ${(angle * tNumerator) / tDenominator / 2}^\\circ`);
+      // −q^t, the same rotation, is right, with the remark on the double cover.
+      const [part] = problem.parts;
+      expect(
+        checkPart(
+          part,
+          part.expected.map((e) => -e),
+        ),
+      ).toMatchObject({ correct: true, negated: true });
     }
   });
 

@@ -122,6 +122,13 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     second.value = "0";
     second.dispatchEvent(new Event("input"));
     expect(container.querySelector(".fig-numbers")?.textContent).toContain("the two ways are the same");
+    // One angle alone, the long way round: one fixed axis still, not an axis that changes.
+    instance.setState({ from: [170, 0, 0], to: [-170, 0, 0] });
+    const note = container.querySelector(".fig-numbers")?.textContent;
+    expect(note).toContain("one fixed axis");
+    expect(note).toContain("340°");
+    expect(note).toContain("20°");
+    expect(note).not.toContain("keeps changing");
     const t = container.querySelector<HTMLInputElement>('input[type="range"]') as HTMLInputElement;
     t.value = "0.25";
     t.dispatchEvent(new Event("input"));

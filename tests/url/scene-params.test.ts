@@ -36,6 +36,34 @@ describe("reading the documented examples", () => {
     expect(patch.b).toBe("[3, i - 2j + k]");
   });
 
+  test("a + typed by hand before a root or a term is a plus, not a product", async () => {
+    // As a browser's address bar sends them: "+" unencoded, "√" percent-encoded.
+    for (const [typed, expected] of [
+      ["√2/2+√2/2k", [Math.SQRT1_2, 0, 0, Math.SQRT1_2]],
+      ["sqrt(2)/2+sqrt(2)/2k", [Math.SQRT1_2, 0, 0, Math.SQRT1_2]],
+      ["[√2/2,0i+0j+√2/2k]", [Math.SQRT1_2, 0, 0, Math.SQRT1_2]],
+      ["1+√2k", [1, 0, 0, Math.SQRT2]],
+      ["[2,-2i+3j-4k]", [2, -2, 3, -4]],
+    ] as const) {
+      const query = `q=${typed.replace(/[√[\]]/g, encodeURIComponent)}`;
+      const { patch, errors } = await read("convert", query);
+      expect(errors, typed).toEqual([]);
+      expect(patch.q, typed).toEqual(expected.map((n) => expect.closeTo(n, 12)));
+    }
+    // The site's own links, spaces and all, read as they were written.
+    const written = new URLSearchParams(writeSceneParams("product", { a: "[2, -2i + 3j - 4k]" }));
+    expect((await readSceneParams("product", written, "en")).patch.a).toBe("[2, -2i + 3j - 4k]");
+  });
+
+  test("a quaternion where an axis and angle are asked for is refused, in the page's language", async () => {
+    for (const lang of LANGS) {
+      const { patch, errors } = await read("slerp", "q1=[0.966,0,0,0.259]&q2=0,0,1,90", lang);
+      expect(patch).toEqual({ qb: { axis: [0, 0, 1], angleDeg: 90 } });
+      expect(errors).toHaveLength(1);
+      expect(errors[0]).toContain(lang === "pl" ? "osi i kąta" : "axis and angle");
+    }
+  });
+
   test("noncommutative and composition: q1=AXIS,ANGLE", async () => {
     const { patch, errors } = await read("composition", "q1=1,0,0,90&q2=0,1,0,-45&p=(1, 2, 3)");
     expect(errors).toEqual([]);

@@ -73,9 +73,10 @@ export const eulerQuaternion: KindDefinition<"euler-quaternion"> = {
   generate(random) {
     const orderIndex = random.int(0, EULER_ORDERS.length - 1);
     const order = EULER_ORDERS[orderIndex];
+    // The middle angle within ±90°, as the figure, its URL and every engine's convention keep it.
     let angles: number[];
     do {
-      angles = [0, 1, 2].map(() => random.pick([0, 90, 90, -90, 180]));
+      angles = [0, 1, 2].map((n) => random.pick(n === 1 ? [0, 90, -90] : [0, 90, 90, -90, 180]));
     } while (angles.filter((a) => a !== 0).length < 2);
     const turns = [...order].map((axis, n) => turnOf(axis, angles[n]));
     const q = Quaternion.fromEuler([degToRad(angles[0]), degToRad(angles[1]), degToRad(angles[2])], order);
@@ -400,9 +401,9 @@ const POWER_TEXT = {
       ...words,
       ". Write ",
       { tex: `q^{${t}}` },
-      ", the unit quaternion of ",
-      { tex: t },
-      " of that rotation.",
+      ", the unit quaternion of the rotation about the same axis by ",
+      { tex: `${t}\\theta` },
+      ".",
     ],
     how: (t: string): Inline[] => [
       "A power of a unit quaternion turns about the same axis by the angle times ",
@@ -418,9 +419,9 @@ const POWER_TEXT = {
       ...words,
       ". Zapisz ",
       { tex: `q^{${t}}` },
-      ", kwaternion jednostkowy ",
-      { tex: t },
-      " tego obrotu.",
+      ", kwaternion jednostkowy obrotu wokół tej samej osi o kąt ",
+      { tex: `${t}\\theta` },
+      ".",
     ],
     how: (t: string): Inline[] => [
       "Potęga kwaternionu jednostkowego obraca wokół tej samej osi o kąt razy ",
@@ -464,6 +465,8 @@ export const quaternionPower: KindDefinition<"q-power"> = {
           id: "power",
           shape: "quaternion",
           expected: power.toArray(),
+          // −q^t turns every vector as q^t does; the remark on the double cover says so.
+          rotation: true,
           labelTex: `q^{${tex_t}} =`,
           name: { en: "the power of q", pl: "potęga q" },
         },
@@ -483,7 +486,7 @@ export const quaternionPower: KindDefinition<"q-power"> = {
       solution: (lang) => [
         { p: POWER_TEXT[lang].how(tex_t) },
         ...rotationQuaternionBlocks(rotation),
-        ...rotationQuaternionBlocks({ axis, angleDeg: (angleDeg * t[0]) / t[1] }, `q^{${tex_t}}`),
+        ...rotationQuaternionBlocks({ axis, angleDeg: (angleDeg * t[0]) / t[1] }, `q^{${tex_t}}`, "t\\theta"),
       ],
     };
   },

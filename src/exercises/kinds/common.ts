@@ -129,9 +129,14 @@ export function texAxis(axis: Vec3): string {
 
 /**
  * The steps from axis and angle to q = [cos ½θ, sin ½θ v̂], numbers filled in: the unit
- * axis (when the given one is not unit), the half angle's cosine and sine, and q.
+ * axis (when the given one is not unit), the half angle's cosine and sine, and q. `name` is
+ * the quaternion's TeX, `angle` the angle's (q^t's is tθ, so that θ keeps meaning q's angle).
  */
-export function rotationQuaternionBlocks(rotation: AxisAngle, name = "q"): Block[] {
+export function rotationQuaternionBlocks(
+  rotation: AxisAngle,
+  name = "q",
+  angle = String.raw`\theta`,
+): Block[] {
   const q = quaternionOf(rotation);
   const length = Math.hypot(...rotation.axis);
   const unit = scale3(rotation.axis, 1 / length);
@@ -147,10 +152,10 @@ export function rotationQuaternionBlocks(rotation: AxisAngle, name = "q"): Block
     blocks.push({ math: String.raw`\hat{\mathbf{v}} = ${texAxis(rotation.axis)}` });
   }
   blocks.push({
-    math: String.raw`\begin{gathered} \tfrac12\theta = ${half}^\circ: \\ \cos ${half}^\circ = ${tex(cos)},\quad \sin ${half}^\circ = ${tex(sin)} \end{gathered}`,
+    math: String.raw`\begin{gathered} \tfrac12 ${angle} = ${half}^\circ: \\ \cos ${half}^\circ = ${tex(cos)},\quad \sin ${half}^\circ = ${tex(sin)} \end{gathered}`,
   });
   blocks.push({
-    math: String.raw`\begin{aligned} ${name} &= \left[\cos\tfrac12\theta,\ \sin\tfrac12\theta\,\hat{\mathbf{v}}\right] \\ &= ${texQuat(q)} \end{aligned}`,
+    math: String.raw`\begin{aligned} ${name} &= \left[\cos\tfrac12 ${angle},\ \sin\tfrac12 ${angle}\,\hat{\mathbf{v}}\right] \\ &= ${texQuat(q)} \end{aligned}`,
   });
   return blocks;
 }

@@ -98,7 +98,7 @@ export const TEXT: Bilingual<Text> = {
     copyFailed: "The browser did not allow copying: the line is selected, press Ctrl+C (⌘C on a Mac).",
     engineNotes: {
       three:
-        "three.js has y up by default (Object3D.DEFAULT_UP); this site's figures are three.js with z up, so the numbers carry over as they are.",
+        "The numbers as they are, for a three.js scene with z up as this site's figures have it (camera.up.set(0, 0, 1)). three.js's default world has y up (Object3D.DEFAULT_UP): there, take the glTF line's four numbers, which make that change of axes.",
       "gl-matrix": "The same numbers, in gl-matrix's order [x, y, z, w].",
       gltf: "glTF is right-handed with +y up: this site's (x, y, z) is glTF's (x, z, −y).",
       glm: "GLM's constructor takes w first.",
@@ -188,7 +188,7 @@ export const TEXT: Bilingual<Text> = {
     copyFailed: "Przeglądarka nie pozwoliła skopiować: wiersz jest zaznaczony, naciśnij Ctrl+C (⌘C na Macu).",
     engineNotes: {
       three:
-        "three.js ma domyślnie oś y w górę (Object3D.DEFAULT_UP); ilustracje tej strony to three.js z osią z w górę, więc liczby przechodzą bez zmian.",
+        "Liczby bez zmian, dla sceny three.js z osią z w górę, jak w ilustracjach tej strony (camera.up.set(0, 0, 1)). Domyślny świat three.js ma oś y w górę (Object3D.DEFAULT_UP): tam weź cztery liczby z wiersza glTF, które wykonują tę zamianę osi.",
       "gl-matrix": "Te same liczby, w kolejności gl-matrix [x, y, z, w].",
       gltf: "glTF jest prawoskrętny, z osią +y w górę: (x, y, z) tej strony to (x, z, −y) w glTF.",
       glm: "Konstruktor GLM przyjmuje najpierw w.",

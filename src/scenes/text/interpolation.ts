@@ -16,6 +16,7 @@ export interface Text {
   comparison(anglesTurn: string, slerpTurn: string, anglesSpeed: string | undefined): string;
   same: string;
   /** When the angles' way is slerp's (one angle changes, or two about a fixed axis). */
+  longWay(anglesTurn: string, slerpTurn: string): string;
   coincide(turn: string): string;
   sentence(from: string, to: string, t: string, anglesLength: string, slerpLength: string): string;
 }
@@ -36,6 +37,8 @@ export const TEXT: Bilingual<Text> = {
     comparison: (anglesTurn, slerpTurn, anglesSpeed) =>
       `Interpolating the angles, the airplane turns through ${anglesTurn}° in all, about an axis that keeps changing${anglesSpeed ? `, and its fastest eighth turns ${anglesSpeed} times as far as its slowest` : ""}. Slerp turns through ${slerpTurn}°, the least any path from A to B can, about one axis at a constant speed: its path is a great-circle arc on the sphere of unit quaternions.`,
     same: "The two orientations are the same: there is nothing to interpolate.",
+    longWay: (anglesTurn, slerpTurn) =>
+      `Only one angle changes, so the airplane turns about one fixed axis at a constant speed, but the long way round: ${anglesTurn}° in all. Slerp turns it the other way about the same axis, through ${slerpTurn}°, the least any path from A to B can.`,
     coincide: (turn) =>
       `Here the two ways are the same: the angles turn the airplane about one fixed axis, by ${turn}°, at a constant speed, exactly as slerp does. Change a second angle to see them part.`,
     sentence: (from, to, t, anglesTurn, slerpTurn) =>
@@ -56,6 +59,8 @@ export const TEXT: Bilingual<Text> = {
     comparison: (anglesTurn, slerpTurn, anglesSpeed) =>
       `Przy interpolacji kątów samolot obraca się łącznie o ${anglesTurn}°, wokół osi, która ciągle się zmienia${anglesSpeed ? `, a w najszybszej ósmej części drogi obraca się ${anglesSpeed} razy dalej niż w najwolniejszej` : ""}. Slerp obraca go o ${slerpTurn}°, najmniej, jak się da na drodze od A do B, wokół jednej osi ze stałą prędkością: jego droga to łuk koła wielkiego na sferze kwaternionów jednostkowych.`,
     same: "Obie orientacje są takie same: nie ma czego interpolować.",
+    longWay: (anglesTurn, slerpTurn) =>
+      `Zmienia się tylko jeden kąt, więc samolot obraca się wokół jednej nieruchomej osi ze stałą prędkością, ale dłuższą drogą: łącznie o ${anglesTurn}°. Slerp obraca go w drugą stronę wokół tej samej osi, o ${slerpTurn}°, najmniej, jak się da na drodze od A do B.`,
     coincide: (turn) =>
       `Tutaj obie drogi są takie same: kąty obracają samolot wokół jednej nieruchomej osi, o ${turn}°, ze stałą prędkością, dokładnie jak slerp. Zmień drugi kąt, aby zobaczyć, jak się rozchodzą.`,
     sentence: (from, to, t, anglesTurn, slerpTurn) =>
