@@ -467,7 +467,14 @@ export function readAs(text: string, shape: AnswerShape): ShapedResult {
     return { ok: false, problem: { code: "decimal-comma", fragment: text.trim(), position: -1 } };
   }
   const read = readAnswer(text);
-  if (!read.ok) return read;
+  if (!read.ok) {
+    // "[0,5, 0,5i]" does not read: a comma between digits is most likely a decimal comma, and
+    // the commas that separate a quaternion's parts hide it; say so, with the first one.
+    const comma = typeof text === "string" ? /[-\u2212]?\d+,\d+/.exec(text) : null;
+    return comma
+      ? { ok: false, problem: { code: "decimal-comma", fragment: comma[0], position: comma.index } }
+      : read;
+  }
   const value = read.value;
   const refuse = (code: ReadProblemCode, fragment = ""): ShapedResult => ({
     ok: false,

@@ -32,7 +32,7 @@ import { type Prerendered, quaternionValues, showLiveFormula } from "./live-tex"
 import { PALETTE } from "./palette";
 import type { SceneDefinition } from "./scene";
 import { TEXT } from "./text/euler";
-import { Airplane, airplaneLegendItems, airplaneLights, NOSE_TIP } from "./three/airplane";
+import { Airplane, airplaneLegendItems, airplaneLights, FIN_TIP, NOSE_TIP } from "./three/airplane";
 import { Figure3D, figureButton, playbackGroup } from "./three/figure";
 import { Axes, AxisLine, axisColours, circleAbout, Trail } from "./three/helpers";
 import { Label } from "./three/labels";
@@ -51,6 +51,15 @@ const OUTER_LIMIT = 180;
 const RING_RADII = [1.95, 1.7, 1.45] as const;
 const TRY_DEG = 45;
 const TRY_MS = 900;
+
+/**
+ * Whether "try it" follows the tail fin's tip rather than the nose: where the inner ring turns
+ * about x (ZYX, YZX), it turns the airplane about its own nose, and at the lock the outer ring
+ * turns it about that same line, so the nose would not move at all.
+ */
+export function followsFin(order: EulerOrder): boolean {
+  return order[2] === "X";
+}
 const HTML = eulerFormulas as Prerendered<typeof EULER_FORMULAS>;
 
 export interface EulerNumbers {
@@ -177,6 +186,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
     let shown: Vec3 = [...state.angles];
 
     // ------------------------------------------------------------------ the 3D view
+    const pathLabel = (): string => (followsFin(state.order) ? text.legendFin : text.legendNose);
     const ringLegend = () => [
       ...[0, 1, 2].map((n) => ({ colour: colourOf(state.order[n]), label: text.ring(n, state.order[n]) })),
       { colour: PALETTE.ink, label: text.legendLockedRings },
@@ -192,7 +202,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
           ...ringLegend(),
           ...airplaneLegendItems(lang),
           { colour: PALETTE.lost, label: text.legendLost, style: "dashed" },
-          { colour: PALETTE.vector, label: text.legendNose },
+          { colour: PALETTE.vector, label: pathLabel() },
         ],
       },
     });
@@ -282,14 +292,15 @@ export const eulerScene: SceneDefinition<EulerState> = {
         ...ringLegend(),
         ...airplaneLegendItems(lang),
         { colour: PALETTE.lost, label: text.legendLost, style: "dashed" },
-        { colour: PALETTE.vector, label: text.legendNose },
+        { colour: PALETTE.vector, label: pathLabel() },
       ]);
     }
 
     /** Turns the outer ring by TRY_DEG, then the inner one, drawing the nose's path. */
     function tryIt(): void {
       const start: Vec3 = [...state.angles];
-      const noseAt = (angles: Vec3): Vec3 => eulerNumbers({ angles, order: state.order }).q.rotate(NOSE_TIP);
+      const point = followsFin(state.order) ? FIN_TIP : NOSE_TIP;
+      const noseAt = (angles: Vec3): Vec3 => eulerNumbers({ angles, order: state.order }).q.rotate(point);
       const at = (t: number): Vec3 => [
         start[0] + TRY_DEG * Math.min(1, 2 * t),
         start[1],
@@ -316,7 +327,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
             s.set(state.angles[n]);
           });
           update();
-          lockNote.textContent = text.tryDone(state.order[0], state.order[2]);
+          lockNote.textContent = text.tryDone(state.order[0], state.order[2], followsFin(state.order));
           context.onStateChange?.(getState());
         },
       );

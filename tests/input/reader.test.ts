@@ -304,6 +304,26 @@ describe("unreadable answers", () => {
     });
   }
 
+  it("a decimal comma in a quaternion that does not read is named as such, with its first number", () => {
+    for (const [text, fragment] of [
+      ["[0,5, 0,5i + 0,5j + 0,5k]", "0,5"],
+      ["1,5", "1,5"],
+      ["[1,5, 0i+0j+0k]", "1,5"],
+      ["[-2,25, i]", "-2,25"],
+    ] as const) {
+      const problem = problemOf(text, "quaternion");
+      expect(problem, text).toMatchObject({ code: "decimal-comma", fragment });
+      expect(describeReadProblem(problem, "pl")).toContain(
+        `${fragment.replace(",", ".")} zamiast ${fragment}`,
+      );
+    }
+    // Commas between digits that read (a list of four, [s, v]) are left as they read.
+    expect(readAs("[1,0,0,0]", "quaternion")).toMatchObject({ ok: true, values: [1, 0, 0, 0] });
+    expect(readAs("[1,2i]", "quaternion")).toMatchObject({ ok: true, values: [1, 2, 0, 0] });
+    // A list of the wrong length is a wrong shape, not a decimal comma.
+    expect(problemOf("[1,2,3]", "quaternion").code).toBe("expected-quaternion");
+  });
+
   it("says what shape was expected when the answer reads but does not fit the question", () => {
     expect(problemOf("(1, 2)", "vector")).toMatchObject({ code: "wrong-count" });
     expect(describeReadProblem(problemOf("(1, 2)", "vector"), "en")).toContain("3");

@@ -10,8 +10,10 @@ import {
   type EulerState,
   eulerNumbers,
   eulerScene,
+  followsFin,
   mergeEulerState,
 } from "../../src/scenes/euler";
+import { FIN_TIP, NOSE_TIP } from "../../src/scenes/three/airplane";
 import { readSceneParams } from "../../src/url/scene-params";
 import { formulaText } from "./formula-text";
 
@@ -147,7 +149,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     );
   });
 
-  it("try it turns the outer ring, then the inner one (reduced motion: at once), and says the nose kept one circle", () => {
+  it("try it turns the outer ring, then the inner one (reduced motion: at once), and says which point kept one circle", () => {
     vi.spyOn(window, "matchMedia").mockImplementation(
       (query: string) =>
         ({
@@ -161,15 +163,21 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     container.querySelector<HTMLButtonElement>('button[data-action="play"]')?.click();
     const [a, b, c] = instance.getState().angles;
     expect([a, b, c]).toEqual([55, 90, 50]);
-    // Both turns are about one axis: the nose's path from the start lies on a single circle.
-    const nose = (angles: Vec3) => eulerNumbers({ angles, order: "ZYX" }).q.rotate([1, 0, 0]);
-    const start = new Vector3(...nose([10, 90, 5]));
-    const middle = new Vector3(...nose([55, 90, 5]));
-    const end = new Vector3(...nose([55, 90, 50]));
-    const axis = eulerNumbers({ angles: [10, 90, 5], order: "ZYX" }).axes[0];
-    for (const p of [middle, end])
-      expect(p.dot(new Vector3(...axis))).toBeCloseTo(start.dot(new Vector3(...axis)), 12);
+    // ZYX's inner ring turns about the nose itself: the note follows the fin's tip instead.
+    expect(container.querySelector(".eu-lock")?.textContent).toContain("czubku statecznika");
     expect(container.querySelector(".eu-lock")?.textContent).toContain("po tym samym okręgu");
+  });
+
+  it("at the lock, in every order, the point try it follows moves, and both turns keep it on one circle", () => {
+    for (const order of EULER_ORDERS) {
+      const point: Vec3 = followsFin(order) ? FIN_TIP : NOSE_TIP;
+      const at = (angles: Vec3) => new Vector3(...eulerNumbers({ angles, order }).q.rotate(point));
+      const [start, middle, end] = [at([10, 90, 5]), at([55, 90, 5]), at([55, 90, 50])];
+      expect(start.distanceTo(middle), `${order}: the outer turn moves it`).toBeGreaterThan(0.3);
+      expect(middle.distanceTo(end), `${order}: the inner turn moves it`).toBeGreaterThan(0.3);
+      const axis = new Vector3(...eulerNumbers({ angles: [10, 90, 5], order }).axes[0]);
+      for (const p of [middle, end]) expect(p.dot(axis), order).toBeCloseTo(start.dot(axis), 12);
+    }
   });
 
   it("a new order relabels the sliders and keeps the angles", () => {

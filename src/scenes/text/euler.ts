@@ -11,6 +11,7 @@ export interface Text {
   /** The label on the lost axis in the picture. */
   lostLabel: string;
   legendNose: string;
+  legendFin: string;
   order: string;
   /** The slider of the n-th angle, about `axis`, turning the n-th ring. */
   angle(n: number, axis: string): string;
@@ -20,7 +21,8 @@ export interface Text {
   locked(first: string, third: string, lock: "sum" | "difference"): string;
   free: string;
   tryIt: string;
-  tryDone(first: string, third: string): string;
+  /** `fin`: the inner ring turns about the nose itself, so the path is the fin's tip. */
+  tryDone(first: string, third: string, fin: boolean): string;
   sentence(order: string, angles: string, q: string): string;
   sentenceLocked(first: string, third: string): string;
   intrinsic(order: string, first: string, second: string, third: string): string;
@@ -39,6 +41,7 @@ export const TEXT: Bilingual<Text> = {
     legendLockedRings: "at gimbal lock: the outer and inner ring, on one axis",
     lostLabel: "lost axis",
     legendNose: "the path of the nose",
+    legendFin: "the path of the tail fin's tip",
     order: "Order",
     angle: (n, axis) => `${GREEK[n]}: ${RING_EN[n]} ring, about ${axis}`,
     anglesHeading: "The three angles",
@@ -47,8 +50,8 @@ export const TEXT: Bilingual<Text> = {
       `Gimbal lock: the middle ring stands at ±90°, so the inner ring's axis now lies along the outer ring's. Turning the outer ring (about ${first}) and turning the inner ring (about ${third}) do the same thing: only ${lock === "sum" ? "α + γ" : "α − γ"} matters. No ring can turn the airplane about the dashed red axis.`,
     free: "The three ring axes point in three different directions: the rings can turn the airplane any way.",
     tryIt: "Try it: turn the outer ring, then the inner ring",
-    tryDone: (first, third) =>
-      `Both turns moved the nose along the same circle: the turn about ${first} and the turn about ${third} are now turns about one axis.`,
+    tryDone: (first, third, fin) =>
+      `${fin ? "The inner ring turns about the nose itself, so the nose stays where it is; the tip of the tail fin shows the turns. Both turns moved it" : "Both turns moved the nose"} along the same circle: the turn about ${first} and the turn about ${third} are now turns about one axis.`,
     sentence: (order, angles, q) => `Euler angles ${order} ${angles}: q = ${q}.`,
     sentenceLocked: (first, third) => ` Gimbal lock: the turns about ${first} and ${third} coincide.`,
     intrinsic: (order, first, second, third) =>
@@ -62,6 +65,7 @@ export const TEXT: Bilingual<Text> = {
     legendLockedRings: "przy blokadzie: pierścień zewnętrzny i wewnętrzny na jednej osi",
     lostLabel: "utracona oś",
     legendNose: "droga dziobu",
+    legendFin: "droga czubka statecznika",
     order: "Kolejność",
     angle: (n, axis) => `${GREEK[n]}: pierścień ${RING_PL[n]}, wokół ${axis}`,
     anglesHeading: "Trzy kąty",
@@ -70,8 +74,8 @@ export const TEXT: Bilingual<Text> = {
       `Blokada przegubu (gimbal lock): pierścień środkowy stoi pod kątem ±90°, więc oś pierścienia wewnętrznego leży teraz wzdłuż osi zewnętrznego. Obrót pierścienia zewnętrznego (wokół ${first}) i obrót wewnętrznego (wokół ${third}) dają to samo: liczy się tylko ${lock === "sum" ? "α + γ" : "α − γ"}. Żaden pierścień nie obróci samolotu wokół czerwonej przerywanej osi.`,
     free: "Osie trzech pierścieni wskazują trzy różne kierunki: pierścienie mogą obrócić samolot w dowolny sposób.",
     tryIt: "Wypróbuj: obróć pierścień zewnętrzny, a potem wewnętrzny",
-    tryDone: (first, third) =>
-      `Oba obroty przesunęły dziób po tym samym okręgu: obrót wokół ${first} i obrót wokół ${third} są teraz obrotami wokół jednej osi.`,
+    tryDone: (first, third, fin) =>
+      `${fin ? "Pierścień wewnętrzny obraca wokół samego dziobu, więc dziób zostaje na miejscu; obroty widać na czubku statecznika. Oba obroty przesunęły go" : "Oba obroty przesunęły dziób"} po tym samym okręgu: obrót wokół ${first} i obrót wokół ${third} są teraz obrotami wokół jednej osi.`,
     sentence: (order, angles, q) => `Kąty Eulera ${order} ${angles}: q = ${q}.`,
     sentenceLocked: (first, third) => ` Blokada przegubu: obroty wokół ${first} i ${third} pokrywają się.`,
     intrinsic: (order, first, second, third) =>

@@ -42,6 +42,8 @@ export const AIRPLANE_COLOURS = {
 
 /** The point the figures follow with trails, in the airplane's own (rest) coordinates. */
 export const NOSE_TIP: Vec3 = [1.05, 0, 0];
+/** The top of the tail fin, for a turn about the nose itself, which leaves the nose where it is. */
+export const FIN_TIP: Vec3 = [-0.5, 0, 0.63];
 
 const PART_NAMES: Bilingual<Record<keyof typeof AIRPLANE_COLOURS, string>> = {
   en: {
