@@ -216,10 +216,12 @@ export const betweenScene: SceneDefinition<BetweenState> = {
       });
       showLiveFormula(
         formulas.axis,
-        n.kind === "opposite" ? HTML.axisChosen : HTML.axis,
+        n.kind === "turn" ? HTML.axis : HTML.axisChosen,
         vectorValues("v", n.axis),
       );
       showLiveFormula(formulas.q, HTML.q, quaternionValues("q", n.q));
+      // a × b only names the axis when it is not 0; else the axis is the one the module chose.
+      axisLine.label.setText(n.kind === "turn" ? "a × b" : "v̂");
       const axisText = formatVector(n.axis);
       turnNote.textContent =
         n.kind === "same"

@@ -329,6 +329,26 @@ describe("the numbers match the lecture's formulas", () => {
     }
   });
 
+  it("works out matrix → q's other components from the named entries off the diagonal, 4sx = r₃₂ − r₂₃ and the like", () => {
+    const names = ["s", "x", "y", "z"];
+    let rows = 0;
+    for (const seed of SEEDS.slice(0, 120)) {
+      const problem = generateProblem("matrix-quaternion", seed);
+      const matrix = problem.data.matrix as number[];
+      const q = Quaternion.fromMatrix3(matrix).toArray();
+      const entry = (row: string, column: string) => matrix[3 * (Number(row) - 1) + Number(column) - 1];
+      for (const line of allTex(problem.solution("en"))) {
+        for (const m of line.matchAll(/([sxyz]) &= \\frac\{r_\{(\d)(\d)\} ([+-]) r_\{(\d)(\d)\}\}\{4([sxyz])\}/g)) {
+          const [, name, r1, c1, sign, r2, c2, by] = m;
+          const value = entry(r1, c1) + (sign === "+" ? 1 : -1) * entry(r2, c2);
+          expect(value, `seed ${seed}: ${m[0]}`).toBeCloseTo(4 * q[names.indexOf(name)] * q[names.indexOf(by)], 12);
+          rows++;
+        }
+      }
+    }
+    expect(rows, "three rows a problem").toBe(3 * 120);
+  });
+
   it("lays out the lecture's worked example exactly as the slides compute it", () => {
     // Lecture row 6: q_a = [2, −2i + 3j − 4k], q_b = [1, −2i + 5j − 6k]; a·b = 43,
     // a × b = 2i − 4j − 4k, q_a q_b = [−41, −4i + 9j − 20k], q_b q_a = [−41, −8i + 17j − 12k].

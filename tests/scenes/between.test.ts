@@ -107,10 +107,17 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     button?.click();
     expect(instance.getState().to).toEqual([-1, 0, 0]);
     expect(container.querySelector('.fig-note[data-case="opposite"]')?.textContent).toContain("a × e");
+    // a × b is 0 here: the axis box says so rather than dividing it by its length.
+    expect(formulaText(container)).toContain("=0:");
     expect(button?.hidden).toBe(true);
     expect(container.querySelector('[role="status"]')?.textContent).toBe(
       describeBetween({ to: [-1, 0, 0] }, "en"),
     );
+    // Straight on, too: no turn, and no 0/0 in the axis box.
+    instance.setState({ to: [2, 0, 0] });
+    expect(formulaText(container)).toContain("=0:");
+    instance.setState({ to: [0, 0, 1] });
+    expect(formulaText(container)).not.toContain("=0:");
   });
 
   it("b = (0, 0, 0) is refused as a direction (b is no axis), and b keeps its last value", () => {

@@ -210,12 +210,12 @@ const MATRIX_TEXT = {
       " (either sign).",
     ],
     squares: "Four times the square of each component, from the diagonal:",
-    largest: (name: string): Inline[] => [
-      "The largest is ",
+    largest: (name: string, tie: boolean): Inline[] => [
+      tie ? "The largest (of equal ones, the first) is " : "The largest is ",
       { tex: `4${name}^2` },
-      `: take ${name} from its root, and divide the sums and differences of the other entries by `,
+      `: take ${name} from its root, and divide a sum or difference of two entries off the diagonal by `,
       { tex: `4${name}` },
-      ":",
+      " for each other component:",
     ],
     sign: "Both q and −q are right; with s ≥ 0:",
   },
@@ -226,10 +226,10 @@ const MATRIX_TEXT = {
       " (z dowolnym znakiem).",
     ],
     squares: "Czterokrotności kwadratów składowych, z przekątnej:",
-    largest: (name: string): Inline[] => [
-      "Największa jest ",
+    largest: (name: string, tie: boolean): Inline[] => [
+      tie ? "Największa (z równych pierwsza) jest " : "Największa jest ",
       { tex: `4${name}^2` },
-      `: ${name} bierzemy z jej pierwiastka, a sumy i różnice pozostałych wyrazów dzielimy przez `,
+      `: ${name} bierzemy z jej pierwiastka, a każdą inną składową dostajemy, dzieląc sumę lub różnicę dwóch wyrazów spoza przekątnej przez `,
       { tex: `4${name}` },
       ":",
     ],
@@ -238,6 +238,23 @@ const MATRIX_TEXT = {
 } satisfies Record<Lang, unknown>;
 
 const NAMES = ["s", "x", "y", "z"] as const;
+
+/**
+ * For two components, the entries off the diagonal that give four times their product, as
+ * indices into the row-major matrix and their sign: 4sx = r₃₂ − r₂₃, …, 4yz = r₂₃ + r₃₂
+ * (shepperdComponents in src/math/rotation-matrix.ts).
+ */
+const PAIRS: Record<string, readonly [first: number, second: number, sign: 1 | -1]> = {
+  "01": [7, 5, -1],
+  "02": [2, 6, -1],
+  "03": [3, 1, -1],
+  "12": [1, 3, 1],
+  "13": [2, 6, 1],
+  "23": [5, 7, 1],
+};
+
+/** r_{32} and the like: the TeX name of a row-major index. */
+const entryName = (index: number): string => `r_{${Math.floor(index / 3) + 1}${(index % 3) + 1}}`;
 
 function texMatrix(m: readonly number[]): string {
   const rows = [0, 1, 2].map((r) => [0, 1, 2].map((c) => tex(m[3 * r + c])).join(" & "));
@@ -284,16 +301,19 @@ export const matrixQuaternion: KindDefinition<"matrix-quaternion"> = {
         ];
         const squareRows = NAMES.map((name, n) => `4${name}^2 &= ${sums[n]} = ${tex(squares[n])}`);
         const c = NAMES[largest];
-        const componentRows = NAMES.map((name, n) =>
-          n === largest
-            ? `${name} &= \\tfrac12\\sqrt{${tex(squares[n])}} = ${tex(raw[n])}`
-            : `${name} &= ${tex(raw[n])}`,
-        );
+        const componentRows = NAMES.map((name, n) => {
+          if (n === largest) return `${name} &= \\tfrac12\\sqrt{${tex(squares[n])}} = ${tex(raw[n])}`;
+          const [first, second, sign] = PAIRS[`${Math.min(n, largest)}${Math.max(n, largest)}`];
+          const numerator = `${entryName(first)} ${sign > 0 ? "+" : "-"} ${entryName(second)}`;
+          const value = matrix[first] + sign * matrix[second];
+          return `${name} &= \\frac{${numerator}}{4${c}} = \\frac{${tex(value)}}{${tex(4 * raw[largest])}} = ${tex(raw[n])}`;
+        });
+        const tie = squares.filter((square) => square === squares[largest]).length > 1;
         const result = Quaternion.fromArray(raw);
         return [
           { p: [text.squares] },
           { math: `\\begin{aligned} ${squareRows.join(" \\\\ ")} \\end{aligned}` },
-          { p: text.largest(c) },
+          { p: text.largest(c, tie) },
           { math: `\\begin{aligned} ${componentRows.join(" \\\\ ")} \\end{aligned}` },
           { p: [text.sign] },
           { math: `q = ${texQuat(result.s < 0 ? result.negate() : result)}` },
