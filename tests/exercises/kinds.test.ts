@@ -338,15 +338,31 @@ describe("the numbers match the lecture's formulas", () => {
       const q = Quaternion.fromMatrix3(matrix).toArray();
       const entry = (row: string, column: string) => matrix[3 * (Number(row) - 1) + Number(column) - 1];
       for (const line of allTex(problem.solution("en"))) {
-        for (const m of line.matchAll(/([sxyz]) &= \\frac\{r_\{(\d)(\d)\} ([+-]) r_\{(\d)(\d)\}\}\{4([sxyz])\}/g)) {
+        for (const m of line.matchAll(
+          /([sxyz]) &= \\frac\{r_\{(\d)(\d)\} ([+-]) r_\{(\d)(\d)\}\}\{4([sxyz])\}/g,
+        )) {
           const [, name, r1, c1, sign, r2, c2, by] = m;
           const value = entry(r1, c1) + (sign === "+" ? 1 : -1) * entry(r2, c2);
-          expect(value, `seed ${seed}: ${m[0]}`).toBeCloseTo(4 * q[names.indexOf(name)] * q[names.indexOf(by)], 12);
+          expect(value, `seed ${seed}: ${m[0]}`).toBeCloseTo(
+            4 * q[names.indexOf(name)] * q[names.indexOf(by)],
+            12,
+          );
           rows++;
         }
       }
     }
     expect(rows, "three rows a problem").toBe(3 * 120);
+  });
+
+  it("writes a negative angle after cos and sin in brackets: cos(−45°), not cos −45°", () => {
+    let negative = 0;
+    for (const seed of SEEDS.slice(0, 100)) {
+      for (const line of allTex(generateProblem("euler-quaternion", seed).solution("en"))) {
+        expect(line, `seed ${seed}`).not.toMatch(/\\(cos|sin) -/);
+        if (/\\cos\(-/.test(line)) negative++;
+      }
+    }
+    expect(negative).toBeGreaterThan(0);
   });
 
   it("lays out the lecture's worked example exactly as the slides compute it", () => {

@@ -19,7 +19,13 @@ import { cross3, dot3, norm3, type Vec3 } from "../../math/vec3";
 import { tex, texQuat, texTuple } from "../notation";
 import type { Random } from "../random";
 import type { Block, Inline, KindDefinition } from "../types";
-import { COORDINATE_AXES, niceRotation, quaternionOf, rotationQuaternionBlocks } from "./common";
+import {
+  COORDINATE_AXES,
+  niceRotation,
+  quaternionOf,
+  rotationQuaternionBlocks,
+  trigArgument,
+} from "./common";
 
 const GREEK = ["\\alpha", "\\beta", "\\gamma"] as const;
 
@@ -98,7 +104,7 @@ export const eulerQuaternion: KindDefinition<"euler-quaternion"> = {
         const text = EULER_TEXT[lang];
         const factors = [...order].map(
           (axis, n) =>
-            String.raw`q_${axis.toLowerCase()}(${GREEK[n]}) &= [\cos ${tex(angles[n] / 2)}^\circ,\ \sin ${tex(angles[n] / 2)}^\circ\,${AXIS_UNITS[axis]}] = ${texQuat(turns[n])}`,
+            String.raw`q_${axis.toLowerCase()}(${GREEK[n]}) &= [\cos${trigArgument(angles[n] / 2)},\ \sin${trigArgument(angles[n] / 2)}\,${AXIS_UNITS[axis]}] = ${texQuat(turns[n])}`,
         );
         const [a, b, c] = [...order].map((axis, n) => `q_${axis.toLowerCase()}(${GREEK[n]})`);
         return [

@@ -127,6 +127,11 @@ export function texAxis(axis: Vec3): string {
   return `(${axis.map((c) => tex(c)).join(", ")})`;
 }
 
+/** An angle in degrees after \\cos or \\sin: cos(−45°) in brackets, not cos −45°, which reads as a difference. */
+export function trigArgument(degrees: number): string {
+  return degrees < 0 ? String.raw`(${tex(degrees)}^\circ)` : String.raw` ${tex(degrees)}^\circ`;
+}
+
 /**
  * The steps from axis and angle to q = [cos ½θ, sin ½θ v̂], numbers filled in: the unit
  * axis (when the given one is not unit), the half angle's cosine and sine, and q. `name` is
@@ -151,8 +156,9 @@ export function rotationQuaternionBlocks(
   } else {
     blocks.push({ math: String.raw`\hat{\mathbf{v}} = ${texAxis(rotation.axis)}` });
   }
+  const of = trigArgument(half);
   blocks.push({
-    math: String.raw`\begin{gathered} \tfrac12 ${angle} = ${half}^\circ: \\ \cos ${half}^\circ = ${tex(cos)},\quad \sin ${half}^\circ = ${tex(sin)} \end{gathered}`,
+    math: String.raw`\begin{gathered} \tfrac12 ${angle} = ${half}^\circ: \\ \cos${of} = ${tex(cos)},\quad \sin${of} = ${tex(sin)} \end{gathered}`,
   });
   blocks.push({
     math: String.raw`\begin{aligned} ${name} &= \left[\cos\tfrac12 ${angle},\ \sin\tfrac12 ${angle}\,\hat{\mathbf{v}}\right] \\ &= ${texQuat(q)} \end{aligned}`,

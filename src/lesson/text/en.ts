@@ -353,7 +353,7 @@ export const en = {
         back: "The way back, from $R$ to $q$, reads the quaternion off the diagonal of $R$. One plus a signed sum of the diagonal entries gives four times the square of each component:",
         largest:
           "The four add up to 4, so the largest is at least 1. Take the square root of the largest; the other three components are sums or differences of the entries off the diagonal, divided by 4 times it. When the largest is $4s^2$:",
-        why: "Why the largest? Near a half turn $s = \\cos\\tfrac12\\theta$ is close to 0, and dividing by a number close to 0 magnifies its rounding errors: the formula above loses every digit at 180°. Dividing by the largest of the four, which is never below 1, keeps them. This is Shepperd's method (1978). It gives $q$ or $-q$, the same rotation; the usual choice is $s \\ge 0$.",
+        why: "Why the largest? Near a half turn $s = \\cos\\tfrac12\\theta$ is close to 0, and dividing by a number close to 0 magnifies rounding errors; at exactly 180° the formula above divides 0 by 0. The largest of the four squares is at least 1, so the component taken from it is at least $\\tfrac12$ and the divisor at least 2: the errors stay small. This is Shepperd's method (1978). It gives $q$ or $-q$, the same rotation; the usual choice is $s \\ge 0$.",
         engines:
           "Engines also differ in how they write a quaternion and which way their world faces. three.js, gl-matrix and glTF put the scalar last, $[x, y, z, w]$; the constructors of GLM and Eigen take $w$ first. glTF and Unity fix $y$ as up, and Unity's world is left-handed. The figure writes the rotation out for each of them, converted wherever its world differs from this site's right-handed world with $z$ up.",
       },

@@ -108,7 +108,7 @@ export const TEXT: Bilingual<Text> = {
       css: "The same numbers, not converted, read in CSS's axes: x right, y down, z toward you. So this site's up axis z becomes the axis toward you, and with y down a positive angle about it turns clockwise on screen.",
     },
     conventionsHeading: "Conventions of the engines",
-    conventionsColumns: ["Library", "Components", "World", "a·b", "First q₁, then q₂"],
+    conventionsColumns: ["Library", "Components", "World", "a * b in code", "First q₁, then q₂"],
     conventions: {
       three: {
         order: "new Quaternion(x, y, z, w)",
@@ -198,7 +198,13 @@ export const TEXT: Bilingual<Text> = {
       css: "Te same liczby, bez przeliczania, czytane w osiach CSS: x w prawo, y w dół, z w stronę patrzącego. Oś z tej strony (w górę) staje się więc osią w stronę patrzącego, a ponieważ y wskazuje w dół, dodatni kąt wokół niej obraca na ekranie zgodnie z ruchem wskazówek zegara.",
     },
     conventionsHeading: "Konwencje silników",
-    conventionsColumns: ["Biblioteka", "Składowe", "Układ współrzędnych", "a·b", "Najpierw q₁, potem q₂"],
+    conventionsColumns: [
+      "Biblioteka",
+      "Składowe",
+      "Układ współrzędnych",
+      "a * b w kodzie",
+      "Najpierw q₁, potem q₂",
+    ],
     conventions: {
       three: {
         order: "new Quaternion(x, y, z, w)",
