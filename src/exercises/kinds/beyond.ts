@@ -167,7 +167,7 @@ const LOCK_TEXT = {
 export const gimbalLock: KindDefinition<"gimbal-lock"> = {
   id: "gimbal-lock",
   rows: [],
-  title: { en: "Which angle locks a gimbal", pl: "Który kąt blokuje przegub" },
+  title: { en: "Is this gimbal locked?", pl: "Czy ten przegub jest zablokowany?" },
   generate(random) {
     const orderIndex = random.int(0, EULER_ORDERS.length - 1);
     const order = EULER_ORDERS[orderIndex];

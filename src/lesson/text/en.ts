@@ -417,7 +417,7 @@ export const en = {
     interpolation: {
       title: "Angles against slerp",
       caption:
-        "The same two orientations, joined two ways: each Euler angle moving at a constant rate (left) and slerp (right). Press Play and compare the dots, one every eighth of the time: the angles bunch up and spread out, slerp's are evenly spaced along one arc.",
+        "The same two orientations, joined two ways: each Euler angle moving at a constant rate (the first view: on the left, or on top on a narrow screen) and slerp (the second). Press Play and compare the dots, one every eighth of the time: the angles bunch up and spread out, slerp's are evenly spaced along one arc.",
     },
     convert: {
       title: "One rotation, four forms",

@@ -365,7 +365,7 @@ export const pl = {
     interpolation: {
       title: "Kąty a slerp",
       caption:
-        "Te same dwie orientacje połączone na dwa sposoby: każdy kąt Eulera zmienia się w stałym tempie (po lewej) i slerp (po prawej). Naciśnij Odtwórz i porównaj kropki, po jednej co ósmą część czasu: kąty raz się zagęszczają, raz rozrzedzają, a kropki slerpa leżą równo na jednym łuku.",
+        "Te same dwie orientacje połączone na dwa sposoby: każdy kąt Eulera zmienia się w stałym tempie (pierwszy widok: po lewej, a na wąskim ekranie u góry) i slerp (drugi). Naciśnij Odtwórz i porównaj kropki, po jednej co ósmą część czasu: kąty raz się zagęszczają, raz rozrzedzają, a kropki slerpa leżą równo na jednym łuku.",
     },
     convert: {
       title: "Jeden obrót, cztery postaci",
