@@ -33,7 +33,7 @@ test("in a short frame convert folds its formulas, but not its lines for engines
   await expect(figure).toHaveAttribute("data-mounted", "true");
   await expect(page.getByRole("button", { name: "Pokaż wzory" })).toBeVisible();
   await expect(figure.locator(".fig-numbers").first()).toBeHidden();
-  await expect(figure.getByRole("heading", { name: /silnik/ })).toBeVisible();
+  await expect(figure.getByRole("heading", { name: "Skopiuj do swojego silnika" })).toBeVisible();
   await expect(figure.getByRole("button", { name: /three\.js/ })).toBeVisible();
   await expect(figure.locator(".cv-conventions table")).toBeVisible();
   expect(problems.list).toEqual([]);
