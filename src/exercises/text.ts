@@ -88,7 +88,7 @@ export const TEXT: Bilingual<ExerciseText> = {
     },
     readAs: "Read as",
     doubleCover:
-      "You gave −q rather than q. Both are right: (−q)p(−q)⁻¹ = qpq⁻¹, so q and −q rotate every vector alike (every rotation has two quaternions, the double cover).",
+      "Your quaternion is −1 times the one expected. Both are right: (−q)p(−q)⁻¹ = qpq⁻¹, so q and −q rotate every vector alike (every rotation has two quaternions, the double cover).",
     solution: "Worked solution",
     showSolution: "Show the worked solution",
     counts: (solved, attempted) => `${solved} solved of ${attempted} attempted`,
@@ -146,7 +146,7 @@ export const TEXT: Bilingual<ExerciseText> = {
     },
     readAs: "Odczytano jako",
     doubleCover:
-      "Podano −q zamiast q. Obie odpowiedzi są dobre: (−q)p(−q)⁻¹ = qpq⁻¹, więc q i −q obracają każdy wektor tak samo (każdy obrót ma dwa kwaterniony).",
+      "Podany kwaternion to −1 razy oczekiwany. Obie odpowiedzi są dobre: (−q)p(−q)⁻¹ = qpq⁻¹, więc q i −q obracają każdy wektor tak samo (każdy obrót ma dwa kwaterniony).",
     solution: "Rozwiązanie krok po kroku",
     showSolution: "Pokaż rozwiązanie krok po kroku",
     counts: (solved, attempted) =>

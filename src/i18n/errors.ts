@@ -6,7 +6,7 @@
 
 import { MAX_ANGLE_DEG, MAX_COMPONENT, MIN_AXIS_COMPONENT } from "../input/domain";
 import { QuaternionError } from "../math/errors";
-// From their own modules, not quaternion.ts: the class is on fewer pages than this file.
+// From their own modules, not quaternion.ts, so that the sentences' chunk does not bring the class along.
 import { EULER_ORDERS } from "../math/euler";
 import { ORTHONORMAL_TOLERANCE } from "../math/rotation-matrix";
 import { WordedError } from "./describe";

@@ -468,12 +468,15 @@ export function readAs(text: string, shape: AnswerShape): ShapedResult {
   }
   const read = readAnswer(text);
   if (!read.ok) {
-    // "[0,5, 0,5i]" does not read: a comma between digits is most likely a decimal comma, and
-    // the commas that separate a quaternion's parts hide it; say so, with the first one.
-    const comma = typeof text === "string" ? /[-\u2212]?\d+,\d+/.exec(text) : null;
-    return comma
-      ? { ok: false, problem: { code: "decimal-comma", fragment: comma[0], position: comma.index } }
-      : read;
+    // "[0,5, 0,5i]" does not read, and would with decimal points: a comma between digits was a
+    // decimal comma, which the commas that separate a quaternion's parts hide. Say so, with the
+    // first one; any other text that does not read keeps its own problem.
+    const number = /(?<![\d.])[-\u2212]?\d+,\d+/;
+    const comma = typeof text === "string" ? number.exec(text) : null;
+    if (comma && readAnswer(text.replace(/(\d),(\d)/g, "$1.$2")).ok) {
+      return { ok: false, problem: { code: "decimal-comma", fragment: comma[0], position: comma.index } };
+    }
+    return read;
   }
   const value = read.value;
   const refuse = (code: ReadProblemCode, fragment = ""): ShapedResult => ({
@@ -601,7 +604,7 @@ export function describeReadProblem(problem: ReadProblem, lang: Lang): string {
 
 // ---------------------------------------------------------------- fields and addresses
 
-/** What readQuaternionText throws; describeError (src/i18n/errors.ts) puts it into words. */
+/** What readQuaternionText throws: a WordedError, which says itself in the page's language. */
 export class ReadError extends WordedError {
   constructor(readonly problem: ReadProblem) {
     super(`Cannot read the text: ${problem.code} at "${problem.fragment}"`);

@@ -32,21 +32,51 @@ export function quaternionOfMatrix3(m: readonly number[]): [number, number, numb
 }
 
 /**
+ * For two components of the unit quaternion (0 s, 1 x, 2 y, 3 z; the lower first), the two
+ * entries off the diagonal that give four times their product, as row-major indices and a
+ * sign: 4ab = m[first] + sign · m[second]. So 4sx = r₃₂ − r₂₃, 4sy = r₁₃ − r₃₁,
+ * 4sz = r₂₁ − r₁₂, 4xy = r₁₂ + r₂₁, 4xz = r₁₃ + r₃₁ and 4yz = r₂₃ + r₃₂.
+ */
+export const OFF_DIAGONAL_PAIRS: Readonly<
+  Record<string, readonly [first: number, second: number, sign: 1 | -1]>
+> = {
+  "01": [7, 5, -1],
+  "02": [2, 6, -1],
+  "03": [3, 1, -1],
+  "12": [1, 3, 1],
+  "13": [2, 6, 1],
+  "23": [5, 7, 1],
+};
+
+/** The pair of OFF_DIAGONAL_PAIRS for components a and b, in either order. */
+export function offDiagonalPair(
+  a: number,
+  b: number,
+): readonly [first: number, second: number, sign: 1 | -1] {
+  return OFF_DIAGONAL_PAIRS[`${Math.min(a, b)}${Math.max(a, b)}`];
+}
+
+/**
  * [s, x, y, z] as Shepperd's method reads them off a rotation matrix, before the sign is made
  * s ≥ 0 and before normalising: the component of the largest square is ½√(that square) > 0,
- * the other three are sums or differences of off-diagonal pairs divided by 4 times it. The
- * matrix is not checked here (quaternionOfMatrix3 checks it).
+ * the other three are sums or differences of off-diagonal pairs (OFF_DIAGONAL_PAIRS) divided
+ * by 4 times it. The matrix is not checked here (quaternionOfMatrix3 checks it).
  */
 export function shepperdComponents(m: readonly number[]): [number, number, number, number] {
-  const [, m01, m02, m10, , m12, m20, m21] = m;
   const squares = squaresOfMatrix3(m);
   const largest = largestSquare(squares);
   const r = Math.sqrt(squares[largest]); // 2|component|
   const f = 0.5 / r;
-  if (largest === 0) return [0.5 * r, (m21 - m12) * f, (m02 - m20) * f, (m10 - m01) * f];
-  if (largest === 1) return [(m21 - m12) * f, 0.5 * r, (m01 + m10) * f, (m02 + m20) * f];
-  if (largest === 2) return [(m02 - m20) * f, (m01 + m10) * f, 0.5 * r, (m12 + m21) * f];
-  return [(m10 - m01) * f, (m02 + m20) * f, (m12 + m21) * f, 0.5 * r];
+  const q: [number, number, number, number] = [0, 0, 0, 0];
+  for (let n = 0; n < 4; n++) {
+    if (n === largest) {
+      q[n] = 0.5 * r;
+      continue;
+    }
+    const [first, second, sign] = offDiagonalPair(n, largest);
+    q[n] = (m[first] + sign * m[second]) * f;
+  }
+  return q;
 }
 
 /**

@@ -296,7 +296,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
       ]);
     }
 
-    /** Turns the outer ring by TRY_DEG, then the inner one, drawing the nose's path. */
+    /** Turns the outer ring by TRY_DEG, then the inner one, drawing the nose's path (or the fin's: followsFin). */
     function tryIt(): void {
       const start: Vec3 = [...state.angles];
       const point = followsFin(state.order) ? FIN_TIP : NOSE_TIP;

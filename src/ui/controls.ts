@@ -98,7 +98,10 @@ export function validatedInput<T>(
       show(said);
       return;
     }
-    // The first error loads the sentences: shown if the text is still the one refused.
+    // The first error loads the sentences: shown if the text is still the one refused, and
+    // until then no sentence of an earlier text stands for this one.
+    message.textContent = "";
+    message.hidden = true;
     const ticket = latest;
     void said.then((text) => {
       if (ticket === latest && input.isConnected) show(text);

@@ -4,7 +4,7 @@
  * one page per language, `pl/` and `en/`; the embeds and worksheets are at the root and take
  * `lang=`.
  */
-import { isLang, LANGS, type Lang, lessonFolder } from "../i18n/lang";
+import { type Bilingual, isLang, LANGS, type Lang, lessonFolder } from "../i18n/lang";
 import type { SceneId } from "../scenes/registry";
 import { type SceneStates, writeSceneParams } from "./scene-params";
 
@@ -65,9 +65,12 @@ export function exerciseEmbedUrl(base: string, kind: string, seed: number, lang:
 export function unknownLangMessage(search: string, lang: Lang): string | undefined {
   const requested = new URLSearchParams(search).get("lang");
   if (requested === null || isLang(requested)) return undefined;
-  const shown = requested.slice(0, 24);
-  const langs = LANGS.join(lang === "pl" ? " lub " : " or ");
-  return lang === "pl"
-    ? `Parametr „lang” może mieć wartość ${langs}; „${shown}” do nich nie należy, więc strona jest po polsku.`
-    : `The “lang” parameter can be ${langs}; “${shown}” is neither, so the page is in English.`;
+  return UNKNOWN_LANG[lang](requested.slice(0, 24));
 }
+
+const UNKNOWN_LANG: Bilingual<(shown: string) => string> = {
+  pl: (shown) =>
+    `Parametr „lang” może mieć wartość ${LANGS.join(" lub ")}; „${shown}” do nich nie należy, więc strona jest po polsku.`,
+  en: (shown) =>
+    `The “lang” parameter can be ${LANGS.join(" or ")}; “${shown}” is neither, so the page is in English.`,
+};

@@ -161,20 +161,24 @@ function degrees(maxDeg: number): Reader<number> {
 }
 
 /**
- * A rotation as its axis and angle, `x,y,z,angle`. Four numbers in square brackets are a
- * quaternion [s, x, y, z] as the lecture writes one, and would be read silently as a
- * different rotation: refused, saying which form is meant.
+ * A rotation as its axis and angle, `x,y,z,angle`. A quaternion there, in the lecture's
+ * notation (`[0.966, 0.259k]`) or as four components of length 1 in square brackets
+ * (`[0.966,0,0,0.259]`), would be read silently as a different rotation: refused, saying
+ * which form is meant. `[0,0,1,90]` is an axis and angle in brackets, and reads.
  */
 function rotation(maxDeg: number): Reader<AxisAngle> {
   return (text, lang) => {
-    if (text.trim().startsWith("[")) {
+    const bracketed = text.trim().startsWith("[");
+    const quaternionLike = (values: readonly number[]): boolean => Math.abs(Math.hypot(...values) - 1) < 1e-3;
+    const refuseQuaternion = (): never =>
       message(
         lang,
         "oczekiwano osi i kąta obrotu w stopniach, x,y,z,kąt (np. 0,0,1,90), a nie kwaternionu",
         "expected the rotation's axis and angle in degrees, x,y,z,angle (e.g. 0,0,1,90), not a quaternion",
       );
-    }
+    if (/[ijk]/i.test(text)) refuseQuaternion();
     const values = readNumberList(text, 4, lang);
+    if (bracketed && quaternionLike(values)) refuseQuaternion();
     const [x, y, z, angle] = values;
     refuseZeroAxis([x, y, z]);
     if (Math.abs(angle) > maxDeg) {
@@ -207,12 +211,8 @@ async function quaternionComponents(text: string, lang: Lang): Promise<Component
     return read(plus);
   } catch (error) {
     if (plus === text) throw error;
-    try {
-      return read(text);
-    } catch {
-      throw error;
-    }
   }
+  return read(text);
 }
 
 /** The same, kept as text in the lecture's notation as `Quaternion.toString()` writes it. */

@@ -70,15 +70,26 @@ describe("describeErrorSoon", () => {
 });
 
 describe("a field's late sentence", () => {
+  /** A number field as a page that has shown no error has it; "w" is refused by a WordedError, said at once. */
   async function field() {
     vi.resetModules();
     const { entryInput, fieldMessage, validatedInput } = await import("../../src/ui/controls");
     const { readEntry } = await import("../../src/input/domain");
+    const { WordedError } = await import("../../src/i18n/describe");
+    class SaidAtOnce extends WordedError {
+      describe(): string {
+        return "Said at once.";
+      }
+    }
     const input = entryInput("f", "x");
     const message = fieldMessage("f");
     document.body.append(input, message);
     const onValid = vi.fn();
-    validatedInput(input, message, () => readEntry(input.value, "number", "x"), {
+    const read = (): number => {
+      if (input.value === "w") throw new SaidAtOnce("said");
+      return readEntry(input.value, "number", "x");
+    };
+    validatedInput(input, message, read, {
       label: "x",
       value: 0,
       lang: "pl",
@@ -101,7 +112,18 @@ describe("a field's late sentence", () => {
     expect(message.hidden).toBe(false);
   });
 
-  it("is dropped when a valid text came first, and the sentence of a later error wins", async () => {
+  it("of an earlier error does not stand for a later one while that one's loads", async () => {
+    const { message, type } = await field();
+    type("w");
+    expect(message.textContent).toBe("Said at once.");
+    type("");
+    expect(message.textContent, "the earlier sentence is gone while the later one loads").toBe("");
+    expect(message.hidden).toBe(true);
+    await vi.waitFor(() => expect(message.textContent).toBe("Wpisz liczbę w każde pole."));
+    expect(message.hidden).toBe(false);
+  });
+
+  it("is dropped when a valid text came first, and a later error is said at once", async () => {
     const { input, message, onValid, type } = await field();
     type("abc");
     type("2");

@@ -320,8 +320,12 @@ describe("unreadable answers", () => {
     // Commas between digits that read (a list of four, [s, v]) are left as they read.
     expect(readAs("[1,0,0,0]", "quaternion")).toMatchObject({ ok: true, values: [1, 0, 0, 0] });
     expect(readAs("[1,2i]", "quaternion")).toMatchObject({ ok: true, values: [1, 2, 0, 0] });
-    // A list of the wrong length is a wrong shape, not a decimal comma.
+    // A list of the wrong length is a wrong shape, not a decimal comma; nor is text that would
+    // not read with decimal points either.
     expect(problemOf("[1,2,3]", "quaternion").code).toBe("expected-quaternion");
+    expect(problemOf("[1,0,0,0", "quaternion").code).toBe("unclosed");
+    expect(problemOf("(1,2,3", "vector").code).toBe("unclosed");
+    expect(problemOf("[0.5,0.5i 0.5j 0.5k]", "quaternion").code).not.toBe("decimal-comma");
   });
 
   it("says what shape was expected when the answer reads but does not fit the question", () => {

@@ -62,6 +62,11 @@ describe("reading the documented examples", () => {
       expect(errors).toHaveLength(1);
       expect(errors[0]).toContain(lang === "pl" ? "osi i kąta" : "axis and angle");
     }
+    const notation = await read("noncommutative", `q1=${encodeURIComponent("[0.5, 0.5i + 0.5j + 0.5k]")}`);
+    expect(notation.patch).toEqual({});
+    expect(notation.errors[0]).toContain("not a quaternion");
+    // An axis and angle in brackets is what it says.
+    expect((await read("slerp", "q1=[0,0,1,90]")).patch).toEqual({ qa: { axis: [0, 0, 1], angleDeg: 90 } });
   });
 
   test("noncommutative and composition: q1=AXIS,ANGLE", async () => {

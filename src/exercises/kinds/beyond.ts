@@ -14,7 +14,12 @@ import {
   lockedCombination,
   Quaternion,
 } from "../../math/quaternion";
-import { largestSquare, shepperdComponents, squaresOfMatrix3 } from "../../math/rotation-matrix";
+import {
+  largestSquare,
+  offDiagonalPair,
+  shepperdComponents,
+  squaresOfMatrix3,
+} from "../../math/rotation-matrix";
 import { cross3, dot3, norm3, type Vec3 } from "../../math/vec3";
 import { tex, texQuat, texTuple } from "../notation";
 import type { Random } from "../random";
@@ -245,20 +250,6 @@ const MATRIX_TEXT = {
 
 const NAMES = ["s", "x", "y", "z"] as const;
 
-/**
- * For two components, the entries off the diagonal that give four times their product, as
- * indices into the row-major matrix and their sign: 4sx = r₃₂ − r₂₃, …, 4yz = r₂₃ + r₃₂
- * (shepperdComponents in src/math/rotation-matrix.ts).
- */
-const PAIRS: Record<string, readonly [first: number, second: number, sign: 1 | -1]> = {
-  "01": [7, 5, -1],
-  "02": [2, 6, -1],
-  "03": [3, 1, -1],
-  "12": [1, 3, 1],
-  "13": [2, 6, 1],
-  "23": [5, 7, 1],
-};
-
 /** r_{32} and the like: the TeX name of a row-major index. */
 const entryName = (index: number): string => `r_{${Math.floor(index / 3) + 1}${(index % 3) + 1}}`;
 
@@ -309,7 +300,7 @@ export const matrixQuaternion: KindDefinition<"matrix-quaternion"> = {
         const c = NAMES[largest];
         const componentRows = NAMES.map((name, n) => {
           if (n === largest) return `${name} &= \\tfrac12\\sqrt{${tex(squares[n])}} = ${tex(raw[n])}`;
-          const [first, second, sign] = PAIRS[`${Math.min(n, largest)}${Math.max(n, largest)}`];
+          const [first, second, sign] = offDiagonalPair(n, largest);
           const numerator = `${entryName(first)} ${sign > 0 ? "+" : "-"} ${entryName(second)}`;
           const value = matrix[first] + sign * matrix[second];
           return `${name} &= \\frac{${numerator}}{4${c}} = \\frac{${tex(value)}}{${tex(4 * raw[largest])}} = ${tex(raw[n])}`;

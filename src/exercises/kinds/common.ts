@@ -127,9 +127,12 @@ export function texAxis(axis: Vec3): string {
   return `(${axis.map((c) => tex(c)).join(", ")})`;
 }
 
-/** An angle in degrees after \\cos or \\sin: cos(−45°) in brackets, not cos −45°, which reads as a difference. */
+/**
+ * An angle in degrees after cos or sin in TeX, written as the half angle before it is (22.5°, not
+ * 45/2): cos(−45°) in brackets, not cos −45°, which reads as a difference.
+ */
 export function trigArgument(degrees: number): string {
-  return degrees < 0 ? String.raw`(${tex(degrees)}^\circ)` : String.raw` ${tex(degrees)}^\circ`;
+  return degrees < 0 ? String.raw`(${degrees}^\circ)` : String.raw` ${degrees}^\circ`;
 }
 
 /**

@@ -1,7 +1,7 @@
 /**
  * The between figure's live formulas (see ../live-tex.ts): the angle from atan2 of the cross
  * and dot products, the axis a × b made a unit vector, and q. A second variant of the axis
- * for opposite directions, where a × b = 0 and the axis is chosen.
+ * for b along a or opposite it, where a × b = 0 and the axis is chosen.
  */
 import { type LiveTemplate, quaternionSlots, slot, vectorSlots } from "../live-tex";
 

@@ -15,8 +15,9 @@ export interface Text {
   /** How far each turns in all (degrees), and the angles' fastest eighth over their slowest. */
   comparison(anglesTurn: string, slerpTurn: string, anglesSpeed: string | undefined): string;
   same: string;
-  /** When the angles' way is slerp's (one angle changes, or two about a fixed axis). */
+  /** One angle alone changes by more than 180°: one fixed axis, but the long way round. */
   longWay(anglesTurn: string, slerpTurn: string): string;
+  /** When the angles' way is slerp's (one angle changes, or two about a fixed axis). */
   coincide(turn: string): string;
   sentence(from: string, to: string, t: string, anglesLength: string, slerpLength: string): string;
 }
