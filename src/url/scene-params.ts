@@ -168,17 +168,16 @@ function degrees(maxDeg: number): Reader<number> {
  */
 function rotation(maxDeg: number): Reader<AxisAngle> {
   return (text, lang) => {
-    const bracketed = text.trim().startsWith("[");
-    const quaternionLike = (values: readonly number[]): boolean => Math.abs(Math.hypot(...values) - 1) < 1e-3;
-    const refuseQuaternion = (): never =>
+    const notation = /[ijk]/i.test(text);
+    const values = notation ? [] : readNumberList(text, 4, lang);
+    const unitInBrackets = text.trim().startsWith("[") && Math.abs(Math.hypot(...values) - 1) < 1e-3;
+    if (notation || unitInBrackets) {
       message(
         lang,
         "oczekiwano osi i kąta obrotu w stopniach, x,y,z,kąt (np. 0,0,1,90), a nie kwaternionu",
         "expected the rotation's axis and angle in degrees, x,y,z,angle (e.g. 0,0,1,90), not a quaternion",
       );
-    if (/[ijk]/i.test(text)) refuseQuaternion();
-    const values = readNumberList(text, 4, lang);
-    if (bracketed && quaternionLike(values)) refuseQuaternion();
+    }
     const [x, y, z, angle] = values;
     refuseZeroAxis([x, y, z]);
     if (Math.abs(angle) > maxDeg) {
@@ -211,8 +210,13 @@ async function quaternionComponents(text: string, lang: Lang): Promise<Component
     return read(plus);
   } catch (error) {
     if (plus === text) throw error;
+    try {
+      return read(text);
+    } catch {
+      // The reading with "+" is the likelier one: its problem is the one to name.
+      throw error;
+    }
   }
-  return read(text);
 }
 
 /** The same, kept as text in the lecture's notation as `Quaternion.toString()` writes it. */

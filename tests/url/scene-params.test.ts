@@ -50,6 +50,12 @@ describe("reading the documented examples", () => {
       expect(errors, typed).toEqual([]);
       expect(patch.q, typed).toEqual(expected.map((n) => expect.closeTo(n, 12)));
     }
+    // Text that reads neither way names its problem in the reading with "+": here the "x".
+    const { errors } = await read("product", "a=[2,-2i 3j-4x]");
+    expect(errors).toHaveLength(1);
+    const reason = errors[0].slice(errors[0].indexOf("”:") + 2);
+    expect(reason).toContain("“x”");
+    expect(reason).not.toContain("3j");
     // The site's own links, spaces and all, read as they were written.
     const written = new URLSearchParams(writeSceneParams("product", { a: "[2, -2i + 3j - 4k]" }));
     expect((await readSceneParams("product", written, "en")).patch.a).toBe("[2, -2i + 3j - 4k]");
