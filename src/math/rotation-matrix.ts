@@ -31,35 +31,38 @@ export function quaternionOfMatrix3(m: readonly number[]): [number, number, numb
   return [(sign * q[0]) / n, (sign * q[1]) / n, (sign * q[2]) / n, (sign * q[3]) / n];
 }
 
-/**
- * For two components of the unit quaternion (0 s, 1 x, 2 y, 3 z; the lower first), the two
- * entries off the diagonal that give four times their product, as row-major indices and a
- * sign: 4ab = m[first] + sign · m[second]. So 4sx = r₃₂ − r₂₃, 4sy = r₁₃ − r₃₁,
- * 4sz = r₂₁ − r₁₂, 4xy = r₁₂ + r₂₁, 4xz = r₁₃ + r₃₁ and 4yz = r₂₃ + r₃₂.
- */
-export const OFF_DIAGONAL_PAIRS: Readonly<
-  Record<string, readonly [first: number, second: number, sign: 1 | -1]>
-> = {
-  "01": [7, 5, -1],
-  "02": [2, 6, -1],
-  "03": [3, 1, -1],
-  "12": [1, 3, 1],
-  "13": [2, 6, 1],
-  "23": [5, 7, 1],
-};
+/** Two entries off the diagonal, as row-major indices, and the sign between them. */
+type OffDiagonalPair = readonly [first: number, second: number, sign: 1 | -1];
 
-/** The pair of OFF_DIAGONAL_PAIRS for components a and b, in either order. */
-export function offDiagonalPair(
-  a: number,
-  b: number,
-): readonly [first: number, second: number, sign: 1 | -1] {
-  return OFF_DIAGONAL_PAIRS[`${Math.min(a, b)}${Math.max(a, b)}`];
+const SX: OffDiagonalPair = [7, 5, -1]; // 4sx = r₃₂ − r₂₃
+const SY: OffDiagonalPair = [2, 6, -1]; // 4sy = r₁₃ − r₃₁
+const SZ: OffDiagonalPair = [3, 1, -1]; // 4sz = r₂₁ − r₁₂
+const XY: OffDiagonalPair = [1, 3, 1]; // 4xy = r₁₂ + r₂₁
+const XZ: OffDiagonalPair = [2, 6, 1]; // 4xz = r₁₃ + r₃₁
+const YZ: OffDiagonalPair = [5, 7, 1]; // 4yz = r₂₃ + r₃₂
+
+/** By the two components' indices (0 s, 1 x, 2 y, 3 z), in either order. */
+const PAIRS: readonly (readonly (OffDiagonalPair | undefined)[])[] = [
+  [undefined, SX, SY, SZ],
+  [SX, undefined, XY, XZ],
+  [SY, XY, undefined, YZ],
+  [SZ, XZ, YZ, undefined],
+];
+
+/**
+ * For two different components of the unit quaternion (0 s, 1 x, 2 y, 3 z), the two entries
+ * off the diagonal that give four times their product: 4ab = m[first] + sign · m[second].
+ */
+export function offDiagonalPair(a: number, b: number): OffDiagonalPair {
+  const pair = PAIRS[a]?.[b];
+  if (!pair) throw new RangeError(`no off-diagonal pair for components ${a} and ${b}`);
+  return pair;
 }
 
 /**
  * [s, x, y, z] as Shepperd's method reads them off a rotation matrix, before the sign is made
  * s ≥ 0 and before normalising: the component of the largest square is ½√(that square) > 0,
- * the other three are sums or differences of off-diagonal pairs (OFF_DIAGONAL_PAIRS) divided
+ * the other three are sums or differences of off-diagonal pairs (offDiagonalPair) divided
  * by 4 times it. The matrix is not checked here (quaternionOfMatrix3 checks it).
  */
 export function shepperdComponents(m: readonly number[]): [number, number, number, number] {
