@@ -316,6 +316,10 @@ describe("the numbers match the lecture's formulas", () => {
       const steps = allTex(problem.solution("en"));
       const halves = steps.filter((line) => line.includes("\\tfrac12") && line.includes("^\\circ:"));
       expect(halves, `seed ${seed}`).toHaveLength(2);
+      expect(
+        steps.filter((line) => line.startsWith("\\hat{\\mathbf{v}} =")),
+        "the axis once",
+      ).toHaveLength(1);
       expect(halves[0]).toContain(`\\tfrac12 \\theta = ${angle / 2}^\\circ`);
       expect(halves[1]).toContain(`\\tfrac12 t\\theta = ${(angle * tNumerator) / tDenominator / 2}^\\circ`);
       // −q^t, the same rotation, is right, with the remark on the double cover.

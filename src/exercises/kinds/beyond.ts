@@ -503,7 +503,12 @@ export const quaternionPower: KindDefinition<"q-power"> = {
       solution: (lang) => [
         { p: POWER_TEXT[lang].how(tex_t) },
         ...rotationQuaternionBlocks(rotation),
-        ...rotationQuaternionBlocks({ axis, angleDeg: (angleDeg * t[0]) / t[1] }, `q^{${tex_t}}`, "t\\theta"),
+        // The same axis as q's, worked out just above: its first block would say it again.
+        ...rotationQuaternionBlocks(
+          { axis, angleDeg: (angleDeg * t[0]) / t[1] },
+          `q^{${tex_t}}`,
+          "t\\theta",
+        ).slice(1),
       ],
     };
   },
