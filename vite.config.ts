@@ -45,9 +45,16 @@ export default defineConfig({
             // `choice`: each file compresses on its own, so three small ones cost more than one.
             { name: "choice", test: /src\/ui\/(choice|theme|dom)\.ts|src\/i18n\/lang\.ts/, priority: 3 },
             { name: "mount", test: /src\/scenes\/(mount|registry)\.ts|vite\/preload-helper/, priority: 3 },
+            // The conversions between forms and their fields, which only `convert`, `interpolation`
+            // and the exercises beyond the lecture use: one file for them rather than three.
+            {
+              name: "forms",
+              test: /src\/math\/(euler-angles|rotation-matrix)\.ts|src\/ui\/rotation-fields\.ts/,
+              priority: 1,
+            },
             {
               name: "shared",
-              test: /src\/math\/(?!engines)|src\/input\/(domain|rotation|load-reader)\.ts|src\/url\/(links|scene-params)\.ts|src\/embed\/protocol\.ts|src\/ui\/(controls|math-boxes)\.ts|src\/i18n\/describe|src\/lazy\.ts|src\/scenes\/(titles|axis-angle|rotation-state)\.ts/,
+              test: /src\/math\/(?!engines|euler-angles|rotation-matrix|parse)|src\/input\/(domain|rotation|load-reader)\.ts|src\/url\/(links|scene-params)\.ts|src\/embed\/protocol\.ts|src\/ui\/(controls|math-boxes)\.ts|src\/i18n\/describe|src\/lazy\.ts|src\/scenes\/(titles|axis-angle|rotation-state)\.ts/,
               priority: 1,
             },
           ],

@@ -5,10 +5,9 @@
  */
 
 import { MAX_ANGLE_DEG, MAX_COMPONENT, MIN_AXIS_COMPONENT } from "../input/domain";
-import { QuaternionError } from "../math/errors";
+import { ORTHONORMAL_TOLERANCE, QuaternionError } from "../math/errors";
 // From their own modules, not quaternion.ts, so that the sentences' chunk does not bring the class along.
 import { EULER_ORDERS } from "../math/euler";
-import { ORTHONORMAL_TOLERANCE } from "../math/rotation-matrix";
 import { WordedError } from "./describe";
 import { type Bilingual, type Lang, LOCALES } from "./lang";
 

@@ -15,18 +15,19 @@
  * non-finite input, the inverse of zero, an overflowing result) throws a QuaternionError
  * instead, so no NaN ever leaves this module silently.
  *
- * Euler angles follow three.js's `Euler` for all six orders, with the angles in the order of
- * the letters: see `./euler.ts`. Matrices are row-major 3×3 arrays with R·p = q p q⁻¹.
+ * Conversions that only some code needs are functions in modules of their own, so that a
+ * bundle carries only those it calls (a class's methods cannot be left out of a bundle):
+ * `parseQuaternion` in `./parse.ts`, `fromEuler` and `toEuler` in `./euler-angles.ts` (the
+ * conventions of Euler angles in `./euler.ts`), `fromMatrix3` in `./rotation-matrix.ts` and
+ * the engines' lines in `./engines.ts`. Matrices are row-major 3×3 arrays with R·p = q p q⁻¹.
  *
  * For animation loops and batches of points there are allocation-free functions on plain
  * arrays or Float64Arrays (`multiplyInto`, `rotateInto`, `slerpInto`, `rotateManyInto`, …),
  * in `./arrays.ts` and re-exported here.
  */
 import { type NumberArray, rotateInto, slerpInto, unitComponents } from "./arrays";
-import { QuaternionError } from "./errors";
-import { EULER_ORDERS, type EulerOrder, fromEulerAngles, toEulerAngles } from "./euler";
-import { formatComponents, parseComponents } from "./notation";
-import { quaternionOfMatrix3 } from "./rotation-matrix";
+import { checkVector, describeValue, QuaternionError } from "./errors";
+import { formatComponents } from "./notation";
 import { cross3, dot3, scaledHypot, type Vec3 } from "./vec3";
 
 export {
@@ -47,7 +48,6 @@ export {
   GIMBAL_LOCK_COS,
   lockedCombination,
 } from "./euler";
-export { ORTHONORMAL_TOLERANCE } from "./rotation-matrix";
 export type { Vec3 } from "./vec3";
 
 const COMPONENT_NAMES = ["s", "x", "y", "z"] as const;
@@ -116,29 +116,6 @@ export class Quaternion {
   }
 
   /**
-   * The orientation reached by three turns about coordinate axes, `angles[n]` radians about
-   * the axis named by the n-th letter of `order` (see `./euler.ts`): "XYZ" is Rx·Ry·Rz, the
-   * product qx(α) qy(β) qz(γ), the same rotation as three.js's
-   * `setFromEuler(new Euler(α, β, γ, "XYZ"))`. Throws for a non-finite angle or an unknown order.
-   */
-  static fromEuler(angles: Vec3, order: EulerOrder = "XYZ"): Quaternion {
-    checkVector(angles, "angles");
-    checkOrder(order);
-    return Quaternion.fromArray(fromEulerAngles(angles, order));
-  }
-
-  /**
-   * The unit quaternion (s ≥ 0) of a row-major 3×3 rotation matrix, as `toMatrix3` gives it,
-   * robust at every angle including 180° (Shepperd's method, see `./rotation-matrix.ts`).
-   * Throws QuaternionError "wrong-length" for other than 9 entries, "non-finite",
-   * "not-orthonormal" when MᵀM is more than ORTHONORMAL_TOLERANCE from the identity in any
-   * entry, and "reflection" for determinant −1.
-   */
-  static fromMatrix3(m: readonly number[]): Quaternion {
-    return Quaternion.fromArray(quaternionOfMatrix3(m));
-  }
-
-  /**
    * The shortest rotation that turns the direction of `from` into the direction of `to`
    * (three.js's `setFromUnitVectors`, but the vectors may have any non-zero length). Its axis
    * is from × to and its angle the one between them, from atan2, so it keeps its digits near
@@ -161,16 +138,6 @@ export class Quaternion {
     axis = direction(axis[0] - along * u[0], axis[1] - along * u[1], axis[2] - along * u[2]);
     const half = Math.sin(angle / 2);
     return new Quaternion(Math.cos(angle / 2), axis[0] * half, axis[1] * half, axis[2] * half);
-  }
-
-  /**
-   * Reads `[2, -2i + 3j - 4k]`, `2 - 2i + 3j - 4k`, the Unicode minus and free spacing
-   * (see ./notation.ts). `Quaternion.parse(q.toString())` equals q exactly. Throws
-   * QuaternionError("parse") whose `detail` is the part of the text it could not read.
-   */
-  static parse(text: string): Quaternion {
-    const [s, x, y, z] = parseComponents(text);
-    return new Quaternion(s, x, y, z);
   }
 
   /** The vector part v of [s, v]. */
@@ -342,18 +309,6 @@ export class Quaternion {
   }
 
   /**
-   * The angles of q/|q| in the given order (see `fromEuler`): the first and third in
-   * [−π, π], the middle one in [−π/2, π/2]. `Quaternion.fromEuler(q.toEuler(o), o)` is
-   * q/|q| or its negative. At gimbal lock (the middle angle within about 1e-12 rad of ±90°,
-   * GIMBAL_LOCK_COS) only the sum or the difference of the other two is determined: the third
-   * is then 0, as in three.js, and the angles still give the same rotation. Never NaN.
-   */
-  toEuler(order: EulerOrder = "XYZ"): Vec3 {
-    checkOrder(order);
-    return toEulerAngles(this.unit("toEuler").toArray(), order);
-  }
-
-  /**
    * e^q = e^s [cos ‖v‖, sin ‖v‖ v̂] for q = [s, v] (e^s for a real q). For a pure q = [0, ½θ v̂]
    * it is the rotation by θ about v̂. Throws when the result overflows (s above about 709).
    */
@@ -440,7 +395,7 @@ export class Quaternion {
     return Quaternion.fromArray(slerpInto([0, 0, 0, 0], u.toArray(), v.toArray(), t)).normalize();
   }
 
-  /** The lecture's notation, `[2, -2i + 3j - 4k]`, exact enough that `parse` gives back q. */
+  /** The lecture's notation, `[2, -2i + 3j - 4k]`, exact enough that `parseQuaternion` gives back q. */
   toString(): string {
     return formatComponents(this.s, this.x, this.y, this.z);
   }
@@ -492,7 +447,6 @@ const ZERO_MESSAGES = {
   toAxisAngle: "the zero quaternion has no axis and angle",
   slerp: "cannot interpolate to or from the zero quaternion",
   sameRotation: "the zero quaternion is not a rotation",
-  toEuler: "the zero quaternion has no Euler angles",
   log: "the zero quaternion has no logarithm (ln 0)",
   pow: "the zero quaternion has no powers here (they need ln q)",
   angleTo: "the zero quaternion is not an orientation",
@@ -518,16 +472,6 @@ function overflow(operation: string): QuaternionError {
     operation,
     `The result of ${operation} is too large to represent: a component overflows past ±1.8e308`,
   );
-}
-
-/** A value for a message: strings quoted (so "1" is not mistaken for 1), never throwing. */
-function describeValue(value: unknown): string {
-  if (typeof value === "string") return JSON.stringify(value);
-  try {
-    return String(value);
-  } catch {
-    return typeof value;
-  }
 }
 
 function close(a: number, b: number, eps: number): boolean {
@@ -557,16 +501,6 @@ function checkNumber(value: number, detail: string, what: string): void {
   }
 }
 
-function checkOrder(order: EulerOrder): void {
-  if (!EULER_ORDERS.includes(order)) {
-    throw new QuaternionError(
-      "unknown-order",
-      String(order),
-      `Unknown Euler order ${describeValue(order)}: expected one of ${EULER_ORDERS.join(", ")}`,
-    );
-  }
-}
-
 /** v/‖v‖, or "zero-vector" naming which vector was zero. */
 function nonZeroDirection(v: Vec3, what: "from" | "to"): Vec3 {
   if (scaledHypot(v[0], v[1], v[2], 0) === 0) {
@@ -580,21 +514,6 @@ function leastAlignedCross(u: Vec3): Vec3 {
   const a = u.map(Math.abs);
   const e: Vec3 = a[0] <= a[1] && a[0] <= a[2] ? [1, 0, 0] : a[1] <= a[2] ? [0, 1, 0] : [0, 0, 1];
   return cross3(u, e);
-}
-
-function checkVector(v: Vec3, what: string): void {
-  if (v?.length !== 3) {
-    throw new QuaternionError("wrong-length", what, `The ${what} must have three components`);
-  }
-  for (let n = 0; n < 3; n++) {
-    if (!Number.isFinite(v[n])) {
-      throw new QuaternionError(
-        "non-finite",
-        what,
-        `The ${what} must have finite components, got ${describeValue(v[n])} at position ${n + 1}`,
-      );
-    }
-  }
 }
 
 function checkResult(v: [number, number, number]): Vec3 {

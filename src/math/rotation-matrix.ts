@@ -1,18 +1,23 @@
 /**
- * From a 3×3 rotation matrix back to a quaternion (`Quaternion.fromMatrix3`). The matrix is
- * row-major, as `toMatrix3` gives it, so that R·p = q p q⁻¹.
+ * From a 3×3 rotation matrix back to a quaternion (`fromMatrix3`). The matrix is row-major,
+ * as `q.toMatrix3()` gives it, so that R·p = q p q⁻¹.
  */
-import { QuaternionError } from "./errors";
+import { ORTHONORMAL_TOLERANCE, QuaternionError } from "./errors";
+import { Quaternion } from "./quaternion";
 import { scaledHypot } from "./vec3";
 
+export { ORTHONORMAL_TOLERANCE };
+
 /**
- * How far MᵀM may be from the identity, entry by entry, for M to count as a rotation: loose
- * enough for a matrix typed to three decimals, as the lecture and the exercises write its
- * entries (0.707 for ½√2: rounding each entry by up to 5e-4 moves MᵀM by up to about 1.8e-3),
- * tight enough that a matrix scaled by 1.002 or visibly sheared is refused. What is accepted
- * still gives a unit quaternion, as the result is normalised.
+ * The unit quaternion (s ≥ 0) of a row-major 3×3 rotation matrix, as `toMatrix3` gives it,
+ * robust at every angle including 180° (Shepperd's method, see `quaternionOfMatrix3`).
+ * Throws QuaternionError "wrong-length" for other than 9 entries, "non-finite",
+ * "not-orthonormal" when MᵀM is more than ORTHONORMAL_TOLERANCE from the identity in any
+ * entry, and "reflection" for determinant −1.
  */
-export const ORTHONORMAL_TOLERANCE = 2e-3;
+export function fromMatrix3(m: readonly number[]): Quaternion {
+  return Quaternion.fromArray(quaternionOfMatrix3(m));
+}
 
 /**
  * The unit quaternion [s, x, y, z] of a rotation matrix, with s ≥ 0.

@@ -13,7 +13,7 @@ import { ANGLE_DIGITS, type AxisAngle, degToRad, radToDeg, roundTo, VECTOR_DIGIT
 import { ENGINES, type Engine, engineLine } from "../math/engines";
 import { type Components, formatDegrees, formatRounded, formatVector, roundedNumber } from "../math/notation";
 import { EULER_ORDERS, type EulerOrder, lockedCombination, Quaternion, type Vec3 } from "../math/quaternion";
-import { largestSquare, shepperdComponents, squaresOfMatrix3 } from "../math/rotation-matrix";
+import { fromMatrix3, largestSquare, shepperdComponents, squaresOfMatrix3 } from "../math/rotation-matrix";
 import { button, el } from "../ui/dom";
 import { mathBoxes } from "../ui/math-boxes";
 import { quaternionField } from "../ui/quaternion-field";
@@ -30,6 +30,7 @@ import { Figure3D } from "./three/figure";
 import { Axes, AxisLine } from "./three/helpers";
 import { axisLegendItems } from "./three/legend";
 import "./convert.css";
+import { fromEuler, toEuler } from "../math/euler-angles";
 
 export interface ConvertState {
   /** The rotation as a unit quaternion, sign as given (q and −q are the same rotation). */
@@ -119,7 +120,7 @@ export function convertNumbers(state: ConvertState): ConvertNumbers {
   const q = Quaternion.fromArray(state.q).normalize();
   const { axis, angle } = q.toAxisAngle();
   const matrix = q.toMatrix3();
-  const euler = q.toEuler(state.order);
+  const euler = toEuler(q, state.order);
   const eulerDeg: Vec3 = [radToDeg(euler[0]), radToDeg(euler[1]), radToDeg(euler[2])];
   const locked = roundedNumber(Math.abs(eulerDeg[1]), ANGLE_DIGITS) === "90";
   const squares = squaresOfMatrix3(matrix);
@@ -133,7 +134,7 @@ export function convertNumbers(state: ConvertState): ConvertNumbers {
     squares,
     largest: largestSquare(squares),
     shepperd: shepperdComponents(matrix),
-    fromMatrix: Quaternion.fromMatrix3(matrix),
+    fromMatrix: fromMatrix3(matrix),
   };
 }
 
@@ -249,10 +250,7 @@ export const convertScene: SceneDefinition<ConvertState> = {
       angleLabel: text.eulerAngle,
       onValid: ({ anglesDeg, order }) =>
         setRotation(
-          Quaternion.fromEuler(
-            [degToRad(anglesDeg[0]), degToRad(anglesDeg[1]), degToRad(anglesDeg[2])],
-            order,
-          ),
+          fromEuler([degToRad(anglesDeg[0]), degToRad(anglesDeg[1]), degToRad(anglesDeg[2])], order),
           "euler",
         ),
       onOrder: (order) => {

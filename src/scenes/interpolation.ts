@@ -12,8 +12,9 @@
 import { BufferGeometry, Mesh, MeshBasicMaterial, SphereGeometry } from "three";
 import type { Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, degToRad, isAngle, roundTo } from "../input/domain";
+import { fromEuler } from "../math/euler-angles";
 import { formatDegrees, roundedNumber } from "../math/notation";
-import { type EulerOrder, Quaternion, type Vec3 } from "../math/quaternion";
+import type { EulerOrder, Quaternion, Vec3 } from "../math/quaternion";
 import { slider } from "../ui/controls";
 import { el } from "../ui/dom";
 import { eulerField } from "../ui/rotation-fields";
@@ -45,7 +46,7 @@ const PLAY_MS = 2400;
 const HTML = interpolationFormulas as Prerendered<typeof INTERPOLATION_FORMULAS>;
 
 const orientation = (angles: Vec3): Quaternion =>
-  Quaternion.fromEuler([degToRad(angles[0]), degToRad(angles[1]), degToRad(angles[2])], ORDER);
+  fromEuler([degToRad(angles[0]), degToRad(angles[1]), degToRad(angles[2])], ORDER);
 
 /** The orientation reached by moving each angle a fraction t of the way from A to B. */
 export function anglesAt(state: InterpolationState, t: number): Quaternion {

@@ -8,7 +8,8 @@
  */
 import type { Bilingual } from "../i18n/lang";
 import { readEntry } from "../input/domain";
-import { EULER_ORDERS, type EulerOrder, Quaternion, type Vec3 } from "../math/quaternion";
+import { EULER_ORDERS, type EulerOrder, type Quaternion, type Vec3 } from "../math/quaternion";
+import { fromMatrix3 } from "../math/rotation-matrix";
 import { entryInput, type Field, type FieldOptions, fieldMessage, validatedGroup } from "./controls";
 import { el, uniqueId } from "./dom";
 
@@ -35,9 +36,7 @@ export function matrixField(options: FieldOptions<Quaternion>): Field<Quaternion
     }),
   );
   const read = (): Quaternion =>
-    Quaternion.fromMatrix3(
-      inputs.map((input, n) => readEntry(input.value, "number", `matrix entry ${n + 1}`)),
-    );
+    fromMatrix3(inputs.map((input, n) => readEntry(input.value, "number", `matrix entry ${n + 1}`)));
   const clears = validatedGroup(inputs, message, read, options);
   const show = (q: Quaternion): void => {
     q.toMatrix3().forEach((entry, n) => {

@@ -6,7 +6,10 @@
  *
  * No vitest imports here: the Playwright test imports this file too.
  */
+
+import { fromEuler } from "../../src/math/euler-angles";
 import { EULER_ORDERS, Quaternion, type Vec3 } from "../../src/math/quaternion";
+import { fromMatrix3 } from "../../src/math/rotation-matrix";
 
 export type ProblemData = Record<string, number | number[]>;
 /** Part id → numbers ([s, x, y, z], [x, y, z], [v], a matrix row) or a yes/no answer. */
@@ -105,7 +108,7 @@ export function expectedAnswers(kind: string, data: ProblemData): Answers {
     }
     case "euler-quaternion": {
       const [a, b, c] = (data.angles as number[]).map((deg) => (deg * Math.PI) / 180);
-      return { q: Quaternion.fromEuler([a, b, c], EULER_ORDERS[data.order as number]).toArray() };
+      return { q: fromEuler([a, b, c], EULER_ORDERS[data.order as number]).toArray() };
     }
     case "gimbal-lock":
       // Only the middle angle locks, at ±90°.
@@ -119,7 +122,7 @@ export function expectedAnswers(kind: string, data: ProblemData): Answers {
     case "between-q":
       return { q: Quaternion.fromUnitVectors(vec(data, "a"), vec(data, "b")).toArray() };
     case "matrix-quaternion":
-      return { q: Quaternion.fromMatrix3(data.matrix as number[]).toArray() };
+      return { q: fromMatrix3(data.matrix as number[]).toArray() };
     default:
       throw new Error(`no expected answers for ${kind}`);
   }

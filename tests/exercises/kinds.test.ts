@@ -21,7 +21,9 @@ import { answerText } from "../../src/exercises/notation";
 import { MAX_SEED } from "../../src/exercises/random";
 import type { Block } from "../../src/exercises/types";
 import { SECTIONS, sectionOfExercise } from "../../src/lesson/sections";
+import { parseQuaternion } from "../../src/math/parse";
 import { Quaternion } from "../../src/math/quaternion";
+import { fromMatrix3 } from "../../src/math/rotation-matrix";
 import { texToHtml } from "../../src/ui/tex";
 import { refProduct, rodrigues } from "../test-utils";
 import { expectedAnswers, type ProblemData, typedAnswer } from "./expected";
@@ -339,7 +341,7 @@ describe("the numbers match the lecture's formulas", () => {
     for (const seed of SEEDS.slice(0, 120)) {
       const problem = generateProblem("matrix-quaternion", seed);
       const matrix = problem.data.matrix as number[];
-      const q = Quaternion.fromMatrix3(matrix).toArray();
+      const q = fromMatrix3(matrix).toArray();
       const entry = (row: string, column: string) => matrix[3 * (Number(row) - 1) + Number(column) - 1];
       for (const line of allTex(problem.solution("en"))) {
         for (const m of line.matchAll(
@@ -372,8 +374,8 @@ describe("the numbers match the lecture's formulas", () => {
   it("lays out the lecture's worked example exactly as the slides compute it", () => {
     // Lecture row 6: q_a = [2, −2i + 3j − 4k], q_b = [1, −2i + 5j − 6k]; a·b = 43,
     // a × b = 2i − 4j − 4k, q_a q_b = [−41, −4i + 9j − 20k], q_b q_a = [−41, −8i + 17j − 12k].
-    const qa = Quaternion.parse("[2, -2i + 3j - 4k]");
-    const qb = Quaternion.parse("[1, -2i + 5j - 6k]");
+    const qa = parseQuaternion("[2, -2i + 3j - 4k]");
+    const qb = parseQuaternion("[1, -2i + 5j - 6k]");
     const [, dot, cross, ab] = allTex(productBlocks(qa, qb, NAMES_A, NAMES_B));
     // Split over two lines so that it fits a phone.
     expect(dot).toContain("(-2)\\cdot (-2) + 3\\cdot 5 \\\\ &\\quad + (-4)\\cdot (-6)");

@@ -3,19 +3,22 @@ import { describe, expect, it } from "vitest";
 import { describeError } from "../../src/i18n/errors";
 import { LANGS } from "../../src/i18n/lang";
 import { QuaternionError, type QuaternionErrorCode } from "../../src/math/errors";
+import { fromEuler } from "../../src/math/euler-angles";
+import { parseQuaternion } from "../../src/math/parse";
 import { type EulerOrder, Quaternion } from "../../src/math/quaternion";
+import { fromMatrix3 } from "../../src/math/rotation-matrix";
 
 /** Every code, checked by the compiler: adding a code to errors.ts without one here is a type error. */
 const EXAMPLES = {
-  parse: () => Quaternion.parse("1 + 2x"),
+  parse: () => parseQuaternion("1 + 2x"),
   "zero-quaternion": () => new Quaternion(0, 0, 0, 0).inverse(),
   "zero-axis": () => Quaternion.fromAxisAngle([0, 0, 0], 1),
   "non-finite": () => new Quaternion(Number.NaN, 0, 0, 0),
   "zero-vector": () => Quaternion.fromUnitVectors([0, 0, 0], [1, 0, 0]),
-  "wrong-length": () => Quaternion.fromMatrix3([1, 0, 0, 0, 1, 0, 0, 0]),
-  "not-orthonormal": () => Quaternion.fromMatrix3([2, 0, 0, 0, 1, 0, 0, 0, 1]),
-  reflection: () => Quaternion.fromMatrix3([-1, 0, 0, 0, 1, 0, 0, 0, 1]),
-  "unknown-order": () => Quaternion.fromEuler([0, 0, 0], "XXY" as EulerOrder),
+  "wrong-length": () => fromMatrix3([1, 0, 0, 0, 1, 0, 0, 0]),
+  "not-orthonormal": () => fromMatrix3([2, 0, 0, 0, 1, 0, 0, 0, 1]),
+  reflection: () => fromMatrix3([-1, 0, 0, 0, 1, 0, 0, 0, 1]),
+  "unknown-order": () => fromEuler([0, 0, 0], "XXY" as EulerOrder),
 } satisfies Record<QuaternionErrorCode, () => unknown>;
 
 function thrown(action: () => unknown): QuaternionError {
@@ -60,24 +63,24 @@ describe("describeError", () => {
   });
 
   it("quotes the unreadable part of a parse error, in either language", () => {
-    const error = thrown(() => Quaternion.parse("[1, 2 + 3q]"));
+    const error = thrown(() => parseQuaternion("[1, 2 + 3q]"));
     expect(error.detail).toBe("2");
     for (const lang of LANGS)
       expect(
         describeError(
-          thrown(() => Quaternion.parse("2 + 3q")),
+          thrown(() => parseQuaternion("2 + 3q")),
           lang,
         ),
       ).toContain("q");
     expect(
       describeError(
-        thrown(() => Quaternion.parse("abc")),
+        thrown(() => parseQuaternion("abc")),
         "pl",
       ),
     ).toContain("„abc”");
     expect(
       describeError(
-        thrown(() => Quaternion.parse("abc")),
+        thrown(() => parseQuaternion("abc")),
         "en",
       ),
     ).toContain("“abc”");
@@ -86,13 +89,13 @@ describe("describeError", () => {
   it("says the text is empty or ends too early when there is no fragment", () => {
     expect(
       describeError(
-        thrown(() => Quaternion.parse("")),
+        thrown(() => parseQuaternion("")),
         "pl",
       ),
     ).toMatch(/pusty/);
     expect(
       describeError(
-        thrown(() => Quaternion.parse("[1, 2i")),
+        thrown(() => parseQuaternion("[1, 2i")),
         "en",
       ),
     ).toMatch(/empty or ends too early/);

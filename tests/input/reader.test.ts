@@ -20,6 +20,7 @@ import {
   readAs,
   readQuaternionText,
 } from "../../src/input/reader";
+import { parseQuaternion } from "../../src/math/parse";
 import { Quaternion } from "../../src/math/quaternion";
 
 const SHAPES: readonly AnswerShape[] = ["quaternion", "vector", "number", "row"];
@@ -68,7 +69,7 @@ describe("the lecture's notation", () => {
   });
 
   it("reads the Unicode minus and dashes as minus signs", () => {
-    const expected = Quaternion.parse("[2, -2i + 3j - 4k]").toArray();
+    const expected = parseQuaternion("[2, -2i + 3j - 4k]").toArray();
     for (const form of ["[2, −2i + 3j − 4k]", "2 − 2i + 3j − 4k", "[2, –2i + 3j – 4k]", "2 - 2i + 3j - 4k"]) {
       expect(values(form, "quaternion"), form).toEqual(expected);
     }
@@ -155,7 +156,7 @@ describe("components are small expressions", () => {
   });
 
   it("reads a number in front of a quaternion, as the lesson writes inverses", () => {
-    const inverse = Quaternion.parse("[2, -2i + 3j - 4k]").inverse().toArray();
+    const inverse = parseQuaternion("[2, -2i + 3j - 4k]").inverse().toArray();
     for (const form of [
       "1/33 [2, 2i - 3j + 4k]",
       "(1/33)(2 + 2i - 3j + 4k)",
@@ -217,7 +218,7 @@ describe("checking against the expected answer", () => {
   });
 
   it("judges each component on its own", () => {
-    const expected = Quaternion.parse("[-41, -4i + 9j - 20k]").toArray();
+    const expected = parseQuaternion("[-41, -4i + 9j - 20k]").toArray();
     const verdict = checkPart(part(expected, "quaternion"), values("[-41, -4i + 8j - 20k]", "quaternion"));
     expect(verdict.correct).toBe(false);
     expect(verdict.components).toEqual([true, true, false, true]);
@@ -237,7 +238,7 @@ describe("checking against the expected answer", () => {
   });
 
   it("does not accept −q where the question is not a rotation", () => {
-    const product = Quaternion.parse("[2, -2i + 3j - 4k]").mul(Quaternion.parse("[1, -2i + 5j - 6k]"));
+    const product = parseQuaternion("[2, -2i + 3j - 4k]").mul(parseQuaternion("[1, -2i + 5j - 6k]"));
     const p = part(product.toArray(), "quaternion");
     expect(checkPart(p, product.toArray()).correct).toBe(true);
     expect(checkPart(p, product.negate().toArray()).correct).toBe(false);

@@ -8,6 +8,7 @@ import { describe, expect, it } from "vitest";
 import { FORMULAS } from "../../src/lesson/sections";
 import { en } from "../../src/lesson/text/en";
 import { pl } from "../../src/lesson/text/pl";
+import { parseQuaternion } from "../../src/math/parse";
 import { Quaternion, type Vec3 } from "../../src/math/quaternion";
 import { readOutline } from "./outline";
 import { bmatrices, evaluate, lastQuaternionIn, quaternionsIn, texLines } from "./tex-reading";
@@ -53,7 +54,7 @@ const cross = (a: Vec3, b: Vec3): Vec3 => [
 // The lecture's worked example, as the outline (not this site) writes it.
 const outlineRow6 = readOutline().find((row) => row.number === 6)?.formula ?? "";
 const [lectureQa, lectureQb, lectureQaQb, lectureQbQa] = [...outlineRow6.matchAll(/\[[^\]]*\]/g)].map((m) =>
-  Quaternion.parse(m[0]),
+  parseQuaternion(m[0]),
 );
 const [qa, qb] = quaternionsIn(FORMULAS["worked-given"]);
 
@@ -74,7 +75,7 @@ describe("the worked example (row 6)", () => {
       texLines(FORMULAS["worked-cross"])
         .at(-1)
         ?.replace(/^&=\s*/, "") ?? "";
-    expectQuaternion(Quaternion.parse(`[0, ${quotedCross}]`), Quaternion.pure(pureProduct.vector));
+    expectQuaternion(parseQuaternion(`[0, ${quotedCross}]`), Quaternion.pure(pureProduct.vector));
   });
 
   it("arrives at the lecture's q_a q_b and q_b q_a, which are the module's products", () => {
@@ -95,7 +96,7 @@ describe("the worked example (row 6)", () => {
       const terms = [...FORMULAS[id].matchAll(/&[+-]?\s*(\d*)\(([^()]*k)\)/g)].map((m) => {
         const coefficient = m[1] === "" ? 1 : Number(m[1]);
         const negative = /&-/.test(m[0]) ? -1 : 1;
-        return Quaternion.parse(`[0, ${m[2]}]`).scale(coefficient * negative);
+        return parseQuaternion(`[0, ${m[2]}]`).scale(coefficient * negative);
       });
       expect(terms).toHaveLength(3);
       expectQuaternion(terms[0], Quaternion.pure(first.vector));
@@ -378,7 +379,7 @@ describe("composition and its cost (rows 19–20)", () => {
       expect(table.sections.composition.paragraphs.result).toMatch(/120\^\\circ.*\(1, 1, -1\).*\(1, 1, 1\)/);
     }
     const [first, second] = texLines(FORMULAS["comp-example-i"]).map((line) =>
-      Quaternion.parse(line.replace(/^.*&= /, "").replace(/,$/, "")),
+      parseQuaternion(line.replace(/^.*&= /, "").replace(/,$/, "")),
     );
     expectVector(sandwich(q2.mul(q1), [1, 0, 0]), first.vector, 1e-15);
     expectVector(sandwich(q1.mul(q2), [1, 0, 0]), second.vector, 1e-15);

@@ -2,9 +2,11 @@
  * Reading numbers back out of the lesson's TeX, so that tests compare what the page SHOWS
  * with what the Quaternion module computes (instead of copying the numbers into the tests).
  */
-import { Quaternion } from "../../src/math/quaternion";
 
-/** The lecture's notation hidden in a piece of TeX, made readable by Quaternion.parse. */
+import { parseQuaternion } from "../../src/math/parse";
+import type { Quaternion } from "../../src/math/quaternion";
+
+/** The lecture's notation hidden in a piece of TeX, made readable by parseQuaternion. */
 export function plainQuaternionText(tex: string): string {
   return tex
     .replace(/\\tfrac\{\\sqrt2\}\{2\}/g, String(Math.SQRT1_2))
@@ -36,7 +38,7 @@ export function bracketGroups(tex: string): string[] {
 /** The quaternions written in the TeX as `[s, xi + yj + zk]`, in order. */
 export function quaternionsIn(tex: string): Quaternion[] {
   return bracketGroups(tex).map((group) =>
-    Quaternion.parse(plainQuaternionText(group.replace(/\\(left|right)/g, ""))),
+    parseQuaternion(plainQuaternionText(group.replace(/\\(left|right)/g, ""))),
   );
 }
 
@@ -44,7 +46,7 @@ export function quaternionsIn(tex: string): Quaternion[] {
 export function lastQuaternionIn(tex: string): Quaternion {
   const last = bracketGroups(tex).at(-1);
   if (last === undefined) throw new Error(`No [...] in ${tex}`);
-  return Quaternion.parse(plainQuaternionText(last.replace(/\\(left|right)/g, "")));
+  return parseQuaternion(plainQuaternionText(last.replace(/\\(left|right)/g, "")));
 }
 
 /** The cells of every bmatrix in the TeX, as rows of trimmed cell strings. */

@@ -5,7 +5,8 @@
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { ORTHONORMAL_TOLERANCE, Quaternion, type Vec3 } from "../../src/math/quaternion";
+import { Quaternion, type Vec3 } from "../../src/math/quaternion";
+import { fromMatrix3, ORTHONORMAL_TOLERANCE } from "../../src/math/rotation-matrix";
 import {
   axisArb,
   expectQuaternionError,
@@ -42,7 +43,7 @@ describe("fromMatrix3", () => {
   it("round trip: fromMatrix3(q.toMatrix3()) is q/|q| or its negative", () => {
     fc.assert(
       fc.property(nonZeroQuaternionArb(), (q) => {
-        expect(sameSign(Quaternion.fromMatrix3(q.toMatrix3()), q.normalize(), 1e-12)).toBe(true);
+        expect(sameSign(fromMatrix3(q.toMatrix3()), q.normalize(), 1e-12)).toBe(true);
       }),
       RUNS,
     );
@@ -55,7 +56,7 @@ describe("fromMatrix3", () => {
         fc.double({ min: -2 * Math.PI, max: 2 * Math.PI, noNaN: true }),
         (axis, angle) => {
           const m = rodriguesMatrix(axis, angle);
-          const q = Quaternion.fromMatrix3(m);
+          const q = fromMatrix3(m);
           expect(q.norm()).toBeNear(1, { rel: 1e-15 });
           expect(q.s).toBeGreaterThanOrEqual(0);
           expect(q.toMatrix3()).toBeNearAll(m, { rel: 1e-13 });
@@ -77,15 +78,15 @@ describe("fromMatrix3", () => {
     for (const offset of [0, 1e-9, -1e-9, 1e-12]) {
       it(`keeps every digit for a turn by 180° − (${offset}) about (${axis})`, () => {
         const angle = Math.PI - offset;
-        const q = Quaternion.fromMatrix3(rodriguesMatrix(axis, angle));
+        const q = fromMatrix3(rodriguesMatrix(axis, angle));
         expect(sameSign(q, Quaternion.fromAxisAngle(axis, angle), 1e-14)).toBe(true);
       });
     }
   }
 
   it("the identity and tiny turns", () => {
-    expect(Quaternion.fromMatrix3([1, 0, 0, 0, 1, 0, 0, 0, 1]).toArray()).toEqual([1, 0, 0, 0]);
-    const q = Quaternion.fromMatrix3(rodriguesMatrix([0, 0, 1], 1e-9));
+    expect(fromMatrix3([1, 0, 0, 0, 1, 0, 0, 0, 1]).toArray()).toEqual([1, 0, 0, 0]);
+    const q = fromMatrix3(rodriguesMatrix([0, 0, 1], 1e-9));
     expect(q).toBeNearAll(Quaternion.fromAxisAngle([0, 0, 1], 1e-9), { rel: 1e-15 });
   });
 
@@ -93,7 +94,7 @@ describe("fromMatrix3", () => {
     fc.assert(
       fc.property(unitQuaternionArb(), (u) => {
         const m = u.toMatrix3().map((x) => Math.round(x * 1e6) / 1e6);
-        const q = Quaternion.fromMatrix3(m);
+        const q = fromMatrix3(m);
         expect(q.norm()).toBeNear(1, { rel: 1e-15 });
         expect(q.toMatrix3()).toBeNearAll(m, { rel: 1e-5 });
         expect(sameSign(q, u, 1e-5)).toBe(true);
@@ -104,22 +105,15 @@ describe("fromMatrix3", () => {
 
   it("refuses a wrong number of entries", () => {
     for (const m of [[1, 0, 0, 0, 1, 0, 0, 0], [...Array(10).fill(0)], []]) {
-      expectQuaternionError(() => Quaternion.fromMatrix3(m), "wrong-length", "matrix", [
-        "9 entries",
-        `${m.length}`,
-      ]);
+      expectQuaternionError(() => fromMatrix3(m), "wrong-length", "matrix", ["9 entries", `${m.length}`]);
     }
-    expectQuaternionError(
-      () => Quaternion.fromMatrix3(undefined as unknown as number[]),
-      "wrong-length",
-      "matrix",
-    );
+    expectQuaternionError(() => fromMatrix3(undefined as unknown as number[]), "wrong-length", "matrix");
   });
 
   it("refuses non-finite entries, naming the row and column", () => {
     for (const bad of [Number.NaN, Number.POSITIVE_INFINITY]) {
       const m = [1, 0, 0, 0, 1, 0, 0, bad, 1];
-      expectQuaternionError(() => Quaternion.fromMatrix3(m), "non-finite", "matrix", ["row 3, column 2"]);
+      expectQuaternionError(() => fromMatrix3(m), "non-finite", "matrix", ["row 3, column 2"]);
     }
   });
 
@@ -130,9 +124,7 @@ describe("fromMatrix3", () => {
     const justOutside = [1 + 2 * ORTHONORMAL_TOLERANCE, 0, 0, 0, 1, 0, 0, 0, 1];
     const barelyScaled = [1.002, 0, 0, 0, 1.002, 0, 0, 0, 1.002];
     for (const m of [scaled, sheared, zero, justOutside, barelyScaled]) {
-      expectQuaternionError(() => Quaternion.fromMatrix3(m), "not-orthonormal", "matrix", [
-        `${ORTHONORMAL_TOLERANCE}`,
-      ]);
+      expectQuaternionError(() => fromMatrix3(m), "not-orthonormal", "matrix", [`${ORTHONORMAL_TOLERANCE}`]);
     }
   });
 
@@ -140,14 +132,14 @@ describe("fromMatrix3", () => {
     fc.assert(
       fc.property(unitQuaternionArb(), (q) => {
         const typed = q.toMatrix3().map((entry) => Number(entry.toFixed(3)));
-        const read = Quaternion.fromMatrix3(typed);
+        const read = fromMatrix3(typed);
         expect(read.norm()).toBeCloseTo(1, 12);
         expect(read.sameRotation(q, 2e-3)).toBe(true);
       }),
       RUNS,
     );
     const c = Math.round(Math.SQRT1_2 * 1000) / 1000; // ½√2 to three decimals: 0.707
-    const turn45 = Quaternion.fromMatrix3([c, -c, 0, c, c, 0, 0, 0, 1]);
+    const turn45 = fromMatrix3([c, -c, 0, c, c, 0, 0, 0, 1]);
     expect(turn45.sameRotation(Quaternion.fromAxisAngle([0, 0, 1], Math.PI / 4), 1e-3)).toBe(true);
   });
 
@@ -155,7 +147,7 @@ describe("fromMatrix3", () => {
     const mirrorX = [-1, 0, 0, 0, 1, 0, 0, 0, 1];
     const negated = rodriguesMatrix([1, 2, 3], 0.7).map((x) => -x);
     for (const m of [mirrorX, negated]) {
-      expectQuaternionError(() => Quaternion.fromMatrix3(m), "reflection", "matrix", ["determinant"]);
+      expectQuaternionError(() => fromMatrix3(m), "reflection", "matrix", ["determinant"]);
     }
   });
 });
@@ -261,7 +253,7 @@ describe("toMatrix3 and fromMatrix3 agree with the lecture's matrix on every rot
   it("R·p = q p q⁻¹ for the quaternion read back from R", () => {
     fc.assert(
       fc.property(unitQuaternionArb(), vectorArb(), (q, p) => {
-        const back = Quaternion.fromMatrix3(q.toMatrix3());
+        const back = fromMatrix3(q.toMatrix3());
         expect(back.rotate(p)).toBeNearAll(q.rotate(p), { rel: 1e-12, scale: Math.max(1, refNorm(p)) });
       }),
       RUNS,

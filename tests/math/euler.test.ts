@@ -1,9 +1,10 @@
 /**
- * Euler angles (src/math/euler.ts through Quaternion.fromEuler / toEuler): the convention in
+ * Euler angles (src/math/euler.ts and src/math/euler-angles.ts: fromEuler / toEuler): the convention in
  * every order, round trips over random rotations, and the gimbal lock, on it and near it.
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
+import { fromEuler, toEuler } from "../../src/math/euler-angles";
 import {
   EULER_ORDERS,
   type EulerOrder,
@@ -52,7 +53,7 @@ describe("fromEuler", () => {
     fc.assert(
       fc.property(angle, angle, angle, orderArb, (a, b, c, order) => {
         const angles: Vec3 = [a, b, c];
-        expect(Quaternion.fromEuler(angles, order).toMatrix3()).toBeNearAll(eulerMatrix(angles, order), {
+        expect(fromEuler(angles, order).toMatrix3()).toBeNearAll(eulerMatrix(angles, order), {
           rel: 1e-14,
         });
       }),
@@ -61,7 +62,7 @@ describe("fromEuler", () => {
   });
 
   it("is the product of the three axis quaternions q_A q_B q_C", () => {
-    const q = Quaternion.fromEuler([0.3, -1.1, 2.5], "ZYX");
+    const q = fromEuler([0.3, -1.1, 2.5], "ZYX");
     const product = Quaternion.fromAxisAngle(AXES.Z, 0.3)
       .mul(Quaternion.fromAxisAngle(AXES.Y, -1.1))
       .mul(Quaternion.fromAxisAngle(AXES.X, 2.5));
@@ -71,46 +72,34 @@ describe("fromEuler", () => {
   it("reads intrinsic turns: XYZ is x, then y about the body's new y, then z about its newest z", () => {
     // Extrinsically the same rotation is z first, then y, then x about the fixed axes.
     const [a, b, c] = [0.4, 0.9, -0.7];
-    const q = Quaternion.fromEuler([a, b, c], "XYZ");
+    const q = fromEuler([a, b, c], "XYZ");
     const p: Vec3 = [0.2, -1.3, 0.8];
     const extrinsic = matVec(axisMatrix("X", a), matVec(axisMatrix("Y", b), matVec(axisMatrix("Z", c), p)));
     expect(q.rotate(p)).toBeNearAll(extrinsic, { rel: 1e-14 });
   });
 
   it("takes XYZ by default, and one axis alone is fromAxisAngle", () => {
-    expect(Quaternion.fromEuler([0.1, 0.2, 0.3])).toEqual(Quaternion.fromEuler([0.1, 0.2, 0.3], "XYZ"));
+    expect(fromEuler([0.1, 0.2, 0.3])).toEqual(fromEuler([0.1, 0.2, 0.3], "XYZ"));
     for (const order of EULER_ORDERS) {
-      expect(Quaternion.fromEuler([0, 0.8, 0], order)).toBeNearAll(
-        Quaternion.fromAxisAngle(AXES[order[1]], 0.8),
-        {
-          rel: 1e-15,
-        },
-      );
+      expect(fromEuler([0, 0.8, 0], order)).toBeNearAll(Quaternion.fromAxisAngle(AXES[order[1]], 0.8), {
+        rel: 1e-15,
+      });
     }
   });
 
   it("refuses non-finite angles, a wrong number of angles and an unknown order", () => {
-    expectQuaternionError(() => Quaternion.fromEuler([0, Number.NaN, 0]), "non-finite", "angles", [
-      "position 2",
-    ]);
-    expectQuaternionError(() => Quaternion.fromEuler([0, 0] as unknown as Vec3), "wrong-length", "angles", [
-      "three",
-    ]);
-    expectQuaternionError(
-      () => Quaternion.fromEuler([0, 0, 0], "XYX" as EulerOrder),
-      "unknown-order",
-      "XYX",
-      ["ZYX"],
-    );
-    expectQuaternionError(() => Quaternion.ONE.toEuler("xyz" as EulerOrder), "unknown-order", "xyz");
+    expectQuaternionError(() => fromEuler([0, Number.NaN, 0]), "non-finite", "angles", ["position 2"]);
+    expectQuaternionError(() => fromEuler([0, 0] as unknown as Vec3), "wrong-length", "angles", ["three"]);
+    expectQuaternionError(() => fromEuler([0, 0, 0], "XYX" as EulerOrder), "unknown-order", "XYX", ["ZYX"]);
+    expectQuaternionError(() => toEuler(Quaternion.ONE, "xyz" as EulerOrder), "unknown-order", "xyz");
   });
 });
 
 describe("toEuler", () => {
-  it("round trip over random rotations: fromEuler(q.toEuler(o), o) is q or −q, in every order", () => {
+  it("round trip over random rotations: fromEuler(toEuler(q, o), o) is q or −q, in every order", () => {
     fc.assert(
       fc.property(unitQuaternionArb(), orderArb, (q, order) => {
-        const back = Quaternion.fromEuler(q.toEuler(order), order);
+        const back = fromEuler(toEuler(q, order), order);
         expect(sameSign(back, q, 1e-12), `${q} ${order} → ${back}`).toBe(true);
       }),
       RUNS,
@@ -127,7 +116,7 @@ describe("toEuler", () => {
         (a, b, c, order) => {
           // ±π are one angle; keep away from the seam so the comparison is plain.
           fc.pre(Math.abs(a) < Math.PI - 1e-9 && Math.abs(c) < Math.PI - 1e-9);
-          expect(Quaternion.fromEuler([a, b, c], order).toEuler(order)).toBeNearAll([a, b, c], {
+          expect(toEuler(fromEuler([a, b, c], order), order)).toBeNearAll([a, b, c], {
             rel: 1e-11,
           });
         },
@@ -139,7 +128,7 @@ describe("toEuler", () => {
   it("keeps the first and third angles in [−π, π] and the middle one in [−π/2, π/2]", () => {
     fc.assert(
       fc.property(unitQuaternionArb(), orderArb, (q, order) => {
-        const [a, b, c] = q.toEuler(order);
+        const [a, b, c] = toEuler(q, order);
         expect(Math.abs(a)).toBeLessThanOrEqual(Math.PI);
         expect(Math.abs(b)).toBeLessThanOrEqual(Math.PI / 2);
         expect(Math.abs(c)).toBeLessThanOrEqual(Math.PI);
@@ -151,10 +140,10 @@ describe("toEuler", () => {
   it("works for |q| ≠ 1 as for q/|q|, and never gives NaN", () => {
     fc.assert(
       fc.property(unitQuaternionArb(), fc.constantFrom(1e-150, 1e-5, 3, 1e150), orderArb, (q, k, order) => {
-        const angles = q.scale(k).toEuler(order);
+        const angles = toEuler(q.scale(k), order);
         expect(angles.every(Number.isFinite)).toBe(true);
         // Compared as rotations: near ±π an angle may come out as π once and −π the next time.
-        expect(sameSign(Quaternion.fromEuler(angles, order), q, 1e-12)).toBe(true);
+        expect(sameSign(fromEuler(angles, order), q, 1e-12)).toBe(true);
       }),
       RUNS,
     );
@@ -170,10 +159,10 @@ describe("toEuler", () => {
         for (const offset of offsets) {
           for (const a of firsts) {
             for (const c of thirds) {
-              const q = Quaternion.fromEuler([a, sign * (Math.PI / 2 - offset), c], order);
-              const angles = q.toEuler(order);
+              const q = fromEuler([a, sign * (Math.PI / 2 - offset), c], order);
+              const angles = toEuler(q, order);
               expect(angles.every(Number.isFinite)).toBe(true);
-              const back = Quaternion.fromEuler(angles, order);
+              const back = fromEuler(angles, order);
               expect(sameSign(back, q, 1e-12), `${angles} from ${[a, sign, offset, c]}`).toBe(true);
             }
           }
@@ -185,9 +174,7 @@ describe("toEuler", () => {
       for (const sign of [1, -1]) {
         for (const a of firsts) {
           for (const c of thirds) {
-            const [first, middle, third] = Quaternion.fromEuler([a, (sign * Math.PI) / 2, c], order).toEuler(
-              order,
-            );
+            const [first, middle, third] = toEuler(fromEuler([a, (sign * Math.PI) / 2, c], order), order);
             expect(third).toBe(0);
             expect(middle).toBeNear((sign * Math.PI) / 2, { rel: 1e-15 });
             expect(Number.isFinite(first)).toBe(true);
@@ -203,9 +190,9 @@ describe("toEuler", () => {
       const cyclic = ["XYZ", "YZX", "ZXY"].includes(order);
       for (const sign of [1, -1]) {
         const middle = (sign * Math.PI) / 2;
-        const q = Quaternion.fromEuler([0.5, middle, 0.3], order);
-        const keepSum = Quaternion.fromEuler([0.5 + 0.2, middle, 0.3 - 0.2], order);
-        const keepDifference = Quaternion.fromEuler([0.5 + 0.2, middle, 0.3 + 0.2], order);
+        const q = fromEuler([0.5, middle, 0.3], order);
+        const keepSum = fromEuler([0.5 + 0.2, middle, 0.3 - 0.2], order);
+        const keepDifference = fromEuler([0.5 + 0.2, middle, 0.3 + 0.2], order);
         const sumCounts = cyclic === sign > 0;
         expect(q.sameRotation(keepSum, 1e-12), `${order} at ${sign * 90}°`).toBe(sumCounts);
         expect(q.sameRotation(keepDifference, 1e-12), `${order} at ${sign * 90}°`).toBe(!sumCounts);
@@ -215,16 +202,16 @@ describe("toEuler", () => {
 
   it("locks within GIMBAL_LOCK_COS of 90° (third angle exactly 0), not at 1e-9 from it", () => {
     for (const order of EULER_ORDERS) {
-      const locked = Quaternion.fromEuler([0.4, Math.PI / 2 - 1e-13, 0.3], order).toEuler(order);
+      const locked = toEuler(fromEuler([0.4, Math.PI / 2 - 1e-13, 0.3], order), order);
       expect(locked[2], order).toBe(0);
-      const near = Quaternion.fromEuler([0.4, Math.PI / 2 - 1e-9, 0.3], order).toEuler(order);
+      const near = toEuler(fromEuler([0.4, Math.PI / 2 - 1e-9, 0.3], order), order);
       expect(near[2], order).toBeNear(0.3, { rel: 1e-6 });
     }
     expect(Math.cos(Math.PI / 2 - 1e-13)).toBeLessThan(GIMBAL_LOCK_COS);
   });
 
   it("refuses the zero quaternion", () => {
-    expectQuaternionError(() => new Quaternion(0, 0, 0, 0).toEuler("ZYX"), "zero-quaternion", "toEuler");
+    expectQuaternionError(() => toEuler(new Quaternion(0, 0, 0, 0), "ZYX"), "zero-quaternion", "toEuler");
   });
 });
 
@@ -238,9 +225,9 @@ describe("lockedCombination", () => {
         fc.double({ min: -3, max: 3, noNaN: true }),
         fc.double({ min: -1, max: 1, noNaN: true }),
         (order, middle, a, c, shift) => {
-          const q = Quaternion.fromEuler([a, middle, c], order);
+          const q = fromEuler([a, middle, c], order);
           const third = lockedCombination(order, middle) === "sum" ? c - shift : c + shift;
-          expect(Quaternion.fromEuler([a + shift, middle, third], order).sameRotation(q, 1e-12)).toBe(true);
+          expect(fromEuler([a + shift, middle, third], order).sameRotation(q, 1e-12)).toBe(true);
         },
       ),
     );

@@ -1,6 +1,6 @@
 /**
- * Reading and writing the lecture's notation (src/math/notation.ts), through Quaternion.parse
- * and toString as the rest of the site uses it, and the rounded form for the screen.
+ * Reading and writing the lecture's notation (src/math/parse.ts and src/math/notation.ts),
+ * through parseQuaternion and toString, and the rounded form for the screen.
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
@@ -8,15 +8,15 @@ import {
   formatComponents,
   formatRounded,
   formatVector,
-  parseComponents,
   roundedNumber,
   signedTerms,
   texNumber,
 } from "../../src/math/notation";
+import { parseComponents, parseQuaternion } from "../../src/math/parse";
 import { Quaternion } from "../../src/math/quaternion";
 import { expectQuaternionError } from "../test-utils";
 
-const parsed = (text: string) => Quaternion.parse(text).toArray();
+const parsed = (text: string) => parseQuaternion(text).toArray();
 
 describe("parse reads the lecture's forms", () => {
   const cases: [string, number[]][] = [
@@ -73,10 +73,10 @@ describe("parse reads the lecture's forms", () => {
   }
 
   it("keeps a negative zero", () => {
-    expect(Object.is(Quaternion.parse("-0").s, -0)).toBe(true);
-    expect(Object.is(Quaternion.parse("[1, -0i + 0j - 0k]").x, -0)).toBe(true);
-    expect(Object.is(Quaternion.parse("[1, -0i + 0j - 0k]").y, 0)).toBe(true);
-    expect(Object.is(Quaternion.parse("[1, -0i + 0j - 0k]").z, -0)).toBe(true);
+    expect(Object.is(parseQuaternion("-0").s, -0)).toBe(true);
+    expect(Object.is(parseQuaternion("[1, -0i + 0j - 0k]").x, -0)).toBe(true);
+    expect(Object.is(parseQuaternion("[1, -0i + 0j - 0k]").y, 0)).toBe(true);
+    expect(Object.is(parseQuaternion("[1, -0i + 0j - 0k]").z, -0)).toBe(true);
   });
 });
 
@@ -116,7 +116,7 @@ describe("parse refuses everything else, naming the unreadable part", () => {
   ];
   for (const [text, detail] of bad) {
     it(JSON.stringify(text), () => {
-      const error = expectQuaternionError(() => Quaternion.parse(text), "parse", detail);
+      const error = expectQuaternionError(() => parseQuaternion(text), "parse", detail);
       expect(error.message).toContain(detail === "" ? "" : `"${detail}"`);
       expect(typeof error.position).toBe("number");
       if (detail !== "") expect(text.slice(error.position).trimStart().startsWith(detail)).toBe(true);
@@ -124,24 +124,24 @@ describe("parse refuses everything else, naming the unreadable part", () => {
   }
 
   it("an empty text says so", () => {
-    expectQuaternionError(() => Quaternion.parse(""), "parse", "", ["empty"]);
+    expectQuaternionError(() => parseQuaternion(""), "parse", "", ["empty"]);
   });
 
   it("text that ends too early says where", () => {
-    expectQuaternionError(() => Quaternion.parse("[1, 2i"), "parse", "", [
+    expectQuaternionError(() => parseQuaternion("[1, 2i"), "parse", "", [
       "missing the closing ]",
       "at the end",
     ]);
   });
 
   it("each part may appear once", () => {
-    expectQuaternionError(() => Quaternion.parse("1 + 2"), "parse", "2", ["scalar part is given twice"]);
-    expectQuaternionError(() => Quaternion.parse("[1, k - 2k]"), "parse", "2k", ["k part is given twice"]);
+    expectQuaternionError(() => parseQuaternion("1 + 2"), "parse", "2", ["scalar part is given twice"]);
+    expectQuaternionError(() => parseQuaternion("[1, k - 2k]"), "parse", "2k", ["k part is given twice"]);
   });
 
   it("quotes long input shortened, with the position", () => {
     const long = `${"1 + ".repeat(30)}x`;
-    const error = expectQuaternionError(() => Quaternion.parse(long), "parse", "1");
+    const error = expectQuaternionError(() => parseQuaternion(long), "parse", "1");
     expect(error.message).toContain("…");
     expect(error.message).toContain("position 5");
   });
@@ -150,7 +150,7 @@ describe("parse refuses everything else, naming the unreadable part", () => {
     // A number too long to be a double's exact digits, so the reader names all of it.
     const digits = "1".repeat(5000);
     for (const text of [`[2, ${digits}i`, `[2, 3i + ${digits}]`]) {
-      const error = expectQuaternionError(() => Quaternion.parse(text), "parse", /^1+…$/);
+      const error = expectQuaternionError(() => parseQuaternion(text), "parse", /^1+…$/);
       expect(error.message.length, text.slice(0, 12)).toBeLessThan(160);
       expect(error.detail.length).toBeLessThanOrEqual(25);
     }
@@ -158,7 +158,7 @@ describe("parse refuses everything else, naming the unreadable part", () => {
 
   it("never treats the input as anything but text", () => {
     const error = expectQuaternionError(
-      () => Quaternion.parse("<img src=x onerror=alert(1)>"),
+      () => parseQuaternion("<img src=x onerror=alert(1)>"),
       "parse",
       "<img",
     );
@@ -184,7 +184,7 @@ describe("parse(format(q)) round-trips exactly", () => {
     fc.assert(
       fc.property(double, double, double, double, (s, x, y, z) => {
         const q = new Quaternion(s, x, y, z);
-        const back = Quaternion.parse(q.toString());
+        const back = parseQuaternion(q.toString());
         expect([back.s, back.x, back.y, back.z].every((c, n) => same(c, [s, x, y, z][n]))).toBe(true);
       }),
       { numRuns: 2000 },
@@ -213,7 +213,7 @@ describe("parse(format(q)) round-trips exactly", () => {
       for (let n = 0; n < 4; n++) {
         const c = [1, 2, 3, 4];
         c[n] = v;
-        const back = Quaternion.parse(new Quaternion(c[0], c[1], c[2], c[3]).toString()).toArray();
+        const back = parseQuaternion(new Quaternion(c[0], c[1], c[2], c[3]).toString()).toArray();
         expect(
           back.every((b, m) => same(b, c[m])),
           `${v} at ${n}: ${back}`,
@@ -272,7 +272,7 @@ describe("formatRounded and roundedNumber, for the screen", () => {
       fc.property(c, c, c, c, (s, x, y, z) => {
         const text = formatRounded(s, x, y, z);
         expect(text).not.toMatch(/(^|[^\d.e])-0(?![.\d])/);
-        const back = Quaternion.parse(text).toArray();
+        const back = parseQuaternion(text).toArray();
         back.forEach((b, n) => {
           expect(Math.abs(b - [s, x, y, z][n])).toBeLessThanOrEqual(0.0005 + 1e-12);
         });

@@ -9,7 +9,9 @@ import fc from "fast-check";
 import { quat } from "gl-matrix";
 import { BufferAttribute, BufferGeometry, Euler, Quaternion as ThreeQuaternion, Vector3 } from "three";
 import { beforeAll, describe, expect, it } from "vitest";
+import { fromEuler, toEuler } from "../../src/math/euler-angles";
 import { EULER_ORDERS, Quaternion, rotateManyInto, type Vec3 } from "../../src/math/quaternion";
+import { fromMatrix3 } from "../../src/math/rotation-matrix";
 import { isCloseAll, nonZeroQuaternionArb, RUNS, refNorm, unitQuaternionArb, vectorArb } from "../test-utils";
 import {
   columnMajor,
@@ -43,7 +45,7 @@ describe("three.js", () => {
     fc.assert(
       fc.property(angle, angle, angle, orderArb, (a, b, c, order) => {
         const theirs = fromThree(new ThreeQuaternion().setFromEuler(threeEuler([a, b, c], order)));
-        expect(Quaternion.fromEuler([a, b, c], order)).toBeNearAll(theirs, { rel: 1e-14 });
+        expect(fromEuler([a, b, c], order)).toBeNearAll(theirs, { rel: 1e-14 });
       }),
       RUNS,
     );
@@ -53,14 +55,14 @@ describe("three.js", () => {
     fc.assert(
       fc.property(unitQuaternionArb(), orderArb, (q, order) => {
         const theirs = fromThreeEuler(new Euler().setFromQuaternion(three(q), order));
-        const ours = q.toEuler(order);
+        const ours = toEuler(q, order);
         // three.js takes asin of a matrix entry and treats |sin β| ≥ 0.9999999 (β within 0.026°
         // of ±90°) as locked, setting the third angle to 0: there its angles are off the
         // rotation by up to cos β ≈ 4.5e-4. Compare its rotation outside that band, the angles
         // well away from ±90° and from the ±π seam; ours give the rotation back everywhere.
-        expect(sameSign(Quaternion.fromEuler(ours, order), q, 1e-12)).toBe(true);
+        expect(sameSign(fromEuler(ours, order), q, 1e-12)).toBe(true);
         if (Math.abs(Math.sin(ours[1])) < 0.9999999) {
-          expect(sameSign(Quaternion.fromEuler(theirs, order), q, 1e-6)).toBe(true);
+          expect(sameSign(fromEuler(theirs, order), q, 1e-6)).toBe(true);
         }
         const clear = Math.abs(ours[1]) < 1.5 && Math.abs(ours[0]) < 3.1 && Math.abs(ours[2]) < 3.1;
         if (clear) expect(ours).toBeNearAll(theirs, { rel: 1e-9 });
@@ -74,7 +76,7 @@ describe("three.js", () => {
       fc.property(nonZeroQuaternionArb(), (q) => {
         const m = q.toMatrix3();
         const theirs = fromThree(new ThreeQuaternion().setFromRotationMatrix(threeMatrix4(m)));
-        expect(sameSign(Quaternion.fromMatrix3(m), theirs, 1e-12)).toBe(true);
+        expect(sameSign(fromMatrix3(m), theirs, 1e-12)).toBe(true);
       }),
       RUNS,
     );
@@ -132,7 +134,7 @@ describe("gl-matrix", () => {
   it("quat.fromEuler matches fromEuler, in every order (its angles in degrees, about x first)", () => {
     fc.assert(
       fc.property(angle, angle, angle, orderArb, (a, b, c, order) => {
-        expect(Quaternion.fromEuler([a, b, c], order)).toBeNearAll(glFromEuler([a, b, c], order), {
+        expect(fromEuler([a, b, c], order)).toBeNearAll(glFromEuler([a, b, c], order), {
           rel: 1e-14,
         });
       }),
@@ -145,7 +147,7 @@ describe("gl-matrix", () => {
       fc.property(unitQuaternionArb(), (q) => {
         const m = q.toMatrix3();
         const theirs = fromGl(quat.fromMat3(quat.create(), columnMajor(m)));
-        expect(sameSign(Quaternion.fromMatrix3(m), theirs, 1e-12)).toBe(true);
+        expect(sameSign(fromMatrix3(m), theirs, 1e-12)).toBe(true);
       }),
       RUNS,
     );

@@ -4,6 +4,7 @@
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
+import { toEuler } from "../../src/math/euler-angles";
 import { normalizeInPlace, Quaternion, rotateManyInto, type Vec3 } from "../../src/math/quaternion";
 import {
   angleArb,
@@ -218,10 +219,10 @@ describe("components near the ends of the doubles", () => {
     expect(huge.normalize()).toBeNearAll(half, { rel: 1e-15 });
     expect(huge.rotate([1, 2, 3])).toBeNearAll(half.rotate([1, 2, 3]), { rel: 1e-15 });
     expect(huge.toMatrix3()).toBeNearAll(half.toMatrix3(), { rel: 1e-15 });
-    expect(huge.toEuler("XYZ")).toBeNearAll(half.toEuler("XYZ"), { rel: 1e-15 });
+    expect(toEuler(huge, "XYZ")).toBeNearAll(toEuler(half, "XYZ"), { rel: 1e-15 });
     expect(tiny.normalize()).toBeNearAll(eighth, { rel: 1e-15 });
     expect(tiny.rotate([1, 2, 3])).toBeNearAll(eighth.rotate([1, 2, 3]), { rel: 1e-15 });
-    expect(tiny.toEuler("XYZ")).toBeNearAll([Math.PI / 2, 0, 0], { rel: 1e-15 });
+    expect(toEuler(tiny, "XYZ")).toBeNearAll([Math.PI / 2, 0, 0], { rel: 1e-15 });
   });
 
   it("measure angles and interpolate", () => {

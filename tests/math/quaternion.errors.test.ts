@@ -3,6 +3,7 @@
  * a message that says what was wrong; no NaN or Infinity ever comes out.
  */
 import { describe, expect, it } from "vitest";
+import { parseQuaternion } from "../../src/math/parse";
 import { Quaternion, type Vec3 } from "../../src/math/quaternion";
 import { expectQuaternionError } from "../test-utils";
 
@@ -199,13 +200,13 @@ describe("non-finite parameters", () => {
 
 describe("text that is not a quaternion", () => {
   it("parse throws a QuaternionError with code parse", () => {
-    expectQuaternionError(() => Quaternion.parse("[1, 2"), "parse", /\S/);
-    expectQuaternionError(() => Quaternion.parse(anyValue(42) as unknown as string), "parse", /.*/, [
+    expectQuaternionError(() => parseQuaternion("[1, 2"), "parse", /\S/);
+    expectQuaternionError(() => parseQuaternion(anyValue(42) as unknown as string), "parse", /.*/, [
       "expected text",
     ]);
   });
 
   it("parse refuses a number too large to be finite", () => {
-    expectQuaternionError(() => Quaternion.parse("[1e400, 0]"), "parse", "1e400", ["too large"]);
+    expectQuaternionError(() => parseQuaternion("[1e400, 0]"), "parse", "1e400", ["too large"]);
   });
 });

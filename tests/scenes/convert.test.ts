@@ -4,6 +4,8 @@ import { Euler, Quaternion as ThreeQuaternion } from "three";
 import { afterEach, beforeAll, describe, expect, it, vi } from "vitest";
 import type { Lang } from "../../src/i18n/lang";
 import { loadReader } from "../../src/input/load-reader";
+import { fromEuler } from "../../src/math/euler-angles";
+import { parseQuaternion } from "../../src/math/parse";
 import { EULER_ORDERS, type EulerOrder, Quaternion } from "../../src/math/quaternion";
 import {
   type ConvertState,
@@ -52,11 +54,8 @@ describe("the numbers", () => {
         const n = convertNumbers(stateOf(q, order));
         expect(n.fromMatrix.sameRotation(q, 1e-9)).toBe(true);
         expect(n.fromMatrix.s).toBeGreaterThanOrEqual(0);
-        const fromEuler = Quaternion.fromEuler(
-          [n.eulerDeg[0] * DEG, n.eulerDeg[1] * DEG, n.eulerDeg[2] * DEG],
-          order,
-        );
-        expect(fromEuler.sameRotation(q, 1e-9)).toBe(true);
+        const byEuler = fromEuler([n.eulerDeg[0] * DEG, n.eulerDeg[1] * DEG, n.eulerDeg[2] * DEG], order);
+        expect(byEuler.sameRotation(q, 1e-9)).toBe(true);
         const axisAngle = Quaternion.fromAxisAngle(n.axisAngle.axis, n.axisAngle.angleDeg * DEG);
         expect(axisAngle.sameRotation(q, 1e-9)).toBe(true);
         // three.js's Euler holds the angle about X first, whatever the order.
@@ -95,12 +94,12 @@ describe("the numbers", () => {
         fc.double({ min: -170, max: 170, noNaN: true }),
         fc.double({ min: -40, max: 40, noNaN: true }),
         (order, middle, a, c, shift) => {
-          const q = Quaternion.fromEuler([a * DEG, middle * DEG, c * DEG], order);
+          const q = fromEuler([a * DEG, middle * DEG, c * DEG], order);
           const n = convertNumbers(stateOf(q, order));
           expect(n.locked).toBe(true);
           // Move the first angle by `shift` and the third so that the sum (or difference) stays.
           const third = n.lock === "sum" ? c - shift : c + shift;
-          const moved = Quaternion.fromEuler([(a + shift) * DEG, middle * DEG, third * DEG], order);
+          const moved = fromEuler([(a + shift) * DEG, middle * DEG, third * DEG], order);
           expect(moved.sameRotation(q, 1e-9)).toBe(true);
         },
       ),
@@ -108,16 +107,16 @@ describe("the numbers", () => {
   });
 
   it("a middle angle that prints as 90° is the lock the note describes, even a little short of it", () => {
-    const q = Quaternion.fromEuler([0.3, 89.96 * DEG, 0.2], "ZYX");
+    const q = fromEuler([0.3, 89.96 * DEG, 0.2], "ZYX");
     const n = convertNumbers(stateOf(q));
     expect(n.locked).toBe(true);
     // The angles read back still give q (the module keeps the third angle exact off the lock).
-    const back = Quaternion.fromEuler([n.eulerDeg[0] * DEG, n.eulerDeg[1] * DEG, n.eulerDeg[2] * DEG], "ZYX");
+    const back = fromEuler([n.eulerDeg[0] * DEG, n.eulerDeg[1] * DEG, n.eulerDeg[2] * DEG], "ZYX");
     expect(back.sameRotation(q, 1e-9)).toBe(true);
   });
 
   it("a middle angle short of 90° is no lock", () => {
-    const q = Quaternion.fromEuler([0.3, 89.9 * DEG, 0.2], "ZYX");
+    const q = fromEuler([0.3, 89.9 * DEG, 0.2], "ZYX");
     expect(convertNumbers(stateOf(q)).locked).toBe(false);
   });
 
@@ -210,10 +209,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     expect(matrixInputs.map((input) => Number(input.value))).toEqual([0, 1, 0, 1, 0, 0, 0, 0, -1]);
     expect(eulerInputs.map((input) => Math.abs(Number(input.value)))).toEqual([90, 0, 180]);
     expect(
-      Quaternion.parse(quaternionInput.value).sameRotation(
-        Quaternion.fromAxisAngle([1, 1, 0], Math.PI),
-        1e-6,
-      ),
+      parseQuaternion(quaternionInput.value).sameRotation(Quaternion.fromAxisAngle([1, 1, 0], Math.PI), 1e-6),
     ).toBe(true);
     expect(container.querySelector('[role="status"]')?.textContent).toBe(
       describeConvert(convertScene.defaultState(), "en"),
@@ -247,7 +243,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     typeMatrix(matrixInputs, [0, -1, 0, 1, 0, 0, 0, 0, 1]);
     const q = Quaternion.fromArray(instance.getState().q);
     expect(q.sameRotation(Quaternion.fromAxisAngle([0, 0, 1], Math.PI / 2), 1e-9)).toBe(true);
-    expect(Quaternion.parse(quaternionInput.value).sameRotation(q, 1e-6)).toBe(true);
+    expect(parseQuaternion(quaternionInput.value).sameRotation(q, 1e-6)).toBe(true);
     expect(onStateChange).toHaveBeenCalled();
   });
 

@@ -3,6 +3,7 @@ import fc from "fast-check";
 import { Euler, Quaternion as ThreeQuaternion, Vector3 } from "three";
 import { afterEach, describe, expect, it, vi } from "vitest";
 import type { Lang } from "../../src/i18n/lang";
+import { fromEuler } from "../../src/math/euler-angles";
 import { EULER_ORDERS, Quaternion, type Vec3 } from "../../src/math/quaternion";
 import { cross3, dot3 } from "../../src/math/vec3";
 import {
@@ -31,7 +32,7 @@ describe("the numbers", () => {
         });
         const t = new ThreeQuaternion().setFromEuler(new Euler(byAxis.X, byAxis.Y, byAxis.Z, order));
         expect(Quaternion.fromArray([t.w, t.x, t.y, t.z]).sameRotation(n.q, 1e-12)).toBe(true);
-        expect(n.q.equals(Quaternion.fromEuler([a * DEG, b * DEG, c * DEG], order), 1e-12)).toBe(true);
+        expect(n.q.equals(fromEuler([a * DEG, b * DEG, c * DEG], order), 1e-12)).toBe(true);
       }),
     );
   });

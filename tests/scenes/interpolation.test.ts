@@ -2,6 +2,7 @@
 import fc from "fast-check";
 import { Quaternion as ThreeQuaternion } from "three";
 import { afterEach, describe, expect, it, vi } from "vitest";
+import { fromEuler } from "../../src/math/euler-angles";
 import { Quaternion, type Vec3 } from "../../src/math/quaternion";
 import { fromXYZW, toXYZW } from "../../src/math/xyzw";
 import {
@@ -27,8 +28,8 @@ describe("the numbers", () => {
     fc.assert(
       fc.property(anglesArb, anglesArb, (from, to) => {
         const state: InterpolationState = { from, to, t: 1 };
-        const a = Quaternion.fromEuler([from[0] * DEG, from[1] * DEG, from[2] * DEG], "ZYX");
-        const b = Quaternion.fromEuler([to[0] * DEG, to[1] * DEG, to[2] * DEG], "ZYX");
+        const a = fromEuler([from[0] * DEG, from[1] * DEG, from[2] * DEG], "ZYX");
+        const b = fromEuler([to[0] * DEG, to[1] * DEG, to[2] * DEG], "ZYX");
         for (const at of [anglesAt, slerpAt]) {
           expect(at(state, 0).sameRotation(a, 1e-9)).toBe(true);
           expect(at(state, 1).sameRotation(b, 1e-9)).toBe(true);

@@ -2,6 +2,7 @@
 
 import { quat } from "gl-matrix";
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
+import { parseQuaternion } from "../../src/math/parse";
 import { Quaternion } from "../../src/math/quaternion";
 import { productScene } from "../../src/scenes/product";
 import {
@@ -209,7 +210,7 @@ describe("product scene", { timeout: 30_000 }, () => {
     const { a, b } = fields(container);
     type(a, "[1/2, √2 i]");
     expect(a.hasAttribute("aria-invalid")).toBe(false);
-    expect(Quaternion.parse(scene.getState().a).equals(new Quaternion(0.5, Math.SQRT2, 0, 0), 1e-12)).toBe(
+    expect(parseQuaternion(scene.getState().a).equals(new Quaternion(0.5, Math.SQRT2, 0, 0), 1e-12)).toBe(
       true,
     );
     type(b, "[3, 1, -2, 1]");

@@ -1,6 +1,7 @@
 import fc from "fast-check";
 import { describe, expect, test, vi } from "vitest";
 import { LANGS } from "../../src/i18n/lang";
+import { parseQuaternion } from "../../src/math/parse";
 import { Quaternion } from "../../src/math/quaternion";
 import { SCENE_IDS, type SceneId } from "../../src/scenes/registry";
 import type { SlerpState } from "../../src/scenes/slerp";
@@ -20,9 +21,9 @@ describe("reading the documented examples", () => {
     const query = `a=${encodeURIComponent("[2,-2i+3j-4k]")}&b=[1,-2i+5j-6k]&lambda=-1.5`;
     const { patch, errors } = await read("product", query);
     expect(errors).toEqual([]);
-    expect(Quaternion.parse(patch.a as string).equals(new Quaternion(2, -2, 3, -4), 0)).toBe(true);
+    expect(parseQuaternion(patch.a as string).equals(new Quaternion(2, -2, 3, -4), 0)).toBe(true);
     // An unencoded "+" in a query is a space; the notation allows free spacing, so it still reads.
-    expect(Quaternion.parse(patch.b as string).equals(new Quaternion(1, -2, 5, -6), 0)).toBe(true);
+    expect(parseQuaternion(patch.b as string).equals(new Quaternion(1, -2, 5, -6), 0)).toBe(true);
     expect(patch.lambda).toBe(-1.5);
   });
 
@@ -30,7 +31,7 @@ describe("reading the documented examples", () => {
     const query = `a=${encodeURIComponent("[1/2, √2 i]")}&b=${encodeURIComponent("[3, 1, -2, 1]")}`;
     const { patch, errors } = await read("product", query);
     expect(errors).toEqual([]);
-    expect(Quaternion.parse(patch.a as string).equals(new Quaternion(0.5, Math.SQRT2, 0, 0), 1e-15)).toBe(
+    expect(parseQuaternion(patch.a as string).equals(new Quaternion(0.5, Math.SQRT2, 0, 0), 1e-15)).toBe(
       true,
     );
     expect(patch.b).toBe("[3, i - 2j + k]");

@@ -6,6 +6,7 @@
  */
 import type { Lang } from "../../i18n/lang";
 import { degToRad } from "../../input/domain";
+import { fromEuler } from "../../math/euler-angles";
 import {
   AXIS_UNITS,
   AXIS_VECTORS,
@@ -15,6 +16,7 @@ import {
   Quaternion,
 } from "../../math/quaternion";
 import {
+  fromMatrix3,
   largestSquare,
   offDiagonalPair,
   shepperdComponents,
@@ -90,7 +92,7 @@ export const eulerQuaternion: KindDefinition<"euler-quaternion"> = {
       angles = [0, 1, 2].map((n) => random.pick(n === 1 ? [0, 90, -90] : [0, 90, 90, -90, 180]));
     } while (angles.filter((a) => a !== 0).length < 2);
     const turns = [...order].map((axis, n) => turnOf(axis, angles[n]));
-    const q = Quaternion.fromEuler([degToRad(angles[0]), degToRad(angles[1]), degToRad(angles[2])], order);
+    const q = fromEuler([degToRad(angles[0]), degToRad(angles[1]), degToRad(angles[2])], order);
     const firstTwo = turns[0].mul(turns[1]);
     return {
       data: { angles, order: orderIndex },
@@ -271,7 +273,7 @@ export const matrixQuaternion: KindDefinition<"matrix-quaternion"> = {
         .map((entry) => Math.round(entry * 1e9) / 1e9);
     } while (!matrix.every(Number.isInteger));
     matrix = matrix.map((entry) => entry + 0); // no −0
-    const q = Quaternion.fromMatrix3(matrix);
+    const q = fromMatrix3(matrix);
     const squares = squaresOfMatrix3(matrix);
     const largest = largestSquare(squares);
     const raw = shepperdComponents(matrix);
