@@ -17,7 +17,7 @@ import {
   type Problem,
 } from "../../src/exercises/kinds";
 import { NAMES_A, NAMES_B, productBlocks } from "../../src/exercises/kinds/common";
-import { answerText } from "../../src/exercises/notation";
+import { answerText, tex } from "../../src/exercises/notation";
 import { MAX_SEED } from "../../src/exercises/random";
 import type { Block } from "../../src/exercises/types";
 import { SECTIONS, sectionOfExercise } from "../../src/lesson/sections";
@@ -309,6 +309,35 @@ describe("the numbers match the lecture's formulas", () => {
       middles.add(angles[1]);
     }
     expect([...middles].sort()).toEqual([-90, 0, 90]);
+  });
+
+  it("says the middle angle the gimbal-lock problem has, locked or not, rather than β = ±90°", () => {
+    const seen = new Set<boolean>();
+    for (const seed of SEEDS.slice(0, 60)) {
+      const problem = generateProblem("gimbal-lock", seed);
+      const { angles } = problem.data as { angles: number[] };
+      seen.add(problem.parts[0].expected[0] === 1);
+      for (const lang of ["en", "pl"] as const) {
+        const beta = allTex(problem.solution(lang)).find((line) => line.startsWith("\\beta = "));
+        expect(beta, `seed ${seed} ${lang}`).toBeDefined();
+        expect(Number(beta?.match(/^\\beta = (-?[\d.]+)\^\\circ$/)?.[1])).toBe(angles[1]);
+      }
+    }
+    expect([...seen].sort()).toEqual([false, true]);
+  });
+
+  it("gives the scalar part's value when a quaternion is not pure, and names the two angles of a composition apart", () => {
+    for (const seed of SEEDS.slice(0, 60)) {
+      const problem = generateProblem("pure-or-unit", seed);
+      const [s] = problem.data.q as number[];
+      const line = allTex(problem.solution("en")).find((t) => t.startsWith("s = "));
+      expect(line, `seed ${seed}`).toBe(s === 0 ? "s = 0" : `s = ${tex(s)} \\neq 0`);
+      const composition = generateProblem("composition", seed);
+      const prompt = allTex(composition.statement("pl"));
+      expect(
+        prompt.some((t) => t.startsWith("\\theta_1 = ")) && prompt.some((t) => t.startsWith("\\theta_2 = ")),
+      ).toBe(true);
+    }
   });
 
   it("names the power's angle tθ in its worked solution, so that θ stays the angle of q", () => {

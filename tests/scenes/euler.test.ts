@@ -188,7 +188,8 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     select.dispatchEvent(new Event("change"));
     expect(instance.getState()).toEqual({ angles: eulerScene.defaultState().angles, order: "XYZ" });
     expect(container.querySelector(".slider-field label")?.textContent).toBe("α: outer ring, about X");
-    expect(formulaText(container)).toMatch(/^q=\[cos20∘,sin20∘i\]/);
+    // A negative half angle in brackets: "cos −12.5°" would read as cos minus 12.5°.
+    expect(formulaText(container)).toMatch(/^q=\[cos\(20∘\),sin\(20∘\)i\]\[cos\(−12\.5∘\),sin\(−12\.5∘\)j\]/);
   });
 
   it("setState from a URL moves the sliders; dispose empties the container", () => {

@@ -160,7 +160,7 @@ export const unitProductKind: KindDefinition<"unit-product"> = {
       solution: (lang) => [
         { p: [...UNITS_TEXT[lang].rule(UNIT_NAMES[u], UNIT_NAMES[w], signedUnitTex(sign, unit))] },
         {
-          math: String.raw`\begin{aligned} ${expression} &= ${texFactor(a)}\cdot ${texFactor(b)}\,(${UNIT_NAMES[u]}${UNIT_NAMES[w]}) \\ &= ${tex(a * b)}\cdot(${signedUnitTex(sign, unit)}) \\ &= ${signedUnitTex(a * b * sign, unit)} \end{aligned}`,
+          math: String.raw`\begin{aligned} ${expression} &= ${texFactor(a)}\cdot ${texFactor(b)}\,(${UNIT_NAMES[u]}${UNIT_NAMES[w]}) \\ &= ${tex(a * b)}\cdot ${sign < 0 ? `(${signedUnitTex(sign, unit)})` : signedUnitTex(sign, unit)} \\ &= ${signedUnitTex(a * b * sign, unit)} \end{aligned}`,
         },
       ],
     };

@@ -139,8 +139,10 @@ const LOCK_TEXT = {
     ],
     question: "Is it in gimbal lock?",
     rule: "Only the middle angle can lock a gimbal: at β = ±90° the middle ring turns the inner ring's axis onto the outer ring's.",
-    locked: (first: string, third: string, sum: boolean): Inline[] => [
-      `Here β = ±90°: the turns about ${first} and about ${third} are now turns about one axis, so only `,
+    locked: (first: string, third: string, sum: boolean, middle: number): Inline[] => [
+      "Here ",
+      { tex: `\\beta = ${tex(middle)}^\\circ` },
+      `: the turns about ${first} and about ${third} are now turns about one axis, so only `,
       { tex: sum ? "\\alpha + \\gamma" : "\\alpha - \\gamma" },
       " matters. Yes, it is locked.",
     ],
@@ -158,8 +160,10 @@ const LOCK_TEXT = {
     ],
     question: "Czy jest w blokadzie przegubu?",
     rule: "Zablokować przegub może tylko środkowy kąt: przy β = ±90° pierścień środkowy ustawia oś wewnętrznego wzdłuż osi zewnętrznego.",
-    locked: (first: string, third: string, sum: boolean): Inline[] => [
-      `Tu β = ±90°: obroty wokół ${first} i wokół ${third} są teraz obrotami wokół jednej osi, więc liczy się tylko `,
+    locked: (first: string, third: string, sum: boolean, middle: number): Inline[] => [
+      "Tu ",
+      { tex: `\\beta = ${tex(middle)}^\\circ` },
+      `: obroty wokół ${first} i wokół ${third} są teraz obrotami wokół jednej osi, więc liczy się tylko `,
       { tex: sum ? "\\alpha + \\gamma" : "\\alpha - \\gamma" },
       ". Tak, przegub jest zablokowany.",
     ],
@@ -206,7 +210,7 @@ export const gimbalLock: KindDefinition<"gimbal-lock"> = {
         const text = LOCK_TEXT[lang];
         return [
           { p: [text.rule] },
-          { p: locked ? text.locked(order[0], order[2], sum) : text.free(angles[1]) },
+          { p: locked ? text.locked(order[0], order[2], sum, angles[1]) : text.free(angles[1]) },
         ];
       },
     };
@@ -333,7 +337,7 @@ const BETWEEN_TEXT = {
       { tex: `\\mathbf{b} = ${b}` },
       ".",
     ],
-    how: "The shortest rotation turns in the plane of a and b: about a × b, by the angle between them.",
+    how: "The shortest rotation turns in the plane of a and b: about a × b, by the angle between them. By hand its cosine is enough; the figure takes the angle from atan2(‖a × b‖, a·b), which keeps its digits near 0° and 180°.",
     quaternion: "Then the rotation's quaternion, from the unit axis and half the angle:",
   },
   pl: {
@@ -344,7 +348,7 @@ const BETWEEN_TEXT = {
       { tex: `\\mathbf{b} = ${b}` },
       ".",
     ],
-    how: "Najkrótszy obrót odbywa się w płaszczyźnie a i b: wokół a × b, o kąt między nimi.",
+    how: "Najkrótszy obrót odbywa się w płaszczyźnie a i b: wokół a × b, o kąt między nimi. Na kartce wystarczy jego cosinus; ilustracja bierze kąt z atan2(‖a × b‖, a·b), który zachowuje cyfry w pobliżu 0° i 180°.",
     quaternion: "Potem kwaternion obrotu, z osi jednostkowej i połowy kąta:",
   },
 } satisfies Record<Lang, unknown>;
@@ -416,7 +420,7 @@ export const betweenQuaternion: KindDefinition<"between-q"> = {
 const POWER_TEXT = {
   en: {
     prompt: (words: Inline[], t: string): Inline[] => [
-      "Let q be the rotation ",
+      "Let q be the rotation by ",
       ...words,
       ". Write ",
       { tex: `q^{${t}}` },
@@ -434,7 +438,7 @@ const POWER_TEXT = {
   },
   pl: {
     prompt: (words: Inline[], t: string): Inline[] => [
-      "Niech q będzie obrotem ",
+      "Niech q będzie obrotem o kąt ",
       ...words,
       ". Zapisz ",
       { tex: `q^{${t}}` },

@@ -135,9 +135,9 @@ const CLASSIFY_TEXT = {
       { tex: "|q| = 1" },
       ")?",
     ],
-    pure: (yes: boolean): Inline[] => [
+    pure: (yes: boolean, s: string): Inline[] => [
       "The scalar part is ",
-      { tex: yes ? "s = 0" : "s \\neq 0" },
+      { tex: yes ? "s = 0" : `s = ${s} \\neq 0` },
       yes ? ", so q is pure." : ", so q is not pure.",
     ],
     norm: (yes: boolean): Inline[] => [yes ? "The norm is 1:" : "The norm is not 1:"],
@@ -154,9 +154,9 @@ const CLASSIFY_TEXT = {
       { tex: "|q| = 1" },
       ")?",
     ],
-    pure: (yes: boolean): Inline[] => [
+    pure: (yes: boolean, s: string): Inline[] => [
       "Część skalarna to ",
-      { tex: yes ? "s = 0" : "s \\neq 0" },
+      { tex: yes ? "s = 0" : `s = ${s} \\neq 0` },
       yes ? ", więc q jest czystym kwaternionem." : ", więc q nie jest czystym kwaternionem.",
     ],
     norm: (yes: boolean): Inline[] => [yes ? "Norma jest równa 1:" : "Norma nie jest równa 1:"],
@@ -223,7 +223,7 @@ export const pureOrUnit: KindDefinition<"pure-or-unit"> = {
       statement: (lang) => [{ p: CLASSIFY_TEXT[lang].prompt }, { math: `q = ${texQuat(q)}` }],
       solution: (lang) => {
         const blocks: Block[] = [
-          { p: CLASSIFY_TEXT[lang].pure(isPure) },
+          { p: CLASSIFY_TEXT[lang].pure(isPure, tex(q.s)) },
           { p: CLASSIFY_TEXT[lang].norm(isUnit) },
           { math: String.raw`\begin{aligned} ${normLines("|q|", squares)} \end{aligned}` },
         ];

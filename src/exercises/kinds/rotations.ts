@@ -30,11 +30,11 @@ const ROTATION_WORDS: Bilingual<{ by: string; about: string }> = {
   en: { by: "by ", about: " about the axis " },
 };
 
-function rotationWords(rotation: AxisAngle, lang: Lang): Inline[] {
+function rotationWords(rotation: AxisAngle, lang: Lang, angleName = "\\theta"): Inline[] {
   const words = ROTATION_WORDS[lang];
   return [
     words.by,
-    { tex: `\\theta = ${rotation.angleDeg}^\\circ` },
+    { tex: `${angleName} = ${rotation.angleDeg}^\\circ` },
     words.about,
     { tex: texAxis(rotation.axis) },
   ];
@@ -148,7 +148,7 @@ const ROTATE_TEXT = {
     sandwich: [
       "For a unit quaternion ",
       { tex: "q^{-1} = q^*" },
-      ". Carry the vector as a pure quaternion and multiply from the left:",
+      ". Carry the vector as a pure quaternion and multiply out from left to right:",
     ],
     result: "The scalar part is 0, as it must be; the vector part is the rotated vector:",
   },
@@ -168,7 +168,7 @@ const ROTATE_TEXT = {
     sandwich: [
       "Dla kwaternionu jednostkowego ",
       { tex: "q^{-1} = q^*" },
-      ". Wektor zapisujemy jako czysty kwaternion i mnożymy od lewej:",
+      ". Wektor zapisujemy jako czysty kwaternion i wymnażamy od lewej do prawej:",
     ],
     result: "Część skalarna wynosi 0, tak jak powinna; część wektorowa to obrócony wektor:",
   },
@@ -540,7 +540,12 @@ export const composition: KindDefinition<"composition"> = {
         },
       ],
       statement: (lang) => [
-        { p: COMPOSITION_TEXT[lang].prompt(rotationWords(first, lang), rotationWords(second, lang)) },
+        {
+          p: COMPOSITION_TEXT[lang].prompt(
+            rotationWords(first, lang, "\\theta_1"),
+            rotationWords(second, lang, "\\theta_2"),
+          ),
+        },
       ],
       solution: (lang) => {
         const text = COMPOSITION_TEXT[lang];

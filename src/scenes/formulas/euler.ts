@@ -10,7 +10,7 @@ import { type LiveTemplate, quaternionSlots, slot } from "../live-tex";
 const unitSlot = (name: string): string => `\\htmlData{slot=${name}}{i}`;
 
 const turns = [0, 1, 2]
-  .map((n) => `[\\cos ${slot(`h.${n}`)}^\\circ,\\ \\sin ${slot(`h.${n}`)}^\\circ\\,${unitSlot(`u.${n}`)}]`)
+  .map((n) => `[\\cos(${slot(`h.${n}`)}^\\circ),\\ \\sin(${slot(`h.${n}`)}^\\circ)\\,${unitSlot(`u.${n}`)}]`)
   .join("\\,");
 
 export default {

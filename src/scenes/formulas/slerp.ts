@@ -26,7 +26,9 @@ export default {
   // The same point by powers: t of the rotation q_a⁻¹ q_b that takes q_a to (the nearer) q_b.
   power: { tex: power("q_b") },
   powerNegated: { tex: power("(-q_b)") },
-  angles: { tex: `{\\theta(${slot("t")}) = ${degrees("theta")}},\\quad {2\\Omega = ${degrees("short")}}` },
+  angles: {
+    tex: `{\\theta_{q(${slot("t")})} = ${degrees("theta")}},\\quad {2\\Omega = ${degrees("short")}}`,
+  },
   long: { tex: `q_{\\text{long}}(${slot("t")}) = ${group("long")}` },
   longAngle: { tex: `360^\\circ - 2\\Omega = ${degrees("long")}` },
 } satisfies Record<string, LiveTemplate>;
