@@ -9,7 +9,7 @@
  * nearby orientations): slerp's is the angle from A to B, the least any way can turn; the
  * angles' is never less, and its steps are not equal.
  */
-import { BufferGeometry, Mesh, MeshBasicMaterial, SphereGeometry } from "three";
+import { BufferAttribute, BufferGeometry, Points, PointsMaterial } from "three";
 import type { Lang } from "../i18n/lang";
 import { ANGLE_DIGITS, degToRad, isAngle, roundTo } from "../input/domain";
 import { fromEuler } from "../math/euler-angles";
@@ -26,7 +26,7 @@ import type { SceneDefinition } from "./scene";
 import { TEXT } from "./text/interpolation";
 import { Airplane, airplaneLegendItems, airplaneLights, nosePath } from "./three/airplane";
 import { Figure3D, figureButton, playbackGroup } from "./three/figure";
-import { Axes, mergeIndexed, Polyline, Trail } from "./three/helpers";
+import { Axes, Polyline, Trail } from "./three/helpers";
 import { axisLegendItems } from "./three/legend";
 import { SPLIT_ASPECT, SPLIT_NARROW_ASPECT, SplitViews } from "./three/split-views";
 
@@ -133,23 +133,59 @@ export function mergeInterpolationState(
   return { from: readAngles(patch.from, base.from), to: readAngles(patch.to, base.to), t };
 }
 
+/** A dot's diameter in CSS pixels. */
+const DOT_PX = 10;
 /**
- * The dots on a path: small balls merged into one mesh, so the dots cost one draw call per
- * view however many there are. Eight sides by six rings: at their 8 or so pixels they look as
- * round as finer balls, and on SwiftShader their triangles are the figure's dearest part (at 12
- * by 8 the dots took a quarter of its CPU per frame; docs/PERFORMANCE.md).
+ * How far (world units) a dot stands out towards the camera when depths are compared, as the
+ * front of a ball would: the dot at the nose's tip sits on the nose, which would hide half of it.
  */
-class Dots extends Mesh<BufferGeometry, MeshBasicMaterial> {
+const DOT_DEPTH = 0.045;
+
+/**
+ * The dots on a path: one point each, drawn as a round sprite a fixed number of pixels
+ * across, in one draw call per view. A point is one vertex, where a ball of 8 sides by 6
+ * rings was 96 triangles; on SwiftShader the balls were the figure's dearest part
+ * (docs/PERFORMANCE.md). Unlit, a ball and a disc look the same.
+ */
+class Dots extends Points<BufferGeometry, PointsMaterial> {
   constructor() {
-    super(new BufferGeometry(), new MeshBasicMaterial({ color: PALETTE.ink }));
+    const material = new PointsMaterial({
+      color: PALETTE.ink,
+      size: DOT_PX,
+      sizeAttenuation: false,
+      transparent: true,
+    });
+    // Round, with an edge one pixel soft: a point sprite is a square, and multisampling does
+    // not smooth an edge the fragment shader draws.
+    material.onBeforeCompile = (shader) => {
+      shader.vertexShader = shader.vertexShader.replace(
+        "#include <project_vertex>",
+        `#include <project_vertex>
+mvPosition.xyz += normalize(-mvPosition.xyz) * ${DOT_DEPTH.toFixed(3)};
+gl_Position = projectionMatrix * mvPosition;`,
+      );
+      shader.fragmentShader = shader.fragmentShader.replace(
+        "#include <color_fragment>",
+        `#include <color_fragment>
+float dotRadius = length(gl_PointCoord - 0.5);
+diffuseColor.a *= 1.0 - smoothstep(0.5 - fwidth(dotRadius), 0.5, dotRadius);`,
+      );
+    };
+    super(new BufferGeometry(), material);
   }
 
   setPoints(points: readonly Vec3[]): void {
-    const ball = new SphereGeometry(0.045, 8, 6);
-    const placed = points.map((p) => ball.clone().translate(p[0], p[1], p[2]));
-    const old = this.geometry;
-    this.geometry = mergeIndexed(placed);
-    for (const geometry of [old, ball, ...placed]) geometry.dispose();
+    const position = this.geometry.getAttribute("position");
+    if (position?.count === points.length) {
+      position.array.set(points.flat());
+      position.needsUpdate = true;
+    } else {
+      // A new count needs a new buffer: a new geometry, so that the old one's is freed.
+      this.geometry.dispose();
+      this.geometry = new BufferGeometry();
+      this.geometry.setAttribute("position", new BufferAttribute(new Float32Array(points.flat()), 3));
+    }
+    this.geometry.computeBoundingSphere();
   }
 
   override dispose(): void {
