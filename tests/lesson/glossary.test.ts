@@ -1,7 +1,8 @@
 /**
  * One term per idea in each language. Polish calls a figure "ilustracja" everywhere: the
  * lesson, the figures, their readouts and fallbacks. A second word for it (rycina, rysunek)
- * in any source file's text fails here.
+ * in any source file's text fails here. Two rotations one after the other are their
+ * "złożenie" (the lecture's term) and the act "składanie", never "łączenie".
  */
 import { readdirSync, readFileSync, statSync } from "node:fs";
 import { join, relative } from "node:path";
@@ -31,6 +32,19 @@ describe("the Polish glossary", () => {
       }
     }
     expect(found).toEqual([]);
+  });
+
+  it("composes rotations ('złożenie', 'składanie obrotów'), never 'łączy' them", () => {
+    // Forms of łączyć said of rotations or quaternions; not łączność (associativity), łącznie
+    // (in all) or połączenie (a network connection).
+    const joining = /(?<![\p{L}])łącz\p{L}*\s+(obrot\p{L}*|kwaternion\p{L}*|je\s)/giu;
+    const found: string[] = [];
+    for (const file of sources(SRC)) {
+      for (const match of readFileSync(file, "utf8").matchAll(joining))
+        found.push(`${relative(SRC, file)}: ${match[0]}`);
+    }
+    expect(found).toEqual([]);
+    expect(renderLessonHtml("pl")).toMatch(/Składanie obrotów/);
   });
 
   it("uses 'ilustracja' on the Polish page and in the shared figure words", () => {

@@ -243,10 +243,10 @@ export const pl = {
       },
     },
     efficiency: {
-      title: "Łączenie obrotów: najpierw kwaterniony, potem macierz",
+      title: "Składanie obrotów: najpierw kwaterniony, potem macierz",
       paragraphs: {
         claim:
-          "Kuszące jest przekonwertowanie kwaternionów na macierze i wymnożenie ich. Wykład ostrzega, że nie jest to najbardziej efektywny sposób łączenia obrotów: najlepiej łączyć je jako kwaterniony, a otrzymany kwaternion przekonwertować na macierz raz, na końcu. Obie drogi dają tę samą macierz,",
+          "Kuszące jest przekonwertowanie kwaternionów na macierze i wymnożenie ich. Wykład ostrzega, że nie jest to najbardziej efektywny sposób składania obrotów: najlepiej składać je jako kwaterniony, a otrzymany kwaternion przekonwertować na macierz raz, na końcu. Obie drogi dają tę samą macierz,",
         counts:
           "ale kosztują różnie. W prostym zapisie iloczyn kwaternionów to 16 mnożeń (×) i 12 dodawań (+), a iloczyn dwóch macierzy $3\\times 3$ to 27 mnożeń i 18 dodawań:",
         conversion:
@@ -350,7 +350,7 @@ export const pl = {
     composition: {
       title: "Najpierw $q_1$, potem $q_2$",
       caption:
-        "Wybierz dwa obroty i porównaj wykonanie najpierw $q_1$, a potem $q_2$, z jednym kwaternionem $q_2 q_1$ oraz z błędną kolejnością $q_1 q_2$. Liczby działań i pomiar czasu na twoim urządzeniu porównują łączenie kwaternionów z mnożeniem macierzy.",
+        "Wybierz dwa obroty i porównaj wykonanie najpierw $q_1$, a potem $q_2$, z jednym kwaternionem $q_2 q_1$ oraz z błędną kolejnością $q_1 q_2$. Liczby działań i pomiar czasu na twoim urządzeniu porównują składanie kwaternionów z mnożeniem macierzy.",
     },
     slerp: {
       title: "Slerp i podwójne pokrycie",

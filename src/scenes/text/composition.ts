@@ -119,7 +119,7 @@ export const TEXT: Bilingual<Text> = {
     combined: (r) => `czyli jeden obrót o ${r}`,
     costHeading: "Ile kosztuje złożenie obrotów",
     costIntro:
-      "Z wykładu: przekonwertowanie kwaternionów na macierze i wymnożenie macierzy nie jest najbardziej efektywnym sposobem łączenia obrotów; lepiej łączyć je jako kwaterniony, a otrzymany kwaternion przekonwertować na macierz raz.",
+      "Z wykładu: przekonwertowanie kwaternionów na macierze i wymnożenie macierzy nie jest najbardziej efektywnym sposobem składania obrotów; lepiej składać je jako kwaterniony, a otrzymany kwaternion przekonwertować na macierz raz.",
     costColumns: ["Działanie", "Mnożenia", "Dodawania", "Podwojenia"],
     costSymbols: ["×", "+", "2·"],
     costRows: {
