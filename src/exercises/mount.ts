@@ -263,6 +263,11 @@ function createWidget(
   const solutionSummary = el("summary", {}, text.showSolution);
   const solution = el("details", { class: "exercise-solution" }, solutionSummary, solutionBody);
   solution.hidden = true;
+  // "Show the worked solution" while it is closed; its title while it is open.
+  const nameSolution = (): void => {
+    solutionSummary.textContent = solution.open ? text.solution : text.showSolution;
+  };
+  solution.addEventListener("toggle", nameSolution);
   const footer = showsProgress
     ? createProgressLine(text, progress, section, () => context.work?.clear())
     : undefined;
@@ -293,7 +298,7 @@ function createWidget(
     solution.open = false;
     solutionBody.replaceChildren();
     solutionShown = false;
-    solutionSummary.textContent = text.showSolution;
+    nameSolution();
     // An embed's solution stays open to whoever has solved the problem, after a reload too.
     const earned = rules?.solution === "after-solved" && counter?.solved(`${kind}:${seed}`) === true;
     if (rules?.solution === "always" || earned) revealSolution(false);
@@ -430,7 +435,7 @@ function createWidget(
     const rule = rules?.solution;
     if (rule === "never" || (rule === "after-solved" && !verdict.correct)) return;
     revealSolution(verdict.correct);
-    solutionSummary.textContent = verdict.correct ? text.solution : text.showSolution;
+    nameSolution();
   };
 
   const onSubmit = (event: Event): void => {

@@ -150,7 +150,9 @@ export const TEXT: Bilingual<ExerciseText> = {
     solution: "Rozwiązanie krok po kroku",
     showSolution: "Pokaż rozwiązanie krok po kroku",
     counts: (solved, attempted) =>
-      attempted === 0 ? "jeszcze nic nie rozpoczęto" : `rozwiązane ${solved} z ${attempted} rozpoczętych`,
+      attempted === 0
+        ? "jeszcze nic nie rozpoczęto"
+        : `rozwiązane ${solved} z ${attempted} ${attempted === 1 ? "rozpoczętego" : "rozpoczętych"}`,
     sectionLabel: "Ta sekcja",
     totalLabel: "Wszystkie zadania",
     wideFormula: "Szeroki wzór: przewiń w bok, aby zobaczyć całość",

@@ -651,7 +651,7 @@ const FIELD_MESSAGES: Bilingual<Partial<Messages>> = {
       `Nie można odczytać kwaternionu przy „${f}”. Oczekiwano np. [2, -2i + 3j - 4k] lub 2 - 2i + 3j - 4k.`,
     "missing-term": (f) =>
       f === "" ? "Czegoś brakuje: oczekiwano np. [2, -2i + 3j - 4k]." : `Po „${f}” czegoś brakuje.`,
-    "too-large": (f) => `„${f}” to za duża liczba: każda może mieć co najwyżej ${limit("pl")}.`,
+    "too-large": (f) => `„${f}” to za duża liczba: każda liczba może wynosić co najwyżej ${limit("pl")}.`,
   },
 };
 

@@ -137,6 +137,20 @@ for (const lang of LANGS) {
       expect(problems.list).toEqual([]);
     });
 
+    test("a phone never scrolls sideways, nor before the exercises replace their printed first problems", async ({
+      page,
+      problems,
+    }) => {
+      await page.setViewportSize({ width: 320, height: 700 });
+      await page.reload();
+      await expect(
+        page.locator(".lesson-exercise:not([data-seed]) .exercise-statement").first(),
+      ).toBeAttached();
+      const printed = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+      expect(printed, "before the exercises mount").toBeLessThanOrEqual(0);
+      expect(problems.list).toEqual([]);
+    });
+
     test("a phone never scrolls sideways", async ({ page, problems }) => {
       test.setTimeout(120_000);
       await page.setViewportSize({ width: 320, height: 700 });

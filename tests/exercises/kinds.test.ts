@@ -311,6 +311,17 @@ describe("the numbers match the lecture's formulas", () => {
     expect([...middles].sort()).toEqual([-90, 0, 90]);
   });
 
+  it("turns the inverse rotation's vector somewhere else than the rotation does (never by 180°)", () => {
+    for (const seed of SEEDS.slice(0, 200)) {
+      const problem = generateProblem("inverse-rotation", seed);
+      const { p, q } = problem.data as { p: [number, number, number]; q: [number, number, number, number] };
+      const rotation = Quaternion.fromArray(q);
+      const back = rotation.rotateInverse(p);
+      const forward = rotation.rotate(p);
+      expect(Math.hypot(...back.map((c, n) => c - forward[n])), `seed ${seed}`).toBeGreaterThan(1e-9);
+    }
+  });
+
   it("says the middle angle the gimbal-lock problem has, locked or not, rather than β = ±90°", () => {
     const seen = new Set<boolean>();
     for (const seed of SEEDS.slice(0, 60)) {

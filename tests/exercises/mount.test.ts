@@ -289,8 +289,13 @@ describe("checking", () => {
       /^✗ Jeszcze nie\. Dobre odpowiedzi: 0 z 1\./,
     );
     expect(box.querySelector(".exercise-part-verdict")?.textContent).toContain("✗ źle");
-    expect(box.querySelector("summary")?.textContent).toBe("Pokaż rozwiązanie krok po kroku");
-    expect(sectionCounts(box)).toBe("Ta sekcja: rozwiązane 0 z 1 rozpoczętych.");
+    const summary = box.querySelector("summary");
+    expect(summary?.textContent).toBe("Pokaż rozwiązanie krok po kroku");
+    // Open, it is the solution's title, not an offer to show it.
+    summary?.closest("details")?.toggleAttribute("open", true);
+    summary?.closest("details")?.dispatchEvent(new Event("toggle"));
+    expect(summary?.textContent).toBe("Rozwiązanie krok po kroku");
+    expect(sectionCounts(box)).toBe("Ta sekcja: rozwiązane 0 z 1 rozpoczętego.");
   });
 
   it("accepts −q for a rotation quaternion and explains the double cover", () => {
@@ -535,7 +540,7 @@ describe("progress", () => {
     );
     solve(root, "norm");
     expect(verdict(box)).toBe("correct");
-    expect(sectionCounts(box)).toBe("Ta sekcja: rozwiązane 1 z 1 rozpoczętych.");
+    expect(sectionCounts(box)).toBe("Ta sekcja: rozwiązane 1 z 1 rozpoczętego.");
     (box.querySelector(".exercise-reset") as HTMLButtonElement).click();
     (box.querySelector(".exercise-reset") as HTMLButtonElement).click();
     expect(sectionCounts(box)).toBe("Ta sekcja: jeszcze nic nie rozpoczęto.");

@@ -195,7 +195,7 @@ describe("product scene", { timeout: 30_000 }, () => {
     const message = messageOf(container, b);
     expect(message.hidden).toBe(false);
     expect(message.textContent).toBe(
-      "„1e200” to za duża liczba: każda może mieć co najwyżej 1\u00a0000\u00a0000\u00a0000.",
+      "„1e200” to za duża liczba: każda liczba może wynosić co najwyżej 1\u00a0000\u00a0000\u00a0000.",
     );
     expect(b.getAttribute("aria-invalid")).toBe("true");
     expect(scene.getState().b).toBe("[1, -2i + 5j - 6k]");

@@ -270,7 +270,9 @@ export const inverseRotation: KindDefinition<"inverse-rotation"> = {
   rows: [17],
   title: { en: "The inverse rotation", pl: "Obrót odwrotny" },
   generate(random) {
-    const { rotation, p } = niceRotationAndVector(random);
+    let { rotation, p } = niceRotationAndVector(random);
+    // By 180° the inverse rotation is the rotation itself: nothing would show the other way.
+    while (rotation.angleDeg === 180) ({ rotation, p } = niceRotationAndVector(random));
     const q = quaternionOf(rotation);
     const inverse = q.inverse();
     const image = q.rotateInverse(p);

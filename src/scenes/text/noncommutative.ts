@@ -95,8 +95,8 @@ export const TEXT: Bilingual<Text> = {
     captionLeft: "najpierw q₁, potem q₂ → q₂q₁",
     captionRight: "najpierw q₂, potem q₁ → q₁q₂",
     captionStep: {
-      left: ["początek", "w trakcie obrotu q₁…", "po q₁", "po q₁, w trakcie obrotu q₂…", "po q₁, potem q₂"],
-      right: ["początek", "w trakcie obrotu q₂…", "po q₂", "po q₂, w trakcie obrotu q₁…", "po q₂, potem q₁"],
+      left: ["początek", "w trakcie obrotu q₁…", "po q₁", "po q₁, w trakcie obrotu q₂…", "po obu obrotach"],
+      right: ["początek", "w trakcie obrotu q₂…", "po q₂", "po q₂, w trakcie obrotu q₁…", "po obu obrotach"],
     },
     numbersHeading: "Oba iloczyny",
     whyHeading: "Skąd różnica",
