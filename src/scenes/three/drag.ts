@@ -66,7 +66,7 @@ export function enableDrag(view: ThreeView, options: DragOptions): () => void {
   let dragging: number | undefined;
 
   /** Points the raycaster from the camera through the pointer; false if the stage has no size. */
-  const aim = (event: PointerEvent): boolean => {
+  const aim = (event: { clientX: number; clientY: number }): boolean => {
     const box = element.getBoundingClientRect();
     if (box.width <= 0 || box.height <= 0) return false;
     pointer.set(
@@ -77,7 +77,7 @@ export function enableDrag(view: ThreeView, options: DragOptions): () => void {
     return true;
   };
 
-  const overHandle = (event: PointerEvent): boolean =>
+  const overHandle = (event: { clientX: number; clientY: number }): boolean =>
     aim(event) && raycaster.intersectObject(options.handle, true).length > 0;
 
   const onDown = (event: PointerEvent): void => {
@@ -119,11 +119,22 @@ export function enableDrag(view: ThreeView, options: DragOptions): () => void {
     options.onEnd?.();
   };
 
+  // A finger on the handle drags the point, in any direction: the page must not scroll (the
+  // stage lets one finger scroll it vertically, view.css). Pointer events cannot stop that;
+  // a touch listener that is not passive can.
+  const onTouchStart = (event: TouchEvent): void => {
+    const touch = event.touches[0];
+    if (event.touches.length === 1 && view.status === "live" && touch && overHandle(touch))
+      event.preventDefault();
+  };
+
+  element.addEventListener("touchstart", onTouchStart, { passive: false });
   element.addEventListener("pointerdown", onDown, { capture: true });
   element.addEventListener("pointermove", onMove, { capture: true });
   element.addEventListener("pointerup", onUp);
   element.addEventListener("pointercancel", onUp);
   return () => {
+    element.removeEventListener("touchstart", onTouchStart);
     element.removeEventListener("pointerdown", onDown, { capture: true });
     element.removeEventListener("pointermove", onMove, { capture: true });
     element.removeEventListener("pointerup", onUp);

@@ -234,6 +234,13 @@ export class ThreeView {
       this.element.removeEventListener("wheel", onFirstGesture);
     };
     this.cleanups.push(() => this.stopWaitingForGesture());
+    // Two fingers pinch or turn the view, not the page (one finger up or down scrolls it:
+    // view.css). Only a touch listener that is not passive can keep the browser from panning.
+    const onTouchStart = (event: TouchEvent): void => {
+      if (event.touches.length > 1 && this.state === "live") event.preventDefault();
+    };
+    this.element.addEventListener("touchstart", onTouchStart, { passive: false });
+    this.cleanups.push(() => this.element.removeEventListener("touchstart", onTouchStart));
 
     // A wheel over a figure in a long lesson is the reader scrolling the page, not zooming:
     // only a pinch (ctrl + wheel on trackpads) or ctrl/cmd + wheel zooms.
@@ -564,6 +571,9 @@ export class ThreeView {
       if (this.state === "disposed" || this.state === "unavailable") return;
       // No damping: damping needs a frame every tick to settle, which is what on demand avoids.
       const controls = new OrbitControls(this.camera, this.element);
+      // OrbitControls sets touch-action: none, which would stop a finger scrolling the page
+      // from the view; the stylesheet's pan-y lets it (see view.css).
+      this.element.style.touchAction = "";
       // One target for both: what the camera orbits is what worldPerPixel measures from.
       controls.target = this.target;
       controls.enableDamping = false;

@@ -1,0 +1,72 @@
+/**
+ * A 3D view on a touch screen: most of a phone's width, so one finger up or down on it must
+ * scroll the page as anywhere else, while a finger on a handle drags the point it holds.
+ */
+import type { CDPSession, Page } from "@playwright/test";
+import { expect, test } from "./fixtures";
+
+test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+
+/** One finger from (x, y) by (dx, dy), in twelve moves, as Chromium's touch input. */
+async function swipe(
+  cdp: CDPSession,
+  page: Page,
+  x: number,
+  y: number,
+  dx: number,
+  dy: number,
+): Promise<void> {
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [{ x, y }] });
+  for (let n = 1; n <= 12; n += 1) {
+    await cdp.send("Input.dispatchTouchEvent", {
+      type: "touchMove",
+      touchPoints: [{ x: x + (dx * n) / 12, y: y + (dy * n) / 12 }],
+    });
+    await page.waitForTimeout(16);
+  }
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+}
+
+test("one finger up a 3D view scrolls the page; on p's handle it drags p, and the page stays", async ({
+  page,
+  problems,
+}) => {
+  await page.goto("./pl/");
+  const figure = page.locator('[data-scene="rotation"]');
+  await figure.scrollIntoViewIfNeeded();
+  const canvas = figure.locator("canvas");
+  await expect(canvas).toBeVisible();
+  await expect.poll(async () => Number(await canvas.getAttribute("data-frames"))).toBeGreaterThan(0);
+  const box = await canvas.boundingBox();
+  if (!box) throw new Error("no canvas box");
+  const cdp = await page.context().newCDPSession(page);
+
+  // Near the bottom-left corner, away from the vector and its handle.
+  const before = await page.evaluate(() => window.scrollY);
+  await swipe(cdp, page, box.x + box.width * 0.12, box.y + box.height * 0.88, 0, -200);
+  await expect
+    .poll(() => page.evaluate(() => window.scrollY), "the page scrolled")
+    .toBeGreaterThan(before + 100);
+
+  // Find p's handle as a mouse finds it (the stage marks it grabbable), then drag it upwards.
+  await figure.scrollIntoViewIfNeeded();
+  const stage = figure.locator(".three-stage");
+  const at = await canvas.boundingBox();
+  if (!at) throw new Error("no canvas box");
+  let handle: { x: number; y: number } | undefined;
+  for (let row = 1; row < 14 && !handle; row += 1) {
+    for (let column = 1; column < 14 && !handle; column += 1) {
+      const point = { x: at.x + (at.width * column) / 14, y: at.y + (at.height * row) / 14 };
+      await page.mouse.move(point.x, point.y);
+      if (await stage.evaluate((element) => element.classList.contains("three-grabbable"))) handle = point;
+    }
+  }
+  if (!handle) throw new Error("p's handle was not found");
+  const readout = figure.locator('[role="status"]').first();
+  const said = await readout.textContent();
+  const scrolled = await page.evaluate(() => window.scrollY);
+  await swipe(cdp, page, handle.x, handle.y, 0, -60);
+  await expect(readout, "p moved").not.toHaveText(said ?? "");
+  expect(await page.evaluate(() => window.scrollY), "the page did not scroll").toBe(scrolled);
+  expect(problems.list).toEqual([]);
+});
