@@ -70,3 +70,40 @@ test("one finger up a 3D view scrolls the page; on p's handle it drags p, and th
   expect(await page.evaluate(() => window.scrollY), "the page did not scroll").toBe(scrolled);
   expect(problems.list).toEqual([]);
 });
+
+test("on a phone the view stays at the top while its controls scroll beneath, and a control that takes the focus is never under it", async ({
+  page,
+  problems,
+}) => {
+  await page.goto("./pl/");
+  const figure = page.locator('[data-scene="rotation"]');
+  await figure.scrollIntoViewIfNeeded();
+  const canvas = figure.locator("canvas");
+  await expect(canvas).toBeVisible();
+  // The angle slider, some 800 px below the top of the view, at the bottom of the screen.
+  const slider = figure.locator('input[type="range"]');
+  await slider.evaluate((element) => element.scrollIntoView({ block: "end" }));
+  const header = await page.locator(".lesson-header").boundingBox();
+  const view = await canvas.boundingBox();
+  const control = await slider.boundingBox();
+  if (!header || !view || !control) throw new Error("no box");
+  expect(view.y, "the view under the header").toBeGreaterThanOrEqual(header.y + header.height - 1);
+  expect(view.y + view.height, "the view on the screen with the slider").toBeLessThan(control.y);
+
+  // The axis's first field, scrolled to where the view covers it, then focused.
+  const field = figure.locator("fieldset input").first();
+  await field.evaluate((element) => {
+    const box = element.getBoundingClientRect();
+    window.scrollBy(0, box.top - 200);
+  });
+  await field.focus();
+  await expect
+    .poll(() =>
+      field.evaluate((element) => {
+        const box = element.getBoundingClientRect();
+        return document.elementFromPoint(box.left + box.width / 2, box.top + box.height / 2) === element;
+      }),
+    )
+    .toBe(true);
+  expect(problems.list).toEqual([]);
+});

@@ -65,6 +65,21 @@ export class Figure3D {
     );
     this.container.replaceChildren(root);
     this.unbindKeys = bindAnimationKeys(this.container, this.view, this.options.lang);
+    root.addEventListener("focusin", (event) => this.keepClearOfView(event.target));
+  }
+
+  /**
+   * A control that takes the focus under the view while the view stays at the top of a phone's
+   * screen (figure.css) is scrolled to just below it: the browser scrolls a focused element
+   * into view without knowing that the view covers it.
+   */
+  private keepClearOfView(target: EventTarget | null): void {
+    if (!(target instanceof Element) || this.figure.contains(target)) return;
+    if (getComputedStyle(this.figure).position !== "sticky") return;
+    const view = this.figure.getBoundingClientRect();
+    const control = target.getBoundingClientRect();
+    if (control.top < view.bottom && control.bottom > view.top)
+      window.scrollBy(0, control.top - view.bottom - 8);
   }
 
   /**
