@@ -3,7 +3,7 @@ import fc from "fast-check";
 import { Quaternion as ThreeQuaternion } from "three";
 import { afterEach, describe, expect, it, vi } from "vitest";
 import { fromEuler } from "../../src/math/euler-angles";
-import { Quaternion, type Vec3 } from "../../src/math/quaternion";
+import type { Vec3 } from "../../src/math/quaternion";
 import { fromXYZW, toXYZW } from "../../src/math/xyzw";
 import {
   anglesAt,
