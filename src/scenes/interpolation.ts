@@ -154,6 +154,9 @@ class Dots extends Points<BufferGeometry, PointsMaterial> {
       size: DOT_PX,
       sizeAttenuation: false,
       transparent: true,
+      // The corners outside the disc are left out, depth too: a square's invisible corner
+      // would cut a bite out of the next dot or of the faint path behind it.
+      alphaTest: 0.01,
     });
     // Round, with an edge one pixel soft: a point sprite is a square, and multisampling does
     // not smooth an edge the fragment shader draws.

@@ -173,3 +173,28 @@ test.describe("long vectors stay in view", () => {
     }
   }
 });
+
+test("in a wide, short frame a control beside the view takes the focus without the frame scrolling", async ({
+  page,
+  problems,
+}) => {
+  await page.setViewportSize({ width: 1000, height: 520 });
+  await page.goto("./embed.html?scene=rotation&lang=en");
+  const figure = page.locator('[data-scene="rotation"]');
+  await expect(figure.locator("canvas")).toBeVisible();
+  // The reader has scrolled the column of controls; the view stays beside it.
+  await page.evaluate(() => window.scrollBy(0, 150));
+  const scrolled = await page.evaluate(() => window.scrollY);
+  expect(scrolled).toBeGreaterThan(0);
+  const field = figure.locator("fieldset input").last();
+  const view = await figure.locator(".fig-view").boundingBox();
+  const box = await field.boundingBox();
+  expect((box?.x ?? 0) >= (view?.x ?? 0) + (view?.width ?? 0), "the field is beside the view").toBe(true);
+  expect((box?.y ?? 0) > 0 && (box?.y ?? 0) + (box?.height ?? 0) < 520, "the field is in the frame").toBe(
+    true,
+  );
+  await field.focus();
+  await page.waitForTimeout(100);
+  expect(await page.evaluate(() => window.scrollY)).toBe(scrolled);
+  expect(problems.list).toEqual([]);
+});

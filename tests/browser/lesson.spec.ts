@@ -144,7 +144,7 @@ for (const lang of LANGS) {
       await page.setViewportSize({ width: 320, height: 700 });
       await page.reload();
       await expect(
-        page.locator(".lesson-exercise:not([data-seed]) .exercise-statement").first(),
+        page.locator(".lesson-exercise:not(.exercise) .exercise-statement").first(),
       ).toBeAttached();
       const printed = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
       expect(printed, "before the exercises mount").toBeLessThanOrEqual(0);

@@ -64,10 +64,14 @@ test("one finger up a 3D view scrolls the page; on p's handle it drags p, and th
   if (!handle) throw new Error("p's handle was not found");
   const readout = figure.locator('[role="status"]').first();
   const said = await readout.textContent();
+  // Figures and exercises that the first swipe brought near have mounted by now; the page
+  // grows around them no more (a touch scroll would move it by the swipe's 60 px).
+  await page.waitForTimeout(500);
   const scrolled = await page.evaluate(() => window.scrollY);
   await swipe(cdp, page, handle.x, handle.y, 0, -60);
   await expect(readout, "p moved").not.toHaveText(said ?? "");
-  expect(await page.evaluate(() => window.scrollY), "the page did not scroll").toBe(scrolled);
+  const now = await page.evaluate(() => window.scrollY);
+  expect(Math.abs(now - scrolled), "the page did not scroll").toBeLessThan(10);
   expect(problems.list).toEqual([]);
 });
 

@@ -123,8 +123,8 @@ export function enableDrag(view: ThreeView, options: DragOptions): () => void {
   // stage lets one finger scroll it vertically, view.css). Pointer events cannot stop that;
   // a touch listener that is not passive can.
   const onTouchStart = (event: TouchEvent): void => {
-    const touch = event.touches[0];
-    if (event.touches.length === 1 && view.status === "live" && touch && overHandle(touch))
+    const touch = event.targetTouches[0];
+    if (event.targetTouches.length === 1 && view.status === "live" && touch && overHandle(touch))
       event.preventDefault();
   };
 

@@ -78,7 +78,9 @@ export class Figure3D {
     if (getComputedStyle(this.figure).position !== "sticky") return;
     const view = this.figure.getBoundingClientRect();
     const control = target.getBoundingClientRect();
-    if (control.top < view.bottom && control.bottom > view.top)
+    // Under it, not beside it: a wide, short embed keeps its view stuck beside the controls.
+    const under = control.left < view.right && control.right > view.left;
+    if (under && control.top < view.bottom && control.bottom > view.top)
       window.scrollBy(0, control.top - view.bottom - 8);
   }
 

@@ -41,7 +41,7 @@
  * `framesDrawn` (and `data-frames` on the canvas) counts the frames actually drawn, for the
  * browser tests and benchmarks that check that an idle figure draws nothing.
  */
-import { type Object3D, PerspectiveCamera, Scene, Vector3, Vector4, type WebGLRenderer } from "three";
+import { type Object3D, PerspectiveCamera, Scene, TOUCH, Vector3, Vector4, type WebGLRenderer } from "three";
 import type { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import type { Lang } from "../../i18n/lang";
 import type { Vec3 } from "../../math/vec3";
@@ -237,7 +237,7 @@ export class ThreeView {
     // Two fingers pinch or turn the view, not the page (one finger up or down scrolls it:
     // view.css). Only a touch listener that is not passive can keep the browser from panning.
     const onTouchStart = (event: TouchEvent): void => {
-      if (event.touches.length > 1 && this.state === "live") event.preventDefault();
+      if (event.targetTouches.length > 1 && this.state === "live") event.preventDefault();
     };
     this.element.addEventListener("touchstart", onTouchStart, { passive: false });
     this.cleanups.push(() => this.element.removeEventListener("touchstart", onTouchStart));
@@ -578,6 +578,9 @@ export class ThreeView {
       controls.target = this.target;
       controls.enableDamping = false;
       controls.enablePan = false;
+      // Two fingers zoom and turn: one finger up or down scrolls the page (view.css), so two
+      // are how a touch tilts the view.
+      controls.touches.TWO = TOUCH.DOLLY_ROTATE;
       // The keys' limits, from the first distance: the keys may have zoomed since.
       controls.minDistance = this.limits.minDistance;
       controls.maxDistance = this.limits.maxDistance;
