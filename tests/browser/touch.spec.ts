@@ -27,16 +27,22 @@ async function swipe(
   await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
 }
 
-test("one finger up a 3D view scrolls the page; on p's handle it drags p, and the page stays", async ({
-  page,
-  problems,
-}) => {
+/** The Polish lesson scrolled to the rotation figure, once its view has drawn. */
+async function rotationFigure(page: Page) {
   await page.goto("./pl/");
   const figure = page.locator('[data-scene="rotation"]');
   await figure.scrollIntoViewIfNeeded();
   const canvas = figure.locator("canvas");
   await expect(canvas).toBeVisible();
   await expect.poll(async () => Number(await canvas.getAttribute("data-frames"))).toBeGreaterThan(0);
+  return { figure, canvas };
+}
+
+test("one finger up a 3D view scrolls the page; on p's handle it drags p, and the page stays", async ({
+  page,
+  problems,
+}) => {
+  const { figure, canvas } = await rotationFigure(page);
   const box = await canvas.boundingBox();
   if (!box) throw new Error("no canvas box");
   const cdp = await page.context().newCDPSession(page);
@@ -79,11 +85,7 @@ test("on a phone the view stays at the top while its controls scroll beneath, an
   page,
   problems,
 }) => {
-  await page.goto("./pl/");
-  const figure = page.locator('[data-scene="rotation"]');
-  await figure.scrollIntoViewIfNeeded();
-  const canvas = figure.locator("canvas");
-  await expect(canvas).toBeVisible();
+  const { figure, canvas } = await rotationFigure(page);
   // The angle slider, some 800 px below the top of the view, at the bottom of the screen.
   const slider = figure.locator('input[type="range"]');
   await slider.evaluate((element) => element.scrollIntoView({ block: "end" }));
