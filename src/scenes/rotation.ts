@@ -190,7 +190,7 @@ export function createRotationScene(
   const ghost = new Arrow({ colour: PALETTE.result, opacity: 0.3 });
   const trail = new Trail({ colour: PALETTE.result, opacity: 0.75, radius: 0.014 });
   const circle = new Polyline({ colour: PALETTE.guide, opacity: 0.7, dashed: true, capacity: 97 });
-  // The grab target: a generous invisible ball at p's tip, kinder to fingers than the arrowhead.
+  // The grab target: anywhere within a finger's width of p's tip on screen, not just the arrowhead.
   const grab = new GrabHandle();
   view.add(new Axes({ length: 1.4 }), circle, trail, axisArrow, ghost, pArrow, resultArrow, grab);
 

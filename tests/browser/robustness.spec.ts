@@ -97,7 +97,7 @@ test("a lost WebGL context is waited out and the figure draws again when it is r
   expect(problems.list).toEqual([]);
 });
 
-test("dragging on a figure turns the view: OrbitControls loads on that first press and takes it over", async ({
+test("dragging on a figure turns the view from the first press, with no more script to load", async ({
   page,
   problems,
 }) => {
@@ -125,7 +125,7 @@ test("dragging on a figure turns the view: OrbitControls loads on that first pre
   }
   await page.mouse.up();
 
-  expect(scripts.length, "one more script: OrbitControls").toBe(loadedBefore + 1);
+  expect(scripts.length, "no script loaded for the drag").toBe(loadedBefore);
   await expect.poll(async () => Number(await canvas.getAttribute("data-frames"))).toBeGreaterThan(drawn);
   expect((await canvas.screenshot()).equals(before), "the picture turned").toBe(false);
   expect(problems.list).toEqual([]);

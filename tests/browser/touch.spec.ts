@@ -81,6 +81,57 @@ test("one finger up a 3D view scrolls the page; on p's handle it drags p, and th
   expect(problems.list).toEqual([]);
 });
 
+test("one finger sideways turns the view, two fingers moving apart zoom it, and the page stays", async ({
+  page,
+  problems,
+}) => {
+  const { canvas } = await rotationFigure(page);
+  const box = await canvas.boundingBox();
+  if (!box) throw new Error("no canvas box");
+  const cdp = await page.context().newCDPSession(page);
+  // Figures that came near have mounted by now; the page grows around them no more.
+  await page.waitForTimeout(500);
+  const scrolled = await page.evaluate(() => window.scrollY);
+  const picture = async () => canvas.screenshot();
+  const settled = async (frames: number) =>
+    expect.poll(async () => Number(await canvas.getAttribute("data-frames"))).toBeGreaterThan(frames);
+
+  let before = await picture();
+  let frames = Number(await canvas.getAttribute("data-frames"));
+  await swipe(cdp, page, box.x + box.width * 0.15, box.y + box.height * 0.85, 120, 0);
+  await settled(frames);
+  expect((await picture()).equals(before), "one finger sideways turned the view").toBe(false);
+
+  before = await picture();
+  frames = Number(await canvas.getAttribute("data-frames"));
+  const y = box.y + box.height * 0.85;
+  const left = box.x + box.width * 0.35;
+  const right = box.x + box.width * 0.65;
+  await cdp.send("Input.dispatchTouchEvent", {
+    type: "touchStart",
+    touchPoints: [
+      { x: left, y, id: 1 },
+      { x: right, y, id: 2 },
+    ],
+  });
+  for (let n = 1; n <= 12; n += 1) {
+    await cdp.send("Input.dispatchTouchEvent", {
+      type: "touchMove",
+      touchPoints: [
+        { x: left - 4 * n, y, id: 1 },
+        { x: right + 4 * n, y, id: 2 },
+      ],
+    });
+    await page.waitForTimeout(16);
+  }
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+  await settled(frames);
+  expect((await picture()).equals(before), "two fingers zoomed the view").toBe(false);
+  const now = await page.evaluate(() => window.scrollY);
+  expect(Math.abs(now - scrolled), "the page did not scroll").toBeLessThan(10);
+  expect(problems.list).toEqual([]);
+});
+
 test("on a phone the view stays at the top while its controls scroll beneath, and a control that takes the focus is never under it", async ({
   page,
   problems,

@@ -1,51 +1,32 @@
 /**
  * Dragging a point of the figure with the pointer (mouse, pen or finger): grab `handle`, and
  * the point follows the pointer in the plane through it that faces the camera. A press that
- * misses the handle goes on to OrbitControls and turns the view as usual. Keyboard users
+ * misses the handle turns the view as usual (./orbit.ts). Keyboard users
  * edit the same value in the scene's number fields, so this adds nothing they lack.
  */
-import {
-  Mesh,
-  MeshBasicMaterial,
-  type Object3D,
-  Plane,
-  Raycaster,
-  SphereGeometry,
-  Vector2,
-  Vector3,
-} from "three";
+import { Object3D, Plane, Ray, Vector3 } from "three";
 import type { Vec3 } from "../../math/vec3";
-import type { PixelSized } from "./labels";
 import type { ThreeView } from "./view";
 
 /**
- * An invisible ball to grab a point by: never drawn (its material is not visible) but hit by
- * the pointer's ray, with a radius in CSS pixels so it is as easy to hit on a phone as on a
- * desktop. Move it with `setPoint`.
+ * Where a point can be grabbed: within `radiusPixels` CSS pixels of it on screen, however far
+ * the camera is, so it is as easy to hit on a phone as on a desktop and kinder to fingers than
+ * an arrow tip. Never drawn. Add it to the scene (it follows its parents) and move it with
+ * `setPoint`.
  */
-export class GrabHandle extends Mesh<SphereGeometry, MeshBasicMaterial> implements PixelSized {
-  constructor(private readonly radiusPixels = 22) {
-    super(new SphereGeometry(1, 12, 8), new MeshBasicMaterial({ visible: false }));
+export class GrabHandle extends Object3D {
+  constructor(readonly radiusPixels = 22) {
+    super();
   }
 
   setPoint(p: Vec3): void {
     this.position.set(p[0], p[1], p[2]);
   }
-
-  setPixelScale(worldPerPixel: number): void {
-    this.scale.setScalar(this.radiusPixels * worldPerPixel);
-  }
-
-  override dispose(): void {
-    super.dispose();
-    this.geometry.dispose();
-    this.material.dispose();
-  }
 }
 
 export interface DragOptions {
-  /** What can be grabbed (a generous invisible sphere is kinder to fingers than an arrow tip). */
-  handle: Object3D;
+  /** What can be grabbed. */
+  handle: GrabHandle;
   /** Where the dragged point is now. */
   point(): Vec3;
   /** The pointer moved the point to `to`. */
@@ -57,34 +38,51 @@ export interface DragOptions {
 /** Wires the drag to `view.element`; returns a function that removes every listener. */
 export function enableDrag(view: ThreeView, options: DragOptions): () => void {
   const element = view.element;
-  const raycaster = new Raycaster();
-  const pointer = new Vector2();
+  const ray = new Ray();
   const plane = new Plane();
   const hit = new Vector3();
   const grabOffset = new Vector3();
   const normal = new Vector3();
+  const onScreen = new Vector3();
   let dragging: number | undefined;
 
-  /** Points the raycaster from the camera through the pointer; false if the stage has no size. */
+  /** Aims `ray` from the camera through the pointer; false if the stage has no size. */
   const aim = (event: { clientX: number; clientY: number }): boolean => {
     const box = element.getBoundingClientRect();
     if (box.width <= 0 || box.height <= 0) return false;
-    pointer.set(
-      ((event.clientX - box.left) / box.width) * 2 - 1,
-      -((event.clientY - box.top) / box.height) * 2 + 1,
-    );
-    raycaster.setFromCamera(pointer, view.camera);
+    const camera = view.camera;
+    // Turned by keys or the pointer since the last frame, its matrices may not be current yet.
+    camera.updateMatrixWorld();
+    ray.origin.setFromMatrixPosition(camera.matrixWorld);
+    ray.direction
+      .set(
+        ((event.clientX - box.left) / box.width) * 2 - 1,
+        -((event.clientY - box.top) / box.height) * 2 + 1,
+        0.5,
+      )
+      .unproject(camera)
+      .sub(ray.origin)
+      .normalize();
     return true;
   };
 
-  const overHandle = (event: { clientX: number; clientY: number }): boolean =>
-    aim(event) && raycaster.intersectObject(options.handle, true).length > 0;
+  /** Whether the pointer is within the handle's radius of it on screen (and the handle in front). */
+  const overHandle = (event: { clientX: number; clientY: number }): boolean => {
+    const box = element.getBoundingClientRect();
+    if (box.width <= 0 || box.height <= 0) return false;
+    view.camera.updateMatrixWorld();
+    options.handle.getWorldPosition(onScreen).project(view.camera);
+    if (onScreen.z < -1 || onScreen.z > 1) return false;
+    const dx = ((onScreen.x + 1) / 2) * box.width + box.left - event.clientX;
+    const dy = ((1 - onScreen.y) / 2) * box.height + box.top - event.clientY;
+    return Math.hypot(dx, dy) <= options.handle.radiusPixels;
+  };
 
   const onDown = (event: PointerEvent): void => {
     if (dragging !== undefined || view.status !== "live" || !event.isPrimary || event.button !== 0) return;
-    if (!overHandle(event)) return;
-    // Capture phase on the stage: stopping here keeps OrbitControls (listening on the same
-    // element, bubble phase) from turning the view while the point is dragged.
+    if (!overHandle(event) || !aim(event)) return;
+    // Capture phase on the stage, so this runs before the view's orbit, which leaves a press
+    // whose default is prevented alone: the view does not turn while the point is dragged.
     event.stopPropagation();
     event.preventDefault();
     const [x, y, z] = options.point();
@@ -92,7 +90,7 @@ export function enableDrag(view: ThreeView, options: DragOptions): () => void {
     view.camera.getWorldDirection(normal);
     plane.setFromNormalAndCoplanarPoint(normal, start);
     grabOffset.set(0, 0, 0);
-    if (raycaster.ray.intersectPlane(plane, hit)) grabOffset.subVectors(start, hit);
+    if (ray.intersectPlane(plane, hit)) grabOffset.subVectors(start, hit);
     dragging = event.pointerId;
     element.setPointerCapture?.(event.pointerId);
     element.classList.add("three-dragging");
@@ -106,7 +104,7 @@ export function enableDrag(view: ThreeView, options: DragOptions): () => void {
     }
     if (event.pointerId !== dragging || !aim(event)) return;
     event.stopPropagation();
-    if (!raycaster.ray.intersectPlane(plane, hit)) return;
+    if (!ray.intersectPlane(plane, hit)) return;
     hit.add(grabOffset);
     options.onDrag([hit.x, hit.y, hit.z]);
   };

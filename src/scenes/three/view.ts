@@ -2,11 +2,8 @@
  * ThreeView: the 3D view every three.js figure is drawn in.
  *
  * It owns a responsive canvas (sized by CSS), a PerspectiveCamera (z up, as in the lecture's
- * pictures), a Scene and OrbitControls, and takes care of what every figure would otherwise
- * get wrong:
- * - OrbitControls (5 kB of gzip JS) loads on the first press on the figure or ctrl + wheel
- *   over it, and takes over that very gesture: most embedded figures are never turned, and
- *   until then the camera needs nothing but its position and target;
+ * pictures) and a Scene, and takes care of what every figure would otherwise get wrong:
+ * - turning and zooming by mouse, touch and keys, by one set of rules (./orbit.ts);
  * - render on demand: `requestRender()` any number of times, one frame is drawn; nothing is
  *   drawn while nothing changes (three.js manual, "Rendering on demand");
  * - `animate(step)` / `tween(ms, update)` run a frame loop only while an animation is in
@@ -41,17 +38,16 @@
  * `framesDrawn` (and `data-frames` on the canvas) counts the frames actually drawn, for the
  * browser tests and benchmarks that check that an idle figure draws nothing.
  */
-import { type Object3D, PerspectiveCamera, Scene, TOUCH, Vector3, Vector4, type WebGLRenderer } from "three";
-import type { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import { type Object3D, PerspectiveCamera, Scene, Vector3, Vector4, type WebGLRenderer } from "three";
 import type { Lang } from "../../i18n/lang";
 import type { Vec3 } from "../../math/vec3";
 import { el } from "../../ui/dom";
 import type { BudgetMember } from "./budget";
 import { pageEnvironment, type ViewEnvironment } from "./environment";
-import { type OrbitLimits, orbitByKey, turnableAttributes } from "./keyboard-orbit";
 import { LabelBatch } from "./label-batch";
 import { isPixelSized } from "./labels";
 import { createLegend, type LegendItem } from "./legend";
+import { enablePointerOrbit, type OrbitLimits, orbitByKey, turnableAttributes } from "./orbit";
 import { ResourceTracker } from "./resources";
 import { type AnimationHandle, type AnimationStep, RenderScheduler } from "./scheduler";
 import "./view.css";
@@ -140,8 +136,6 @@ export class ThreeView {
   /** The reader turned or zoomed the view since it was last framed: framing leaves it alone. */
   private readerMoved = false;
   private framing: AnimationHandle | undefined;
-  /** Loaded on the first gesture that needs it (see above); undefined until then. */
-  controls: OrbitControls | undefined;
   readonly resources = new ResourceTracker();
 
   private readonly env: ViewEnvironment;
@@ -172,7 +166,7 @@ export class ThreeView {
     if (options.narrowAspect !== undefined) {
       this.element.style.setProperty("--three-aspect-narrow", String(options.narrowAspect));
     }
-    // Focusable, so that a reader without a mouse can turn it too (./keyboard-orbit.ts).
+    // Focusable, so that a reader without a mouse can turn it too (./orbit.ts).
     for (const [name, value] of Object.entries(turnableAttributes(options.lang)))
       this.element.setAttribute(name, value);
     this.root = el("div", { class: "three-view" }, this.element);
@@ -217,23 +211,28 @@ export class ThreeView {
       // Home is the framed view again; any other key is the reader's own view.
       this.readerMoved = event.key !== "Home";
       event.preventDefault(); // the arrows would scroll the page
-      this.controls?.update();
       this.updatePixelScale();
       this.requestRender();
     };
     this.element.addEventListener("keydown", onKey);
     this.cleanups.push(() => this.element.removeEventListener("keydown", onKey));
-    const onFirstGesture = (event: PointerEvent | WheelEvent): void => {
-      if (event instanceof WheelEvent && !event.ctrlKey && !event.metaKey) return;
-      void this.loadControls(event);
-    };
-    this.element.addEventListener("pointerdown", onFirstGesture);
-    this.element.addEventListener("wheel", onFirstGesture);
-    this.stopWaitingForGesture = () => {
-      this.element.removeEventListener("pointerdown", onFirstGesture);
-      this.element.removeEventListener("wheel", onFirstGesture);
-    };
-    this.cleanups.push(() => this.stopWaitingForGesture());
+    this.cleanups.push(
+      enablePointerOrbit(this.element, {
+        camera: this.camera,
+        target: this.target,
+        limits: this.limits,
+        enabled: () => this.state === "live",
+        onStart: () => {
+          this.framing?.cancel();
+          this.readerMoved = true;
+        },
+        onChange: () => {
+          // A zoom changes how big a pixel is at the target; a turn does not, but is as cheap.
+          this.updatePixelScale();
+          this.requestRender();
+        },
+      }),
+    );
     // Two fingers pinch or turn the view, not the page (one finger up or down scrolls it:
     // view.css). Only a touch listener that is not passive can keep the browser from panning.
     const onTouchStart = (event: TouchEvent): void => {
@@ -241,14 +240,6 @@ export class ThreeView {
     };
     this.element.addEventListener("touchstart", onTouchStart, { passive: false });
     this.cleanups.push(() => this.element.removeEventListener("touchstart", onTouchStart));
-
-    // A wheel over a figure in a long lesson is the reader scrolling the page, not zooming:
-    // only a pinch (ctrl + wheel on trackpads) or ctrl/cmd + wheel zooms.
-    const onWheel = (event: WheelEvent): void => {
-      if (!event.ctrlKey && !event.metaKey) event.stopPropagation();
-    };
-    this.element.addEventListener("wheel", onWheel, { capture: true });
-    this.cleanups.push(() => this.element.removeEventListener("wheel", onWheel, { capture: true }));
 
     this.scheduler = new RenderScheduler(() => this.drawNow(), this.env.frames);
     this.member = {
@@ -433,7 +424,6 @@ export class ThreeView {
     for (const cleanup of this.cleanups.splice(0)) cleanup();
     this.releaseRenderer("disposed");
     this.env.budget.leave(this.member);
-    this.controls?.dispose();
     this.resources.dispose();
     this.scene.clear();
     this.root.remove();
@@ -545,69 +535,10 @@ export class ThreeView {
     };
   }
 
-  private controlsLoading: Promise<void> | undefined;
-  /** Removes the listeners that load OrbitControls: once it is loading, they have done their part. */
-  private stopWaitingForGesture: () => void = () => {};
-
-  /**
-   * Loads OrbitControls and hands it `gesture`, the press or ctrl + wheel that asked for it,
-   * so the first drag turns the view like every later one. A press already released while
-   * the module loaded is not replayed: OrbitControls would wait for a release that never
-   * comes and turn the view on mere hovering.
-   */
-  loadControls(gesture?: PointerEvent | WheelEvent): Promise<void> {
-    if (gesture instanceof WheelEvent) gesture.preventDefault(); // no page zoom meanwhile
-    if (this.controlsLoading) return this.controlsLoading;
-    this.stopWaitingForGesture();
-    let released = false;
-    const onRelease = (): void => {
-      released = true;
-    };
-    this.element.addEventListener("pointerup", onRelease);
-    this.element.addEventListener("pointercancel", onRelease);
-    this.controlsLoading = import("three/addons/controls/OrbitControls.js").then(({ OrbitControls }) => {
-      this.element.removeEventListener("pointerup", onRelease);
-      this.element.removeEventListener("pointercancel", onRelease);
-      if (this.state === "disposed" || this.state === "unavailable") return;
-      // No damping: damping needs a frame every tick to settle, which is what on demand avoids.
-      const controls = new OrbitControls(this.camera, this.element);
-      // OrbitControls sets touch-action: none, which would stop a finger scrolling the page
-      // from the view; the stylesheet's pan-y lets it (see view.css).
-      this.element.style.touchAction = "";
-      // One target for both: what the camera orbits is what worldPerPixel measures from.
-      controls.target = this.target;
-      controls.enableDamping = false;
-      controls.enablePan = false;
-      // Two fingers zoom and turn: one finger up or down scrolls the page (view.css), so two
-      // are how a touch tilts the view.
-      controls.touches.TWO = TOUCH.DOLLY_ROTATE;
-      // The keys' limits, from the first distance: the keys may have zoomed since.
-      controls.minDistance = this.limits.minDistance;
-      controls.maxDistance = this.limits.maxDistance;
-      controls.update();
-      controls.addEventListener("start", () => {
-        this.framing?.cancel();
-        this.readerMoved = true;
-      });
-      controls.addEventListener("change", () => {
-        // A zoom changes how big a pixel is at the target; a turn does not, but is as cheap.
-        this.updatePixelScale();
-        this.requestRender();
-      });
-      this.controls = controls;
-      if (gesture instanceof PointerEvent && !released)
-        this.element.dispatchEvent(new PointerEvent(gesture.type, gesture));
-      else if (gesture instanceof WheelEvent)
-        this.element.dispatchEvent(new WheelEvent(gesture.type, gesture));
-    });
-    return this.controlsLoading;
-  }
-
   private showFallback(): void {
     this.setStatus("unavailable");
     this.scheduler.finishAll();
     this.scheduler.stop();
-    this.controls?.disconnect();
     this.element.classList.add("three-stage-fallback");
     // Nothing to turn: the explanation is plain text.
     for (const name of Object.keys(turnableAttributes("en"))) this.element.removeAttribute(name);
@@ -639,7 +570,6 @@ export class ThreeView {
     const home = this.designedOffset.clone().setLength(distance).add(this.target);
     this.limits.home.copy(home);
     this.limits.maxDistance = Math.max(this.limits.maxDistance, distance * 1.5);
-    if (this.controls) this.controls.maxDistance = this.limits.maxDistance;
     if (this.readerMoved) return;
     const from = this.camera.position.distanceTo(this.target);
     if (Math.abs(distance - from) <= FRAME_THRESHOLD * from) return;

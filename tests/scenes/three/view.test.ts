@@ -3,9 +3,9 @@
 import fc from "fast-check";
 import { BoxGeometry, Mesh, MeshBasicMaterial, Vector3, type Vector4, type WebGLRenderer } from "three";
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
-import { KEYS_HINT, TILT_STEP, TURN_STEP, ZOOM_FACTOR } from "../../../src/scenes/three/keyboard-orbit";
 import { LabelBatch } from "../../../src/scenes/three/label-batch";
 import { Label } from "../../../src/scenes/three/labels";
+import { KEYS_HINT, TILT_STEP, TURN_STEP, ZOOM_FACTOR } from "../../../src/scenes/three/orbit";
 import { fieldOfView, ThreeView, type ThreeViewOptions } from "../../../src/scenes/three/view";
 import { fakeEnvironment } from "./fake-environment";
 
@@ -169,71 +169,161 @@ describe("ThreeView: lazy renderer and render on demand", () => {
   });
 });
 
-describe("ThreeView: orbiting", () => {
-  const press = (view: ThreeView, init: PointerEventInit = {}): void => {
-    view.element.dispatchEvent(
-      new PointerEvent("pointerdown", {
-        bubbles: true,
-        pointerId: 1,
-        pointerType: "mouse",
-        button: 0,
-        ...init,
-      }),
-    );
+describe("ThreeView: turning by pointer and wheel", () => {
+  const pointer = (
+    view: ThreeView,
+    type: string,
+    x: number,
+    y: number,
+    init: PointerEventInit = {},
+  ): PointerEvent => {
+    const event = new PointerEvent(type, {
+      bubbles: true,
+      cancelable: true,
+      pointerId: 1,
+      pointerType: "mouse",
+      button: 0,
+      clientX: x,
+      clientY: y,
+      ...init,
+    });
+    view.element.dispatchEvent(event);
+    return event;
   };
-
-  it("loads OrbitControls on the first press, about the view's target, and a turn redraws", async () => {
-    const env = fakeEnvironment();
-    const view = makeView(env, { camera: { position: [4, 3, 2], target: [0, 0, 0.5] } });
+  const ctrlWheel = (view: ThreeView, deltaY: number, ctrl = true): WheelEvent => {
+    const event = new WheelEvent("wheel", { bubbles: true, cancelable: true, deltaY });
+    // happy-dom's WheelEvent leaves out the modifier keys of its init.
+    Object.defineProperty(event, "ctrlKey", { value: ctrl });
+    view.element.dispatchEvent(event);
+    return event;
+  };
+  const offset = (view: ThreeView) => view.camera.position.clone().sub(view.target);
+  const azimuth = (v: Vector3) => Math.atan2(v.y, v.x);
+  /** A live view 300 px high (happy-dom lays nothing out), its camera at (4, 0, 1). */
+  const liveView = (env: ReturnType<typeof fakeEnvironment>) => {
+    const view = makeView(env, { camera: { position: [4, 0, 1], target: [0, 0, 0] } });
+    Object.defineProperty(view.element, "clientHeight", { value: 300 });
     env.setVisible(view.element, true);
     env.frames.runAll();
-    expect(view.controls, "nothing loaded before a gesture").toBeUndefined();
-    press(view);
-    await vi.waitFor(() => expect(view.controls).toBeDefined());
-    const controls = view.controls;
-    if (!controls) throw new Error("no controls");
-    expect(controls.target.toArray()).toEqual([0, 0, 0.5]);
-    expect(controls.enableDamping).toBe(false);
-    expect(controls.enablePan).toBe(false);
+    return view;
+  };
+
+  it("a mouse dragged across turns the camera about the up axis, the view's height a whole turn, and redraws", () => {
+    const env = fakeEnvironment();
+    const view = liveView(env);
+    const before = offset(view);
     const drawn = view.framesDrawn;
-    controls.dispatchEvent({ type: "change" });
+    pointer(view, "pointerdown", 100, 100);
+    pointer(view, "pointermove", 130, 100);
+    pointer(view, "pointermove", 175, 100);
+    pointer(view, "pointerup", 175, 100);
+    const after = offset(view);
+    // 75 px of 300 is a quarter turn; dragging right turns the scene right: the camera left.
+    expect(azimuth(after) - azimuth(before)).toBeCloseTo(-Math.PI / 2, 12);
+    expect(after.length()).toBeCloseTo(before.length(), 12);
+    expect(after.z).toBeCloseTo(before.z, 12);
     env.frames.runAll();
     expect(view.framesDrawn).toBe(drawn + 1);
+    // Released: moving on does nothing.
+    pointer(view, "pointermove", 250, 100);
+    expect(offset(view).distanceTo(after)).toBeLessThan(1e-12);
     expect(errors).toEqual([]);
   });
 
-  it("a plain wheel is the page scrolling and loads nothing; ctrl + wheel does", async () => {
+  it("a drag down tilts the camera over the target, never past 5° from straight over it", () => {
     const env = fakeEnvironment();
-    const view = makeView(env);
-    env.setVisible(view.element, true);
-    view.element.dispatchEvent(new WheelEvent("wheel", { bubbles: true, deltaY: 100 }));
-    await new Promise((resolve) => setTimeout(resolve, 20));
-    expect(view.controls).toBeUndefined();
-    const zoom = new WheelEvent("wheel", { bubbles: true, cancelable: true, deltaY: 100 });
-    // happy-dom's WheelEvent leaves out the modifier keys of its init.
-    Object.defineProperty(zoom, "ctrlKey", { value: true });
-    view.element.dispatchEvent(zoom);
-    expect(zoom.defaultPrevented, "the browser does not zoom the page meanwhile").toBe(true);
-    await vi.waitFor(() => expect(view.controls).toBeDefined());
+    const view = liveView(env);
+    const up = new Vector3(0, 0, 1);
+    const before = offset(view).angleTo(up);
+    pointer(view, "pointerdown", 100, 100);
+    pointer(view, "pointermove", 100, 110);
+    expect(offset(view).angleTo(up)).toBeCloseTo(before - (2 * Math.PI * 10) / 300, 12);
+    pointer(view, "pointermove", 100, 400);
+    expect(offset(view).angleTo(up)).toBeCloseTo((5 * Math.PI) / 180, 12);
+    pointer(view, "pointermove", 100, -400);
+    expect(offset(view).angleTo(up)).toBeCloseTo(Math.PI - (5 * Math.PI) / 180, 12);
   });
 
-  it("loads once for many presses, and not at all for a view disposed meanwhile", async () => {
+  it("leaves a press another handler claimed, a press without a picture and other buttons alone", () => {
     const env = fakeEnvironment();
-    const view = makeView(env);
-    env.setVisible(view.element, true);
-    const first = view.loadControls();
-    expect(view.loadControls()).toBe(first);
-    await first;
-    const controls = view.controls;
-    press(view);
-    await view.loadControls();
-    expect(view.controls).toBe(controls);
+    const view = liveView(env);
+    const before = view.camera.position.clone();
+    const claim = (event: Event) => event.preventDefault();
+    view.element.addEventListener("pointerdown", claim, { capture: true });
+    pointer(view, "pointerdown", 100, 100);
+    pointer(view, "pointermove", 200, 150);
+    pointer(view, "pointerup", 200, 150);
+    view.element.removeEventListener("pointerdown", claim, { capture: true });
+    pointer(view, "pointerdown", 100, 100, { button: 2 });
+    pointer(view, "pointermove", 200, 150);
+    pointer(view, "pointerup", 200, 150);
+    expect(view.camera.position.distanceTo(before)).toBe(0);
 
-    const other = makeView(env);
-    const loading = other.loadControls();
-    other.dispose();
-    await loading;
-    expect(other.controls).toBeUndefined();
+    const blind = makeView(fakeEnvironment({ webgl: false }), { camera: { position: [4, 0, 1] } });
+    const still = blind.camera.position.clone();
+    pointer(blind, "pointerdown", 100, 100);
+    pointer(blind, "pointermove", 200, 150);
+    expect(blind.camera.position.distanceTo(still)).toBe(0);
+  });
+
+  it("two fingers zoom by how far apart they move and turn by their midpoint; one lifted, the other turns on", () => {
+    const env = fakeEnvironment();
+    const view = liveView(env);
+    const before = offset(view);
+    const touch = (type: string, id: number, x: number, y: number) =>
+      pointer(view, type, x, y, { pointerId: id, pointerType: "touch" });
+    touch("pointerdown", 1, 100, 100);
+    touch("pointerdown", 2, 200, 100);
+    touch("pointermove", 2, 250, 100); // spread 100 → 150, midpoint 25 px right
+    const after = offset(view);
+    expect(after.length()).toBeCloseTo((before.length() * 100) / 150, 12);
+    expect(azimuth(after) - azimuth(before)).toBeCloseTo((-2 * Math.PI * 25) / 300, 12);
+    touch("pointerup", 1, 100, 100);
+    const turned = azimuth(offset(view));
+    touch("pointermove", 2, 280, 100);
+    expect(azimuth(offset(view)) - turned).toBeCloseTo((-2 * Math.PI * 30) / 300, 12);
+    expect(offset(view).length()).toBeCloseTo(after.length(), 12);
+  });
+
+  it("a plain wheel is the page scrolling; ctrl + wheel zooms, within the keys' limits, and not the page", () => {
+    const env = fakeEnvironment();
+    const view = liveView(env);
+    const distance = offset(view).length();
+    const plain = ctrlWheel(view, 100, false);
+    expect(plain.defaultPrevented).toBe(false);
+    expect(offset(view).length()).toBe(distance);
+    const zoom = ctrlWheel(view, 100);
+    expect(zoom.defaultPrevented, "the browser does not zoom the page").toBe(true);
+    expect(offset(view).length()).toBeCloseTo(distance / 0.95, 12);
+    ctrlWheel(view, -200);
+    expect(offset(view).length()).toBeCloseTo(distance * 0.95, 12);
+    for (let n = 0; n < 50; n++) ctrlWheel(view, -100);
+    expect(offset(view).length()).toBeCloseTo(distance * 0.4, 12);
+    for (let n = 0; n < 50; n++) ctrlWheel(view, 100);
+    expect(offset(view).length()).toBeCloseTo(distance * 2.5, 12);
+  });
+
+  it("after the reader turns it, framing leaves the view alone", () => {
+    const env = fakeEnvironment({ reducedMotion: true });
+    const view = liveView(env);
+    env.resize(view.element, 640, 480);
+    pointer(view, "pointerdown", 100, 100);
+    pointer(view, "pointermove", 120, 100);
+    pointer(view, "pointerup", 120, 100);
+    const turned = view.camera.position.clone();
+    view.frameContent([[0, 12, 0]]);
+    expect(view.camera.position.distanceTo(turned)).toBeLessThan(1e-12);
+  });
+
+  it("removes its listeners when disposed", () => {
+    const env = fakeEnvironment();
+    const view = liveView(env);
+    view.dispose();
+    const before = view.camera.position.clone();
+    pointer(view, "pointerdown", 100, 100);
+    pointer(view, "pointermove", 200, 100);
+    ctrlWheel(view, 100);
+    expect(view.camera.position.distanceTo(before)).toBe(0);
   });
 });
 
@@ -303,16 +393,6 @@ describe("ThreeView: turning from the keyboard", () => {
     key(view, "ArrowLeft");
     key(view, "Home");
     expect(view.camera.position.toArray()).toEqual([4, 0, 0]);
-  });
-
-  it("a drag after zooming by keys keeps the same limits as the keys", async () => {
-    const env = fakeEnvironment();
-    const view = makeView(env, { camera: { position: [4, 0, 0], target: [0, 0, 0] } });
-    env.setVisible(view.element, true);
-    for (let n = 0; n < 3; n++) key(view, "+");
-    await view.loadControls();
-    expect(view.controls?.minDistance).toBeCloseTo(4 * 0.4, 12);
-    expect(view.controls?.maxDistance).toBeCloseTo(4 * 2.5, 12);
   });
 
   it("leaves other keys, modified keys and keys from inside to the page", () => {
