@@ -9,11 +9,11 @@ import { ORTHONORMAL_TOLERANCE, QuaternionError } from "../math/errors";
 // From their own modules, not quaternion.ts, so that the sentences' chunk does not bring the class along.
 import { EULER_ORDERS } from "../math/euler";
 import { WordedError } from "./describe";
-import { type Bilingual, type Lang, LOCALES } from "./lang";
+import type { Bilingual, Lang } from "./lang";
+import { proseNumber } from "./numbers";
 
-/** A number as the page's language writes it: 1 000 000 and 0,002 in Polish (small ones too). */
-const local = (n: number, lang: Lang): string =>
-  n.toLocaleString(LOCALES[lang], { maximumSignificantDigits: 6 });
+/** A limit as the page's language writes it: 1 000 000 and 0,002 in Polish. */
+const local = (n: number, lang: Lang): string => proseNumber(n, lang, { significant: 6 });
 
 /** What has the wrong length: a matrix, packed points, their output, or else a vector. */
 const WRONG_LENGTH: Bilingual<Record<"matrix" | "points" | "out" | "vector", string>> = {

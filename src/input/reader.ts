@@ -22,7 +22,8 @@
  * problem whose `fragment` names the part of the text it could not read.
  */
 import { WordedError } from "../i18n/describe";
-import { type Bilingual, type Lang, LOCALES } from "../i18n/lang";
+import type { Bilingual, Lang } from "../i18n/lang";
+import { proseNumber } from "../i18n/numbers";
 
 export type Components = [s: number, x: number, y: number, z: number];
 
@@ -627,7 +628,7 @@ export function readQuaternionText(text: string): Components {
   return [s, x, y, z];
 }
 
-const limit = (lang: Lang): string => MAX_MAGNITUDE.toLocaleString(LOCALES[lang]);
+const limit = (lang: Lang): string => proseNumber(MAX_MAGNITUDE, lang);
 
 /** The problems whose sentence speaks of "the answer": a field has no answer, only text. */
 const FIELD_MESSAGES: Bilingual<Partial<Messages>> = {

@@ -11,7 +11,10 @@
  * (`formatComponents`), rounded plain text (`formatRounded`, `formatVector`, `roundedNumber`)
  * and TeX (`texNumber`); `signedTerms` is the one join of "a + bj − ck" that the writers with
  * a style of their own build on (the calculators' powers of ten in src/scenes/calculator.ts,
- * the exercises' exact fractions and roots in src/exercises/notation.ts).
+ * the exercises' exact fractions and roots in src/exercises/notation.ts). They write a decimal
+ * point in both languages: here a comma separates components. A number in a sentence (a
+ * limit in a message, a timing, a rounding difference) is the language's own, from
+ * src/i18n/numbers.ts.
  */
 export type Components = [s: number, x: number, y: number, z: number];
 

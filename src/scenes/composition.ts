@@ -8,7 +8,8 @@
  * formulas (./composition-counts.ts) and a live timing in the reader's browser
  * (./composition-timing.ts).
  */
-import { type Lang, LOCALES } from "../i18n/lang";
+import type { Lang } from "../i18n/lang";
+import { proseNumber, tinyNumber } from "../i18n/numbers";
 import {
   type AxisAngle,
   degToRad,
@@ -152,41 +153,18 @@ export function describeComposition(state: CompositionState, lang: Lang): string
   return norm3(state.p) === 0 ? `${sentence} ${text.zeroVector}` : sentence;
 }
 
-/** A whole number with the language's grouping (1 000 000 / 1,000,000). */
-function formatCount(n: number, lang: Lang): string {
-  return new Intl.NumberFormat(LOCALES[lang]).format(n);
-}
-
-function formatDecimal(n: number, lang: Lang, digits: number): string {
-  return new Intl.NumberFormat(LOCALES[lang], {
-    maximumFractionDigits: digits,
-    minimumFractionDigits: digits,
-  }).format(n);
-}
-
-const SUPERSCRIPT = "⁰¹²³⁴⁵⁶⁷⁸⁹";
-
-/** A tiny number for prose: 1.7·10⁻¹⁰ (1,7·10⁻¹⁰ in Polish), or 0. */
-export function formatSmall(n: number, lang: Lang): string {
-  if (n === 0) return "0";
-  const [mantissa, exponent] = n.toExponential(1).split("e");
-  const digits = [...String(Math.abs(Number(exponent)))].map((d) => SUPERSCRIPT[Number(d)]).join("");
-  const sign = Number(exponent) < 0 ? "⁻" : "";
-  return `${formatDecimal(Number(mantissa), lang, 1)}·10${sign}${digits}`;
-}
-
 /** The timing result as a sentence in the page's language. */
 export function describeTiming(result: TimingResult, lang: Lang): string {
   const text = TEXT[lang];
   if (!(result.quaternionNs > 0) || !(result.matrixNs > 0) || !Number.isFinite(result.ratio))
     return text.tooFast;
   return text.timingResult({
-    quaternion: formatDecimal(result.quaternionNs, lang, 1),
-    matrix: formatDecimal(result.matrixNs, lang, 1),
-    ratio: formatDecimal(result.ratio, lang, 2),
-    compositions: formatCount(result.compositions, lang),
-    rounds: formatCount(TIMING_ROUNDS, lang),
-    difference: formatSmall(result.maxDifference, lang),
+    quaternion: proseNumber(result.quaternionNs, lang, { decimals: 1 }),
+    matrix: proseNumber(result.matrixNs, lang, { decimals: 1 }),
+    ratio: proseNumber(result.ratio, lang, { decimals: 2 }),
+    compositions: proseNumber(result.compositions, lang),
+    rounds: proseNumber(TIMING_ROUNDS, lang),
+    difference: tinyNumber(result.maxDifference, lang),
     agree: result.maxDifference < 1e-6,
   });
 }
@@ -396,7 +374,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       el("div", { class: "cmp-table-wrap" }, table),
       el("p", { class: "fig-small" }, text.costNote),
       el("h3", { class: "fig-heading" }, text.timingHeading),
-      el("p", {}, text.timingIntro(formatCount(TIMING_CHUNK * TIMING_ROUNDS, lang))),
+      el("p", {}, text.timingIntro(proseNumber(TIMING_CHUNK * TIMING_ROUNDS, lang))),
       el("div", { class: "fig-buttons" }, measureButton),
       timingOutput,
     );
@@ -497,7 +475,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       showLiveFormula(math.single, HTML.single, pure("single", n.single));
       showLiveFormula(math.wrong, HTML.wrong, pure("wrong", n.wrongOrder));
       showLiveFormula(math.wrongVerdict, n.wrongDiffers ? HTML.wrongDiffers : HTML.wrongSame, {});
-      const difference = formatSmall(n.difference, lang);
+      const difference = tinyNumber(n.difference, lang);
       verdict.textContent = !n.agree
         ? text.disagree(difference)
         : n.difference === 0

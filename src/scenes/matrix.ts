@@ -9,6 +9,7 @@
  * that R·p and the sandwich q p q⁻¹, computed independently, are the same vector.
  */
 import type { Lang } from "../i18n/lang";
+import { tinyNumber } from "../i18n/numbers";
 import { DRAG_DIGITS, degToRad, roundTo } from "../input/domain";
 import { formatVector, roundedNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
@@ -106,16 +107,6 @@ export function describeMatrix(state: MatrixState, lang: Lang): string {
     formatVector(n.matrixTimesP),
   );
   return n.difference <= AGREEMENT ? sentence : sentence + text.disagree(formatVector(n.sandwich.vector));
-}
-
-/** "2.2 × 10⁻¹⁶" for the agreement note. */
-function scientific(x: number): string {
-  const [mantissa, exponent] = x.toExponential(1).split("e");
-  const superscript = Number(exponent)
-    .toString()
-    .replace(/-/g, "⁻")
-    .replace(/\d/g, (d) => "⁰¹²³⁴⁵⁶⁷⁸⁹"[Number(d)]);
-  return `${mantissa} × 10${superscript}`;
 }
 
 const HTML = matrixFormulas as Prerendered<typeof MATRIX_FORMULAS>;
@@ -260,10 +251,10 @@ export function createMatrixScene(
     const agree = n.difference <= AGREEMENT;
     agreement.dataset.agree = String(agree);
     agreement.textContent = !agree
-      ? text.differ(scientific(n.difference))
+      ? text.differ(tinyNumber(n.difference, lang))
       : n.difference === 0
         ? text.agreeExactly
-        : text.agree(scientific(n.difference));
+        : text.agree(tinyNumber(n.difference, lang));
     readout.textContent = describeMatrix(state, lang);
     math.refresh();
   }

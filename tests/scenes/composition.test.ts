@@ -12,7 +12,6 @@ import {
   compositionScene,
   describeComposition,
   describeTiming,
-  formatSmall,
 } from "../../src/scenes/composition";
 import type { TimingOptions, TimingResult } from "../../src/scenes/composition-timing";
 import { ThreeView } from "../../src/scenes/three/view";
@@ -164,18 +163,13 @@ describe("the readout and the timing sentence", () => {
     expect(en).toContain("3×3 matrices: 8.5 ns per composition");
     expect(en).toContain("2.00× as long");
     expect(en).toContain("5,000,000 compositions");
-    expect(en).toContain("largest difference 1.7·10⁻¹⁰");
+    expect(en).toContain("largest difference 1.7 × 10⁻¹⁰");
     const pl = describeTiming(result, "pl");
     expect(pl).toContain("Kwaterniony: 4,3 ns na złożenie");
     expect(pl).toContain("2,00 raza więcej czasu");
+    expect(pl).toContain("największa różnica 1,7 × 10⁻¹⁰");
     expect(pl.replace(/\s/g, " ")).toContain("5 000 000 złożeń");
     expect(describeTiming({ ...result, quaternionNs: 0, ratio: Number.NaN }, "en")).toContain("too coarse");
-  });
-
-  it("formats tiny differences for prose", () => {
-    expect(formatSmall(0, "en")).toBe("0");
-    expect(formatSmall(2.2e-16, "en")).toBe("2.2·10⁻¹⁶");
-    expect(formatSmall(2.2e-16, "pl")).toBe("2,2·10⁻¹⁶");
   });
 });
 

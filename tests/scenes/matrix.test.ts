@@ -172,6 +172,19 @@ describe("the scene", () => {
     expect(errors).toEqual([]);
   });
 
+  it("writes the rounding difference the page's language's way, as a power of ten", () => {
+    const { scene } = mount("pl");
+    const note = container.querySelector<HTMLElement>(".fig-note[data-agree]");
+    const written: string[] = [];
+    for (const angleDeg of [37, 61, 113, 157]) {
+      scene.setState({ axis: [1, 2, 3], angleDeg, p: [0.3, -1.7, 2.9] });
+      const text = note?.textContent ?? "";
+      if (!text.includes("dokładnie")) written.push(text);
+    }
+    expect(written.length, "some state's two vectors differ by rounding").toBeGreaterThan(0);
+    for (const text of written) expect(text).toMatch(/różnią się co najwyżej o \d,\d × 10⁻[⁰¹²³⁴⁵⁶⁷⁸⁹]+,/);
+  });
+
   it("follows the slider and the fields, and refuses bad input beside the field", async () => {
     const { scene, readout, changes } = mount("pl");
     const range = container.querySelector<HTMLInputElement>('input[type="range"]') as HTMLInputElement;
