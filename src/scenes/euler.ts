@@ -36,6 +36,7 @@ import { Airplane, airplaneLegendItems, airplaneLights, FIN_TIP, NOSE_TIP } from
 import { Figure3D, figureButton, playbackGroup } from "./three/figure";
 import { Axes, AxisLine, axisColours, circleAbout, Trail } from "./three/helpers";
 import { Label } from "./three/labels";
+import type { LegendItem } from "./three/legend";
 import "./euler.css";
 
 export interface EulerState {
@@ -186,11 +187,29 @@ export const eulerScene: SceneDefinition<EulerState> = {
     let shown: Vec3 = [...state.angles];
 
     // ------------------------------------------------------------------ the 3D view
-    const pathLabel = (): string => (followsFin(state.order) ? text.legendFin : text.legendNose);
-    const ringLegend = () => [
+    /** Whether the nose's (or the fin's) path of the last "try it" is drawn. */
+    let pathShown = false;
+    /**
+     * The key lists what is drawn now: the lock's colours only at the lock, the path only once
+     * "try it" drew one. Nine lines at once took most of a phone's screen under the view.
+     */
+    const legendNow = (locked: boolean): LegendItem[] => [
       ...[0, 1, 2].map((n) => ({ colour: colourOf(state.order[n]), label: text.ring(n, state.order[n]) })),
-      { colour: PALETTE.ink, label: text.legendLockedRings },
+      ...(locked ? [{ colour: PALETTE.ink, label: text.legendLockedRings }] : []),
+      ...airplaneLegendItems(lang),
+      ...(locked ? [{ colour: PALETTE.lost, label: text.legendLost, style: "dashed" as const }] : []),
+      ...(pathShown
+        ? [{ colour: PALETTE.vector, label: followsFin(state.order) ? text.legendFin : text.legendNose }]
+        : []),
     ];
+    const legendKey = (locked: boolean): string => `${state.order} ${locked} ${pathShown}`;
+    let legendShown = legendKey(eulerNumbers(state).locked);
+    /** Replaces the key when what it lists changed (not on every frame of "try it"). */
+    const showLegend = (locked: boolean): void => {
+      if (legendKey(locked) === legendShown) return;
+      legendShown = legendKey(locked);
+      view.setLegend(legendNow(locked));
+    };
     const figure = new Figure3D(container, {
       lang,
       name: "eu",
@@ -198,12 +217,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
         label: text.canvasLabel,
         camera: { position: [4.8, 7.2, 3.9], target: [0, 0, 0] },
         narrowAspect: 1,
-        legend: [
-          ...ringLegend(),
-          ...airplaneLegendItems(lang),
-          { colour: PALETTE.lost, label: text.legendLost, style: "dashed" },
-          { colour: PALETTE.vector, label: pathLabel() },
-        ],
+        legend: legendNow(eulerNumbers(state).locked),
       },
     });
     const { view, math, readout } = figure;
@@ -278,22 +292,21 @@ export const eulerScene: SceneDefinition<EulerState> = {
       const orderChanged = next.order !== state.order;
       state = next;
       shown = [...state.angles];
-      nosePath.setPath([]);
+      clearPath();
       if (orderChanged) relabel();
       update();
       context.onStateChange?.(getState());
+    }
+
+    function clearPath(): void {
+      nosePath.setPath([]);
+      pathShown = false;
     }
 
     function relabel(): void {
       sliders.forEach((s, n) => {
         s.element.querySelector("label")?.replaceChildren(text.angle(n, state.order[n]));
       });
-      view.setLegend([
-        ...ringLegend(),
-        ...airplaneLegendItems(lang),
-        { colour: PALETTE.lost, label: text.legendLost, style: "dashed" },
-        { colour: PALETTE.vector, label: pathLabel() },
-      ]);
     }
 
     /** Turns the outer ring by TRY_DEG, then the inner one, drawing the nose's path (or the fin's: followsFin). */
@@ -310,6 +323,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
       for (let k = 0; k <= 64; k++) path.push(noseAt(at(k / 64)));
       nosePath.setPath(path);
       nosePath.setProgress(0);
+      pathShown = true;
       figure.animate(
         TRY_MS * 2,
         (t) => {
@@ -342,6 +356,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
       airplane.setOrientation(n.q);
       lost.visible = n.locked;
       if (n.locked) lost.set(n.lostAxis);
+      showLegend(n.locked);
       view.requestRender();
     }
 
@@ -378,7 +393,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
         state = next;
         shown = [...state.angles];
         figure.stopAnimation();
-        nosePath.setPath([]);
+        clearPath();
         orderSelect.value = state.order;
         sliders.forEach((s, n) => {
           s.set(state.angles[n]);

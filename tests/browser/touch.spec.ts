@@ -132,6 +132,25 @@ test("one finger sideways turns the view, two fingers moving apart zoom it, and 
   expect(problems.list).toEqual([]);
 });
 
+test("a touch screen is not told of keys: the play keys' hint is hidden, and shown to a mouse", async ({
+  page,
+  browser,
+  problems,
+}) => {
+  const { figure } = await rotationFigure(page);
+  const hint = figure.locator(".key-hint");
+  await expect(hint).toHaveCount(1);
+  await expect(hint).toBeHidden();
+  expect(problems.list).toEqual([]);
+
+  const desktop = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+  await desktop.goto(page.url());
+  const shown = desktop.locator('[data-scene="rotation"] .key-hint');
+  await shown.scrollIntoViewIfNeeded();
+  await expect(shown).toBeVisible();
+  await desktop.close();
+});
+
 test("on a phone the view stays at the top while its controls scroll beneath, and a control that takes the focus is never under it", async ({
   page,
   problems,

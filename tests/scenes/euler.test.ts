@@ -14,6 +14,7 @@ import {
   followsFin,
   mergeEulerState,
 } from "../../src/scenes/euler";
+import { TEXT } from "../../src/scenes/text/euler";
 import { FIN_TIP, NOSE_TIP } from "../../src/scenes/three/airplane";
 import { readSceneParams } from "../../src/url/scene-params";
 import { formulaText } from "./formula-text";
@@ -167,6 +168,38 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     // ZYX's inner ring turns about the nose itself: the note follows the fin's tip instead.
     expect(container.querySelector(".eu-lock")?.textContent).toContain("czubku statecznika");
     expect(container.querySelector(".eu-lock")?.textContent).toContain("po tym samym okręgu");
+  });
+
+  it("the key lists what is drawn: the lock's colours at the lock only, the path once try it drew one", () => {
+    vi.spyOn(window, "matchMedia").mockImplementation(
+      (query: string) =>
+        ({
+          matches: query.includes("reduce"),
+          media: query,
+          addEventListener() {},
+          removeEventListener() {},
+        }) as unknown as MediaQueryList,
+    );
+    const text = TEXT.en;
+    const { container, sliders } = mount("en", { angles: [10, 30, 5], order: "ZYX" });
+    const key = () => [...container.querySelectorAll(".three-legend li")].map((li) => li.textContent);
+    const free = key();
+    expect(free.slice(0, 3)).toEqual([0, 1, 2].map((n) => text.ring(n, "ZYX"[n] as "X" | "Y" | "Z")));
+    for (const label of [text.legendLockedRings, text.legendLost, text.legendFin, text.legendNose])
+      expect(free).not.toContain(label);
+
+    slide(sliders[1], 90);
+    const locked = key();
+    expect(locked).toContain(text.legendLockedRings);
+    expect(locked).toContain(text.legendLost);
+    expect(locked.length).toBe(free.length + 2);
+
+    container.querySelector<HTMLButtonElement>('button[data-action="play"]')?.click();
+    // ZYX's try it follows the fin's tip.
+    expect(key()).toEqual([...locked, text.legendFin]);
+
+    slide(sliders[1], 40);
+    expect(key()).toEqual(free);
   });
 
   it("at the lock, in every order, the point try it follows moves, and both turns keep it on one circle", () => {
