@@ -125,6 +125,19 @@ function mount(lang: Lang, initial: Partial<EulerState> = {}) {
   return { container, instance, onStateChange, sliders };
 }
 
+/** The reader asks for reduced motion: "try it" jumps to its end at once. */
+function reduceMotion(): void {
+  vi.spyOn(window, "matchMedia").mockImplementation(
+    (query: string) =>
+      ({
+        matches: query.includes("reduce"),
+        media: query,
+        addEventListener() {},
+        removeEventListener() {},
+      }) as unknown as MediaQueryList,
+  );
+}
+
 function slide(input: HTMLInputElement, value: number): void {
   input.value = String(value);
   input.dispatchEvent(new Event("input"));
@@ -152,15 +165,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
   });
 
   it("try it turns the outer ring, then the inner one (reduced motion: at once), and says which point kept one circle", () => {
-    vi.spyOn(window, "matchMedia").mockImplementation(
-      (query: string) =>
-        ({
-          matches: query.includes("reduce"),
-          media: query,
-          addEventListener() {},
-          removeEventListener() {},
-        }) as unknown as MediaQueryList,
-    );
+    reduceMotion();
     const { container, instance } = mount("pl", { angles: [10, 90, 5] });
     container.querySelector<HTMLButtonElement>('button[data-action="play"]')?.click();
     const [a, b, c] = instance.getState().angles;
@@ -171,15 +176,7 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
   });
 
   it("the key lists what is drawn: the lock's colours at the lock only, the path once try it drew one", () => {
-    vi.spyOn(window, "matchMedia").mockImplementation(
-      (query: string) =>
-        ({
-          matches: query.includes("reduce"),
-          media: query,
-          addEventListener() {},
-          removeEventListener() {},
-        }) as unknown as MediaQueryList,
-    );
+    reduceMotion();
     const text = TEXT.en;
     const { container, sliders } = mount("en", { angles: [10, 30, 5], order: "ZYX" });
     const key = () => [...container.querySelectorAll(".three-legend li")].map((li) => li.textContent);
