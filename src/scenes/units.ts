@@ -73,17 +73,24 @@ function reasonFor(a: Unit, b: Unit): Reason {
   return NEXT[a as Imaginary] === b ? "along" : "against";
 }
 
+/**
+ * Two units multiplied as the lecture writes them, side by side (`ij`, `ji`), but with a dot
+ * beside a 1 (`k · 1`, not `k1`): as TeX with `times` "\\cdot", as text with "·".
+ */
+function factors(a: Unit, b: Unit, times: string): string {
+  return a === "1" || b === "1" ? `${a} ${times} ${b}` : `${a}${b}`;
+}
+
 /** The readout sentence, shared by the status line and describe(). */
 function describeUnits(state: UnitsState, lang: Lang): string {
   const t = TEXT[lang];
   const product = shown(productOf(state.a, state.b));
   const reverse = shown(productOf(state.b, state.a));
   return t.readout(
-    state.a,
-    state.b,
+    factors(state.a, state.b, "·"),
     product,
     t.reason[reasonFor(state.a, state.b)](state.a, state.b, product),
-    `${t.swapped(product === reverse)} ${state.b} · ${state.a} = ${reverse}.`,
+    `${t.swapped(product === reverse)} ${factors(state.b, state.a, "·")} = ${reverse}.`,
   );
 }
 
@@ -320,8 +327,8 @@ export const unitsScene: SceneDefinition<UnitsState> = {
     const rulesFormula = formulaSlot();
     renderTex(
       rulesFormula,
-      `\\begin{aligned} i^2 &= i \\cdot i = ${square("i")} \\\\ j^2 &= j \\cdot j = ${square("j")} \\\\ ` +
-        `k^2 &= k \\cdot k = ${square("k")} \\\\ ijk &= (ij)\\,k = ${tex(ij)} \\cdot k = ${tex(ijk)} \\end{aligned}`,
+      `\\begin{aligned} i^2 &= ii = ${square("i")} \\\\ j^2 &= jj = ${square("j")} \\\\ ` +
+        `k^2 &= kk = ${square("k")} \\\\ ijk &= (ij)\\,k = ${tex(ij)}k = ${tex(ijk)} \\end{aligned}`,
       true,
     );
 
@@ -375,10 +382,10 @@ export const unitsScene: SceneDefinition<UnitsState> = {
 
       const product = productOf(a, b);
       const reverse = productOf(b, a);
-      setTex(productFormula, `${a} \\cdot ${b} = ${tex(product)}`, true);
+      setTex(productFormula, `${factors(a, b, "\\cdot")} = ${tex(product)}`, true);
       reasonText.textContent = t.reason[reasonFor(a, b)](a, b, shown(product));
       swappedText.textContent = t.swapped(shown(product) === shown(reverse));
-      setTex(swappedFormula, `${b} \\cdot ${a} = ${tex(reverse)}`, true);
+      setTex(swappedFormula, `${factors(b, a, "\\cdot")} = ${tex(reverse)}`, true);
       setTex(
         quaternionFormula,
         `${texQ(AS_QUATERNION[a])}\\,${texQ(AS_QUATERNION[b])} = ${texQ(AS_QUATERNION[a].mul(AS_QUATERNION[b]))}`,

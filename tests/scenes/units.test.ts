@@ -66,7 +66,7 @@ describe("units scene", { timeout: 30_000 }, () => {
     }
   });
 
-  it("highlights the chosen pair i·j = k and explains the plus sign by the cycle", () => {
+  it("highlights the chosen pair ij = k and explains the plus sign by the cycle", () => {
     const { container, scene } = mount(unitsScene, "en");
     const pressed = container.querySelectorAll('button[aria-pressed="true"]');
     expect(pressed).toHaveLength(1);
@@ -78,34 +78,34 @@ describe("units scene", { timeout: 30_000 }, () => {
     expect(radio(container, 0, "i").checked).toBe(true);
     expect(radio(container, 1, "j").checked).toBe(true);
     const math = shownMath(container);
-    expect(math).toContain("i·j=k");
-    expect(math).toContain("j·i=-k");
+    expect(math).toContain("ij=k");
+    expect(math).toContain("ji=-k");
     // In the [s, v] form: [0, i][0, j] = [0, k].
     expect(math).toContain("[0,i+0j+0k][0,0i+j+0k]=[0,0i+0j+k]");
     const text = readout(container);
-    expect(text).toContain("i · j = k");
+    expect(text).toContain("ij = k");
     expect(text).toContain("along the cycle i → j → k → i");
-    expect(text).toContain("j · i = −k");
+    expect(text).toContain("ji = −k");
     expect(scene.describe()).toBe(text);
   });
 
   it("works out i² = j² = k² = ijk = −1 step by step", () => {
     const { container } = mount(unitsScene, "en");
     const math = shownMath(container);
-    expect(math).toContain("i2=i·i=-1");
-    expect(math).toContain("j2=j·j=-1");
-    expect(math).toContain("k2=k·k=-1");
-    expect(math).toContain("ijk=(ij)k=k·k=-1");
+    expect(math).toContain("i2=ii=-1");
+    expect(math).toContain("j2=jj=-1");
+    expect(math).toContain("k2=kk=-1");
+    expect(math).toContain("ijk=(ij)k=kk=-1");
   });
 
-  it("a click on a cell picks that pair: j·i = −k goes against the cycle", () => {
+  it("a click on a cell picks that pair: ji = −k goes against the cycle", () => {
     const { container, scene, changes } = mount(unitsScene, "en");
     cell(container, "j", "i").click();
     expect(scene.getState()).toEqual({ a: "j", b: "i" });
     expect(changes).toEqual([{ a: "j", b: "i" }]);
     expect(cell(container, "j", "i").getAttribute("aria-pressed")).toBe("true");
     expect(cell(container, "i", "j").getAttribute("aria-pressed")).toBe("false");
-    expect(shownMath(container)).toContain("j·i=-k");
+    expect(shownMath(container)).toContain("ji=-k");
     expect(readout(container)).toContain("against the cycle");
     expect(readout(container)).toContain("minus sign: −k");
     expect(container.querySelector(".cycle-diagram")?.classList.contains("is-against")).toBe(true);
@@ -118,7 +118,7 @@ describe("units scene", { timeout: 30_000 }, () => {
     k.checked = true;
     k.dispatchEvent(new Event("change", { bubbles: true }));
     expect(scene.getState()).toEqual({ a: "i", b: "k" });
-    expect(shownMath(container)).toContain("i·k=-j");
+    expect(shownMath(container)).toContain("ik=-j");
     const one = radio(container, 0, "1");
     one.checked = true;
     one.dispatchEvent(new Event("change", { bubbles: true }));
@@ -133,7 +133,7 @@ describe("units scene", { timeout: 30_000 }, () => {
     );
     expect(scene.getState()).toEqual({ a: "j", b: "j" });
     expect(document.activeElement).toBe(cell(container, "j", "j"));
-    expect(readout(container)).toContain("j · j = −1");
+    expect(readout(container)).toContain("jj = −1");
     cell(container, "j", "j").dispatchEvent(
       new KeyboardEvent("keydown", { key: "ArrowRight", bubbles: true }),
     );

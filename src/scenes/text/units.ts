@@ -18,7 +18,8 @@ export interface UnitsText {
   rulesHeading: string;
   rulesLabel: string;
   badUnit: (which: string, value: string, kept: Unit) => string;
-  readout: (a: Unit, b: Unit, product: string, reason: string, swapped: string) => string;
+  /** `factors` written as the lecture does: `ij`, `k · 1`. */
+  readout: (factors: string, product: string, reason: string, swapped: string) => string;
 }
 
 export const TEXT: Bilingual<UnitsText> = {
@@ -27,7 +28,7 @@ export const TEXT: Bilingual<UnitsText> = {
     right: "Prawy czynnik b (kolumna)",
     tableCaption: "Tabliczka mnożenia jednostek: wiersz to lewy czynnik, kolumna to prawy czynnik.",
     tableHint: "Można też wybrać komórkę tabeli (strzałki przechodzą między komórkami).",
-    corner: "a · b",
+    corner: "ab",
     cell: (a, b, p) => `${a} razy ${b} równa się ${p}`,
     reason: {
       one: () => "Mnożenie przez 1 niczego nie zmienia.",
@@ -49,7 +50,7 @@ export const TEXT: Bilingual<UnitsText> = {
     rulesLabel: "Obliczenie i² = j² = k² = ijk = −1",
     badUnit: (which, value, kept) =>
       `„${value}” nie jest jednostką: ${which} może być 1, i, j lub k. Zostaje ${which} = ${kept}.`,
-    readout: (a, b, p, reason, swapped) => `${a} · ${b} = ${p}. ${reason} ${swapped}`,
+    readout: (factors, p, reason, swapped) => `${factors} = ${p}. ${reason} ${swapped}`,
   },
   en: {
     left: "Left factor a (row)",
@@ -57,7 +58,7 @@ export const TEXT: Bilingual<UnitsText> = {
     tableCaption:
       "Multiplication table of the units: the row is the left factor, the column the right factor.",
     tableHint: "You can also pick a cell of the table (the arrow keys move between cells).",
-    corner: "a · b",
+    corner: "ab",
     cell: (a, b, p) => `${a} times ${b} equals ${p}`,
     reason: {
       one: () => "Multiplying by 1 changes nothing.",
@@ -79,6 +80,6 @@ export const TEXT: Bilingual<UnitsText> = {
     rulesLabel: "Working out i² = j² = k² = ijk = −1",
     badUnit: (which, value, kept) =>
       `“${value}” is not a unit: ${which} can be 1, i, j or k. Keeping ${which} = ${kept}.`,
-    readout: (a, b, p, reason, swapped) => `${a} · ${b} = ${p}. ${reason} ${swapped}`,
+    readout: (factors, p, reason, swapped) => `${factors} = ${p}. ${reason} ${swapped}`,
   },
 };
