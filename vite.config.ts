@@ -27,9 +27,9 @@ export default defineConfig({
         // Two shared chunks instead of a dozen small ones: an embed loaded 17 to 20 files, and
         // each file compresses on its own, so the split cost 3 to 4 kB of gzip per figure.
         // Nothing in `figure` or `shared` is in the lesson's first view (its entry, the
-        // registry, dom.ts and lang.ts), and only what a figure needs is matched: not the lazy parts (orbit
-        // controls, the composition's timing), nor the reader of typed quaternions, which
-        // only the figures with a quaternion field load, nor KaTeX.
+        // registry, dom.ts and lang.ts), and only what a figure needs is matched: not the lazy
+        // parts (the composition's timing), nor the reader of typed quaternions, which only
+        // the figures with a quaternion field load, nor KaTeX.
         codeSplitting: {
           includeDependenciesRecursively: false,
           groups: [

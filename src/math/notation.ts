@@ -11,10 +11,10 @@
  * (`formatComponents`), rounded plain text (`formatRounded`, `formatVector`, `roundedNumber`)
  * and TeX (`texNumber`); `signedTerms` is the one join of "a + bj − ck" that the writers with
  * a style of their own build on (the calculators' powers of ten in src/scenes/calculator.ts,
- * the exercises' exact fractions and roots in src/exercises/notation.ts). They write a decimal
- * point in both languages: here a comma separates components. A number in a sentence (a
- * limit in a message, a timing, a rounding difference) is the language's own, from
- * src/i18n/numbers.ts.
+ * the exercises' exact fractions and roots in src/exercises/notation.ts), and `tinyNumber`, a
+ * rounding difference as a power of ten. They write a decimal point in both languages: here
+ * a comma separates components. The numbers of prose (a limit in a message, a timing) are the
+ * language's own, from src/i18n/numbers.ts.
  */
 export type Components = [s: number, x: number, y: number, z: number];
 
@@ -83,6 +83,17 @@ export function texNumber(n: number, digits = 3): string {
 export function roundedNumber(n: number, digits = 3): string {
   const text = Number(n.toFixed(digits)).toString();
   return text === "-0" || Object.is(Number(text), -0) ? "0" : text;
+}
+
+const SUPERSCRIPTS = "⁰¹²³⁴⁵⁶⁷⁸⁹";
+
+/** A tiny number (a difference that is rounding) to two significant digits: "2.2 × 10⁻¹⁶", or "0". */
+export function tinyNumber(n: number): string {
+  if (n === 0) return "0";
+  const [mantissa = "", exponent = "0"] = n.toExponential(1).split("e");
+  const power = Number(exponent);
+  const digits = [...String(Math.abs(power))].map((d) => SUPERSCRIPTS[Number(d)]).join("");
+  return `${mantissa} × 10${power < 0 ? "⁻" : ""}${digits}`;
 }
 
 function formatNumber(n: number): string {

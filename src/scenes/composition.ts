@@ -9,7 +9,7 @@
  * (./composition-timing.ts).
  */
 import type { Lang } from "../i18n/lang";
-import { proseNumber, tinyNumber } from "../i18n/numbers";
+import { proseNumber } from "../i18n/numbers";
 import {
   type AxisAngle,
   degToRad,
@@ -19,7 +19,7 @@ import {
   readVector,
 } from "../input/domain";
 import { toQuaternion } from "../input/rotation";
-import { formatRounded, formatVector } from "../math/notation";
+import { formatRounded, formatVector, tinyNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3 } from "../math/vec3";
 import { vectorField } from "../ui/controls";
@@ -164,7 +164,7 @@ export function describeTiming(result: TimingResult, lang: Lang): string {
     ratio: proseNumber(result.ratio, lang, { decimals: 2 }),
     compositions: proseNumber(result.compositions, lang),
     rounds: proseNumber(TIMING_ROUNDS, lang),
-    difference: tinyNumber(result.maxDifference, lang),
+    difference: tinyNumber(result.maxDifference),
     agree: result.maxDifference < 1e-6,
   });
 }
@@ -475,7 +475,7 @@ export const compositionScene: SceneDefinition<CompositionState> = {
       showLiveFormula(math.single, HTML.single, pure("single", n.single));
       showLiveFormula(math.wrong, HTML.wrong, pure("wrong", n.wrongOrder));
       showLiveFormula(math.wrongVerdict, n.wrongDiffers ? HTML.wrongDiffers : HTML.wrongSame, {});
-      const difference = tinyNumber(n.difference, lang);
+      const difference = tinyNumber(n.difference);
       verdict.textContent = !n.agree
         ? text.disagree(difference)
         : n.difference === 0

@@ -190,25 +190,26 @@ export const eulerScene: SceneDefinition<EulerState> = {
     /** Whether the nose's (or the fin's) path of the last "try it" is drawn. */
     let pathShown = false;
     /**
-     * The key lists what is drawn now: the lock's colours only at the lock, the path only once
-     * "try it" drew one. Nine lines at once took most of a phone's screen under the view.
+     * The key: the lock's colours always, so that it keeps its height as the middle slider
+     * reaches the lock and the slider stays under the finger; the path only once "try it"
+     * drew one (a press, not a drag). Nine lines took most of a phone's screen under the view.
      */
-    const legendNow = (locked: boolean): LegendItem[] => [
+    const legendNow = (): LegendItem[] => [
       ...[0, 1, 2].map((n) => ({ colour: colourOf(state.order[n]), label: text.ring(n, state.order[n]) })),
-      ...(locked ? [{ colour: PALETTE.ink, label: text.legendLockedRings }] : []),
+      { colour: PALETTE.ink, label: text.legendLockedRings },
       ...airplaneLegendItems(lang),
-      ...(locked ? [{ colour: PALETTE.lost, label: text.legendLost, style: "dashed" as const }] : []),
+      { colour: PALETTE.lost, label: text.legendLost, style: "dashed" },
       ...(pathShown
         ? [{ colour: PALETTE.vector, label: followsFin(state.order) ? text.legendFin : text.legendNose }]
         : []),
     ];
-    const legendKey = (locked: boolean): string => `${state.order} ${locked} ${pathShown}`;
-    let legendShown = legendKey(eulerNumbers(state).locked);
+    const legendKey = (): string => `${state.order} ${pathShown}`;
+    let legendShown = legendKey();
     /** Replaces the key when what it lists changed (not on every frame of "try it"). */
-    const showLegend = (locked: boolean): void => {
-      if (legendKey(locked) === legendShown) return;
-      legendShown = legendKey(locked);
-      view.setLegend(legendNow(locked));
+    const showLegend = (): void => {
+      if (legendKey() === legendShown) return;
+      legendShown = legendKey();
+      view.setLegend(legendNow());
     };
     const figure = new Figure3D(container, {
       lang,
@@ -217,7 +218,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
         label: text.canvasLabel,
         camera: { position: [4.8, 7.2, 3.9], target: [0, 0, 0] },
         narrowAspect: 1,
-        legend: legendNow(eulerNumbers(state).locked),
+        legend: legendNow(),
       },
     });
     const { view, math, readout } = figure;
@@ -356,7 +357,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
       airplane.setOrientation(n.q);
       lost.visible = n.locked;
       if (n.locked) lost.set(n.lostAxis);
-      showLegend(n.locked);
+      showLegend();
       view.requestRender();
     }
 

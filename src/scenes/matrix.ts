@@ -9,9 +9,8 @@
  * that R·p and the sandwich q p q⁻¹, computed independently, are the same vector.
  */
 import type { Lang } from "../i18n/lang";
-import { tinyNumber } from "../i18n/numbers";
 import { DRAG_DIGITS, degToRad, roundTo } from "../input/domain";
-import { formatVector, roundedNumber } from "../math/notation";
+import { formatVector, roundedNumber, tinyNumber } from "../math/notation";
 import { Quaternion, type Vec3 } from "../math/quaternion";
 import { norm3, scale3, sub3 } from "../math/vec3";
 import { el } from "../ui/dom";
@@ -251,10 +250,10 @@ export function createMatrixScene(
     const agree = n.difference <= AGREEMENT;
     agreement.dataset.agree = String(agree);
     agreement.textContent = !agree
-      ? text.differ(tinyNumber(n.difference, lang))
+      ? text.differ(tinyNumber(n.difference))
       : n.difference === 0
         ? text.agreeExactly
-        : text.agree(tinyNumber(n.difference, lang));
+        : text.agree(tinyNumber(n.difference));
     readout.textContent = describeMatrix(state, lang);
     math.refresh();
   }

@@ -73,12 +73,9 @@ function reasonFor(a: Unit, b: Unit): Reason {
   return NEXT[a as Imaginary] === b ? "along" : "against";
 }
 
-/**
- * Two units multiplied as the lecture writes them, side by side (`ij`, `ji`), but with a dot
- * beside a 1 (`k · 1`, not `k1`): as TeX with `times` "\\cdot", as text with "·".
- */
-function factors(a: Unit, b: Unit, times: string): string {
-  return a === "1" || b === "1" ? `${a} ${times} ${b}` : `${a}${b}`;
+/** Two units multiplied as the lecture writes them, side by side (`ij`), but `k \\cdot 1`, not `k1`. */
+function factorsTex(a: Unit, b: Unit): string {
+  return a === "1" || b === "1" ? `${a} \\cdot ${b}` : `${a}${b}`;
 }
 
 /** The readout sentence, shared by the status line and describe(). */
@@ -86,11 +83,11 @@ function describeUnits(state: UnitsState, lang: Lang): string {
   const t = TEXT[lang];
   const product = shown(productOf(state.a, state.b));
   const reverse = shown(productOf(state.b, state.a));
+  // In words, as the table's cells are named: read aloud, "ij" could be taken for a word.
   return t.readout(
-    factors(state.a, state.b, "·"),
-    product,
+    t.cell(state.a, state.b, product),
     t.reason[reasonFor(state.a, state.b)](state.a, state.b, product),
-    `${t.swapped(product === reverse)} ${factors(state.b, state.a, "·")} = ${reverse}.`,
+    `${t.swapped(product === reverse)} ${t.cell(state.b, state.a, reverse)}.`,
   );
 }
 
@@ -382,10 +379,10 @@ export const unitsScene: SceneDefinition<UnitsState> = {
 
       const product = productOf(a, b);
       const reverse = productOf(b, a);
-      setTex(productFormula, `${factors(a, b, "\\cdot")} = ${tex(product)}`, true);
+      setTex(productFormula, `${factorsTex(a, b)} = ${tex(product)}`, true);
       reasonText.textContent = t.reason[reasonFor(a, b)](a, b, shown(product));
       swappedText.textContent = t.swapped(shown(product) === shown(reverse));
-      setTex(swappedFormula, `${factors(b, a, "\\cdot")} = ${tex(reverse)}`, true);
+      setTex(swappedFormula, `${factorsTex(b, a)} = ${tex(reverse)}`, true);
       setTex(
         quaternionFormula,
         `${texQ(AS_QUATERNION[a])}\\,${texQ(AS_QUATERNION[b])} = ${texQ(AS_QUATERNION[a].mul(AS_QUATERNION[b]))}`,

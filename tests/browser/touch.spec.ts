@@ -129,6 +129,7 @@ test("one finger sideways turns the view, two fingers moving apart zoom it, and 
   expect((await picture()).equals(before), "two fingers zoomed the view").toBe(false);
   const now = await page.evaluate(() => window.scrollY);
   expect(Math.abs(now - scrolled), "the page did not scroll").toBeLessThan(10);
+  expect(await page.evaluate(() => window.visualViewport?.scale), "nor did the browser zoom it").toBe(1);
   expect(problems.list).toEqual([]);
 });
 
@@ -143,11 +144,15 @@ test("a touch screen is not told of keys: the play keys' hint is hidden, and sho
   await expect(hint).toBeHidden();
   expect(problems.list).toEqual([]);
 
-  const desktop = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+  // A new page in this file inherits its touch screen unless told otherwise.
+  const desktop = await browser.newPage({
+    viewport: { width: 1280, height: 900 },
+    hasTouch: false,
+    isMobile: false,
+  });
   await desktop.goto(page.url());
-  const shown = desktop.locator('[data-scene="rotation"] .key-hint');
-  await shown.scrollIntoViewIfNeeded();
-  await expect(shown).toBeVisible();
+  await desktop.locator('[data-scene="rotation"]').scrollIntoViewIfNeeded();
+  await expect(desktop.locator('[data-scene="rotation"] .key-hint')).toBeVisible();
   await desktop.close();
 });
 

@@ -11,6 +11,7 @@ import {
   roundedNumber,
   signedTerms,
   texNumber,
+  tinyNumber,
 } from "../../src/math/notation";
 import { parseComponents, parseQuaternion } from "../../src/math/parse";
 import { Quaternion } from "../../src/math/quaternion";
@@ -320,5 +321,31 @@ describe("the writers", () => {
     expect(formatVector([Math.SQRT1_2, -0.00001, 1])).toBe("(0.707, 0, 1)");
     expect(formatVector([1.25, 2, 3], 1)).toBe("(1.3, 2, 3)");
     expect(texNumber(-0.0001)).toBe("0");
+  });
+});
+
+describe("tinyNumber: a difference that is rounding, as a power of ten", () => {
+  it("writes two significant digits, a decimal point in either language and a superscript exponent", () => {
+    expect(tinyNumber(2.2e-16)).toBe("2.2 × 10⁻¹⁶");
+    expect(tinyNumber(9.96e-17)).toBe("1.0 × 10⁻¹⁶");
+    expect(tinyNumber(3.4e5)).toBe("3.4 × 10⁵");
+    expect(tinyNumber(0)).toBe("0");
+  });
+
+  it("reads back within the rounding of two digits, for any positive double", () => {
+    const read = (text: string): number => {
+      const digits: Record<string, string> = { "⁻": "-", "⁰": "0", "¹": "1", "²": "2", "³": "3", "⁴": "4" };
+      Object.assign(digits, { "⁵": "5", "⁶": "6", "⁷": "7", "⁸": "8", "⁹": "9" });
+      const [mantissa, power] = text.split(" × 10");
+      const exponent = [...(power ?? "")].map((c) => digits[c]).join("");
+      return Number(`${mantissa}e${exponent}`);
+    };
+    fc.assert(
+      fc.property(fc.double({ min: 1e-300, max: 1e300, noNaN: true }), (n) => {
+        const written = tinyNumber(n);
+        expect(written).toMatch(/^\d\.\d × 10⁻?[⁰¹²³⁴⁵⁶⁷⁸⁹]+$/);
+        expect(Math.abs(read(written) - n) / n).toBeLessThanOrEqual(0.051);
+      }),
+    );
   });
 });

@@ -175,25 +175,23 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     expect(container.querySelector(".eu-lock")?.textContent).toContain("po tym samym okręgu");
   });
 
-  it("the key lists what is drawn: the lock's colours at the lock only, the path once try it drew one", () => {
+  it("the key keeps its lines as the middle slider reaches the lock, and lists the path once try it drew one", () => {
     reduceMotion();
     const text = TEXT.en;
     const { container, sliders } = mount("en", { angles: [10, 30, 5], order: "ZYX" });
     const key = () => [...container.querySelectorAll(".three-legend li")].map((li) => li.textContent);
     const free = key();
     expect(free.slice(0, 3)).toEqual([0, 1, 2].map((n) => text.ring(n, "ZYX"[n] as "X" | "Y" | "Z")));
-    for (const label of [text.legendLockedRings, text.legendLost, text.legendFin, text.legendNose])
-      expect(free).not.toContain(label);
+    expect(free).toContain(text.legendLockedRings);
+    expect(free).toContain(text.legendLost);
+    for (const label of [text.legendFin, text.legendNose]) expect(free).not.toContain(label);
 
     slide(sliders[1], 90);
-    const locked = key();
-    expect(locked).toContain(text.legendLockedRings);
-    expect(locked).toContain(text.legendLost);
-    expect(locked.length).toBe(free.length + 2);
+    expect(key(), "the same lines at the lock").toEqual(free);
 
     container.querySelector<HTMLButtonElement>('button[data-action="play"]')?.click();
     // ZYX's try it follows the fin's tip.
-    expect(key()).toEqual([...locked, text.legendFin]);
+    expect(key()).toEqual([...free, text.legendFin]);
 
     slide(sliders[1], 40);
     expect(key()).toEqual(free);

@@ -172,7 +172,7 @@ describe("the scene", () => {
     expect(errors).toEqual([]);
   });
 
-  it("writes the rounding difference the page's language's way, as a power of ten", () => {
+  it("writes the rounding difference as a power of ten, with the point its vectors have in either language", () => {
     const { scene } = mount("pl");
     const note = container.querySelector<HTMLElement>(".fig-note[data-agree]");
     const written: string[] = [];
@@ -182,7 +182,7 @@ describe("the scene", () => {
       if (!text.includes("dokładnie")) written.push(text);
     }
     expect(written.length, "some state's two vectors differ by rounding").toBeGreaterThan(0);
-    for (const text of written) expect(text).toMatch(/różnią się co najwyżej o \d,\d × 10⁻[⁰¹²³⁴⁵⁶⁷⁸⁹]+,/);
+    for (const text of written) expect(text).toMatch(/różnią się co najwyżej o \d\.\d × 10⁻[⁰¹²³⁴⁵⁶⁷⁸⁹]+,/);
   });
 
   it("follows the slider and the fields, and refuses bad input beside the field", async () => {

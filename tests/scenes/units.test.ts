@@ -83,9 +83,9 @@ describe("units scene", { timeout: 30_000 }, () => {
     // In the [s, v] form: [0, i][0, j] = [0, k].
     expect(math).toContain("[0,i+0j+0k][0,0i+j+0k]=[0,0i+0j+k]");
     const text = readout(container);
-    expect(text).toContain("ij = k");
+    expect(text).toContain("i times j equals k.");
     expect(text).toContain("along the cycle i → j → k → i");
-    expect(text).toContain("ji = −k");
+    expect(text).toContain("j times i equals −k.");
     expect(scene.describe()).toBe(text);
   });
 
@@ -123,7 +123,7 @@ describe("units scene", { timeout: 30_000 }, () => {
     one.checked = true;
     one.dispatchEvent(new Event("change", { bubbles: true }));
     expect(scene.getState()).toEqual({ a: "1", b: "k" });
-    expect(readout(container)).toContain("1 · k = k. Multiplying by 1 changes nothing.");
+    expect(readout(container)).toContain("1 times k equals k. Multiplying by 1 changes nothing.");
   });
 
   it("arrow keys move through the table", () => {
@@ -133,7 +133,7 @@ describe("units scene", { timeout: 30_000 }, () => {
     );
     expect(scene.getState()).toEqual({ a: "j", b: "j" });
     expect(document.activeElement).toBe(cell(container, "j", "j"));
-    expect(readout(container)).toContain("jj = −1");
+    expect(readout(container)).toContain("j times j equals −1");
     cell(container, "j", "j").dispatchEvent(
       new KeyboardEvent("keydown", { key: "ArrowRight", bubbles: true }),
     );
@@ -175,7 +175,8 @@ describe("units scene", { timeout: 30_000 }, () => {
     const pl = mount(unitsScene, "pl");
     const en = mount(unitsScene, "en");
     expect(readout(pl.container)).toContain("zgodnie z cyklem i → j → k → i");
-    expect(readout(pl.container)).toContain("mnożenie nie jest przemienne");
+    expect(readout(pl.container)).toContain("mnożenie nie jest przemienne: j razy i równa się −k.");
+    expect(readout(pl.container)).toMatch(/^i razy j równa się k\. /);
     expect(readout(en.container)).toContain("multiplication is not commutative");
     expect(pl.container.querySelector("caption")?.textContent).toContain("wiersz to lewy czynnik");
     expect(visibleText(pl.container.querySelector("legend") as Element)).toBe("Lewyczynnika(wiersz)");

@@ -18,8 +18,8 @@ export interface UnitsText {
   rulesHeading: string;
   rulesLabel: string;
   badUnit: (which: string, value: string, kept: Unit) => string;
-  /** `factors` written as the lecture does: `ij`, `k · 1`. */
-  readout: (factors: string, product: string, reason: string, swapped: string) => string;
+  /** `product`: the cell's words for the chosen pair ("i times j equals k"). */
+  readout: (product: string, reason: string, swapped: string) => string;
 }
 
 export const TEXT: Bilingual<UnitsText> = {
@@ -50,7 +50,7 @@ export const TEXT: Bilingual<UnitsText> = {
     rulesLabel: "Obliczenie i² = j² = k² = ijk = −1",
     badUnit: (which, value, kept) =>
       `„${value}” nie jest jednostką: ${which} może być 1, i, j lub k. Zostaje ${which} = ${kept}.`,
-    readout: (factors, p, reason, swapped) => `${factors} = ${p}. ${reason} ${swapped}`,
+    readout: (product, reason, swapped) => `${product}. ${reason} ${swapped}`,
   },
   en: {
     left: "Left factor a (row)",
@@ -80,6 +80,6 @@ export const TEXT: Bilingual<UnitsText> = {
     rulesLabel: "Working out i² = j² = k² = ijk = −1",
     badUnit: (which, value, kept) =>
       `“${value}” is not a unit: ${which} can be 1, i, j or k. Keeping ${which} = ${kept}.`,
-    readout: (factors, p, reason, swapped) => `${factors} = ${p}. ${reason} ${swapped}`,
+    readout: (product, reason, swapped) => `${product}. ${reason} ${swapped}`,
   },
 };

@@ -46,13 +46,20 @@ export function enableDrag(view: ThreeView, options: DragOptions): () => void {
   const onScreen = new Vector3();
   let dragging: number | undefined;
 
-  /** Aims `ray` from the camera through the pointer; false if the stage has no size. */
-  const aim = (event: { clientX: number; clientY: number }): boolean => {
+  /**
+   * The stage's box, with the camera's matrices brought up to date (turned by keys or the
+   * pointer since the last frame, they may not be); undefined while the stage has no size.
+   */
+  const stage = (): DOMRect | undefined => {
     const box = element.getBoundingClientRect();
-    if (box.width <= 0 || box.height <= 0) return false;
+    if (box.width <= 0 || box.height <= 0) return undefined;
+    view.camera.updateMatrixWorld();
+    return box;
+  };
+
+  /** Aims `ray` from the camera through the pointer at (x, y) on `box`. */
+  const aim = (box: DOMRect, event: { clientX: number; clientY: number }): void => {
     const camera = view.camera;
-    // Turned by keys or the pointer since the last frame, its matrices may not be current yet.
-    camera.updateMatrixWorld();
     ray.origin.setFromMatrixPosition(camera.matrixWorld);
     ray.direction
       .set(
@@ -63,14 +70,11 @@ export function enableDrag(view: ThreeView, options: DragOptions): () => void {
       .unproject(camera)
       .sub(ray.origin)
       .normalize();
-    return true;
   };
 
   /** Whether the pointer is within the handle's radius of it on screen (and the handle in front). */
-  const overHandle = (event: { clientX: number; clientY: number }): boolean => {
-    const box = element.getBoundingClientRect();
-    if (box.width <= 0 || box.height <= 0) return false;
-    view.camera.updateMatrixWorld();
+  const overHandle = (box: DOMRect | undefined, event: { clientX: number; clientY: number }): boolean => {
+    if (!box) return false;
     options.handle.getWorldPosition(onScreen).project(view.camera);
     if (onScreen.z < -1 || onScreen.z > 1) return false;
     const dx = ((onScreen.x + 1) / 2) * box.width + box.left - event.clientX;
@@ -79,8 +83,16 @@ export function enableDrag(view: ThreeView, options: DragOptions): () => void {
   };
 
   const onDown = (event: PointerEvent): void => {
-    if (dragging !== undefined || view.status !== "live" || !event.isPrimary || event.button !== 0) return;
-    if (!overHandle(event) || !aim(event)) return;
+    // A second finger while one drags the point would turn the view under it, and the point
+    // moves in a plane that faces the camera as it was: the drag keeps the view still.
+    if (dragging !== undefined) {
+      event.preventDefault();
+      return;
+    }
+    if (view.status !== "live" || !event.isPrimary || event.button !== 0) return;
+    const box = stage();
+    if (!box || !overHandle(box, event)) return;
+    aim(box, event);
     // Capture phase on the stage, so this runs before the view's orbit, which leaves a press
     // whose default is prevented alone: the view does not turn while the point is dragged.
     event.stopPropagation();
@@ -99,10 +111,13 @@ export function enableDrag(view: ThreeView, options: DragOptions): () => void {
 
   const onMove = (event: PointerEvent): void => {
     if (dragging === undefined) {
-      if (event.pointerType === "mouse") element.classList.toggle("three-grabbable", overHandle(event));
+      if (event.pointerType === "mouse")
+        element.classList.toggle("three-grabbable", overHandle(stage(), event));
       return;
     }
-    if (event.pointerId !== dragging || !aim(event)) return;
+    const box = event.pointerId === dragging ? stage() : undefined;
+    if (!box) return;
+    aim(box, event);
     event.stopPropagation();
     if (!ray.intersectPlane(plane, hit)) return;
     hit.add(grabOffset);
@@ -122,7 +137,7 @@ export function enableDrag(view: ThreeView, options: DragOptions): () => void {
   // a touch listener that is not passive can.
   const onTouchStart = (event: TouchEvent): void => {
     const touch = event.targetTouches[0];
-    if (event.targetTouches.length === 1 && view.status === "live" && touch && overHandle(touch))
+    if (event.targetTouches.length === 1 && view.status === "live" && touch && overHandle(stage(), touch))
       event.preventDefault();
   };
 

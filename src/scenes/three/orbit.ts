@@ -26,8 +26,16 @@ export const TILT_STEP = Math.PI / 18; // 10°
 export const ZOOM_FACTOR = 0.85;
 /** The camera keeps this far from straight over or under the target, where "up" turns over. */
 const POLE_MARGIN = Math.PI / 36; // 5°
-/** A wheel's deltaY of 100 (one notch) zooms by this factor, as OrbitControls does. */
+/** A wheel's deltaY of 100 pixels (one notch) zooms by this factor, as OrbitControls does. */
 const WHEEL_ZOOM_PER_100 = 0.95;
+/** A wheel's deltaY in pixels for a delta in lines (deltaMode 1) and in pages (2). */
+const WHEEL_PIXELS = [1, 16, 100] as const;
+/**
+ * A trackpad's pinch arrives as ctrl + wheel in steps of a few pixels, where a held ctrl and
+ * a mouse wheel's notch give 100 pixels (or 3 lines): pixel steps smaller than this count ten
+ * times, as OrbitControls counts a pinch, or a whole pinch would hardly zoom.
+ */
+const PINCH_STEP_BELOW = 50;
 
 /** The view's accessible name for the keys, and the hint shown while it has the focus. */
 export const KEYS_HINT: Bilingual<string> = {
@@ -127,7 +135,7 @@ export interface PointerOrbitOptions {
   limits: OrbitLimits;
   /** Whether the view can be turned now (it has a picture). */
   enabled(): boolean;
-  /** The reader began to turn or zoom the view. */
+  /** The reader began to turn or zoom the view: the first move or zoom of a gesture. */
   onStart(): void;
   /** The camera moved. */
   onChange(): void;
@@ -136,13 +144,16 @@ export interface PointerOrbitOptions {
 /**
  * Turns and zooms the camera by pointers and the wheel on `element` (see the top of this
  * file). A press another handler has claimed (its default prevented, as a drag handle does)
- * is left alone. Returns a function that removes every listener.
+ * is left alone, and a tap or a finger that scrolls the page moves nothing: the gesture
+ * starts with its first move. Returns a function that removes every listener.
  */
 export function enablePointerOrbit(element: HTMLElement, options: PointerOrbitOptions): () => void {
   const { camera, target, limits } = options;
   const pointers = new Map<number, { x: number; y: number }>();
   /** The midpoint and spread of the pointers at the last move. */
   let last: { x: number; y: number; spread: number } | undefined;
+  /** The pointers down have moved the camera. */
+  let moved = false;
 
   const measure = (): { x: number; y: number; spread: number } => {
     const points = [...pointers.values()];
@@ -155,12 +166,12 @@ export function enablePointerOrbit(element: HTMLElement, options: PointerOrbitOp
 
   const onDown = (event: PointerEvent): void => {
     if (event.defaultPrevented || !options.enabled() || pointers.size >= 2) return;
-    if (event.pointerType === "mouse" && event.button !== 0) return;
+    // A mouse's or a pen's main button only; a finger has none to tell.
+    if (event.pointerType !== "touch" && event.button !== 0) return;
     pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
-    // A mouse keeps turning the view when it leaves it; a finger's pointer is captured anyway.
-    if (event.pointerType === "mouse") element.setPointerCapture?.(event.pointerId);
+    // A mouse or a pen keeps turning the view when it leaves it; a finger is captured anyway.
+    if (event.pointerType !== "touch") element.setPointerCapture?.(event.pointerId);
     last = measure();
-    if (pointers.size === 1) options.onStart();
   };
 
   const onMove = (event: PointerEvent): void => {
@@ -169,6 +180,9 @@ export function enablePointerOrbit(element: HTMLElement, options: PointerOrbitOp
     pointer.x = event.clientX;
     pointer.y = event.clientY;
     const now = measure();
+    if (now.x === last.x && now.y === last.y && now.spread === last.spread) return;
+    if (!moved) options.onStart();
+    moved = true;
     const height = element.clientHeight || 1;
     const scale = pointers.size === 2 && now.spread > 0 && last.spread > 0 ? last.spread / now.spread : 1;
     orbit(
@@ -183,31 +197,45 @@ export function enablePointerOrbit(element: HTMLElement, options: PointerOrbitOp
     options.onChange();
   };
 
+  /** Released, cancelled (the page scrolls instead) or its capture lost (e.g. another window). */
   const onUp = (event: PointerEvent): void => {
     if (!pointers.delete(event.pointerId)) return;
-    element.releasePointerCapture?.(event.pointerId);
+    if (element.hasPointerCapture?.(event.pointerId)) element.releasePointerCapture(event.pointerId);
     // The finger left on the view goes on turning it from where it is.
     last = pointers.size > 0 ? measure() : undefined;
+    if (pointers.size === 0) moved = false;
   };
 
   const onWheel = (event: WheelEvent): void => {
     if ((!event.ctrlKey && !event.metaKey) || !options.enabled()) return;
     event.preventDefault(); // the browser would zoom the page
+    let pixels = event.deltaY * (WHEEL_PIXELS[event.deltaMode] ?? 1);
+    if (pixels === 0) return;
+    if (event.ctrlKey && event.deltaMode === 0 && Math.abs(pixels) < PINCH_STEP_BELOW) pixels *= 10;
     options.onStart();
-    orbit(camera, target, limits, 0, 0, WHEEL_ZOOM_PER_100 ** (-event.deltaY / 100));
+    orbit(camera, target, limits, 0, 0, WHEEL_ZOOM_PER_100 ** (-pixels / 100));
     options.onChange();
   };
 
-  element.addEventListener("pointerdown", onDown);
-  element.addEventListener("pointermove", onMove);
-  element.addEventListener("pointerup", onUp);
-  element.addEventListener("pointercancel", onUp);
+  // Two fingers pinch or turn the view, not the page (one finger up or down scrolls it:
+  // view.css). Only a touch listener that is not passive can keep the browser from panning.
+  const onTouchStart = (event: TouchEvent): void => {
+    if (event.targetTouches.length > 1 && options.enabled()) event.preventDefault();
+  };
+
+  const listeners = [
+    ["pointerdown", onDown],
+    ["pointermove", onMove],
+    ["pointerup", onUp],
+    ["pointercancel", onUp],
+    ["lostpointercapture", onUp],
+  ] as const;
+  for (const [type, listener] of listeners) element.addEventListener(type, listener);
   element.addEventListener("wheel", onWheel, { passive: false });
+  element.addEventListener("touchstart", onTouchStart, { passive: false });
   return () => {
-    element.removeEventListener("pointerdown", onDown);
-    element.removeEventListener("pointermove", onMove);
-    element.removeEventListener("pointerup", onUp);
-    element.removeEventListener("pointercancel", onUp);
+    for (const [type, listener] of listeners) element.removeEventListener(type, listener);
     element.removeEventListener("wheel", onWheel);
+    element.removeEventListener("touchstart", onTouchStart);
   };
 }

@@ -233,13 +233,6 @@ export class ThreeView {
         },
       }),
     );
-    // Two fingers pinch or turn the view, not the page (one finger up or down scrolls it:
-    // view.css). Only a touch listener that is not passive can keep the browser from panning.
-    const onTouchStart = (event: TouchEvent): void => {
-      if (event.targetTouches.length > 1 && this.state === "live") event.preventDefault();
-    };
-    this.element.addEventListener("touchstart", onTouchStart, { passive: false });
-    this.cleanups.push(() => this.element.removeEventListener("touchstart", onTouchStart));
 
     this.scheduler = new RenderScheduler(() => this.drawNow(), this.env.frames);
     this.member = {

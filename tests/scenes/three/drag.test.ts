@@ -64,7 +64,13 @@ function onStage(view: ThreeView, p: Vec3): { x: number; y: number } {
   return { x: ((v.x + 1) / 2) * WIDTH, y: ((1 - v.y) / 2) * HEIGHT };
 }
 
-function pointer(view: ThreeView, type: string, x: number, y: number): PointerEvent {
+function pointer(
+  view: ThreeView,
+  type: string,
+  x: number,
+  y: number,
+  init: PointerEventInit = {},
+): PointerEvent {
   const event = new PointerEvent(type, {
     bubbles: true,
     cancelable: true,
@@ -74,6 +80,7 @@ function pointer(view: ThreeView, type: string, x: number, y: number): PointerEv
     button: 0,
     clientX: x,
     clientY: y,
+    ...init,
   });
   view.element.dispatchEvent(event);
   return event;
@@ -118,6 +125,21 @@ describe("dragging a point by its handle", () => {
       view.camera.getWorldDirection(facing);
       expect(new Vector3(...to).sub(new Vector3(...P)).dot(facing)).toBeCloseTo(0, 9);
     }
+  });
+
+  it("keeps the view still while a finger drags the point, whatever a second finger does", () => {
+    const { view, log } = dragScene(P);
+    const at = onStage(view, P);
+    const finger = (type: string, id: number, x: number, y: number) =>
+      pointer(view, type, x, y, { pointerId: id, pointerType: "touch", isPrimary: id === 1 });
+    const camera = view.camera.position.clone();
+    finger("pointerdown", 1, at.x, at.y);
+    expect(log.starts).toBe(1);
+    finger("pointerdown", 2, at.x + 120, at.y);
+    finger("pointermove", 2, at.x + 200, at.y + 40);
+    finger("pointermove", 1, at.x + 10, at.y);
+    expect(view.camera.position.distanceTo(camera)).toBe(0);
+    expect(log.moves.length).toBe(1);
   });
 
   it("marks the stage grabbable while a mouse hovers over the handle", () => {

@@ -190,8 +190,8 @@ describe("ThreeView: turning by pointer and wheel", () => {
     view.element.dispatchEvent(event);
     return event;
   };
-  const ctrlWheel = (view: ThreeView, deltaY: number, ctrl = true): WheelEvent => {
-    const event = new WheelEvent("wheel", { bubbles: true, cancelable: true, deltaY });
+  const ctrlWheel = (view: ThreeView, deltaY: number, ctrl = true, deltaMode = 0): WheelEvent => {
+    const event = new WheelEvent("wheel", { bubbles: true, cancelable: true, deltaY, deltaMode });
     // happy-dom's WheelEvent leaves out the modifier keys of its init.
     Object.defineProperty(event, "ctrlKey", { value: ctrl });
     view.element.dispatchEvent(event);
@@ -303,6 +303,46 @@ describe("ThreeView: turning by pointer and wheel", () => {
     expect(offset(view).length()).toBeCloseTo(distance * 2.5, 12);
   });
 
+  it("a pinch's small steps count ten times, a wheel's notch in lines as 16 pixels a line, and no step nothing", () => {
+    const env = fakeEnvironment();
+    const view = liveView(env);
+    const distance = offset(view).length();
+    ctrlWheel(view, -5); // a pinch outwards
+    expect(offset(view).length()).toBeCloseTo(distance * 0.95 ** 0.5, 12);
+    ctrlWheel(view, 3, true, 1); // a notch of 3 lines, 48 pixels: not a pinch
+    expect(offset(view).length()).toBeCloseTo(distance * 0.95 ** 0.5 * 0.95 ** -0.48, 12);
+    const before = view.camera.position.clone();
+    ctrlWheel(view, 0);
+    expect(view.camera.position.distanceTo(before)).toBe(0);
+  });
+
+  it("a tap, or a finger that goes on to scroll the page, is no turn: framing still moves the view", () => {
+    const env = fakeEnvironment({ reducedMotion: true });
+    const view = liveView(env);
+    env.resize(view.element, 640, 480);
+    pointer(view, "pointerdown", 100, 100);
+    pointer(view, "pointerup", 100, 100);
+    pointer(view, "pointerdown", 100, 100, { pointerType: "touch" });
+    pointer(view, "pointermove", 100, 100, { pointerType: "touch" });
+    pointer(view, "pointercancel", 100, 100, { pointerType: "touch" });
+    const before = view.camera.position.clone();
+    view.frameContent([[0, 12, 0]]);
+    expect(view.camera.position.length()).toBeGreaterThan(before.length());
+  });
+
+  it("a pen's tip turns the view, its barrel button does not", () => {
+    const env = fakeEnvironment();
+    const view = liveView(env);
+    const before = offset(view);
+    pointer(view, "pointerdown", 100, 100, { pointerType: "pen", button: 2 });
+    pointer(view, "pointermove", 160, 100, { pointerType: "pen" });
+    pointer(view, "pointerup", 160, 100, { pointerType: "pen" });
+    expect(offset(view).distanceTo(before)).toBe(0);
+    pointer(view, "pointerdown", 100, 100, { pointerType: "pen" });
+    pointer(view, "pointermove", 160, 100, { pointerType: "pen" });
+    expect(azimuth(offset(view)) - azimuth(before)).toBeCloseTo((-2 * Math.PI * 60) / 300, 12);
+  });
+
   it("after the reader turns it, framing leaves the view alone", () => {
     const env = fakeEnvironment({ reducedMotion: true });
     const view = liveView(env);
@@ -315,14 +355,14 @@ describe("ThreeView: turning by pointer and wheel", () => {
     expect(view.camera.position.distanceTo(turned)).toBeLessThan(1e-12);
   });
 
-  it("removes its listeners when disposed", () => {
+  it("removes its listeners when disposed, even in the middle of a drag", () => {
     const env = fakeEnvironment();
     const view = liveView(env);
+    pointer(view, "pointerdown", 100, 100);
+    pointer(view, "pointermove", 110, 100);
     view.dispose();
     const before = view.camera.position.clone();
-    pointer(view, "pointerdown", 100, 100);
     pointer(view, "pointermove", 200, 100);
-    ctrlWheel(view, 100);
     expect(view.camera.position.distanceTo(before)).toBe(0);
   });
 });
