@@ -85,15 +85,11 @@ export function roundedNumber(n: number, digits = 3): string {
   return text === "-0" || Object.is(Number(text), -0) ? "0" : text;
 }
 
-const SUPERSCRIPTS = "⁰¹²³⁴⁵⁶⁷⁸⁹";
-
 /** A tiny number (a difference that is rounding) to two significant digits: "2.2 × 10⁻¹⁶", or "0". */
 export function tinyNumber(n: number): string {
-  if (n === 0) return "0";
-  const [mantissa = "", exponent = "0"] = n.toExponential(1).split("e");
-  const power = Number(exponent);
-  const digits = [...String(Math.abs(power))].map((d) => SUPERSCRIPTS[Number(d)]).join("");
-  return `${mantissa} × 10${power < 0 ? "⁻" : ""}${digits}`;
+  const [mantissa, exponent = ""] = n.toExponential(1).split("e");
+  const power = String(Number(exponent)).replace(/./g, (c) => "⁻⁰¹²³⁴⁵⁶⁷⁸⁹"["-0123456789".indexOf(c)] ?? "");
+  return n === 0 ? "0" : `${mantissa} × 10${power}`;
 }
 
 function formatNumber(n: number): string {
