@@ -53,6 +53,7 @@ export type ReadProblemCode =
   | "list-entry"
   | "list-arithmetic"
   | "bracket-form"
+  | "unbracketed-list"
   | "scalar-part"
   | "vector-part"
   // Answers that read but have the wrong shape for the question:
@@ -477,6 +478,14 @@ export function readAs(text: string, shape: AnswerShape): ShapedResult {
     if (comma && readAnswer(text.replace(/(\d),(\d)/g, "$1.$2")).ok) {
       return { ok: false, problem: { code: "decimal-comma", fragment: comma[0], position: comma.index } };
     }
+    // "1, 2, 3, 4" for a quaternion, a vector or a row: the list reads in brackets, and only
+    // there (a comma between digits alone could be a decimal comma).
+    if (shape !== "number" && typeof text === "string") {
+      const bracketed = readAnswer(`[${text}]`);
+      if (bracketed.ok && bracketed.value.type === "list") {
+        return { ok: false, problem: { code: "unbracketed-list", fragment: text.trim(), position: -1 } };
+      }
+    }
     return read;
   }
   const value = read.value;
@@ -540,6 +549,7 @@ const MESSAGES: Bilingual<Messages> = {
     "list-entry": (f) => `Each entry of a list such as (x, y, z) must be a number, not “${f}”.`,
     "list-arithmetic": (f) => `Lists such as (x, y, z) cannot be combined like this at “${f}”.`,
     "bracket-form": (f) => `Could not read “${f}”: write a quaternion as [s, xi + yj + zk].`,
+    "unbracketed-list": (f) => `A list of numbers goes in brackets: [${f}].`,
     "scalar-part": (f) => `In [s, xi + yj + zk] the scalar part comes first and is a number, not “${f}”.`,
     "vector-part": (f) => `In [s, xi + yj + zk] the vector part takes terms with i, j or k only, not “${f}”.`,
     "decimal-comma": (f) => `Use a decimal point, not a comma: ${f.replace(",", ".")} instead of ${f}.`,
@@ -574,6 +584,7 @@ const MESSAGES: Bilingual<Messages> = {
     "list-entry": (f) => `Każdy element listy, np. (x, y, z), ma być liczbą, a nie „${f}”.`,
     "list-arithmetic": (f) => `List, np. (x, y, z), nie można tak łączyć przy „${f}”.`,
     "bracket-form": (f) => `Nie można odczytać „${f}”: kwaternion zapisujemy jako [s, xi + yj + zk].`,
+    "unbracketed-list": (f) => `Listę liczb zapisujemy w nawiasach: [${f}].`,
     "scalar-part": (f) =>
       `W zapisie [s, xi + yj + zk] pierwsza jest część skalarna, czyli liczba, a nie „${f}”.`,
     "vector-part": (f) =>

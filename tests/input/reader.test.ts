@@ -288,6 +288,8 @@ describe("unreadable answers", () => {
     ["[2i, 3j]", "quaternion", "scalar-part", "2i"],
     ["[1, 2i + 3]", "quaternion", "vector-part", "2i + 3"],
     ["[5]", "quaternion", "bracket-form", "[5]"],
+    ["1, 2, 3, 4", "quaternion", "unbracketed-list", "1, 2, 3, 4"],
+    [" 0.5,-1,2 ", "vector", "unbracketed-list", "0.5,-1,2"],
     ["(1, i, 2)", "vector", "list-entry", "i"],
     ["2 3", "number", "unexpected", "3"],
     ["2,5", "number", "decimal-comma", "2,5"],
@@ -304,6 +306,17 @@ describe("unreadable answers", () => {
       }
     });
   }
+
+  it("a list without brackets is told to put them on, and reads once it has them", () => {
+    const problem = problemOf("0,0,0,0", "quaternion");
+    expect(problem.code).toBe("unbracketed-list");
+    expect(describeReadProblem(problem, "pl")).toBe("Listę liczb zapisujemy w nawiasach: [0,0,0,0].");
+    expect(describeReadProblem(problem, "en")).toBe("A list of numbers goes in brackets: [0,0,0,0].");
+    expect(readAs("[0,0,0,0]", "quaternion")).toMatchObject({ ok: true, values: [0, 0, 0, 0] });
+    // One number alone is no list: "2" reads, "2,5" is a decimal comma.
+    expect(readAs("2", "quaternion").ok).toBe(true);
+    expect(problemOf("2,5", "quaternion").code).toBe("decimal-comma");
+  });
 
   it("a decimal comma in a quaternion that does not read is named as such, with its first number", () => {
     for (const [text, fragment] of [
