@@ -190,6 +190,11 @@ export const eulerScene: SceneDefinition<EulerState> = {
     /** Whether the nose's (or the fin's) path of the last "try it" is drawn. */
     let pathShown = false;
     /**
+     * The nose's path in the nose's orange, as in the other figures; the fin's in grey, since
+     * the fin's yellow would hardly show on a light page and the orange would name the nose.
+     */
+    const pathColour = (): string => (followsFin(state.order) ? PALETTE.guide : PALETTE.vector);
+    /**
      * The key: the lock's colours always, so that it keeps its height as the middle slider
      * reaches the lock and the slider stays under the finger; the path only once "try it"
      * drew one (a press, not a drag). Nine lines took most of a phone's screen under the view.
@@ -200,7 +205,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
       ...airplaneLegendItems(lang),
       { colour: PALETTE.lost, label: text.legendLost, style: "dashed" },
       ...(pathShown
-        ? [{ colour: PALETTE.vector, label: followsFin(state.order) ? text.legendFin : text.legendNose }]
+        ? [{ colour: pathColour(), label: followsFin(state.order) ? text.legendFin : text.legendNose }]
         : []),
     ];
     const legendKey = (): string => `${state.order} ${pathShown}`;
@@ -324,6 +329,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
       for (let k = 0; k <= 64; k++) path.push(noseAt(at(k / 64)));
       nosePath.setPath(path);
       nosePath.setProgress(0);
+      nosePath.material.color.set(pathColour());
       pathShown = true;
       figure.animate(
         TRY_MS * 2,

@@ -49,10 +49,13 @@ test("one finger up a 3D view scrolls the page; on p's handle it drags p, and th
 
   // Near the bottom-left corner, away from the vector and its handle.
   const before = await page.evaluate(() => window.scrollY);
+  const frames = Number(await canvas.getAttribute("data-frames"));
   await swipe(cdp, page, box.x + box.width * 0.12, box.y + box.height * 0.88, 0, -200);
   await expect
     .poll(() => page.evaluate(() => window.scrollY), "the page scrolled")
     .toBeGreaterThan(before + 100);
+  // The first moves of a scroll reach the view before the browser takes them: it must not tilt.
+  expect(Number(await canvas.getAttribute("data-frames")), "the view was not redrawn").toBe(frames);
 
   // Find p's handle as a mouse finds it (the stage marks it grabbable), then drag it upwards.
   await figure.scrollIntoViewIfNeeded();

@@ -14,6 +14,7 @@ import {
   mergeInterpolationState,
   slerpAt,
 } from "../../src/scenes/interpolation";
+import { TEXT } from "../../src/scenes/text/interpolation";
 import { readSceneParams } from "../../src/url/scene-params";
 
 const DEG = Math.PI / 180;
@@ -65,6 +66,12 @@ describe("the numbers", () => {
     for (const step of steps) expect(step).toBeCloseTo(steps[0], 12);
     // Halfway, the two ways are 20° and more apart.
     expect(anglesAt(state, 0.5).angleTo(slerpAt(state, 0.5)) / DEG).toBeGreaterThan(20);
+  });
+
+  it("Polish counts the times as Polish does: 1.26 raza, 2 razy, ∞ razy", () => {
+    expect(TEXT.pl.comparison("165.5", "158.9", "1.26")).toContain("obraca się 1.26 raza dalej");
+    expect(TEXT.pl.comparison("165.5", "158.9", "2")).toContain("obraca się 2 razy dalej");
+    expect(TEXT.pl.comparison("165.5", "158.9", "∞")).toContain("obraca się ∞ razy dalej");
   });
 
   it("the readout in both languages", () => {

@@ -58,7 +58,7 @@ export const TEXT: Bilingual<Text> = {
     play: "▶ Odtwórz od A do B",
     numbersHeading: "Dwie drogi dziobu",
     comparison: (anglesTurn, slerpTurn, anglesSpeed) =>
-      `Przy interpolacji kątów samolot obraca się łącznie o ${anglesTurn}°, wokół osi, która ciągle się zmienia${anglesSpeed ? `, a w najszybszej ósmej części drogi obraca się ${anglesSpeed} razy dalej niż w najwolniejszej` : ""}. Slerp obraca go o ${slerpTurn}°, najmniej, jak się da na drodze od A do B, wokół jednej osi ze stałą prędkością: jego droga to łuk koła wielkiego na sferze kwaternionów jednostkowych.`,
+      `Przy interpolacji kątów samolot obraca się łącznie o ${anglesTurn}°, wokół osi, która ciągle się zmienia${anglesSpeed ? `, a w najszybszej ósmej części drogi obraca się ${anglesSpeed} ${/^(\d+|∞)$/.test(anglesSpeed) ? "razy" : "raza"} dalej niż w najwolniejszej` : ""}. Slerp obraca go o ${slerpTurn}°, najmniej, jak się da na drodze od A do B, wokół jednej osi ze stałą prędkością: jego droga to łuk koła wielkiego na sferze kwaternionów jednostkowych.`,
     same: "Obie orientacje są takie same: nie ma czego interpolować.",
     longWay: (anglesTurn, slerpTurn) =>
       `Zmienia się tylko jeden kąt, więc samolot obraca się wokół jednej nieruchomej osi ze stałą prędkością, ale dłuższą drogą: łącznie o ${anglesTurn}°. Slerp obraca go w drugą stronę wokół tej samej osi, o ${slerpTurn}°, najmniej, jak się da na drodze od A do B.`,

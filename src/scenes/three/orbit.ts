@@ -8,8 +8,9 @@
  *   zoom, Home puts the camera back.
  * - A mouse or a finger dragged across the view turns it as three.js's OrbitControls does: a
  *   drag the height of the view is a whole turn. One finger up or down scrolls the page
- *   instead (view.css: touch-action pan-y), so two fingers are how a touch tilts the view;
- *   they zoom by how far apart they move and turn by how their midpoint moves.
+ *   instead (view.css: touch-action pan-y), and leaves the view as it was, so two fingers are
+ *   how a touch tilts the view; they zoom by how far apart they move and turn by how their
+ *   midpoint moves.
  * - A pinch on a trackpad (ctrl + wheel) or ctrl/cmd + wheel zooms; a plain wheel is the reader
  *   scrolling the page, and the view leaves it alone.
  * No damping: damping needs a frame every tick to settle, which rendering on demand avoids.
@@ -24,6 +25,12 @@ export const TURN_STEP = Math.PI / 12; // 15°
 export const TILT_STEP = Math.PI / 18; // 10°
 /** One press of + (its inverse for −). */
 export const ZOOM_FACTOR = 0.85;
+/**
+ * A finger moves this far (CSS px) before it counts: mostly up or down, it is scrolling the
+ * page (touch-action: pan-y), which the browser takes over a few moves later, and the view
+ * must not have tilted meanwhile; mostly sideways, it turns the view.
+ */
+const TOUCH_SLOP_PX = 10;
 /** The camera keeps this far from straight over or under the target, where "up" turns over. */
 const POLE_MARGIN = Math.PI / 36; // 5°
 /** A wheel's deltaY of 100 pixels (one notch) zooms by this factor, as OrbitControls does. */
@@ -150,6 +157,8 @@ export interface PointerOrbitOptions {
 export function enablePointerOrbit(element: HTMLElement, options: PointerOrbitOptions): () => void {
   const { camera, target, limits } = options;
   const pointers = new Map<number, { x: number; y: number }>();
+  /** Where a lone finger went down, until it has moved far enough to tell what it does. */
+  let undecided: { id: number; x: number; y: number } | undefined;
   /** The midpoint and spread of the pointers at the last move. */
   let last: { x: number; y: number; spread: number } | undefined;
   /** The pointers down have moved the camera. */
@@ -171,12 +180,30 @@ export function enablePointerOrbit(element: HTMLElement, options: PointerOrbitOp
     pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
     // A mouse or a pen keeps turning the view when it leaves it; a finger is captured anyway.
     if (event.pointerType !== "touch") element.setPointerCapture?.(event.pointerId);
+    // A second finger makes it two: they turn and zoom, whichever way they move.
+    undecided =
+      event.pointerType === "touch" && pointers.size === 1
+        ? { id: event.pointerId, x: event.clientX, y: event.clientY }
+        : undefined;
     last = measure();
   };
 
   const onMove = (event: PointerEvent): void => {
     const pointer = pointers.get(event.pointerId);
     if (!pointer || !last) return;
+    if (undecided?.id === event.pointerId) {
+      const dx = event.clientX - undecided.x;
+      const dy = event.clientY - undecided.y;
+      if (Math.hypot(dx, dy) < TOUCH_SLOP_PX) return;
+      if (Math.abs(dy) > Math.abs(dx)) {
+        // Scrolling the page: this finger is the browser's.
+        pointers.delete(event.pointerId);
+        undecided = undefined;
+        last = undefined;
+        return;
+      }
+      undecided = undefined;
+    }
     pointer.x = event.clientX;
     pointer.y = event.clientY;
     const now = measure();
@@ -199,6 +226,7 @@ export function enablePointerOrbit(element: HTMLElement, options: PointerOrbitOp
 
   /** Released, cancelled (the page scrolls instead) or its capture lost (e.g. another window). */
   const onUp = (event: PointerEvent): void => {
+    if (undecided?.id === event.pointerId) undecided = undefined;
     if (!pointers.delete(event.pointerId)) return;
     if (element.hasPointerCapture?.(event.pointerId)) element.releasePointerCapture(event.pointerId);
     // The finger left on the view goes on turning it from where it is.

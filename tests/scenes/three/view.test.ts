@@ -330,6 +330,25 @@ describe("ThreeView: turning by pointer and wheel", () => {
     expect(view.camera.position.length()).toBeGreaterThan(before.length());
   });
 
+  it("one finger up or down is the page scrolling and leaves the view as it was; sideways, it turns it", () => {
+    const env = fakeEnvironment();
+    const view = liveView(env);
+    const touch = (type: string, x: number, y: number) => pointer(view, type, x, y, { pointerType: "touch" });
+    const before = offset(view);
+    // The browser sends the first moves of a scroll before it cancels the pointer.
+    touch("pointerdown", 100, 200);
+    for (const y of [196, 190, 182]) touch("pointermove", 101, y);
+    touch("pointercancel", 101, 182);
+    expect(offset(view).distanceTo(before), "not tilted").toBe(0);
+    touch("pointerdown", 100, 200);
+    touch("pointermove", 104, 201); // within the slop: nothing yet
+    expect(offset(view).distanceTo(before)).toBe(0);
+    touch("pointermove", 130, 204);
+    expect(azimuth(offset(view)) - azimuth(before)).toBeCloseTo((-2 * Math.PI * 30) / 300, 12);
+    touch("pointermove", 130, 240); // once turning, up and down tilt it too
+    expect(offset(view).angleTo(new Vector3(0, 0, 1))).toBeLessThan(before.angleTo(new Vector3(0, 0, 1)));
+  });
+
   it("a pen's tip turns the view, its barrel button does not", () => {
     const env = fakeEnvironment();
     const view = liveView(env);
