@@ -49,7 +49,19 @@ test("one finger up a 3D view scrolls the page; on p's handle it drags p, and th
 
   // Near the bottom-left corner, away from the vector and its handle.
   const before = await page.evaluate(() => window.scrollY);
-  const frames = Number(await canvas.getAttribute("data-frames"));
+  // Once the figure's first animation and framing are over, nothing draws but a change.
+  let frames = -1;
+  await expect
+    .poll(
+      async () => {
+        const now = Number(await canvas.getAttribute("data-frames"));
+        const still = now === frames;
+        frames = now;
+        return still;
+      },
+      { intervals: [600] },
+    )
+    .toBe(true);
   await swipe(cdp, page, box.x + box.width * 0.12, box.y + box.height * 0.88, 0, -200);
   await expect
     .poll(() => page.evaluate(() => window.scrollY), "the page scrolled")
