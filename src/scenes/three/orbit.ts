@@ -157,8 +157,8 @@ export interface PointerOrbitOptions {
 export function enablePointerOrbit(element: HTMLElement, options: PointerOrbitOptions): () => void {
   const { camera, target, limits } = options;
   const pointers = new Map<number, { x: number; y: number }>();
-  /** Where a lone finger went down, until it has moved far enough to tell what it does. */
-  let undecided: { id: number; x: number; y: number } | undefined;
+  /** A lone finger that has not moved far enough yet to tell what it does (its entry stays where it went down). */
+  let undecided: number | undefined;
   /** The midpoint and spread of the pointers at the last move. */
   let last: { x: number; y: number; spread: number } | undefined;
   /** The pointers down have moved the camera. */
@@ -181,19 +181,16 @@ export function enablePointerOrbit(element: HTMLElement, options: PointerOrbitOp
     // A mouse or a pen keeps turning the view when it leaves it; a finger is captured anyway.
     if (event.pointerType !== "touch") element.setPointerCapture?.(event.pointerId);
     // A second finger makes it two: they turn and zoom, whichever way they move.
-    undecided =
-      event.pointerType === "touch" && pointers.size === 1
-        ? { id: event.pointerId, x: event.clientX, y: event.clientY }
-        : undefined;
+    undecided = event.pointerType === "touch" && pointers.size === 1 ? event.pointerId : undefined;
     last = measure();
   };
 
   const onMove = (event: PointerEvent): void => {
     const pointer = pointers.get(event.pointerId);
     if (!pointer || !last) return;
-    if (undecided?.id === event.pointerId) {
-      const dx = event.clientX - undecided.x;
-      const dy = event.clientY - undecided.y;
+    if (undecided === event.pointerId) {
+      const dx = event.clientX - pointer.x;
+      const dy = event.clientY - pointer.y;
       if (Math.hypot(dx, dy) < TOUCH_SLOP_PX) return;
       if (Math.abs(dy) > Math.abs(dx)) {
         // Scrolling the page: this finger is the browser's.
@@ -226,7 +223,7 @@ export function enablePointerOrbit(element: HTMLElement, options: PointerOrbitOp
 
   /** Released, cancelled (the page scrolls instead) or its capture lost (e.g. another window). */
   const onUp = (event: PointerEvent): void => {
-    if (undecided?.id === event.pointerId) undecided = undefined;
+    if (undecided === event.pointerId) undecided = undefined;
     if (!pointers.delete(event.pointerId)) return;
     if (element.hasPointerCapture?.(event.pointerId)) element.releasePointerCapture(event.pointerId);
     // The finger left on the view goes on turning it from where it is.

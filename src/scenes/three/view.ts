@@ -203,6 +203,11 @@ export class ThreeView {
       home: this.camera.position.clone(),
     };
     this.designedOffset = this.camera.position.clone().sub(target);
+    /** The camera moved: a zoom changes how big a pixel is at the target (a turn does not, but is as cheap). */
+    const cameraMoved = (): void => {
+      this.updatePixelScale();
+      this.requestRender();
+    };
     const onKey = (event: KeyboardEvent): void => {
       if (event.target !== this.element || event.altKey || event.ctrlKey || event.metaKey) return;
       if (this.state === "unavailable" || this.state === "disposed") return;
@@ -211,8 +216,7 @@ export class ThreeView {
       // Home is the framed view again; any other key is the reader's own view.
       this.readerMoved = event.key !== "Home";
       event.preventDefault(); // the arrows would scroll the page
-      this.updatePixelScale();
-      this.requestRender();
+      cameraMoved();
     };
     this.element.addEventListener("keydown", onKey);
     this.cleanups.push(() => this.element.removeEventListener("keydown", onKey));
@@ -226,11 +230,7 @@ export class ThreeView {
           this.framing?.cancel();
           this.readerMoved = true;
         },
-        onChange: () => {
-          // A zoom changes how big a pixel is at the target; a turn does not, but is as cheap.
-          this.updatePixelScale();
-          this.requestRender();
-        },
+        onChange: cameraMoved,
       }),
     );
 

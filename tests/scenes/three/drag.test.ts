@@ -5,7 +5,7 @@ import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import type { Vec3 } from "../../../src/math/vec3";
 import { enableDrag, GrabHandle } from "../../../src/scenes/three/drag";
 import { ThreeView } from "../../../src/scenes/three/view";
-import { fakeEnvironment } from "./fake-environment";
+import { fakeEnvironment, pointer } from "./fake-environment";
 
 const WIDTH = 400;
 const HEIGHT = 300;
@@ -62,28 +62,6 @@ function onStage(view: ThreeView, p: Vec3): { x: number; y: number } {
   camera.updateMatrixWorld();
   const v = new Vector3(...p).project(camera);
   return { x: ((v.x + 1) / 2) * WIDTH, y: ((1 - v.y) / 2) * HEIGHT };
-}
-
-function pointer(
-  view: ThreeView,
-  type: string,
-  x: number,
-  y: number,
-  init: PointerEventInit = {},
-): PointerEvent {
-  const event = new PointerEvent(type, {
-    bubbles: true,
-    cancelable: true,
-    pointerId: 1,
-    pointerType: "mouse",
-    isPrimary: true,
-    button: 0,
-    clientX: x,
-    clientY: y,
-    ...init,
-  });
-  view.element.dispatchEvent(event);
-  return event;
 }
 
 describe("dragging a point by its handle", () => {

@@ -7,6 +7,7 @@ import type { WebGLRenderer } from "three";
 import { ContextBudget } from "../../../src/scenes/three/budget";
 import type { ViewEnvironment } from "../../../src/scenes/three/environment";
 import type { FrameSource } from "../../../src/scenes/three/scheduler";
+import type { ThreeView } from "../../../src/scenes/three/view";
 
 export class ManualFrames implements FrameSource {
   private next = 1;
@@ -138,4 +139,27 @@ export function fakeEnvironment(options: FakeEnvironmentOptions = {}) {
       return visibility.size + resizers.size;
     },
   };
+}
+
+/** A primary mouse press, move or release at (x, y) on the view's stage; `init` for a finger or a pen. */
+export function pointer(
+  view: ThreeView,
+  type: string,
+  x: number,
+  y: number,
+  init: PointerEventInit = {},
+): PointerEvent {
+  const event = new PointerEvent(type, {
+    bubbles: true,
+    cancelable: true,
+    pointerId: 1,
+    pointerType: "mouse",
+    isPrimary: true,
+    button: 0,
+    clientX: x,
+    clientY: y,
+    ...init,
+  });
+  view.element.dispatchEvent(event);
+  return event;
 }

@@ -7,7 +7,7 @@ import { LabelBatch } from "../../../src/scenes/three/label-batch";
 import { Label } from "../../../src/scenes/three/labels";
 import { KEYS_HINT, TILT_STEP, TURN_STEP, ZOOM_FACTOR } from "../../../src/scenes/three/orbit";
 import { fieldOfView, ThreeView, type ThreeViewOptions } from "../../../src/scenes/three/view";
-import { fakeEnvironment } from "./fake-environment";
+import { fakeEnvironment, pointer } from "./fake-environment";
 
 const FALLBACK =
   "This 3D figure needs WebGL, which this browser has turned off. The numbers below still work.";
@@ -170,26 +170,6 @@ describe("ThreeView: lazy renderer and render on demand", () => {
 });
 
 describe("ThreeView: turning by pointer and wheel", () => {
-  const pointer = (
-    view: ThreeView,
-    type: string,
-    x: number,
-    y: number,
-    init: PointerEventInit = {},
-  ): PointerEvent => {
-    const event = new PointerEvent(type, {
-      bubbles: true,
-      cancelable: true,
-      pointerId: 1,
-      pointerType: "mouse",
-      button: 0,
-      clientX: x,
-      clientY: y,
-      ...init,
-    });
-    view.element.dispatchEvent(event);
-    return event;
-  };
   const ctrlWheel = (view: ThreeView, deltaY: number, ctrl = true, deltaMode = 0): WheelEvent => {
     const event = new WheelEvent("wheel", { bubbles: true, cancelable: true, deltaY, deltaMode });
     // happy-dom's WheelEvent leaves out the modifier keys of its init.
