@@ -208,12 +208,11 @@ export const eulerScene: SceneDefinition<EulerState> = {
         ? [{ colour: pathColour(), label: followsFin(state.order) ? text.legendFin : text.legendNose }]
         : []),
     ];
-    const legendKey = (): string => `${state.order} ${pathShown}`;
-    let legendShown = legendKey();
-    /** Replaces the key when what it lists changed (not on every frame of "try it"). */
-    const showLegend = (): void => {
-      if (legendKey() === legendShown) return;
-      legendShown = legendKey();
+    /** Draws the path of "try it", or none, and lists it in the key or not. */
+    const showPath = (path: readonly Vec3[]): void => {
+      nosePath.setPath(path);
+      if (pathShown === path.length > 0) return;
+      pathShown = path.length > 0;
       view.setLegend(legendNow());
     };
     const figure = new Figure3D(container, {
@@ -298,21 +297,18 @@ export const eulerScene: SceneDefinition<EulerState> = {
       const orderChanged = next.order !== state.order;
       state = next;
       shown = [...state.angles];
-      clearPath();
+      showPath([]);
       if (orderChanged) relabel();
       update();
       context.onStateChange?.(getState());
     }
 
-    function clearPath(): void {
-      nosePath.setPath([]);
-      pathShown = false;
-    }
-
+    /** For a new order: the sliders' names and the key (both are made for the first one). */
     function relabel(): void {
       sliders.forEach((s, n) => {
         s.element.querySelector("label")?.replaceChildren(text.angle(n, state.order[n]));
       });
+      view.setLegend(legendNow());
     }
 
     /** Turns the outer ring by TRY_DEG, then the inner one, drawing the nose's path (or the fin's: followsFin). */
@@ -327,10 +323,9 @@ export const eulerScene: SceneDefinition<EulerState> = {
       ];
       const path: Vec3[] = [];
       for (let k = 0; k <= 64; k++) path.push(noseAt(at(k / 64)));
-      nosePath.setPath(path);
-      nosePath.setProgress(0);
       nosePath.material.color.set(pathColour());
-      pathShown = true;
+      showPath(path);
+      nosePath.setProgress(0);
       figure.animate(
         TRY_MS * 2,
         (t) => {
@@ -363,7 +358,6 @@ export const eulerScene: SceneDefinition<EulerState> = {
       airplane.setOrientation(n.q);
       lost.visible = n.locked;
       if (n.locked) lost.set(n.lostAxis);
-      showLegend();
       view.requestRender();
     }
 
@@ -390,7 +384,6 @@ export const eulerScene: SceneDefinition<EulerState> = {
       return { angles: [...state.angles], order: state.order };
     }
 
-    relabel();
     update();
 
     return {
@@ -400,7 +393,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
         state = next;
         shown = [...state.angles];
         figure.stopAnimation();
-        clearPath();
+        showPath([]);
         orderSelect.value = state.order;
         sliders.forEach((s, n) => {
           s.set(state.angles[n]);
