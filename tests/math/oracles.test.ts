@@ -109,8 +109,9 @@ describe("three.js", () => {
         (a, b, t) => {
           // three.js takes sin Ω as √(1 − cos² Ω), which loses digits for close pairs (1e-7
           // at Ω = 2°): compare only pairs more than ~8° apart. Close pairs are checked against
-          // slerp's definition in tests/scenes/slerp.test.ts.
-          fc.pre(Math.abs(a.dot(b)) < 0.99);
+          // slerp's definition in tests/scenes/slerp.test.ts. At cos Ω ≈ 0 both ways are 90°
+          // and the libraries' rounding of the dot product picks either: skip that tie too.
+          fc.pre(Math.abs(a.dot(b)) < 0.99 && Math.abs(a.dot(b)) > 1e-9);
           const theirs = fromThree(three(a).slerp(three(b), t));
           expect(a.slerp(b, t)).toBeNearAll(theirs, { rel: 1e-12 });
         },
@@ -183,8 +184,9 @@ describe("gl-matrix", () => {
         fc.double({ min: 0, max: 1, noNaN: true }),
         (a, b, t) => {
           // gl-matrix switches to an unnormalised lerp within 1e-6 of cos Ω = 1, and loses digits
-          // near it as three.js does: compare pairs more than ~8° apart.
-          fc.pre(Math.abs(a.dot(b)) < 0.99);
+          // near it as three.js does: compare pairs more than ~8° apart, and not the 90° tie
+          // (cos Ω ≈ 0), where either way is the short one.
+          fc.pre(Math.abs(a.dot(b)) < 0.99 && Math.abs(a.dot(b)) > 1e-9);
           const theirs = fromGl(quat.slerp(quat.create(), gl(a), gl(b), t));
           expect(a.slerp(b, t)).toBeNearAll(theirs, { rel: 1e-12 });
         },
