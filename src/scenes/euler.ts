@@ -274,6 +274,8 @@ export const eulerScene: SceneDefinition<EulerState> = {
     const intrinsicNote = el("p", { class: "fig-small" });
     const tryButton = figureButton(text.tryIt, () => tryIt(), { action: "play" });
     const lockNote = el("p", { class: "fig-note eu-lock", "aria-live": "polite" });
+    // Below the button, so that nothing above it changes height as "try it" ends.
+    const tryNote = el("p", { class: "fig-note eu-try", "aria-live": "polite", hidden: "" });
     const controls = el(
       "section",
       { class: "eu-controls", "aria-label": text.anglesHeading },
@@ -281,6 +283,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
       intrinsicNote,
       lockNote,
       playbackGroup(text.tryIt, tryButton),
+      tryNote,
     );
 
     const formula = math.box();
@@ -294,13 +297,19 @@ export const eulerScene: SceneDefinition<EulerState> = {
 
     // ------------------------------------------------------------------ behaviour
     function setState(next: EulerState): void {
+      show(next);
+      context.onStateChange?.(getState());
+    }
+
+    /** Shows a new state at rest: no path or result of "try it" left from the last one. */
+    function show(next: EulerState): void {
       const orderChanged = next.order !== state.order;
       state = next;
       shown = [...state.angles];
       showPath([]);
+      showTryNote("");
       if (orderChanged) relabel();
       update();
-      context.onStateChange?.(getState());
     }
 
     /** For a new order: the sliders' names and the key (both are made for the first one). */
@@ -325,6 +334,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
       for (let k = 0; k <= 64; k++) path.push(noseAt(at(k / 64)));
       nosePath.material.color.set(pathColour());
       showPath(path);
+      showTryNote("");
       nosePath.setProgress(0);
       figure.animate(
         TRY_MS * 2,
@@ -343,10 +353,15 @@ export const eulerScene: SceneDefinition<EulerState> = {
             s.set(state.angles[n]);
           });
           update();
-          lockNote.textContent = text.tryDone(state.order[0], state.order[2], followsFin(state.order));
+          showTryNote(text.tryDone(state.order[0], state.order[2], followsFin(state.order)));
           context.onStateChange?.(getState());
         },
       );
+    }
+
+    function showTryNote(sentence: string): void {
+      tryNote.textContent = sentence;
+      tryNote.hidden = !sentence;
     }
 
     /** Puts the rings and the airplane where `shown` says. */
@@ -388,18 +403,12 @@ export const eulerScene: SceneDefinition<EulerState> = {
 
     return {
       setState(patch) {
-        const next = mergeEulerState(state, patch);
-        const orderChanged = next.order !== state.order;
-        state = next;
-        shown = [...state.angles];
         figure.stopAnimation();
-        showPath([]);
+        show(mergeEulerState(state, patch));
         orderSelect.value = state.order;
         sliders.forEach((s, n) => {
           s.set(state.angles[n]);
         });
-        if (orderChanged) relabel();
-        update();
       },
       getState,
       describe: () => describeEuler(state, lang),

@@ -76,7 +76,12 @@ test("the gimbal: the middle slider moved to 90° locks, and the readout and the
   await expect(tryButton).toBeVisible();
   // The rings are redrawn: the picture changed.
   expect(Buffer.compare(before, await canvas.screenshot())).not.toBe(0);
+  await tryButton.scrollIntoViewIfNeeded();
+  const top = () => tryButton.evaluate((button) => button.getBoundingClientRect().top);
+  const buttonAt = await top();
   await tryButton.click();
-  await expect(figure.locator(".eu-lock")).toContainText("po tym samym okręgu");
+  await expect(figure.locator(".eu-try")).toContainText("po tym samym okręgu");
+  // The result is said below the button: the button stays under the pointer.
+  expect(await top()).toBe(buttonAt);
   expect(problems.list).toEqual([]);
 });

@@ -167,12 +167,38 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
   it("try it turns the outer ring, then the inner one (reduced motion: at once), and says which point kept one circle", () => {
     reduceMotion();
     const { container, instance } = mount("pl", { angles: [10, 90, 5] });
+    const lockNote = container.querySelector(".eu-lock")?.textContent;
+    expect(lockNote).toContain("Blokada przegubu");
     container.querySelector<HTMLButtonElement>('button[data-action="play"]')?.click();
     const [a, b, c] = instance.getState().angles;
     expect([a, b, c]).toEqual([55, 90, 50]);
     // ZYX's inner ring turns about the nose itself: the note follows the fin's tip instead.
-    expect(container.querySelector(".eu-lock")?.textContent).toContain("czubku statecznika");
-    expect(container.querySelector(".eu-lock")?.textContent).toContain("po tym samym okręgu");
+    const result = container.querySelector<HTMLElement>(".eu-try") as HTMLElement;
+    expect(result.hidden).toBe(false);
+    expect(result.textContent).toContain("czubku statecznika");
+    expect(result.textContent).toContain("po tym samym okręgu");
+    // The lock's note above the button stays as it was, so nothing above the button moves.
+    expect(container.querySelector(".eu-lock")?.textContent).toBe(lockNote);
+    expect(
+      container.querySelector('button[data-action="play"]')?.compareDocumentPosition(result),
+      "the result comes after the button",
+    ).toBe(Node.DOCUMENT_POSITION_FOLLOWING);
+  });
+
+  it("the result of try it goes with the next change of angles, order or state", () => {
+    reduceMotion();
+    const { container, instance, sliders } = mount("en", { angles: [10, 90, 5] });
+    const result = container.querySelector<HTMLElement>(".eu-try") as HTMLElement;
+    const tryIt = () => container.querySelector<HTMLButtonElement>('button[data-action="play"]')?.click();
+    expect(result.hidden).toBe(true);
+    tryIt();
+    expect(result.hidden).toBe(false);
+    slide(sliders[0], 20);
+    expect(result.hidden).toBe(true);
+    expect(result.textContent).toBe("");
+    tryIt();
+    instance.setState({ order: "XYZ" });
+    expect(result.hidden).toBe(true);
   });
 
   it("the key keeps its lines as the middle slider reaches the lock, and lists the path once try it drew one", () => {
