@@ -2,7 +2,7 @@
  * A 3D view on a touch screen: most of a phone's width, so one finger up or down on it must
  * scroll the page as anywhere else, while a finger on a handle drags the point it holds.
  */
-import type { CDPSession, Page } from "@playwright/test";
+import type { CDPSession, Locator, Page } from "@playwright/test";
 import { expect, test } from "./fixtures";
 
 test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
@@ -171,6 +171,38 @@ test("a touch screen is not told of keys: the play keys' hint is hidden, and sho
   await desktop.close();
 });
 
+/** The view just under the lesson's header and wholly above `control`, both on the screen. */
+async function expectViewAbove(page: Page, canvas: Locator, control: Locator): Promise<void> {
+  const header = await page.locator(".lesson-header").boundingBox();
+  const view = await canvas.boundingBox();
+  const below = await control.boundingBox();
+  if (!header || !view || !below) throw new Error("no box");
+  expect(view.y, "the view under the header").toBeGreaterThanOrEqual(header.y + header.height - 1);
+  expect(view.y + view.height, "the view on the screen with the control").toBeLessThan(below.y);
+}
+
+test("on a phone a figure of two views keeps both at the top, side by side, while its t slider is moved far below", async ({
+  page,
+  problems,
+}) => {
+  await page.goto("./pl/");
+  const figure = page.locator('[data-scene="slerp"]');
+  await figure.scrollIntoViewIfNeeded();
+  const canvas = figure.locator("canvas");
+  await expect(canvas).toBeVisible();
+  // t, the figure's last slider: well over a screen below the top of the views.
+  const t = figure.locator('input[type="range"]').last();
+  await t.evaluate((element) => element.scrollIntoView({ block: "end" }));
+  await expect(figure.locator(".split-overlay")).not.toHaveClass(/split-stacked/);
+  await expectViewAbove(page, canvas, t);
+  // The slider moves the figure the reader sees: the views are redrawn.
+  const frames = Number(await canvas.getAttribute("data-frames"));
+  await t.focus();
+  await t.press("ArrowRight");
+  await expect.poll(async () => Number(await canvas.getAttribute("data-frames"))).toBeGreaterThan(frames);
+  expect(problems.list).toEqual([]);
+});
+
 test("on a phone the view stays at the top while its controls scroll beneath, and a control that takes the focus is never under it", async ({
   page,
   problems,
@@ -179,12 +211,7 @@ test("on a phone the view stays at the top while its controls scroll beneath, an
   // The angle slider, some 800 px below the top of the view, at the bottom of the screen.
   const slider = figure.locator('input[type="range"]');
   await slider.evaluate((element) => element.scrollIntoView({ block: "end" }));
-  const header = await page.locator(".lesson-header").boundingBox();
-  const view = await canvas.boundingBox();
-  const control = await slider.boundingBox();
-  if (!header || !view || !control) throw new Error("no box");
-  expect(view.y, "the view under the header").toBeGreaterThanOrEqual(header.y + header.height - 1);
-  expect(view.y + view.height, "the view on the screen with the slider").toBeLessThan(control.y);
+  await expectViewAbove(page, canvas, slider);
 
   // The axis's first field, scrolled to where the view covers it, then focused.
   const field = figure.locator("fieldset input").first();

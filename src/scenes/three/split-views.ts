@@ -5,7 +5,8 @@
  * either turns both and the comparison stays fair.
  *
  * Side by side on a wide stage, stacked on a tall one (the figures ask the view for a tall
- * stage on phones with `narrowAspect`): whichever gives the squarer views. Each view has an
+ * stage on phones with `narrowAspect`; the lesson caps it where the view stays at the top of
+ * a phone's screen, figure.css): whichever gives the squarer views. Each view has an
  * HTML caption over its corner, so the comparison is also told in words.
  *
  * Usage: create the SplitViews, pass `draw: (r, w, h) => split.draw(r, w, h)` to the view,
