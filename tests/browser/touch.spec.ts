@@ -27,10 +27,10 @@ async function swipe(
   await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
 }
 
-/** The Polish lesson scrolled to the rotation figure, once its view has drawn. */
-async function rotationFigure(page: Page) {
+/** The Polish lesson scrolled to a figure (rotation unless told), once its view has drawn. */
+async function lessonFigure(page: Page, scene = "rotation") {
   await page.goto("./pl/");
-  const figure = page.locator('[data-scene="rotation"]');
+  const figure = page.locator(`[data-scene="${scene}"]`);
   await figure.scrollIntoViewIfNeeded();
   const canvas = figure.locator("canvas");
   await expect(canvas).toBeVisible();
@@ -42,7 +42,7 @@ test("one finger up a 3D view scrolls the page; on p's handle it drags p, and th
   page,
   problems,
 }) => {
-  const { figure, canvas } = await rotationFigure(page);
+  const { figure, canvas } = await lessonFigure(page);
   const box = await canvas.boundingBox();
   if (!box) throw new Error("no canvas box");
   const cdp = await page.context().newCDPSession(page);
@@ -100,7 +100,7 @@ test("one finger sideways turns the view, two fingers moving apart zoom it, and 
   page,
   problems,
 }) => {
-  const { canvas } = await rotationFigure(page);
+  const { canvas } = await lessonFigure(page);
   const box = await canvas.boundingBox();
   if (!box) throw new Error("no canvas box");
   const cdp = await page.context().newCDPSession(page);
@@ -153,7 +153,7 @@ test("a touch screen is not told of keys: the play keys' hint is hidden, and sho
   browser,
   problems,
 }) => {
-  const { figure } = await rotationFigure(page);
+  const { figure } = await lessonFigure(page);
   const hint = figure.locator(".key-hint");
   await expect(hint).toHaveCount(1);
   await expect(hint).toBeHidden();
@@ -185,11 +185,7 @@ test("on a phone a figure of two views keeps both at the top, side by side, whil
   page,
   problems,
 }) => {
-  await page.goto("./pl/");
-  const figure = page.locator('[data-scene="slerp"]');
-  await figure.scrollIntoViewIfNeeded();
-  const canvas = figure.locator("canvas");
-  await expect(canvas).toBeVisible();
+  const { figure, canvas } = await lessonFigure(page, "slerp");
   // t, the figure's last slider: well over a screen below the top of the views.
   const t = figure.locator('input[type="range"]').last();
   await t.evaluate((element) => element.scrollIntoView({ block: "end" }));
@@ -207,7 +203,7 @@ test("on a phone the view stays at the top while its controls scroll beneath, an
   page,
   problems,
 }) => {
-  const { figure, canvas } = await rotationFigure(page);
+  const { figure, canvas } = await lessonFigure(page);
   // The angle slider, some 800 px below the top of the view, at the bottom of the screen.
   const slider = figure.locator('input[type="range"]');
   await slider.evaluate((element) => element.scrollIntoView({ block: "end" }));
