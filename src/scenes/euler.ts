@@ -315,7 +315,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
     /** For a new order: the sliders' names and the key (both are made for the first one). */
     function relabel(): void {
       sliders.forEach((s, n) => {
-        s.element.querySelector("label")?.replaceChildren(text.angle(n, state.order[n]));
+        s.relabel(text.angle(n, state.order[n]));
       });
       view.setLegend(legendNow());
     }

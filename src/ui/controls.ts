@@ -237,7 +237,7 @@ export function slider(options: {
   digits?: number;
   lang?: Lang;
   onInput: (value: number) => void;
-}): Field<number> {
+}): Field<number> & { relabel(label: string): void } {
   const digits = options.digits ?? String(options.step).split(".")[1]?.length ?? 0;
   const unit = options.unit ?? "";
   const id = uniqueId("s");
@@ -306,14 +306,8 @@ export function slider(options: {
   const value = number
     ? el("span", { class: "slider-value" }, number, unit ? el("span", { "aria-hidden": "true" }, unit) : "")
     : el("output", { for: id }, shown);
-  const element = el(
-    "div",
-    { class: "field slider-field" },
-    el("label", { for: id }, options.label),
-    input,
-    value,
-    message,
-  );
+  const label = el("label", { for: id }, options.label);
+  const element = el("div", { class: "field slider-field" }, label, input, value, message);
   return {
     element,
     set(value) {
@@ -324,6 +318,11 @@ export function slider(options: {
       input.value = String(value);
       clearMessage();
       show();
+    },
+    /** Renames the slider and its number field, for a screen reader as on screen. */
+    relabel(text) {
+      label.textContent = text;
+      number?.setAttribute("aria-label", text);
     },
   };
 }

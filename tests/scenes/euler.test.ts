@@ -185,6 +185,20 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     ).toBe(Node.DOCUMENT_POSITION_FOLLOWING);
   });
 
+  it("a new order renames each slider and its number field, for a screen reader too", () => {
+    const { container } = mount("pl", { order: "ZYX" });
+    const select = container.querySelector("select") as HTMLSelectElement;
+    select.value = "XZY";
+    select.dispatchEvent(new Event("change"));
+    const fields = [...container.querySelectorAll<HTMLElement>(".slider-field")];
+    expect(fields).toHaveLength(3);
+    fields.forEach((field, n) => {
+      const name = TEXT.pl.angle(n, "XZY"[n] as "X" | "Y" | "Z");
+      expect(field.querySelector("label")?.textContent).toBe(name);
+      expect(field.querySelector(".slider-number")?.getAttribute("aria-label")).toBe(name);
+    });
+  });
+
   it("the result of try it goes with the next change of angles, order or state", () => {
     reduceMotion();
     const { container, instance, sliders } = mount("en", { angles: [10, 90, 5] });
