@@ -100,16 +100,17 @@ function addFormulasToggle(): void {
   container.after(toggle);
 }
 
-postHeightChanges(document.body);
-
 const scene = params.get("scene") ?? "";
 if (params.has("exercise")) {
   container.classList.remove("figure");
-  import("./exercise")
-    .then(({ mountExerciseEmbed }) => mountExerciseEmbed({ container, title, lang, params, showMessage }))
-    .catch(() =>
-      showMessage(lang === "pl" ? "Nie udało się wczytać zadania." : "The exercise could not be loaded."),
-    );
+  postHeightChanges(
+    document.body,
+    import("./exercise")
+      .then(({ mountExerciseEmbed }) => mountExerciseEmbed({ container, title, lang, params, showMessage }))
+      .catch(() =>
+        showMessage(lang === "pl" ? "Nie udało się wczytać zadania." : "The exercise could not be loaded."),
+      ),
+  );
 } else if (isSceneId(scene)) {
   container.dataset.scene = scene;
   const announceState = (state: object): void => {
@@ -127,15 +128,19 @@ if (params.has("exercise")) {
     initialState: () => patch,
     onStateChange: (_id, state) => announceState(state),
   });
-  mounted.ready.then(() => {
-    const state = mounted.instance(scene)?.getState();
-    if (state) announceState(state);
-    if (container.querySelector(".fig-numbers")) addFormulasToggle();
-  });
+  postHeightChanges(
+    document.body,
+    mounted.ready.then(() => {
+      const state = mounted.instance(scene)?.getState();
+      if (state) announceState(state);
+      if (container.querySelector(".fig-numbers")) addFormulasToggle();
+    }),
+  );
 } else if (scene !== "") {
   // A mistyped id: the registry's own message names it and lists the figures.
   container.dataset.scene = scene;
-  mountScenes(document, { lang, eager: true });
+  postHeightChanges(document.body, mountScenes(document, { lang, eager: true }).ready);
 } else {
   showMessage(TEXT[lang].nothing(SCENE_IDS.join(", ")));
+  postHeightChanges(document.body);
 }

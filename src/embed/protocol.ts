@@ -22,11 +22,15 @@ export function postToParent(data: { type: string } & Record<string, unknown>): 
 const RESIZE_INTERVAL_MS = 100;
 
 /**
- * Posts the height of `content` (the embed's body) once the page has loaded and whenever it
- * changes by a pixel or more, at most every RESIZE_INTERVAL_MS. The body is measured, not the document:
- * the document is never shorter than the frame, so a frame could then grow but never shrink.
+ * Posts the height of `content` (the embed's body) once the page has loaded and its figure or
+ * exercise is in place (`ready` settled), then whenever it changes by a pixel or more, at most
+ * every RESIZE_INTERVAL_MS. The body is measured, not the document: the document is never
+ * shorter than the frame, so a frame could then grow but never shrink.
  */
-export function postHeightChanges(content: HTMLElement): () => void {
+export function postHeightChanges(
+  content: HTMLElement,
+  ready: Promise<unknown> = Promise.resolve(),
+): () => void {
   if (window.parent === window || typeof ResizeObserver === "undefined") return () => {};
   let sent = 0;
   let lastSentAt = -Infinity;
@@ -45,11 +49,20 @@ export function postHeightChanges(content: HTMLElement): () => void {
   };
   const observer = new ResizeObserver(schedule);
   // Measured before the page's stylesheets apply, the content can be thousands of pixels tall
-  // for a moment, and a sized frame would jump to that: heights are sent once it has loaded.
-  const start = (): void => observer.observe(content);
+  // for a moment; before its figure has loaded, only its title and link are there. A frame
+  // sized to either would jump: it keeps its own height (the snippet's) until both are past.
+  let stopped = false;
+  const start = (): void => {
+    ready
+      .catch(() => undefined)
+      .then(() => {
+        if (!stopped) observer.observe(content);
+      });
+  };
   if (document.readyState === "complete") start();
   else window.addEventListener("load", start, { once: true });
   return () => {
+    stopped = true;
     window.removeEventListener("load", start);
     observer.disconnect();
     if (timer !== undefined) clearTimeout(timer);

@@ -9,12 +9,22 @@ import { MESSAGE } from "./protocol";
  * The optional script of the copied snippet: it sets each of our iframes to the height its
  * content posts, so that the course page scrolls and the frame never does. Without it (a
  * course page that allows no inline script) the iframe keeps its height attribute.
+ *
+ * A frame wholly above the window (a reader who followed a link to a heading further down)
+ * changes height without moving what is being read. Browsers' scroll anchoring does that on
+ * its own most of the time, but not always while a page loads: the script scrolls by
+ * whatever the browser has not made up, so the two never add up.
  */
 export const RESIZE_SCRIPT = `<script>
 addEventListener("message", (event) => {
   if (event.data?.type !== "${MESSAGE.resize}" || !(event.data.height > 0)) return;
-  for (const frame of document.querySelectorAll("iframe"))
-    if (frame.contentWindow === event.source) frame.style.height = Math.ceil(event.data.height) + "px";
+  for (const frame of document.querySelectorAll("iframe")) {
+    if (frame.contentWindow !== event.source) continue;
+    const before = frame.getBoundingClientRect(), y = scrollY;
+    frame.style.height = Math.ceil(event.data.height) + "px";
+    const grown = frame.getBoundingClientRect().height - before.height;
+    if (before.bottom <= 0) scrollBy(0, y + grown - scrollY);
+  }
 });
 </script>`;
 

@@ -81,6 +81,10 @@ test.describe("embeds that fit their frame", () => {
       await expect
         .poll(async () => (await received(page, "quaternion-explainer:resize")).length)
         .toBeGreaterThan(0);
+      // Not the title and link alone (about 50 px) while the figure loads: a course page
+      // would shrink each frame to that, then grow it again, jumping under its reader.
+      const [first] = await received(page, "quaternion-explainer:resize");
+      expect(Number(first.height), "the first height sent holds the figure").toBeGreaterThan(150);
       // The frame takes the posted height, and the content then fits it exactly.
       await expect
         .poll(async () => {
@@ -93,6 +97,43 @@ test.describe("embeds that fit their frame", () => {
       await expect
         .poll(() => inner.evaluate(() => document.documentElement.scrollHeight - window.innerHeight))
         .toBeLessThanOrEqual(0);
+      expect(problems.list).toEqual([]);
+    });
+  }
+
+  // Scroll anchoring on, as browsers have it (the script must not add to it), and off, as
+  // while a page loads, when browsers do not always anchor.
+  for (const anchoring of ["auto", "none"]) {
+    test(`a frame above the heading being read grows and shrinks without moving it (overflow-anchor: ${anchoring})`, async ({
+      page,
+      baseURL,
+      problems,
+    }) => {
+      await page.setViewportSize({ width: 800, height: 600 });
+      const snippet = iframeSnippet(siteUrl(baseURL, "embed.html?scene=product&lang=en"), "A figure");
+      await coursePage(
+        page,
+        baseURL,
+        `<style>html { overflow-anchor: ${anchoring} }</style>${snippet}<h2 id="read">Exercise</h2><div style="height:3000px"></div>`,
+      );
+      await expect
+        .poll(async () => (await received(page, "quaternion-explainer:resize")).length)
+        .toBeGreaterThan(0);
+      const heading = page.locator("#read");
+      await heading.evaluate((element) => element.scrollIntoView());
+      const top = async () => heading.evaluate((element) => element.getBoundingClientRect().top);
+      const start = await top();
+      // The frame's own resize messages, as its content changes height.
+      for (const change of [400, -250]) {
+        await page.evaluate((by) => {
+          const frame = document.querySelector("iframe") as HTMLIFrameElement;
+          const height = frame.getBoundingClientRect().height + by;
+          const data = { type: "quaternion-explainer:resize", height };
+          window.dispatchEvent(new MessageEvent("message", { data, source: frame.contentWindow }));
+        }, change);
+        expect(await top(), `the heading after ${change} px`).toBeCloseTo(start, 0);
+      }
+      expect((await page.locator("iframe").boundingBox())?.height).toBeGreaterThan(0);
       expect(problems.list).toEqual([]);
     });
   }
