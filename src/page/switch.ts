@@ -42,12 +42,16 @@ function readingLine(): number {
 
 type Place = Pick<Carried, "section" | "block" | "depth">;
 
-/** The section and block at the reading line, and how far into it; none above the first section. */
+/**
+ * The section and block at the reading line, and how far into it; none above the first section.
+ * A section counts from its scroll margin above it: a link to it puts it there, below the line.
+ */
 function placeInLesson(root: ParentNode): Place {
   const line = readingLine();
   let place: Place = { section: "", block: 0, depth: 0 };
   for (const section of root.querySelectorAll<HTMLElement>("section[id]")) {
-    if (section.getBoundingClientRect().top > line + 1) break;
+    const margin = Number.parseFloat(getComputedStyle(section).scrollMarginTop) || 0;
+    if (section.getBoundingClientRect().top > line + margin + 1) break;
     place = { section: section.id, block: 0, depth: 0 };
     for (const [n, block] of [...section.children].entries()) {
       const box = block.getBoundingClientRect();
@@ -128,6 +132,11 @@ export function takeCarried(lang: Lang): Carried | undefined {
 /** Scrolls the carried place to the reading line; false if `section` is not the carried one. */
 export function restorePlace(section: HTMLElement, carried: Carried): boolean {
   if (carried.section !== section.id) return false;
+  // At the section's very start: where a link to it would put it, as it was.
+  if (carried.block === 0 && carried.depth === 0) {
+    section.scrollIntoView({ behavior: "instant" });
+    return true;
+  }
   const block = section.children[carried.block] ?? section;
   const box = block.getBoundingClientRect();
   window.scrollBy({ top: box.top + carried.depth * box.height - readingLine(), behavior: "instant" });

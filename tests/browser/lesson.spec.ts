@@ -246,6 +246,30 @@ test("the language switch goes to the other page, keeping every figure's state a
   expect(problems.list).toEqual([]);
 });
 
+test("a section a link has just scrolled to goes along as that section, at the same place", async ({
+  page,
+  problems,
+}) => {
+  await page.goto("./pl/#between");
+  const sectionTop = () =>
+    page.locator("#between").evaluate((section) => Math.round(section.getBoundingClientRect().top));
+  // Held under the header (with the section's scroll margin) while the page grows above it.
+  let last = "";
+  for (;;) {
+    await page.waitForTimeout(700);
+    const now = `${await page.evaluate(() => document.body.scrollHeight)} ${await sectionTop()}`;
+    if (now === last) break;
+    last = now;
+  }
+  const before = await sectionTop();
+  const box = await page.locator('.lesson-header a[hreflang="en"]').boundingBox();
+  await page.mouse.click((box?.x ?? 0) + (box?.width ?? 0) / 2, (box?.y ?? 0) + (box?.height ?? 0) / 2);
+  await expect(page).toHaveURL(/\/en\/#between$/);
+  await expect(page.locator("html")).toHaveAttribute("lang", "en");
+  await expect.poll(sectionTop).toBe(before);
+  expect(problems.list).toEqual([]);
+});
+
 test("a link in Contents lands on its section, though figures and exercises grow the page on the way", async ({
   page,
   problems,
