@@ -85,10 +85,15 @@ export function mergeBetweenState(base: BetweenState, patch: Partial<BetweenStat
   return { to: to && norm3(to) > 0 ? to : base.to };
 }
 
+/** Where the view looks from, and at. */
+export const CAMERA: { position: Vec3; target: Vec3 } = { position: [4.6, 3.6, 3.2], target: [0, 0, 0.2] };
+
 export const betweenScene: SceneDefinition<BetweenState> = {
   id: "between",
   usesWebGL: true,
-  defaultState: () => ({ to: [0, 1, 1] }),
+  // The plane of a and this b faces the CAMERA: a, b and the arc between them do not draw
+  // as one line, as they would for b = (0, 1, 1).
+  defaultState: () => ({ to: [0, 1, -1] }),
   create(container, initial, context) {
     const { lang } = context;
     const text = TEXT[lang];
@@ -100,7 +105,7 @@ export const betweenScene: SceneDefinition<BetweenState> = {
       name: "bt",
       view: {
         label: text.canvasLabel,
-        camera: { position: [4.6, 3.6, 3.2], target: [0, 0, 0.2] },
+        camera: CAMERA,
         narrowAspect: 1,
         legend: [
           { colour: PALETTE.muted, label: text.legendFrom, style: "faint" },

@@ -3,11 +3,12 @@ import fc from "fast-check";
 import { Quaternion as ThreeQuaternion, Vector3 } from "three";
 import { afterEach, describe, expect, it, vi } from "vitest";
 import { Quaternion, type Vec3 } from "../../src/math/quaternion";
-import { dot3, norm3 } from "../../src/math/vec3";
+import { cross3, dot3, norm3 } from "../../src/math/vec3";
 import { fromXYZW } from "../../src/math/xyzw";
 import {
   betweenNumbers,
   betweenScene,
+  CAMERA,
   describeBetween,
   FROM,
   mergeBetweenState,
@@ -37,15 +38,30 @@ describe("the numbers", () => {
     );
   });
 
-  it("by hand: to (0, 1, 1) is 90° about (0, −1, 1)/√2", () => {
+  it("by hand: to (0, 1, −1) is 90° about (0, 1, 1)/√2, so q = [√2/2, (0, ½, ½)]", () => {
+    expect(betweenScene.defaultState().to).toEqual([0, 1, -1]);
     const n = betweenNumbers(betweenScene.defaultState());
     expect(n.kind).toBe("turn");
     expect(n.angleDeg).toBeCloseTo(90, 12);
     const h = Math.SQRT1_2;
     n.axis.forEach((c, k) => {
-      expect(c).toBeCloseTo([0, -h, h][k], 12);
+      expect(c).toBeCloseTo([0, h, h][k], 12);
     });
-    expect(n.q.equals(Quaternion.fromAxisAngle([0, -1, 1], Math.PI / 2), 1e-12)).toBe(true);
+    expect(n.q.equals(Quaternion.fromAxisAngle([0, 1, 1], Math.PI / 2), 1e-12)).toBe(true);
+    n.q.toArray().forEach((c, k) => {
+      expect(c).toBeCloseTo([h, 0, 0.5, 0.5][k], 12);
+    });
+  });
+
+  it("the default b is seen across its plane with a, not edge-on, from the figure's camera", () => {
+    // The normal a × b must lie well off the plane of the screen, or a, b and the arc draw
+    // as one line (b = (0, 1, 1) gave 0.07).
+    const [px, py, pz] = CAMERA.position;
+    const [tx, ty, tz] = CAMERA.target;
+    const view: Vec3 = [px - tx, py - ty, pz - tz];
+    const normal = cross3(FROM, betweenScene.defaultState().to);
+    const cosine = Math.abs(dot3(view, normal)) / (Math.hypot(...view) * Math.hypot(...normal));
+    expect(cosine).toBeGreaterThan(0.5);
   });
 
   it("straight back is a half turn about a chosen axis; straight on is no turn", () => {
@@ -98,8 +114,8 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     const inputs = [...container.querySelectorAll<HTMLInputElement>(".vector-field input")];
     inputs[1].value = "0";
     inputs[1].dispatchEvent(new Event("input"));
-    expect(instance.getState().to).toEqual([0, 0, 1]);
-    expect(onStateChange).toHaveBeenCalledWith({ to: [0, 0, 1] });
+    expect(instance.getState().to).toEqual([0, 0, -1]);
+    expect(onStateChange).toHaveBeenCalledWith({ to: [0, 0, -1] });
     expect(formulaText(container)).toContain("=90∘");
     const button = [...container.querySelectorAll("button")].find((b) =>
       b.textContent?.includes("straight back"),
@@ -130,8 +146,8 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
       input.value = "0";
       input.dispatchEvent(new Event("input"));
     }
-    // Zeroing x and y left b = (0, 0, 1), the last valid value; zeroing z is refused.
-    const before = { to: [0, 0, 1] };
+    // Zeroing x and y left b = (0, 0, −1), the last valid value; zeroing z is refused.
+    const before = { to: [0, 0, -1] };
     expect(container.querySelector(".vector-field [role='alert']")?.textContent).toBe(
       "Kierunek nie może być wektorem zerowym: podaj choć jedną składową równą co najmniej 0,001 co do wartości bezwzględnej.",
     );

@@ -24,7 +24,7 @@ export const TEXT: Bilingual<Text> = {
       "3D view: the airplane's nose at rest along a = (1, 0, 0), the target direction b, and the airplane turned by the shortest rotation from a to b, with its axis a × b and the arc the nose travels. The same numbers are written out below.",
     legendFrom: "a: the nose at rest",
     legendTo: "b: the target (drag its tip)",
-    legendAxis: "the rotation axis: a × b, or one chosen when a × b = 0",
+    legendAxis: "the rotation axis: a\u00a0×\u00a0b, or one chosen when a\u00a0×\u00a0b\u00a0=\u00a00",
     legendArc: "the arc from a to b",
     target: "Target direction b",
     dragHint: "Drag the tip of b to move the target; drag anywhere else to turn the view.",
@@ -42,7 +42,7 @@ export const TEXT: Bilingual<Text> = {
       "Widok 3D: dziób samolotu w spoczynku wzdłuż a = (1, 0, 0), kierunek docelowy b i samolot obrócony najkrótszym obrotem od a do b, z jego osią a × b i łukiem, po którym idzie dziób. Te same liczby są wypisane poniżej.",
     legendFrom: "a: dziób w spoczynku",
     legendTo: "b: cel (przeciągnij jego grot)",
-    legendAxis: "oś obrotu: a × b albo oś wybrana, gdy a × b = 0",
+    legendAxis: "oś obrotu: a\u00a0×\u00a0b albo oś wybrana, gdy a\u00a0×\u00a0b\u00a0=\u00a00",
     legendArc: "łuk od a do b",
     target: "Kierunek docelowy b",
     dragHint:
