@@ -50,6 +50,13 @@ export function lessonUrl(base: string, scene: SceneId, state: object | undefine
   return url.toString();
 }
 
+/** The lesson in `lang`, opened at one exercise with this problem. */
+export function exerciseLessonUrl(base: string, kind: string, seed: number, lang: Lang): string {
+  const url = new URL(lessonPageUrl(base, lang));
+  url.search = new URLSearchParams({ exercise: kind, seed: String(seed) }).toString();
+  return url.toString();
+}
+
 /** The embed page for one exercise's problem, with the embed's default rules. */
 export function exerciseEmbedUrl(base: string, kind: string, seed: number, lang: Lang): string {
   const url = new URL("embed.html", base);

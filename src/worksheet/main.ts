@@ -2,7 +2,8 @@
  * worksheet.html?kinds=product,inverse&count=2&seed=40&lang=pl: numbered problems to print
  * and work on paper, with room to write; `&key=1` gives the answer key with the worked
  * solutions instead. Both come from the seed alone (src/exercises/worksheet.ts), so the
- * sheet and its key always match, and each problem names the seed that opens it online.
+ * sheet and its key always match, and each problem gives the address that opens it in the
+ * lesson.
  *
  * Bad parameters get their messages (src/url/exercise-params.ts) and no sheet.
  */
@@ -17,7 +18,7 @@ import { type Bilingual, detectLang, lessonFolder } from "../i18n/lang";
 import { el } from "../ui/dom";
 import { texToHtml } from "../ui/tex";
 import { readWorksheet, type WorksheetParams, worksheetQuery } from "../url/exercise-params";
-import { unknownLangMessage } from "../url/links";
+import { exerciseLessonUrl, unknownLangMessage } from "../url/links";
 
 interface Words {
   title: string;
@@ -25,7 +26,8 @@ interface Words {
   name: string;
   date: string;
   summary(problems: number, seed: number): string;
-  online(kind: string, seed: number): string;
+  /** Before the address that opens the problem in the lesson. */
+  online: string;
   print: string;
   toKey: string;
   toSheet: string;
@@ -44,7 +46,7 @@ const WORDS: Bilingual<Words> = {
     date: "Data",
     summary: (n, seed) =>
       `${n} ${n === 1 ? "zadanie" : n % 10 >= 2 && n % 10 <= 4 && (n % 100 < 12 || n % 100 > 14) ? "zadania" : "zadań"} · karta nr ${seed}`,
-    online: (kind, seed) => `Online: zadanie „${kind}”, numer ${seed}`,
+    online: "To zadanie w lekcji: ",
     print: "Drukuj",
     toKey: "Odpowiedzi do tej karty",
     toSheet: "Karta pracy bez odpowiedzi",
@@ -60,7 +62,7 @@ const WORDS: Bilingual<Words> = {
     name: "Name",
     date: "Date",
     summary: (n, seed) => `${n} ${n === 1 ? "problem" : "problems"} · sheet ${seed}`,
-    online: (kind, seed) => `Online: exercise “${kind}”, problem ${seed}`,
+    online: "This problem in the lesson: ",
     print: "Print",
     toKey: "The answer key to this sheet",
     toSheet: "The sheet without answers",
@@ -122,7 +124,7 @@ function render(sheet: WorksheetParams<KindId>): void {
   );
   const list = el(
     "ol",
-    { class: "sheet-problems" },
+    { class: sheet.key ? "sheet-problems sheet-key" : "sheet-problems" },
     ...problems.map(({ number, problem }) => {
       const item = el(
         "li",
@@ -143,7 +145,9 @@ function render(sheet: WorksheetParams<KindId>): void {
         for (const part of problem.parts)
           item.append(answerSpace(part.labelTex, part.labelText?.[lang], part.shape));
       }
-      item.append(el("p", { class: "sheet-online" }, words.online(problem.kind, problem.seed)));
+      // Written out in full: on paper the address is what a student types in.
+      const online = exerciseLessonUrl(location.href, problem.kind, problem.seed, lang);
+      item.append(el("p", { class: "sheet-online" }, words.online, el("a", { href: online }, online)));
       return item;
     }),
   );

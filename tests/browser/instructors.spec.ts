@@ -376,6 +376,42 @@ test.describe("worksheets", () => {
     expect(problems.list).toEqual([]);
   });
 
+  test("the answer key goes on over page breaks, so its pages are not half empty", async ({
+    page,
+    problems,
+  }) => {
+    // Ten problems beyond the lecture, each about two thirds of a page with its solution: kept
+    // whole, they took a page each from the seventh on (8 pages).
+    await page.goto(
+      "./worksheet.html?kinds=q-power,euler-quaternion,gimbal-lock,matrix-quaternion,between-q&count=2&seed=5&key=1&lang=pl",
+    );
+    await expect(page.locator("#worksheet")).toHaveAttribute("data-ready", "true");
+    await expect(page.locator(".sheet-problem")).toHaveCount(10);
+    const pdf = await page.pdf({ format: "A4", printBackground: true });
+    const pages = (pdf.toString("latin1").match(/\/Type\s*\/Page[^s]/g) ?? []).length;
+    expect(pages).toBeLessThanOrEqual(6);
+    expect(problems.list).toEqual([]);
+  });
+
+  test("each problem gives the address that opens it in the lesson, and it does", async ({
+    page,
+    problems,
+  }) => {
+    await page.goto(`./worksheet.html?${query}&lang=pl`);
+    await expect(page.locator("#worksheet")).toHaveAttribute("data-ready", "true");
+    const item = page.locator(".sheet-problem").nth(3);
+    const [kind, seed] = await Promise.all([item.getAttribute("data-kind"), item.getAttribute("data-seed")]);
+    const link = item.locator(".sheet-online a");
+    // The address in full, as the paper shows it.
+    const address = (await link.textContent()) ?? "";
+    expect(address).toBe(await link.getAttribute("href"));
+    expect(new URL(address).search).toBe(`?exercise=${kind}&seed=${seed}`);
+    await link.click();
+    await expect(page).toHaveURL(/\/pl\//);
+    await expect(page.locator(`[data-exercise="${kind}"]`)).toHaveAttribute("data-seed", seed ?? "");
+    expect(problems.list).toEqual([]);
+  });
+
   test("the same seed gives the same sheet, and the key has the same problems solved", async ({
     page,
     problems,
