@@ -339,6 +339,13 @@ test.describe("an exercise as an embed", () => {
   }
 });
 
+/** The page printed to A4 as a PDF: how many pages it has. */
+async function printedPages(page: Page): Promise<number> {
+  const pdf = await page.pdf({ format: "A4", printBackground: true });
+  expect(pdf.subarray(0, 5).toString()).toBe("%PDF-");
+  return (pdf.toString("latin1").match(/\/Type\s*\/Page[^s]/g) ?? []).length;
+}
+
 test.describe("worksheets", () => {
   const query = "kinds=product,inverse,rotate-vector&count=2&seed=40";
   const sheet = { kinds: ["product", "inverse", "rotate-vector"] as const, count: 2, seed: 40 };
@@ -368,9 +375,7 @@ test.describe("worksheets", () => {
             expect(text).toContain(typeof piece === "string" ? piece.trim() : piece.tex);
       }
     }
-    const pdf = await page.pdf({ format: "A4", printBackground: true });
-    expect(pdf.subarray(0, 5).toString()).toBe("%PDF-");
-    const pages = (pdf.toString("latin1").match(/\/Type\s*\/Page[^s]/g) ?? []).length;
+    const pages = await printedPages(page);
     expect(pages).toBeGreaterThanOrEqual(2);
     expect(pages).toBeLessThanOrEqual(6);
     expect(problems.list).toEqual([]);
@@ -387,8 +392,7 @@ test.describe("worksheets", () => {
     );
     await expect(page.locator("#worksheet")).toHaveAttribute("data-ready", "true");
     await expect(page.locator(".sheet-problem")).toHaveCount(10);
-    const pdf = await page.pdf({ format: "A4", printBackground: true });
-    const pages = (pdf.toString("latin1").match(/\/Type\s*\/Page[^s]/g) ?? []).length;
+    const pages = await printedPages(page);
     expect(pages).toBeLessThanOrEqual(6);
     expect(problems.list).toEqual([]);
   });
