@@ -84,7 +84,8 @@ function message(lang: Lang, pl: string, en: string): never {
   throw new ParamError(lang === "pl" ? pl : en);
 }
 
-function readNumberList(text: string, count: number, lang: Lang): number[] {
+/** `count` finite numbers, each at most `max` in absolute value (a reader with a range of its own says it). */
+function readNumberList(text: string, count: number, lang: Lang, max = MAX_COMPONENT): number[] {
   const parts = text
     .replace(/^\s*[([]\s*|\s*[)\]]\s*$/g, "")
     .split(",")
@@ -92,11 +93,12 @@ function readNumberList(text: string, count: number, lang: Lang): number[] {
   const values = parts.map((part) =>
     /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(part) ? Number(part) : Number.NaN,
   );
-  if (parts.length !== count || !values.every((v) => Number.isFinite(v) && Math.abs(v) <= MAX_COMPONENT)) {
+  if (parts.length !== count || !values.every((v) => Number.isFinite(v) && Math.abs(v) <= max)) {
+    const finite = Number.isFinite(max);
     message(
       lang,
-      `oczekiwano ${count} liczb rozdzielonych przecinkami (każda co najwyżej ${MAX_COMPONENT} co do wartości bezwzględnej)`,
-      `expected ${count} numbers separated by commas (each at most ${MAX_COMPONENT} in absolute value)`,
+      `oczekiwano ${count} liczb rozdzielonych przecinkami${finite ? ` (każda co najwyżej ${max} co do wartości bezwzględnej)` : ""}`,
+      `expected ${count} numbers separated by commas${finite ? ` (each at most ${max} in absolute value)` : ""}`,
     );
   }
   return values;
@@ -115,6 +117,13 @@ function refuseZeroAxis(v: readonly number[]): void {
 const axis: Reader<Vec3> = (text, lang) => {
   const v = vector(text, lang);
   refuseZeroAxis(v);
+  return v;
+};
+
+/** A direction (between's target b), refused as the figure's field refuses it: b is no axis. */
+const direction: Reader<Vec3> = (text, lang) => {
+  const v = vector(text, lang);
+  if (showsAsZeroVector(v)) throw new QuaternionError("zero-vector", "direction", "zero direction");
   return v;
 };
 
@@ -276,7 +285,7 @@ const eulerOrder: Reader<EulerOrder> = (text, lang) => {
 
 /** α, β, γ in degrees: the outer two within ±180°, the middle one within ±90°. */
 const eulerAngles: Reader<Vec3> = (text, lang) => {
-  const [a, b, c] = readNumberList(text, 3, lang);
+  const [a, b, c] = readNumberList(text, 3, lang, Number.POSITIVE_INFINITY);
   if (Math.abs(a) > 180 || Math.abs(b) > 90 || Math.abs(c) > 180) {
     message(
       lang,
@@ -374,7 +383,7 @@ export const SCENE_PARAMS: { readonly [Id in SceneId]: readonly AnyParam<SceneSt
     convert("q", "q", rotationQuaternion, writeComponents),
     convert("order", "order", eulerOrder, plain),
   ],
-  between: [between("to", "to", axis, list)],
+  between: [between("to", "to", direction, list)],
 };
 
 /** The parameters of one scene, each seen through the state's keys as a whole. */

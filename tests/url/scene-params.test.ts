@@ -158,6 +158,26 @@ describe("bad parameters: a message in the page's language, the parameter left o
     expect(await read("rotation", "axis=0.001,0,0")).toEqual({ patch: { axis: [0.001, 0, 0] }, errors: [] });
   });
 
+  test("between's target is refused as a direction, in the figure's words: b is no rotation axis", async () => {
+    for (const query of ["to=0,0,0", "to=0.0001,0,0"]) {
+      const { patch, errors } = await read("between", query, "pl");
+      expect(patch, query).toEqual({});
+      expect(errors[0]).toContain("Kierunek nie może być wektorem zerowym");
+      expect(errors[0]).not.toContain("Oś obrotu");
+    }
+    expect((await read("between", "to=0,0,0")).errors[0]).toContain("A direction cannot be the zero vector");
+    expect(await read("between", "to=0,0.001,0")).toEqual({ patch: { to: [0, 0.001, 0] }, errors: [] });
+  });
+
+  test("Euler angles too large for the sliders are told the sliders' ranges, however large", async () => {
+    for (const angles of ["200,0,0", "1000000,0,0", "1e308,0,0", "0,1e7,0"]) {
+      const { patch, errors } = await read("euler", `angles=${angles}`);
+      expect(patch, angles).toEqual({});
+      expect(errors[0], angles).toContain("the first and third from −180 to 180, the middle one from −90 to 90");
+    }
+    expect((await read("euler", "angles=1,2")).errors[0]).toContain("expected 3 numbers separated by commas");
+  });
+
   test("one bad parameter does not spoil the good ones", async () => {
     const { patch, errors } = await read("rotation", "axis=0,0,0&angle=45");
     expect(patch).toEqual({ angleDeg: 45 });
