@@ -173,7 +173,9 @@ describe("bad parameters: a message in the page's language, the parameter left o
     for (const angles of ["200,0,0", "1000000,0,0", "1e308,0,0", "0,1e7,0"]) {
       const { patch, errors } = await read("euler", `angles=${angles}`);
       expect(patch, angles).toEqual({});
-      expect(errors[0], angles).toContain("the first and third from −180 to 180, the middle one from −90 to 90");
+      expect(errors[0], angles).toContain(
+        "the first and third from −180 to 180, the middle one from −90 to 90",
+      );
     }
     expect((await read("euler", "angles=1,2")).errors[0]).toContain("expected 3 numbers separated by commas");
   });
