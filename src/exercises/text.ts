@@ -125,7 +125,7 @@ export const TEXT: Bilingual<ExerciseText> = {
       row: "Cztery liczby, na przykład (2, 2, -3, 4).",
     },
     tolerance:
-      "Można też podać ułamki dziesiętne, z kropką (0.707), bo przecinek oddziela s od v w [s, v]. Odpowiedź jest dobra, gdy różni się od dokładnej najwyżej o jedną tysięczną (dla liczb większych od 1: o jedną tysięczną ich wartości), więc 0.707 jest dobrą odpowiedzią dla √2/2.",
+      "Ułamki dziesiętne pisz z kropką (0.707), bo przecinek oddziela s od v w [s, v]. Odpowiedź jest dobra, gdy różni się od dokładnej najwyżej o jedną tysięczną (dla liczb większych od 1: o jedną tysięczną ich wartości), więc 0.707 jest dobrą odpowiedzią dla √2/2.",
     answerFor: (name) => `Odpowiedź: ${name}`,
     chooseOne: "Wybierz „tak” lub „nie”.",
     correct: "Dobrze!",

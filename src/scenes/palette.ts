@@ -25,7 +25,7 @@ const COLOURS = {
   muted: ["#5f6870", "#a3acb7"], // what a figure starts from: a, slerp's ends
   faint: ["#7b848d", "#8f99a4"], // a wrong result, shown for comparison
   before: ["#555555", "#b5bcc5"], // the matrix figure's shape before the matrix
-  lost: ["#b00020", "#ff8f9b"], // the turn a gimbal has lost
+  lost: ["#b00020", "#ff6b6b"], // red: the turn a gimbal has lost (the text calls it red)
 } as const satisfies Record<string, readonly [string, string]>;
 
 export type Colour = keyof typeof COLOURS;

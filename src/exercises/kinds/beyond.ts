@@ -67,7 +67,7 @@ const EULER_TEXT = {
   },
   pl: {
     prompt: (order: EulerOrder, angles: readonly number[]): Inline[] => [
-      `Zapisz kwaternion jednostkowy kątów Eulera `,
+      `Zapisz kwaternion jednostkowy odpowiadający kątom Eulera `,
       { tex: texAngles(angles) },
       ` w kolejności ${order}, czyli macierzy `,
       { tex: texMatrixProduct(order) },
@@ -234,13 +234,13 @@ const MATRIX_TEXT = {
       { tex: `4${name}` },
       " for each other component:",
     ],
-    sign: "Both q and −q are right; with s ≥ 0:",
+    sign: "Both q and −q are right; the one with s ≥ 0 is:",
   },
   pl: {
     prompt: (matrix: string): Inline[] => [
-      "Znajdź kwaternion jednostkowy q macierzy obrotu ",
+      "Znajdź kwaternion jednostkowy q odpowiadający macierzy obrotu ",
       { tex: `R = ${matrix}` },
-      " (z dowolnym znakiem).",
+      " (znak dowolny).",
     ],
     squares: "Czterokrotności kwadratów składowych, z przekątnej:",
     largest: (name: string, tie: boolean): Inline[] => [
@@ -250,7 +250,7 @@ const MATRIX_TEXT = {
       { tex: `4${name}` },
       ":",
     ],
-    sign: "Dobre są q i −q; z s ≥ 0:",
+    sign: "Dobre są oba znaki, q i −q; ten z s ≥ 0 to:",
   },
 } satisfies Record<Lang, unknown>;
 
@@ -429,7 +429,7 @@ const POWER_TEXT = {
       ".",
     ],
     how: (t: string): Inline[] => [
-      "A power of a unit quaternion turns about the same axis by the angle times ",
+      "A power of a unit quaternion turns about the same axis by the angle multiplied by ",
       { tex: t },
       ": ",
       { tex: String.raw`q^t = [\cos\tfrac12 t\theta,\ \sin\tfrac12 t\theta\,\hat{\mathbf{v}}]` },
@@ -447,7 +447,7 @@ const POWER_TEXT = {
       ".",
     ],
     how: (t: string): Inline[] => [
-      "Potęga kwaternionu jednostkowego obraca wokół tej samej osi o kąt razy ",
+      "Potęga kwaternionu jednostkowego obraca wokół tej samej osi o kąt pomnożony przez ",
       { tex: t },
       ": ",
       { tex: String.raw`q^t = [\cos\tfrac12 t\theta,\ \sin\tfrac12 t\theta\,\hat{\mathbf{v}}]` },
