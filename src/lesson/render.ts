@@ -79,7 +79,11 @@ export function renderLessonHead(lang: Lang, place: LessonPlace = LANGUAGE_PAGE)
   ].join("\n");
 }
 
-/** The whole page body: skip link, header, main (heading, contents, sections), footer. */
+/**
+ * The whole page body: skip link, header, main (heading, contents, sections), footer. Its
+ * blocks follow one another without the newlines a reader of the source would like: they
+ * are bytes of the lesson's first view, and between blocks they show nothing.
+ */
 export function renderLessonHtml(lang: Lang, place: LessonPlace = LANGUAGE_PAGE): string {
   const page = new PageWriter(lang, place);
   const { chrome } = page.text;
@@ -100,7 +104,7 @@ export function renderLessonHtml(lang: Lang, place: LessonPlace = LANGUAGE_PAGE)
     `</main>`,
     `<footer class="lesson-footer"><p>${page.inline(chrome.credit)}</p></footer>`,
     `</div>`,
-  ].join("\n");
+  ].join("");
 }
 
 /** The pieces of the page in one language. */
@@ -153,7 +157,7 @@ class PageWriter {
       `<p class="lesson-site">${this.plain(chrome.siteName)}</p>`,
       `<nav class="lesson-lang" aria-label="${escapeHtml(chrome.languageNav)}"><ul>${links.join("")}</ul></nav>`,
       `</header>`,
-    ].join("\n");
+    ].join("");
   }
 
   contents(): string {
@@ -166,7 +170,7 @@ class PageWriter {
       `<h2 id="lesson-toc-heading">${this.plain(this.text.chrome.tocHeading)}</h2>`,
       `<ol>${items.join("")}</ol>`,
       `</nav>`,
-    ].join("\n");
+    ].join("");
   }
 
   section(section: LessonSection): string {
@@ -174,7 +178,7 @@ class PageWriter {
     const headingId = `${section.id}-title`;
     const linkLabel = escapeHtml(`${this.text.chrome.sectionLink} ${words.title}`);
     const lines = [
-      `<section id="${section.id}" class="lesson-section" aria-labelledby="${headingId}" data-rows="${section.rows.join(" ")}">`,
+      `<section id="${section.id}" class="lesson-section" aria-labelledby="${headingId}">`,
       `<div class="lesson-heading"><h2 id="${headingId}">${this.plain(words.title)}</h2>` +
         `<a class="lesson-anchor" href="#${section.id}" aria-label="${linkLabel}">#</a></div>`,
     ];
@@ -185,7 +189,7 @@ class PageWriter {
     for (const block of section.body) lines.push(this.block(block, paragraphs));
     lines.push(this.exercises(section));
     lines.push(`</section>`);
-    return lines.join("\n");
+    return lines.join("");
   }
 
   block(block: Block, paragraphs: Readonly<Record<string, string>>): string {
@@ -210,7 +214,7 @@ class PageWriter {
       `<div class="figure" data-scene="${scene}" id="scene-${scene}">${this.standIn()}</div>`,
       `<figcaption><span class="lesson-figure-title">${this.inline(title)}</span> ${this.inline(caption)}</figcaption>`,
       `</figure>`,
-    ].join("\n");
+    ].join("");
   }
 
   /**

@@ -307,7 +307,7 @@ export const convertScene: SceneDefinition<ConvertState> = {
     const copyRows = ENGINES.map((engine) => {
       const code = el("code", { class: "cv-line" });
       lines.set(engine, code);
-      const wrap = lineBoxes.box();
+      const wrap = lineBoxes.box("scroll-cue");
       wrap.append(code);
       const copy = button(text.copy, () => void copyLine(engine, code), {
         class: "fig-button cv-copy",
@@ -339,7 +339,12 @@ export const convertScene: SceneDefinition<ConvertState> = {
       el("h3", { class: "fig-heading" }, text.conventionsHeading),
       el(
         "div",
-        { class: "cv-table-wrap", tabindex: "0", role: "region", "aria-label": text.conventionsHeading },
+        {
+          class: "cv-table-wrap scroll-cue",
+          tabindex: "0",
+          role: "region",
+          "aria-label": text.conventionsHeading,
+        },
         el(
           "table",
           { class: "cv-table" },
