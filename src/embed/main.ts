@@ -36,11 +36,13 @@ const TEXT: Bilingual<{
   show: string;
   hide: string;
   noExercise: string;
+  noFigure: string;
   nothing: (scenes: string) => string;
   badTheme: (text: string, themes: string) => string;
 }> = {
   pl: {
     noExercise: "Nie udało się wczytać zadania. Sprawdź połączenie i odśwież stronę.",
+    noFigure: "Nie udało się wczytać ilustracji. Sprawdź połączenie i odśwież stronę.",
     lesson: "Otwórz całą lekcję o kwaternionach ↗",
     show: "Pokaż wzory",
     hide: "Ukryj wzory",
@@ -51,6 +53,7 @@ const TEXT: Bilingual<{
   },
   en: {
     noExercise: "The exercise could not be loaded. Check the connection and reload the page.",
+    noFigure: "The figure could not be loaded. Check the connection and reload the page.",
     lesson: "Open the full quaternion lesson ↗",
     show: "Show formulas",
     hide: "Hide formulas",
@@ -107,9 +110,7 @@ if (params.has("exercise")) {
     document.body,
     import("./exercise")
       .then(({ mountExerciseEmbed }) => mountExerciseEmbed({ container, title, lang, params, showMessage }))
-      .catch(() =>
-        showMessage(lang === "pl" ? "Nie udało się wczytać zadania." : "The exercise could not be loaded."),
-      ),
+      .catch(() => showMessage(TEXT[lang].noExercise)),
   );
 } else if (isSceneId(scene)) {
   container.dataset.scene = scene;
@@ -130,11 +131,13 @@ if (params.has("exercise")) {
   });
   postHeightChanges(
     document.body,
-    mounted.ready.then(() => {
-      const state = mounted.instance(scene)?.getState();
-      if (state) announceState(state);
-      if (container.querySelector(".fig-numbers")) addFormulasToggle();
-    }),
+    mounted.ready
+      .then(() => {
+        const state = mounted.instance(scene)?.getState();
+        if (state) announceState(state);
+        if (container.querySelector(".fig-numbers")) addFormulasToggle();
+      })
+      .catch(() => showMessage(TEXT[lang].noFigure)),
   );
 } else if (scene !== "") {
   // A mistyped id: the registry's own message names it and lists the figures.

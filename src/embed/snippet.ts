@@ -11,9 +11,10 @@ import { MESSAGE } from "./protocol";
  * course page that allows no inline script) the iframe keeps its height attribute.
  *
  * A frame wholly above the window (a reader who followed a link to a heading further down)
- * changes height without moving what is being read. Browsers' scroll anchoring does that on
- * its own most of the time, but not always while a page loads: the script scrolls by
- * whatever the browser has not made up, so the two never add up.
+ * changes height without moving what is being read, which follows it in the page's flow.
+ * Chromium's and Firefox's scroll anchoring does that on their own most of the time, but not
+ * always while a page loads: the script scrolls by whatever the browser has not made up, so
+ * the two never add up, and at once, whatever the course page's scroll-behavior.
  */
 export const RESIZE_SCRIPT = `<script>
 addEventListener("message", (event) => {
@@ -22,8 +23,8 @@ addEventListener("message", (event) => {
     if (frame.contentWindow !== event.source) continue;
     const before = frame.getBoundingClientRect(), y = scrollY;
     frame.style.height = Math.ceil(event.data.height) + "px";
-    const grown = frame.getBoundingClientRect().height - before.height;
-    if (before.bottom <= 0) scrollBy(0, y + grown - scrollY);
+    const by = y + frame.getBoundingClientRect().height - before.height - scrollY;
+    if (before.bottom <= 0 && by) scrollBy({ top: by, behavior: "instant" });
   }
 });
 </script>`;

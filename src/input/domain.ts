@@ -99,6 +99,17 @@ export function showsAsZeroVector(v: readonly number[]): boolean {
   return v.every((c) => roundedNumber(c, VECTOR_DIGITS) === "0");
 }
 
+/**
+ * Refuses a vector that shows as (0, 0, 0), as the fields and the URL layer both do: as a
+ * rotation axis, or as a direction (between's b), each in its own words (src/i18n/errors.ts).
+ */
+export function refuseZeroVector(v: readonly number[], as: "axis" | "direction"): void {
+  if (!showsAsZeroVector(v)) return;
+  throw as === "axis"
+    ? new QuaternionError("zero-axis", "axis", "The axis must not be the zero vector")
+    : new QuaternionError("zero-vector", "direction", "A direction must not be the zero vector");
+}
+
 /** A vector within the domain that can serve as a rotation axis. */
 export function isUsableAxis(value: unknown): value is Vec3 {
   return isVector(value) && !showsAsZeroVector(value);

@@ -129,14 +129,12 @@ export function takeCarried(lang: Lang): Carried | undefined {
   };
 }
 
-/** Scrolls the carried place to the reading line; false if `section` is not the carried one. */
+/**
+ * Scrolls the carried place to the reading line; false if `section` is not the carried one,
+ * or if the place is the section's very start, where the page's own link to it puts it.
+ */
 export function restorePlace(section: HTMLElement, carried: Carried): boolean {
-  if (carried.section !== section.id) return false;
-  // At the section's very start: where a link to it would put it, as it was.
-  if (carried.block === 0 && carried.depth === 0) {
-    section.scrollIntoView({ behavior: "instant" });
-    return true;
-  }
+  if (carried.section !== section.id || (carried.block === 0 && carried.depth === 0)) return false;
   const block = section.children[carried.block] ?? section;
   const box = block.getBoundingClientRect();
   window.scrollBy({ top: box.top + carried.depth * box.height - readingLine(), behavior: "instant" });

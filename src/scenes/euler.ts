@@ -274,8 +274,9 @@ export const eulerScene: SceneDefinition<EulerState> = {
     const intrinsicNote = el("p", { class: "fig-small" });
     const tryButton = figureButton(text.tryIt, () => tryIt(), { action: "play" });
     const lockNote = el("p", { class: "fig-note eu-lock", "aria-live": "polite" });
-    // Below the button, so that nothing above it changes height as "try it" ends.
-    const tryNote = el("p", { class: "fig-note eu-try", "aria-live": "polite", hidden: "" });
+    // Below the button, so that nothing above it changes height as "try it" ends; always in
+    // the page (empty between tries), so that a screen reader hears what is written into it.
+    const tryNote = el("p", { class: "fig-note eu-try", "aria-live": "polite" });
     const controls = el(
       "section",
       { class: "eu-controls", "aria-label": text.anglesHeading },
@@ -361,7 +362,6 @@ export const eulerScene: SceneDefinition<EulerState> = {
 
     function showTryNote(sentence: string): void {
       tryNote.textContent = sentence;
-      tryNote.hidden = !sentence;
     }
 
     /** Puts the rings and the airplane where `shown` says. */
@@ -381,7 +381,9 @@ export const eulerScene: SceneDefinition<EulerState> = {
       const n = eulerNumbers(state);
       const [first, second, third] = state.order;
       intrinsicNote.textContent = text.intrinsic(state.order, first, second, third);
-      lockNote.textContent = n.locked ? text.locked(first, third, n.lock) : text.free;
+      // Written only when it changes: a live region says again whatever is written into it.
+      const note = n.locked ? text.locked(first, third, n.lock) : text.free;
+      if (lockNote.textContent !== note) lockNote.textContent = note;
       lockNote.dataset.locked = String(n.locked);
       hideKeepingFocus(tryButton, !n.locked, () => sliders[1].element.querySelector("input"));
       showLiveFormula(formula, HTML.product, {

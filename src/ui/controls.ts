@@ -9,7 +9,7 @@
  */
 import { describeErrorSoon } from "../i18n/describe";
 import type { Bilingual, Lang } from "../i18n/lang";
-import { readDecimal, readEntry, showsAsZeroVector } from "../input/domain";
+import { readDecimal, readEntry, refuseZeroVector } from "../input/domain";
 import { QuaternionError } from "../math/errors";
 import { roundedNumber } from "../math/notation";
 import type { Vec3 } from "../math/vec3";
@@ -182,11 +182,7 @@ export function vectorField(options: FieldOptions<Vec3> & { nonZero?: "axis" | "
     }
     const [x, y, z] = inputs.map((input, n) => readEntry(input.value, "number", `component ${n + 1}`));
     const v: Vec3 = [x, y, z];
-    if (options.nonZero && showsAsZeroVector(v)) {
-      throw options.nonZero === "axis"
-        ? new QuaternionError("zero-axis", "axis", "The axis must not be the zero vector")
-        : new QuaternionError("zero-vector", "direction", "A direction must not be the zero vector");
-    }
+    if (options.nonZero) refuseZeroVector(v, options.nonZero);
     return v;
   };
   const clears = validatedGroup(inputs, message, read, options);

@@ -18,7 +18,7 @@
 import { describeErrorSoon } from "../i18n/describe";
 import type { Bilingual, Lang } from "../i18n/lang";
 import type { AxisAngle } from "../input/domain";
-import { ANGLE_DIGITS, MAX_ANGLE_DEG, MAX_COMPONENT, showsAsZeroVector } from "../input/domain";
+import { ANGLE_DIGITS, MAX_ANGLE_DEG, MAX_COMPONENT, refuseZeroVector } from "../input/domain";
 import { loadReader, type ReadQuaternion } from "../input/load-reader";
 import { QuaternionError } from "../math/errors";
 import { EULER_ORDERS, type EulerOrder } from "../math/euler";
@@ -93,7 +93,8 @@ function readNumberList(text: string, count: number, lang: Lang, max = MAX_COMPO
   const values = parts.map((part) =>
     /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(part) ? Number(part) : Number.NaN,
   );
-  if (parts.length !== count || !values.every((v) => Number.isFinite(v) && Math.abs(v) <= max)) {
+  // NaN is never within max; ±Infinity (1e400) only when there is no limit here.
+  if (parts.length !== count || !values.every((v) => Math.abs(v) <= max)) {
     const finite = Number.isFinite(max);
     message(
       lang,
@@ -109,21 +110,17 @@ function vector(text: string, lang: Lang): Vec3 {
   return [x, y, z];
 }
 
-/** As the figures' axis fields, in their words: not zero, nor so short that it prints as (0, 0, 0). */
-function refuseZeroAxis(v: readonly number[]): void {
-  if (showsAsZeroVector(v)) throw new QuaternionError("zero-axis", "axis", "zero axis");
-}
-
+/** An axis, refused as the figures' axis fields refuse it: not zero, nor printing as (0, 0, 0). */
 const axis: Reader<Vec3> = (text, lang) => {
   const v = vector(text, lang);
-  refuseZeroAxis(v);
+  refuseZeroVector(v, "axis");
   return v;
 };
 
 /** A direction (between's target b), refused as the figure's field refuses it: b is no axis. */
 const direction: Reader<Vec3> = (text, lang) => {
   const v = vector(text, lang);
-  if (showsAsZeroVector(v)) throw new QuaternionError("zero-vector", "direction", "zero direction");
+  refuseZeroVector(v, "direction");
   return v;
 };
 
@@ -188,7 +185,7 @@ function rotation(maxDeg: number): Reader<AxisAngle> {
       );
     }
     const [x, y, z, angle] = values;
-    refuseZeroAxis([x, y, z]);
+    refuseZeroVector([x, y, z], "axis");
     if (Math.abs(angle) > maxDeg) {
       message(
         lang,

@@ -50,6 +50,17 @@ test("an unknown scene id lists the valid ones", async ({ page, problems }) => {
   expect(problems.list).toEqual([]);
 });
 
+test("a figure whose code cannot be loaded says so, in the page's language", async ({ page, problems }) => {
+  // As a dropped connection would: the figure's own file never arrives.
+  await page.route(/\/assets\/between-[^/]*\.js$/, (route) => route.abort("aborted"));
+  await page.goto("./embed.html?scene=between&lang=pl");
+  await expect(page.locator("#embed-messages .scene-error")).toHaveText(
+    "Nie udało się wczytać ilustracji. Sprawdź połączenie i odśwież stronę.",
+  );
+  await expect(page.locator('[data-scene="between"]')).not.toHaveAttribute("data-mounted", "true");
+  expect(problems.list).toEqual([]);
+});
+
 test("bad parameters: a message in the page's language, defaults kept, nothing inserted as HTML", async ({
   page,
   problems,

@@ -102,7 +102,8 @@ test.describe("embeds that fit their frame", () => {
   }
 
   // Scroll anchoring on, as browsers have it (the script must not add to it), and off, as
-  // while a page loads, when browsers do not always anchor.
+  // while a page loads, when browsers do not always anchor; on a course page that scrolls
+  // smoothly (Bootstrap's default), where the script's scroll must still be at once.
   for (const anchoring of ["auto", "none"]) {
     test(`a frame above the heading being read grows and shrinks without moving it (overflow-anchor: ${anchoring})`, async ({
       page,
@@ -114,13 +115,13 @@ test.describe("embeds that fit their frame", () => {
       await coursePage(
         page,
         baseURL,
-        `<style>html { overflow-anchor: ${anchoring} }</style>${snippet}<h2 id="read">Exercise</h2><div style="height:3000px"></div>`,
+        `<style>html { overflow-anchor: ${anchoring}; scroll-behavior: smooth }</style>${snippet}<h2 id="read">Exercise</h2><div style="height:3000px"></div>`,
       );
       await expect
         .poll(async () => (await received(page, "quaternion-explainer:resize")).length)
         .toBeGreaterThan(0);
       const heading = page.locator("#read");
-      await heading.evaluate((element) => element.scrollIntoView());
+      await heading.evaluate((element) => element.scrollIntoView({ behavior: "instant" }));
       const top = async () => heading.evaluate((element) => element.getBoundingClientRect().top);
       const start = await top();
       // The frame's own resize messages, as its content changes height.

@@ -255,7 +255,7 @@ test("a section a link has just scrolled to goes along as that section, at the s
     page.locator("#between").evaluate((section) => Math.round(section.getBoundingClientRect().top));
   // Held under the header (with the section's scroll margin) while the page grows above it.
   let last = "";
-  for (;;) {
+  for (let round = 0; round < 30; round++) {
     await page.waitForTimeout(700);
     const now = `${await page.evaluate(() => document.body.scrollHeight)} ${await sectionTop()}`;
     if (now === last) break;

@@ -174,7 +174,6 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     expect([a, b, c]).toEqual([55, 90, 50]);
     // ZYX's inner ring turns about the nose itself: the note follows the fin's tip instead.
     const result = container.querySelector<HTMLElement>(".eu-try") as HTMLElement;
-    expect(result.hidden).toBe(false);
     expect(result.textContent).toContain("czubku statecznika");
     expect(result.textContent).toContain("po tym samym okręgu");
     // The lock's note above the button stays as it was, so nothing above the button moves.
@@ -204,15 +203,15 @@ describe("the figure in a page", { timeout: 20_000 }, () => {
     const { container, instance, sliders } = mount("en", { angles: [10, 90, 5] });
     const result = container.querySelector<HTMLElement>(".eu-try") as HTMLElement;
     const tryIt = () => container.querySelector<HTMLButtonElement>('button[data-action="play"]')?.click();
-    expect(result.hidden).toBe(true);
-    tryIt();
-    expect(result.hidden).toBe(false);
-    slide(sliders[0], 20);
-    expect(result.hidden).toBe(true);
     expect(result.textContent).toBe("");
     tryIt();
+    expect(result.textContent).toContain("the same circle");
+    slide(sliders[0], 20);
+    expect(result.textContent).toBe("");
+    tryIt();
+    expect(result.textContent).not.toBe("");
     instance.setState({ order: "XYZ" });
-    expect(result.hidden).toBe(true);
+    expect(result.textContent).toBe("");
   });
 
   it("the key keeps its lines as the middle slider reaches the lock, and lists the path once try it drew one", () => {

@@ -170,7 +170,7 @@ describe("bad parameters: a message in the page's language, the parameter left o
   });
 
   test("Euler angles too large for the sliders are told the sliders' ranges, however large", async () => {
-    for (const angles of ["200,0,0", "1000000,0,0", "1e308,0,0", "0,1e7,0"]) {
+    for (const angles of ["200,0,0", "1000000,0,0", "1e308,0,0", "1e400,0,0", "0,1e7,0"]) {
       const { patch, errors } = await read("euler", `angles=${angles}`);
       expect(patch, angles).toEqual({});
       expect(errors[0], angles).toContain(

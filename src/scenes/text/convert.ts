@@ -84,7 +84,7 @@ export const TEXT: Bilingual<Text> = {
     squaresIntro:
       "Each of 4s², 4x², 4y², 4z² is 1 plus a signed sum of the diagonal of R. They add up to 4, so the largest is at least 1:",
     largest: (name, value) =>
-      `The largest is 4${name}² = ${value}: its root is taken, and the other three components come from sums and differences of the off-diagonal entries divided by 4${name}. Dividing by the largest, 4${name} ≥ 2 (as 4${name}² ≥ 1), keeps the rounding errors small; the trace alone (4s² = 1 + r₁₁ + r₂₂ + r₃₃) gives s → 0 near 180°, dividing by it magnifies the rounding errors, and at 180° it is 0/0.`,
+      `The largest is 4${name}² = ${value}: its root is taken, and the other three components come from sums and differences of the off-diagonal entries divided by 4${name}. Dividing by 4${name} ≥ 2 (as the largest, 4${name}², is at least 1) keeps the rounding errors small; the trace alone (4s² = 1 + r₁₁ + r₂₂ + r₃₃) gives s → 0 near 180°, dividing by it magnifies the rounding errors, and at 180° it is 0/0.`,
     signNote: "q and −q are the same rotation (the double cover); the result is given with s ≥ 0.",
     sentence: (angle, axis, q, order, euler) =>
       `A rotation by ${angle}° about ${axis}: q = ${q}; Euler angles in the order ${order}: ${euler}.`,
@@ -174,7 +174,7 @@ export const TEXT: Bilingual<Text> = {
     squaresIntro:
       "Każda z liczb 4s², 4x², 4y², 4z² to 1 plus suma wyrazów przekątnej R ze znakami. Razem dają 4, więc największa wynosi co najmniej 1:",
     largest: (name, value) =>
-      `Największa jest 4${name}² = ${value}: z niej bierzemy pierwiastek, a pozostałe trzy składowe to sumy i różnice wyrazów spoza przekątnej podzielone przez 4${name}. Dzielenie przez największą, 4${name} ≥ 2 (bo 4${name}² ≥ 1), nie wzmacnia błędów zaokrągleń; sam ślad (4s² = 1 + r₁₁ + r₂₂ + r₃₃) daje s → 0 w pobliżu 180°, dzielenie przez taką liczbę wzmacnia błędy zaokrągleń, a przy 180° dzieli 0 przez 0.`,
+      `Największa jest 4${name}² = ${value}: z niej bierzemy pierwiastek, a pozostałe trzy składowe to sumy i różnice wyrazów spoza przekątnej podzielone przez 4${name}. Dzielenie przez 4${name} ≥ 2 (bo największa, 4${name}², jest co najmniej 1) nie wzmacnia błędów zaokrągleń; sam ślad (4s² = 1 + r₁₁ + r₂₂ + r₃₃) daje s → 0 w pobliżu 180°, dzielenie przez taką liczbę wzmacnia błędy zaokrągleń, a przy 180° dzieli 0 przez 0.`,
     signNote: "q i −q to ten sam obrót (podwójne pokrycie); wynik podajemy z s ≥ 0.",
     sentence: (angle, axis, q, order, euler) =>
       `Obrót o ${angle}° wokół osi ${axis}: q = ${q}; kąty Eulera w kolejności ${order}: ${euler}.`,
