@@ -359,7 +359,8 @@ export class Quaternion {
     if (u.dot(v) < 0) v = v.negate();
     const apart = u.sub(v).norm();
     const together = u.add(v).norm();
-    return 4 * Math.atan2(apart, together);
+    // At π (u ⟂ v) the two norms are equal and 4 atan2 can round one ulp past π.
+    return Math.min(Math.PI, 4 * Math.atan2(apart, together));
   }
 
   /**

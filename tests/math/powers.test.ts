@@ -149,6 +149,13 @@ describe("angleTo", () => {
     );
   });
 
+  it("never comes out past π: the pair of a random run that did (by one ulp), a quarter turn apart in 4D", () => {
+    const a = new Quaternion(-0.5865642305229698, 0.5584664779035463, 0, 0.5865642305229705);
+    const b = new Quaternion(-0.7071067811865479, 0, 0, -0.7071067811865471);
+    expect(a.angleTo(b)).toBeLessThanOrEqual(Math.PI);
+    expect(a.angleTo(b)).toBeNear(Math.PI, { rel: 1e-7, scale: 1 });
+  });
+
   it("q and −q are 0 apart; a turn by θ is θ from 1 (2π − θ past π); lengths do not matter", () => {
     const q = Quaternion.fromAxisAngle([1, 2, 3], 0.8);
     expect(q.angleTo(q.negate())).toBe(0);
