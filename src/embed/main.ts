@@ -104,14 +104,13 @@ function addFormulasToggle(): void {
 }
 
 const scene = params.get("scene") ?? "";
+/** Settles once the figure or the exercise is in place: the embed's height is posted from then. */
+let inPlace: Promise<unknown> = Promise.resolve();
 if (params.has("exercise")) {
   container.classList.remove("figure");
-  postHeightChanges(
-    document.body,
-    import("./exercise")
-      .then(({ mountExerciseEmbed }) => mountExerciseEmbed({ container, title, lang, params, showMessage }))
-      .catch(() => showMessage(TEXT[lang].noExercise)),
-  );
+  inPlace = import("./exercise")
+    .then(({ mountExerciseEmbed }) => mountExerciseEmbed({ container, title, lang, params, showMessage }))
+    .catch(() => showMessage(TEXT[lang].noExercise));
 } else if (isSceneId(scene)) {
   container.dataset.scene = scene;
   const announceState = (state: object): void => {
@@ -129,21 +128,18 @@ if (params.has("exercise")) {
     initialState: () => patch,
     onStateChange: (_id, state) => announceState(state),
   });
-  postHeightChanges(
-    document.body,
-    mounted.ready
-      .then(() => {
-        const state = mounted.instance(scene)?.getState();
-        if (state) announceState(state);
-        if (container.querySelector(".fig-numbers")) addFormulasToggle();
-      })
-      .catch(() => showMessage(TEXT[lang].noFigure)),
-  );
+  inPlace = mounted.ready
+    .then(() => {
+      const state = mounted.instance(scene)?.getState();
+      if (state) announceState(state);
+      if (container.querySelector(".fig-numbers")) addFormulasToggle();
+    })
+    .catch(() => showMessage(TEXT[lang].noFigure));
 } else if (scene !== "") {
   // A mistyped id: the registry's own message names it and lists the figures.
   container.dataset.scene = scene;
-  postHeightChanges(document.body, mountScenes(document, { lang, eager: true }).ready);
+  inPlace = mountScenes(document, { lang, eager: true }).ready;
 } else {
   showMessage(TEXT[lang].nothing(SCENE_IDS.join(", ")));
-  postHeightChanges(document.body);
 }
+postHeightChanges(document.body, inPlace);
