@@ -308,7 +308,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
       state = next;
       shown = [...state.angles];
       showPath([]);
-      showTryNote("");
+      tryNote.textContent = "";
       if (orderChanged) relabel();
       update();
     }
@@ -335,7 +335,7 @@ export const eulerScene: SceneDefinition<EulerState> = {
       for (let k = 0; k <= 64; k++) path.push(noseAt(at(k / 64)));
       nosePath.material.color.set(pathColour());
       showPath(path);
-      showTryNote("");
+      tryNote.textContent = "";
       nosePath.setProgress(0);
       figure.animate(
         TRY_MS * 2,
@@ -354,14 +354,10 @@ export const eulerScene: SceneDefinition<EulerState> = {
             s.set(state.angles[n]);
           });
           update();
-          showTryNote(text.tryDone(state.order[0], state.order[2], followsFin(state.order)));
+          tryNote.textContent = text.tryDone(state.order[0], state.order[2], followsFin(state.order));
           context.onStateChange?.(getState());
         },
       );
-    }
-
-    function showTryNote(sentence: string): void {
-      tryNote.textContent = sentence;
     }
 
     /** Puts the rings and the airplane where `shown` says. */

@@ -84,7 +84,7 @@ function message(lang: Lang, pl: string, en: string): never {
   throw new ParamError(lang === "pl" ? pl : en);
 }
 
-/** `count` finite numbers, each at most `max` in absolute value (a reader with a range of its own says it). */
+/** `count` numbers, each at most `max` in absolute value (a reader with a range of its own says it). */
 function readNumberList(text: string, count: number, lang: Lang, max = MAX_COMPONENT): number[] {
   const parts = text
     .replace(/^\s*[([]\s*|\s*[)\]]\s*$/g, "")
