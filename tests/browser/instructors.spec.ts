@@ -347,6 +347,12 @@ async function printedPages(page: Page): Promise<number> {
   return (pdf.toString("latin1").match(/\/Type\s*\/Page[^s]/g) ?? []).length;
 }
 
+/** A worksheet page, once its problems are typeset. */
+async function openSheet(page: Page, url: string): Promise<void> {
+  await page.goto(url);
+  await expect(page.locator("#worksheet")).toHaveAttribute("data-ready", "true");
+}
+
 test.describe("worksheets", () => {
   const query = "kinds=product,inverse,rotate-vector&count=2&seed=40";
   const sheet = { kinds: ["product", "inverse", "rotate-vector"] as const, count: 2, seed: 40 };
@@ -355,8 +361,7 @@ test.describe("worksheets", () => {
     page,
     problems,
   }) => {
-    await page.goto(`./worksheet.html?${query}&lang=pl`);
-    await expect(page.locator("#worksheet")).toHaveAttribute("data-ready", "true");
+    await openSheet(page, `./worksheet.html?${query}&lang=pl`);
     const expected = worksheetProblems({ ...sheet, kinds: [...sheet.kinds], key: false });
     const items = page.locator(".sheet-problem");
     await expect(items).toHaveCount(expected.length);
@@ -388,10 +393,10 @@ test.describe("worksheets", () => {
   }) => {
     // Ten problems beyond the lecture, each about two thirds of a page with its solution: kept
     // whole, they took a page each from the seventh on (8 pages).
-    await page.goto(
+    await openSheet(
+      page,
       "./worksheet.html?kinds=q-power,euler-quaternion,gimbal-lock,matrix-quaternion,between-q&count=2&seed=5&key=1&lang=pl",
     );
-    await expect(page.locator("#worksheet")).toHaveAttribute("data-ready", "true");
     await expect(page.locator(".sheet-problem")).toHaveCount(10);
     const pages = await printedPages(page);
     expect(pages).toBeLessThanOrEqual(6);
@@ -402,8 +407,7 @@ test.describe("worksheets", () => {
     page,
     problems,
   }) => {
-    await page.goto(`./worksheet.html?${query}&lang=pl`);
-    await expect(page.locator("#worksheet")).toHaveAttribute("data-ready", "true");
+    await openSheet(page, `./worksheet.html?${query}&lang=pl`);
     const item = page.locator(".sheet-problem").nth(3);
     const [kind, seed] = await Promise.all([item.getAttribute("data-kind"), item.getAttribute("data-seed")]);
     const link = item.locator(".sheet-online a");
@@ -422,8 +426,7 @@ test.describe("worksheets", () => {
     problems,
   }) => {
     const read = async (url: string) => {
-      await page.goto(url);
-      await expect(page.locator("#worksheet")).toHaveAttribute("data-ready", "true");
+      await openSheet(page, url);
       return page
         .locator(".sheet-problem")
         .evaluateAll((items) =>
@@ -449,8 +452,7 @@ test.describe("worksheets", () => {
   for (const lang of ["pl", "en"] as const) {
     for (const key of ["0", "1"]) {
       test(`the worksheet (key=${key}) passes axe (${lang})`, async ({ page, problems }) => {
-        await page.goto(`./worksheet.html?${query}&key=${key}&lang=${lang}`);
-        await expect(page.locator("#worksheet")).toHaveAttribute("data-ready", "true");
+        await openSheet(page, `./worksheet.html?${query}&key=${key}&lang=${lang}`);
         await expect(page.locator("html")).toHaveAttribute("lang", lang);
         expect((await new AxeBuilder({ page }).analyze()).violations.map((v) => v.id)).toEqual([]);
         expect(problems.list).toEqual([]);
